@@ -1,0 +1,248 @@
+//! The generalized Bernstein basis of degree n with n shape parameters (thesis 3.1.1,
+//! eq. 3-1, in the corrected form of MATH.md), m = ⌈n/2⌉:
+//!
+//! ```text
+//! B_0 = (1−t)ⁿ (1 − λ1 t)
+//! B_i = tⁱ(1−t)ⁿ⁻ⁱ (C(n,i) + λ_i − λ_i t − λ_{i+1} t)      1 ≤ i ≤ m−1
+//! B_m = tᵐ(1−t)ⁿ⁻ᵐ (C(n,m) + λ_m − λ_m t + λ_{m+1} t)
+//! B_i = tⁱ(1−t)ⁿ⁻ⁱ (C(n,i) − λ_i + λ_i t + λ_{i+1} t)      m+1 ≤ i ≤ n−1
+//! B_n = tⁿ (1 − λ_n + λ_n t)
+//! ```
+//!
+//! *Degree elevation* (the identity behind Algorithm 1): with w_0 = 1, w_{n+1} = 0 and
+//! w_k = (C(n,k) + s_k λ_k) / C(n+1,k), s_k = +1 for k ≤ m and −1 for k > m,
+//!
+//! ```text
+//! B_i(t) = w_i B_{i,n+1}(t) + (1 − w_{i+1}) B_{i+1,n+1}(t),
+//! ```
+//!
+//! i.e. Σ P_i B_i is the ordinary Bézier curve of degree n+1 on Q_k = (1−w_k)P_{k−1} + w_k P_k.
+//! That is how this file evaluates the basis: as two factored Bernstein terms, exact for every
+//! n, and it reproduces the piecewise display above for n ≥ 2 (tested). For n = 1 the display
+//! is contradictory (B_m and B_n coincide); the elevation identity gives
+//! B_0 = (1−t)(1 − λ1 t), B_1 = t(1 + λ1 − λ1 t), which we adopt.
+//!
+//! *Range*: all w_k ∈ [0, 1] — hence non-negativity — exactly on the box
+//! λ_i ∈ [−C(n,i), C(n,i−1)] for i ≤ m and [−C(n,i−1), C(n,i)] for i > m
+//! (n = 3: [−3,1] × [−3,3] × [−3,1]). *Reduction*: all λ_i = 0 gives Bernstein.
+//! *Symmetry* (odd n negates the middle parameter): B_i(t; λ) = B_{n−i}(1−t; λ′) with
+//! λ′_k = λ_{n+1−k}, and additionally λ′_{m} negated when n is odd.
+
+use super::bernstein::{bernstein_derivative, binomial};
+use super::{Basis, MAX_FUNCTIONS};
+
+/// Largest supported degree.
+pub const MAX_DEGREE: usize = MAX_FUNCTIONS - 1;
+
+/// The generalized Bernstein basis of degree n (1 ≤ n ≤ [`MAX_DEGREE`]) with λ1..λn.
+#[derive(Clone, Debug, PartialEq)]
+pub struct GenBernstein {
+    n: usize,
+    /// λ1..λn stored at indices 1..=n (index 0 unused, kept 0).
+    lambda: [f64; MAX_FUNCTIONS],
+}
+
+/// m = ⌈n/2⌉, the index of the middle function.
+pub fn middle(n: usize) -> usize {
+    n.div_ceil(2)
+}
+
+/// The sign s_k of λ_k in the elevation weight: +1 for k ≤ m, −1 for k > m.
+pub fn sign(n: usize, k: usize) -> f64 {
+    if k <= middle(n) {
+        1.0
+    } else {
+        -1.0
+    }
+}
+
+/// The exact non-negativity range of λ_i (1 ≤ i ≤ n): where w_i ∈ [0, 1].
+pub fn range(n: usize, i: usize) -> (f64, f64) {
+    let c = |k: usize| binomial(n, k as i64);
+    if i <= middle(n) {
+        (-c(i), c(i - 1))
+    } else {
+        (-c(i - 1), c(i))
+    }
+}
+
+impl GenBernstein {
+    /// The basis of degree `n` with parameters `lambdas` = [λ1, ..., λn].
+    ///
+    /// The caller validates: `1 ≤ n ≤ MAX_DEGREE` and `lambdas.len() == n` (extra entries
+    /// are ignored, missing ones read as 0).
+    pub fn new(n: usize, lambdas: &[f64]) -> Self {
+        let n = n.clamp(1, MAX_DEGREE);
+        let mut lambda = [0.0; MAX_FUNCTIONS];
+        for (k, l) in lambdas.iter().take(n).enumerate() {
+            lambda[k + 1] = *l;
+        }
+        Self { n, lambda }
+    }
+
+    /// The degree n.
+    pub fn degree(&self) -> usize {
+        self.n
+    }
+
+    /// λ_k for 1 ≤ k ≤ n.
+    pub fn lambda(&self, k: usize) -> f64 {
+        self.lambda[k]
+    }
+
+    /// The elevation weight w_k, k = 0..=n+1 (w_0 = 1, w_{n+1} = 0).
+    pub fn weight(&self, k: usize) -> f64 {
+        let n = self.n;
+        if k == 0 {
+            1.0
+        } else if k > n {
+            0.0
+        } else {
+            (binomial(n, k as i64) + sign(n, k) * self.lambda[k]) / binomial(n + 1, k as i64)
+        }
+    }
+}
+
+impl Basis for GenBernstein {
+    fn count(&self) -> usize {
+        self.n + 1
+    }
+
+    fn eval(&self, t: f64, order: usize, out: &mut [f64]) {
+        let up = self.n + 1;
+        for (i, o) in out.iter_mut().enumerate().take(self.n + 1) {
+            let a = self.weight(i) * bernstein_derivative(up, i as i64, t, order);
+            let b = (1.0 - self.weight(i + 1)) * bernstein_derivative(up, i as i64 + 1, t, order);
+            *o = a + b;
+        }
+    }
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+#[allow(clippy::needless_range_loop)]
+mod tests {
+    use super::*;
+    use crate::basis::bernstein::bernstein;
+    use proptest::prelude::*;
+
+    /// The piecewise display of MATH.md, written out literally, as an independent reference.
+    fn printed(n: usize, lam: &[f64], i: usize, t: f64) -> f64 {
+        let l = |k: usize| if k >= 1 && k <= n { lam[k - 1] } else { 0.0 };
+        let m = middle(n);
+        let c = binomial(n, i as i64);
+        let f = t.powi(i as i32) * (1.0 - t).powi((n - i) as i32);
+        if i == 0 {
+            (1.0 - t).powi(n as i32) * (1.0 - l(1) * t)
+        } else if i == n {
+            t.powi(n as i32) * (1.0 - l(n) + l(n) * t)
+        } else if i < m {
+            f * (c + l(i) - l(i) * t - l(i + 1) * t)
+        } else if i == m {
+            f * (c + l(m) - l(m) * t + l(m + 1) * t)
+        } else {
+            f * (c - l(i) + l(i) * t + l(i + 1) * t)
+        }
+    }
+
+    fn degree_and_params(in_box: bool) -> impl Strategy<Value = (usize, Vec<f64>)> {
+        (1usize..=MAX_DEGREE).prop_flat_map(move |n| {
+            let ranges: Vec<_> = (1..=n)
+                .map(|i| {
+                    let (lo, hi) = range(n, i);
+                    if in_box {
+                        lo..=hi
+                    } else {
+                        (lo - 5.0)..=(hi + 5.0)
+                    }
+                })
+                .collect();
+            (Just(n), ranges)
+        })
+    }
+
+    proptest! {
+        #[test]
+        fn matches_the_printed_form((n, lam) in degree_and_params(false), t in 0.0..=1.0f64) {
+            prop_assume!(n >= 2);
+            let b = GenBernstein::new(n, &lam).eval_array(t, 0);
+            for i in 0..=n {
+                let p = printed(n, &lam, i, t);
+                prop_assert!((b[i] - p).abs() < 1e-12 * (1.0 + p.abs()), "n={n} i={i}: {} vs {p}", b[i]);
+            }
+        }
+
+        #[test]
+        fn partition_of_unity((n, lam) in degree_and_params(false), t in 0.0..=1.0f64) {
+            let b = GenBernstein::new(n, &lam);
+            prop_assert!((b.eval_array(t, 0).iter().sum::<f64>() - 1.0).abs() < 1e-12);
+            prop_assert!(b.eval_array(t, 1).iter().sum::<f64>().abs() < 1e-9);
+        }
+
+        #[test]
+        fn non_negative_in_box((n, lam) in degree_and_params(true), t in 0.0..=1.0f64) {
+            for v in GenBernstein::new(n, &lam).eval_array(t, 0) {
+                prop_assert!(v >= -1e-13, "value {v}");
+            }
+        }
+
+        #[test]
+        fn derivatives_match_central_differences((n, lam) in degree_and_params(false), t in 0.01..0.99f64) {
+            let b = GenBernstein::new(n, &lam);
+            let h = 1e-5;
+            for order in 1..=2 {
+                let (p, q, e) = (b.eval_array(t + h, order - 1), b.eval_array(t - h, order - 1), b.eval_array(t, order));
+                for i in 0..=n {
+                    let num = (p[i] - q[i]) / (2.0 * h);
+                    prop_assert!((num - e[i]).abs() < 1e-5 * (1.0 + e[i].abs()), "n={n} order={order} i={i}: {num} vs {}", e[i]);
+                }
+            }
+        }
+
+        #[test]
+        fn symmetry((n, lam) in degree_and_params(false), t in 0.0..=1.0f64) {
+            let mut mirrored: Vec<f64> = lam.iter().rev().copied().collect();
+            if n % 2 == 1 {
+                let m = middle(n);
+                mirrored[m - 1] = -mirrored[m - 1];
+            }
+            let (a, b) = (GenBernstein::new(n, &lam).eval_array(t, 0), GenBernstein::new(n, &mirrored).eval_array(1.0 - t, 0));
+            for i in 0..=n {
+                prop_assert!((a[i] - b[n - i]).abs() < 1e-12, "n={n} i={i}");
+            }
+        }
+    }
+
+    #[test]
+    fn zero_parameters_give_bernstein() {
+        for n in 1..=MAX_DEGREE {
+            let b = GenBernstein::new(n, &vec![0.0; n]);
+            for j in 0..=20 {
+                let t = j as f64 / 20.0;
+                let v = b.eval_array(t, 0);
+                for (i, vi) in v.iter().enumerate().take(n + 1) {
+                    assert!((vi - bernstein(n, i as i64, t)).abs() < 1e-14);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn cubic_ranges_and_weights() {
+        assert_eq!(range(3, 1), (-3.0, 1.0));
+        assert_eq!(range(3, 2), (-3.0, 3.0));
+        assert_eq!(range(3, 3), (-3.0, 1.0));
+        let b = GenBernstein::new(3, &[0.5, -1.0, 0.25]);
+        assert!((b.weight(1) - 3.5 / 4.0).abs() < 1e-15);
+        assert!((b.weight(2) - 2.0 / 6.0).abs() < 1e-15);
+        assert!((b.weight(3) - 0.75 / 4.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn degree_one_form() {
+        let b = GenBernstein::new(1, &[0.4]);
+        let t = 0.3;
+        let v = b.eval_array(t, 0);
+        assert!((v[0] - (1.0 - t) * (1.0 - 0.4 * t)).abs() < 1e-15);
+        assert!((v[1] - t * (1.0 + 0.4 - 0.4 * t)).abs() < 1e-15);
+    }
+}

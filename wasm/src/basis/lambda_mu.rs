@@ -1,0 +1,162 @@
+//! The cubic λμ-B basis (thesis 1.1, after its reference [14]).
+//!
+//! ```text
+//! b0 = (1 − λt)(1 − t)³          b1 = (3 + λ − λt)(1 − t)² t
+//! b2 = (3 + μt)(1 − t) t²        b3 = (1 − μ + μt) t³
+//! ```
+//!
+//! *Range*: non-negative on [0, 1] exactly for λ, μ ∈ [−3, 1] (MATH.md, chapter 1 bases);
+//! the functions sum to 1 for every λ, μ.
+//! *Reduction*: λ = μ = 0 gives the cubic Bernstein basis.
+//! *Symmetry*: for λ = μ, b_i(t) = b_{3−i}(1 − t).
+//! *Ends*: a curve Σ P_i b_i has P′(0) = (3+λ)(P1−P0), P′(1) = (3+μ)(P3−P2),
+//! P″(0) = 6[(P2−P1) − (1+λ)(P1−P0)], P″(1) = 6[(1+μ)(P3−P2) − (P2−P1)] (eq. 2-6).
+//!
+//! It is the generalized Bernstein basis of degree 3 (3.1.1) with λ1 = λ, λ2 = 0, λ3 = μ;
+//! the derivatives below are written out by hand and tested against that identity.
+
+use super::Basis;
+
+/// The cubic λμ-B basis with its two shape parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LambdaMu {
+    /// λ: pulls the curve towards P1 as it grows (non-negative range [−3, 1]).
+    pub lambda: f64,
+    /// μ: pulls the curve towards P2 as it grows (non-negative range [−3, 1]).
+    pub mu: f64,
+}
+
+impl LambdaMu {
+    /// The basis for the given λ, μ (any finite values; see the module doc for ranges).
+    pub fn new(lambda: f64, mu: f64) -> Self {
+        Self { lambda, mu }
+    }
+
+    /// Values, first or second derivatives of b0..b3 at t (product rule on the factored form).
+    pub fn eval4(&self, t: f64, order: usize) -> [f64; 4] {
+        let (l, m) = (self.lambda, self.mu);
+        let s = 1.0 - t;
+        // Each function is e(t)·g(t) with e linear: (e g)' = e' g + e g', (e g)'' = 2e' g' + e g''.
+        let e = [1.0 - l * t, 3.0 + l - l * t, 3.0 + m * t, 1.0 - m + m * t];
+        let de = [-l, -l, m, m];
+        let g = [s * s * s, s * s * t, s * t * t, t * t * t];
+        let dg = [
+            -3.0 * s * s,
+            s * (1.0 - 3.0 * t),
+            t * (2.0 - 3.0 * t),
+            3.0 * t * t,
+        ];
+        let ddg = [6.0 * s, 6.0 * t - 4.0, 2.0 - 6.0 * t, 6.0 * t];
+        let mut out = [0.0; 4];
+        for i in 0..4 {
+            out[i] = match order {
+                0 => e[i] * g[i],
+                1 => de[i] * g[i] + e[i] * dg[i],
+                2 => 2.0 * de[i] * dg[i] + e[i] * ddg[i],
+                _ => 0.0,
+            };
+        }
+        out
+    }
+}
+
+impl Basis for LambdaMu {
+    fn count(&self) -> usize {
+        4
+    }
+
+    fn eval(&self, t: f64, order: usize, out: &mut [f64]) {
+        out[..4].copy_from_slice(&self.eval4(t, order));
+    }
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+#[allow(clippy::needless_range_loop)]
+mod tests {
+    use super::*;
+    use crate::basis::bernstein::bernstein;
+    use crate::basis::GenBernstein;
+    use proptest::prelude::*;
+
+    fn in_range() -> impl Strategy<Value = f64> {
+        -3.0..=1.0f64
+    }
+
+    proptest! {
+        #[test]
+        fn partition_of_unity_for_any_parameters(l in -20.0..20.0f64, m in -20.0..20.0f64, t in 0.0..=1.0f64) {
+            let b = LambdaMu::new(l, m);
+            prop_assert!((b.eval4(t, 0).iter().sum::<f64>() - 1.0).abs() < 1e-12);
+            prop_assert!(b.eval4(t, 1).iter().sum::<f64>().abs() < 1e-10);
+            prop_assert!(b.eval4(t, 2).iter().sum::<f64>().abs() < 1e-10);
+        }
+
+        #[test]
+        fn non_negative_in_range(l in in_range(), m in in_range(), t in 0.0..=1.0f64) {
+            for v in LambdaMu::new(l, m).eval4(t, 0) {
+                prop_assert!(v >= -1e-15, "value {v}");
+            }
+        }
+
+        #[test]
+        fn derivatives_match_central_differences(l in -6.0..6.0f64, m in -6.0..6.0f64, t in 0.01..0.99f64) {
+            let b = LambdaMu::new(l, m);
+            let h = 1e-5;
+            for order in 1..=2 {
+                let num: Vec<f64> = (0..4).map(|i| (b.eval4(t + h, order - 1)[i] - b.eval4(t - h, order - 1)[i]) / (2.0 * h)).collect();
+                let exact = b.eval4(t, order);
+                for i in 0..4 {
+                    prop_assert!((num[i] - exact[i]).abs() < 1e-6 * (1.0 + exact[i].abs()), "order {order} b{i}: {} vs {}", num[i], exact[i]);
+                }
+            }
+        }
+
+        #[test]
+        fn quasi_symmetry_when_lambda_equals_mu(l in in_range(), t in 0.0..=1.0f64) {
+            let b = LambdaMu::new(l, l);
+            let (a, r) = (b.eval4(t, 0), b.eval4(1.0 - t, 0));
+            for i in 0..4 {
+                prop_assert!((a[i] - r[3 - i]).abs() < 1e-14);
+            }
+        }
+
+        #[test]
+        fn is_generalized_bernstein_with_zero_middle_parameter(l in -6.0..6.0f64, m in -6.0..6.0f64, t in 0.0..=1.0f64) {
+            let a = LambdaMu::new(l, m);
+            let g = GenBernstein::new(3, &[l, 0.0, m]);
+            for order in 0..=2 {
+                let (x, y) = (a.eval4(t, order), g.eval_array(t, order));
+                for i in 0..4 {
+                    prop_assert!((x[i] - y[i]).abs() < 1e-11 * (1.0 + x[i].abs()));
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn zero_parameters_give_bernstein() {
+        let b = LambdaMu::new(0.0, 0.0);
+        for j in 0..=50 {
+            let t = j as f64 / 50.0;
+            let v = b.eval4(t, 0);
+            for (i, vi) in v.iter().enumerate() {
+                assert!((vi - bernstein(3, i as i64, t)).abs() < 1e-15);
+            }
+        }
+    }
+
+    #[test]
+    fn end_values() {
+        let b = LambdaMu::new(0.7, -2.1);
+        assert_eq!(b.eval4(0.0, 0), [1.0, 0.0, 0.0, 0.0]);
+        assert_eq!(b.eval4(1.0, 0), [0.0, 0.0, 0.0, 1.0]);
+    }
+
+    #[test]
+    fn negative_outside_range() {
+        // λ = 3 (plotted in the thesis's figure 2-6) makes b0 negative near t = 1/2:
+        // b0(0.5) = (1 − 1.5)·0.125 < 0. This is why the UI warns outside [−3, 1].
+        assert!(LambdaMu::new(3.0, 0.0).eval4(0.5, 0)[0] < 0.0);
+        assert!(LambdaMu::new(-3.5, 0.0).eval4(0.05, 0)[1] < 0.0);
+    }
+}

@@ -1,0 +1,128 @@
+//! Typed errors of the core. Every failure that user input can cause is one of these values,
+//! with a message that names the offending parameter, its value and the allowed range.
+
+use std::fmt;
+
+/// What went wrong, precisely enough for the UI to say so and keep the rest of the state.
+#[derive(Clone, Debug, PartialEq)]
+pub enum CurveError {
+    /// No family of that id in the [`crate::registry`].
+    UnknownFamily {
+        /// The id that was asked for.
+        id: String,
+    },
+    /// The degree is outside what the family supports.
+    DegreeOutOfRange {
+        /// Family id.
+        family: &'static str,
+        /// Degree asked for.
+        degree: i64,
+        /// Smallest supported degree.
+        min: usize,
+        /// Largest supported degree.
+        max: usize,
+    },
+    /// A shape parameter lies outside its hard range (or is not finite).
+    ParamOutOfRange {
+        /// Parameter label, e.g. `λ` or `λ2`.
+        param: String,
+        /// The offending value.
+        value: f64,
+        /// Lower end of the hard range.
+        min: f64,
+        /// Upper end of the hard range.
+        max: f64,
+    },
+    /// An array has the wrong number of entries.
+    WrongLength {
+        /// What the array holds, e.g. `control points`.
+        what: &'static str,
+        /// Entries expected.
+        expected: usize,
+        /// Entries given.
+        given: usize,
+    },
+    /// A coordinate or parameter value is NaN or infinite.
+    NotFinite {
+        /// What the array holds.
+        what: &'static str,
+        /// Index of the first non-finite entry.
+        index: usize,
+    },
+    /// A count (samples, derivative order) is outside its range.
+    CountOutOfRange {
+        /// What is counted.
+        what: &'static str,
+        /// The value given.
+        value: i64,
+        /// Smallest allowed.
+        min: usize,
+        /// Largest allowed.
+        max: usize,
+    },
+}
+
+impl CurveError {
+    /// A short machine-readable code (stable: the JS side switches on it).
+    pub fn code(&self) -> &'static str {
+        match self {
+            CurveError::UnknownFamily { .. } => "unknown-family",
+            CurveError::DegreeOutOfRange { .. } => "degree-out-of-range",
+            CurveError::ParamOutOfRange { .. } => "param-out-of-range",
+            CurveError::WrongLength { .. } => "wrong-length",
+            CurveError::NotFinite { .. } => "not-finite",
+            CurveError::CountOutOfRange { .. } => "count-out-of-range",
+        }
+    }
+}
+
+impl fmt::Display for CurveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CurveError::UnknownFamily { id } => write!(f, "unknown curve family \"{id}\""),
+            CurveError::DegreeOutOfRange {
+                family,
+                degree,
+                min,
+                max,
+            } => write!(
+                f,
+                "degree n = {degree} is outside the range [{min}, {max}] of family {family}"
+            ),
+            CurveError::ParamOutOfRange {
+                param,
+                value,
+                min,
+                max,
+            } => {
+                if value.is_finite() {
+                    write!(
+                        f,
+                        "{param} = {value} is outside the allowed range [{min}, {max}]"
+                    )
+                } else {
+                    write!(
+                        f,
+                        "{param} = {value} is not a finite number (allowed range [{min}, {max}])"
+                    )
+                }
+            }
+            CurveError::WrongLength {
+                what,
+                expected,
+                given,
+            } => write!(f, "{what}: expected {expected} values, got {given}"),
+            CurveError::NotFinite { what, index } => {
+                write!(f, "{what}: entry {index} is not a finite number")
+            }
+            CurveError::CountOutOfRange {
+                what,
+                value,
+                min,
+                max,
+            } => write!(f, "{what} = {value} is outside the range [{min}, {max}]"),
+        }
+    }
+}
+
+impl std::error::Error for CurveError {}

@@ -1,0 +1,28 @@
+//! # shape-splines — the computational core of Shape Splines
+//!
+//! Curves with *shape parameters* after the master's thesis in `shared/thesis` (chapter and
+//! section numbers below are the thesis's), corrected where `shared/spec/MATH.md` says so.
+//! Everything is computed in `f64`; only the display buffers of [`js::Sampler`] are `f32`.
+//!
+//! ## Module map
+//! - [`basis`] — blending functions, one file per family: the cubic λμ-B basis (1.1) and the
+//!   generalized Bernstein basis of degree n with n parameters (3.1.1), over the classical
+//!   Bernstein polynomials.
+//! - [`curve`] — curves built on a basis: the Bézier curve of any basis and the degree
+//!   elevation of a generalized Bernstein curve to an ordinary Bézier curve.
+//! - [`analysis`] — written once against [`analysis::ParamCurve3`]: curvature.
+//! - [`registry`] — the table of curve families and their parameters (names, ranges,
+//!   defaults, thesis sections) from which validation, the UI panel and the URL schema come.
+//! - [`error`] — typed errors; nothing in the core panics on user input.
+//! - [`js`] — the thin wasm-bindgen facade: validation, typed errors, typed arrays.
+//!
+//! The pure modules know nothing of JavaScript; only [`js`] imports `wasm_bindgen`.
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod analysis;
+pub mod basis;
+pub mod curve;
+pub mod error;
+pub mod js;
+pub mod registry;
