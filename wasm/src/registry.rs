@@ -145,25 +145,7 @@ impl FamilySpec {
 
     /// Checks the parameter count, finiteness and hard ranges.
     pub fn validate(&self, n: usize, values: &[f64]) -> Result<(), CurveError> {
-        let specs = self.params(n);
-        if values.len() != specs.len() {
-            return Err(CurveError::WrongLength {
-                what: "shape parameters",
-                expected: specs.len(),
-                given: values.len(),
-            });
-        }
-        for (s, v) in specs.iter().zip(values) {
-            if !v.is_finite() || *v < s.hard_min || *v > s.hard_max {
-                return Err(CurveError::ParamOutOfRange {
-                    param: s.label.clone(),
-                    value: *v,
-                    min: s.hard_min,
-                    max: s.hard_max,
-                });
-            }
-        }
-        Ok(())
+        validate_values(&self.params(n), values)
     }
 
     /// One message per parameter outside its non-negativity range (values already valid).
@@ -186,11 +168,48 @@ impl FamilySpec {
     pub fn basis(&self, n: i64, values: &[f64]) -> Result<FamilyBasis, CurveError> {
         let n = self.check_degree(n)?;
         self.validate(n, values)?;
-        Ok(match self.id {
+        Ok(self.build(n, values))
+    }
+
+    /// The basis for an already validated degree and parameter values (no allocation).
+    pub fn build(&self, n: usize, values: &[f64]) -> FamilyBasis {
+        match self.id {
             "lambda_mu" => FamilyBasis::LambdaMu(LambdaMu::new(values[0], values[1])),
             _ => FamilyBasis::GenBernstein(GenBernstein::new(n, values)),
-        })
+        }
     }
+}
+
+/// Checks `values` against `specs`: the count, finiteness and the hard ranges.
+pub fn validate_values(specs: &[ParamSpec], values: &[f64]) -> Result<(), CurveError> {
+    if values.len() != specs.len() {
+        return Err(CurveError::WrongLength {
+            what: "shape parameters",
+            expected: specs.len(),
+            given: values.len(),
+        });
+    }
+    for (s, v) in specs.iter().zip(values) {
+        if !v.is_finite() || *v < s.hard_min || *v > s.hard_max {
+            return Err(CurveError::ParamOutOfRange {
+                param: s.label.clone(),
+                value: *v,
+                min: s.hard_min,
+                max: s.hard_max,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Bit i set when parameter i lies outside its non-negativity range (no allocation).
+pub fn out_of_range_mask(specs: &[ParamSpec], values: &[f64]) -> u32 {
+    specs
+        .iter()
+        .zip(values)
+        .enumerate()
+        .filter(|(_, (s, v))| **v < s.min || **v > s.max)
+        .fold(0, |m, (i, _)| m | (1 << i))
 }
 
 /// Reads `count` control points from flat xyz coordinates, checking length and finiteness.

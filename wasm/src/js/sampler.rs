@@ -18,7 +18,7 @@ use crate::analysis::ParamCurve3;
 use crate::basis::{Basis, MAX_FUNCTIONS};
 use crate::curve::BasisBezier;
 use crate::error::CurveError;
-use crate::registry::{self, control_points, FamilySpec};
+use crate::registry::{self, out_of_range_mask, validate_values, FamilySpec, ParamSpec};
 
 /// Largest number of curve samples.
 pub const MAX_SAMPLES: usize = 100_000;
@@ -32,8 +32,9 @@ pub struct Sampler {
     degree: usize,
     control_in: [f64; 3 * MAX_FUNCTIONS],
     params_in: [f64; MAX_FUNCTIONS],
+    specs: Vec<ParamSpec>,
     curve: Option<BasisBezier>,
-    warnings: Vec<String>,
+    warning_mask: u32,
     points: Vec<f64>,
     line: Vec<f32>,
     polygon: Vec<f32>,
@@ -56,21 +57,25 @@ fn write_segments(out: &mut Vec<f32>, pts: impl Iterator<Item = DVec3> + Clone) 
 }
 
 impl Sampler {
-    fn params(&self) -> &[f64] {
-        let k = self.family.params(self.degree).len();
-        &self.params_in[..k]
-    }
-
+    /// Validates the inputs in place (no allocation on success) and rebuilds the curve.
     fn rebuild(&mut self) -> Result<(), CurveError> {
-        let basis = self
-            .family
-            .basis(self.degree as i64, &self.params_in[..self.param_count()])?;
-        let pts = control_points(
-            &self.control_in[..3 * self.point_count()],
-            self.point_count(),
-        )?;
-        self.warnings = self.family.warnings(self.degree, self.params());
-        self.curve = Some(BasisBezier::new(basis, &pts));
+        let k = self.specs.len();
+        validate_values(&self.specs, &self.params_in[..k])?;
+        let count = self.point_count();
+        let flat = &self.control_in[..3 * count];
+        if let Some(index) = flat.iter().position(|v| !v.is_finite()) {
+            return Err(CurveError::NotFinite {
+                what: "control point coordinates",
+                index,
+            });
+        }
+        let mut pts = [DVec3::ZERO; MAX_FUNCTIONS];
+        for (p, c) in pts.iter_mut().zip(flat.chunks_exact(3)) {
+            *p = DVec3::new(c[0], c[1], c[2]);
+        }
+        let basis = self.family.build(self.degree, &self.params_in[..k]);
+        self.warning_mask = out_of_range_mask(&self.specs, &self.params_in[..k]);
+        self.curve = Some(BasisBezier::new(basis, &pts[..count]));
         Ok(())
     }
 }
@@ -85,8 +90,9 @@ impl Sampler {
             degree: registry::FAMILIES[0].default_degree,
             control_in: [0.0; 3 * MAX_FUNCTIONS],
             params_in: [0.0; MAX_FUNCTIONS],
+            specs: registry::FAMILIES[0].params(registry::FAMILIES[0].default_degree),
             curve: None,
-            warnings: Vec::new(),
+            warning_mask: 0,
             points: Vec::new(),
             line: Vec::new(),
             polygon: Vec::new(),
@@ -105,6 +111,7 @@ impl Sampler {
         let n = spec.check_degree(degree as i64).map_err(to_js)?;
         self.family = spec;
         self.degree = n;
+        self.specs = spec.params(n);
         self.curve = None;
         Ok(())
     }
@@ -118,7 +125,7 @@ impl Sampler {
     /// Number of shape parameters the current family and degree take.
     #[wasm_bindgen(js_name = paramCount)]
     pub fn param_count(&self) -> usize {
-        self.family.params(self.degree).len()
+        self.specs.len()
     }
 
     /// Pointer to the control-point input: 3·11 f64 (xyz per point).
@@ -197,9 +204,17 @@ impl Sampler {
         Ok(())
     }
 
-    /// Warnings of the last successful update, one per line (empty when none).
-    pub fn warnings(&self) -> String {
-        self.warnings.join("\n")
+    /// After a successful update: bit i is set when parameter i lies outside its
+    /// non-negativity range (the basis may then be negative; the UI warns).
+    #[wasm_bindgen(js_name = warningMask)]
+    pub fn warning_mask(&self) -> u32 {
+        self.warning_mask
+    }
+
+    /// The messages for [`Sampler::warning_mask`] (allocates: call when the mask changes).
+    pub fn warnings(&self) -> Vec<String> {
+        let k = self.specs.len();
+        self.family.warnings(self.degree, &self.params_in[..k])
     }
 
     /// Pointer to the sampled points: f64 xyz, `pointsLen` values.

@@ -1,0 +1,30 @@
+/**
+ * Typed-array views on wasm memory, cached: a view is re-created only when the pointer or
+ * length changed or wasm memory grew (which detaches every view on the old buffer). Reading a
+ * wasm output through a view copies nothing.
+ */
+import { wasmMemory } from './wasm';
+
+type ArrayCtor<T> = { new (buffer: ArrayBuffer, byteOffset: number, length: number): T };
+
+export class WasmView<T extends Float32Array | Float64Array> {
+  private view: T | undefined;
+  private ptr = -1;
+  private len = -1;
+
+  constructor(private readonly ctor: ArrayCtor<T>) {}
+
+  /** The view at `ptr` of `len` elements; the same object while nothing changed. */
+  get(ptr: number, len: number): T {
+    const buffer = wasmMemory().buffer as ArrayBuffer;
+    if (!this.view || this.view.buffer !== buffer || ptr !== this.ptr || len !== this.len) {
+      this.view = new this.ctor(buffer, ptr, len);
+      this.ptr = ptr;
+      this.len = len;
+    }
+    return this.view;
+  }
+}
+
+export const f32View = (): WasmView<Float32Array> => new WasmView(Float32Array);
+export const f64View = (): WasmView<Float64Array> => new WasmView(Float64Array);
