@@ -37,7 +37,9 @@ impl LambdaMu {
         let (l, m) = (self.lambda, self.mu);
         let s = 1.0 - t;
         // Each function is e(t)·g(t) with e linear: (e g)' = e' g + e g', (e g)'' = 2e' g' + e g''.
-        let e = [1.0 - l * t, 3.0 + l - l * t, 3.0 + m * t, 1.0 - m + m * t];
+        // e is written so that e(0) of b0 and e(1) of b3 are exactly 1: the curve interpolates
+        // its end points exactly (1 − μ + μt would round to 0.9999999999999998 at t = 1).
+        let e = [1.0 - l * t, 3.0 + l * s, 3.0 + m * t, 1.0 - m * s];
         let de = [-l, -l, m, m];
         let g = [s * s * s, s * s * t, s * t * t, t * t * t];
         let dg = [
@@ -145,11 +147,13 @@ mod tests {
         }
     }
 
-    #[test]
-    fn end_values() {
-        let b = LambdaMu::new(0.7, -2.1);
-        assert_eq!(b.eval4(0.0, 0), [1.0, 0.0, 0.0, 0.0]);
-        assert_eq!(b.eval4(1.0, 0), [0.0, 0.0, 0.0, 1.0]);
+    proptest! {
+        #[test]
+        fn end_values_are_exact(l in -7.0..5.0f64, m in -7.0..5.0f64) {
+            let b = LambdaMu::new(l, m);
+            prop_assert_eq!(b.eval4(0.0, 0), [1.0, 0.0, 0.0, 0.0]);
+            prop_assert_eq!(b.eval4(1.0, 0), [0.0, 0.0, 0.0, 1.0]);
+        }
     }
 
     #[test]

@@ -87,8 +87,8 @@ mod tests {
         #[test]
         fn lambda_mu_end_conditions_eq_2_6(p in prop::array::uniform4(point()), l in -3.0..=1.0f64, m in -3.0..=1.0f64) {
             let c = BasisBezier::new(FamilyBasis::LambdaMu(LambdaMu::new(l, m)), &p);
-            prop_assert!(close(c.point(0.0), p[0], 1e-15));
-            prop_assert!(close(c.point(1.0), p[3], 1e-15));
+            prop_assert_eq!(c.point(0.0), p[0]);
+            prop_assert_eq!(c.point(1.0), p[3]);
             prop_assert!(close(c.d1(0.0), (3.0 + l) * (p[1] - p[0]), 1e-12));
             prop_assert!(close(c.d1(1.0), (3.0 + m) * (p[3] - p[2]), 1e-12));
             prop_assert!(close(c.d2(0.0), 6.0 * ((p[2] - p[1]) - (1.0 + l) * (p[1] - p[0])), 1e-12));
@@ -118,8 +118,8 @@ mod tests {
         fn gen_bernstein_end_tangents(n in 1usize..=10, seed in prop::collection::vec(point(), 11), lam in prop::collection::vec(-1.0..1.0f64, 10)) {
             let c = BasisBezier::new(FamilyBasis::GenBernstein(GenBernstein::new(n, &lam)), &seed[..=n]);
             let p = &seed[..=n];
-            prop_assert!(close(c.point(0.0), p[0], 1e-14));
-            prop_assert!(close(c.point(1.0), p[n], 1e-14));
+            prop_assert_eq!(c.point(0.0), p[0]);
+            prop_assert_eq!(c.point(1.0), p[n]);
             let ln = lam[n - 1];
             // P′(1) = (n − s_n λn)(Pn − Pn−1): s_n = −1 for n ≥ 2, +1 for n = 1 (MATH.md, 3.1.1).
             let sn = if n == 1 { 1.0 } else { -1.0 };

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Every test, in order of cost; stops at the first failure (non-zero exit).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH="$HOME/.cargo/bin:$PATH"
+step() { printf '\n\033[1m[test]\033[0m %s\n' "$*"; }
+
+step "cargo fmt --check"
+(cd wasm && cargo fmt --check)
+step "cargo clippy -D warnings"
+(cd wasm && cargo clippy --all-targets -- -D warnings)
+step "cargo test"
+(cd wasm && cargo test)
+step "wasm-pack test --node"
+(cd wasm && wasm-pack test --node -- --test facade)
+step "tsc --noEmit"
+npx tsc --noEmit
+step "vitest (unit)"
+npx vitest run --project unit
+step "vite build"
+npx vite build
+step "vitest (end-to-end, headless chromium)"
+npx vitest run --project e2e

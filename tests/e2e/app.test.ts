@@ -1,0 +1,185 @@
+/**
+ * The app in headless Chromium (WebGL2 through SwiftShader), served from `dist/` under a
+ * sub-path: loads without console errors or external requests, draws a non-blank curve,
+ * reacts to sliders and drags, writes its state to the URL, and a fresh page opened on that
+ * URL reproduces the same sampled points. Saves the README screenshot.
+ */
+import { mkdirSync } from 'node:fs';
+import { join } from 'node:path';
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { ROOT, launch, openPage, serveDist, type Served } from './harness';
+import { analyse, pixelStats } from './pixels';
+
+let served: Served;
+let browser: Browser;
+
+beforeAll(async () => {
+  served = await serveDist();
+  browser = await launch();
+});
+
+afterAll(async () => {
+  await browser?.close();
+  served?.server.close();
+});
+
+const sampled = (page: Page): Promise<number[]> => page.evaluate(() => window.shapeSplines!.sampledPoints());
+const hash = (page: Page): Promise<string> => page.evaluate(() => location.hash);
+
+/** Sets a lil-gui number controller (by its data-control key) through its text field, as a user typing would. */
+async function setNumber(page: Page, key: string, value: number): Promise<void> {
+  const input = page.locator(`[data-control="${key}"] input`);
+  await input.fill(String(value));
+  await input.press('Enter');
+}
+
+/** Waits until the debounced URL write has happened and returns the hash. */
+async function settledHash(page: Page, previous: string): Promise<string> {
+  await page.waitForFunction((prev) => location.hash !== prev, previous, { timeout: 5000 });
+  await page.waitForTimeout(400);
+  return hash(page);
+}
+
+describe('app', () => {
+  it('loads with no console errors, draws the curve, and saves the README screenshot', async () => {
+    const { page, errors } = await openPage(browser, served.url);
+    expect(await page.evaluate(() => document.body.dataset.ready)).toBe('true');
+    await page.waitForTimeout(300);
+    const viewport = page.locator('#viewport');
+    const shot = await viewport.screenshot();
+    const stats = await analyse(shot);
+    // The curve is drawn in #d62828: a real line of red pixels, not an empty canvas.
+    expect(stats.curvePixels).toBeGreaterThan(800);
+    expect(stats.distinctColours).toBeGreaterThan(20);
+    mkdirSync(join(ROOT, 'docs'), { recursive: true });
+    await page.screenshot({ path: join(ROOT, 'docs', 'screenshot.png') });
+    expect(errors).toEqual([]);
+    // Everything loaded came from the site itself, under its sub-path.
+    expect(served.requests.every((p) => p.startsWith('/some/sub/path/'))).toBe(true);
+    await page.context().close();
+  });
+
+  it('moving a slider changes the curve and the URL; the URL restores the same points in a fresh page', async () => {
+    const { page, errors } = await openPage(browser, served.url);
+    const before = await sampled(page);
+    const h0 = await hash(page);
+    await setNumber(page, 'lambda', 0.75);
+    const h1 = await settledHash(page, h0);
+    expect(h1).toContain('p=0.75,0');
+    const after = await sampled(page);
+    expect(after).not.toEqual(before);
+    expect(after.every(Number.isFinite)).toBe(true);
+    // P′(0) direction changes but the end points stay.
+    expect(after.slice(0, 3)).toEqual(before.slice(0, 3));
+
+    const fresh = await openPage(browser, served.origin + new URL(page.url()).pathname + h1);
+    expect(await sampled(fresh.page)).toEqual(after);
+    expect(await hash(fresh.page)).toBe(h1);
+    expect(errors).toEqual([]);
+    expect(fresh.errors).toEqual([]);
+    await page.context().close();
+    await fresh.page.context().close();
+  });
+
+  it('dragging a control point with the mouse moves the curve and is kept in the URL', async () => {
+    const { page, errors } = await openPage(browser, served.url);
+    const before = await sampled(page);
+    const h0 = await hash(page);
+    // Screen position of P1 from the app's own camera.
+    const box = (await page.locator('#viewport canvas').first().boundingBox())!;
+    const at = await page.evaluate(() => {
+      const app = window.shapeSplines!;
+      const handle = app.view.objects().find((o) => o.name === 'P1')!;
+      const v = handle.position.clone().project(app.view.camera);
+      const el = app.view.renderer.domElement;
+      return { x: ((v.x + 1) / 2) * el.clientWidth, y: ((1 - v.y) / 2) * el.clientHeight };
+    });
+    await page.mouse.move(box.x + at.x, box.y + at.y);
+    await page.mouse.down();
+    await page.mouse.move(box.x + at.x + 40, box.y + at.y - 60, { steps: 8 });
+    await page.mouse.up();
+    const h1 = await settledHash(page, h0);
+    const state = await page.evaluate(() => window.shapeSplines!.state());
+    expect(state.points[1]![0]).toBeGreaterThan(-1);
+    expect(state.points[1]![1]).toBeGreaterThan(2);
+    expect(await sampled(page)).not.toEqual(before);
+    expect(h1).toContain(`pts=-3,-1,0;${state.points[1]!.join(',')};`);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('a bad link gives clear messages and keeps its valid fields', async () => {
+    const bad = `${served.url}#v=1&family=lambda_mu&n=3&p=0.5,99&pts=-3,0,0;-1,2,0;oops;3,0,0&samples=100&cam=0,0,10;0,0,0&zzz=1`;
+    const { page, errors } = await openPage(browser, bad);
+    const state = await page.evaluate(() => window.shapeSplines!.state());
+    expect(state.params).toEqual([0.5, 5]);
+    expect(state.samples).toBe(100);
+    expect(state.points[0]).toEqual([-3, 0, 0]);
+    expect(state.points[3]).toEqual([3, 0, 0]);
+    const text = await page.locator('#messages').innerText();
+    expect(text).toContain('μ = 99 is outside the allowed range [-7, 5]; clamped to 5');
+    expect(text).toContain('Control point P2');
+    expect(text).toContain('Unknown field "zzz"');
+    // μ = 5 is beyond the non-negativity range: the persistent warning says so.
+    expect(text).toContain('μ = 5 is outside [-3, 1]');
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('keeps the state and shows the error when a typed value is out of range', async () => {
+    const { page, errors } = await openPage(browser, served.url);
+    await setNumber(page, 'lambda', 0.5);
+    await page.waitForTimeout(100);
+    const good = await sampled(page);
+    // lil-gui clamps typed values to the slider's (hard) range; the curve stays valid.
+    await setNumber(page, 'lambda', 1e9);
+    await page.waitForTimeout(100);
+    const state = await page.evaluate(() => window.shapeSplines!.state());
+    expect(state.params[0]).toBeLessThanOrEqual(5);
+    const now = await sampled(page);
+    expect(now.every(Number.isFinite)).toBe(true);
+    expect(now.length).toBe(good.length);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('switches to the generalized Bernstein family and a preset with a warning; no NaN reaches a GPU buffer', async () => {
+    const { page, errors } = await openPage(browser, served.url);
+    await page.locator('[data-control="family"] select').selectOption({ label: 'Generalized Bernstein Bézier (3.1.1)' });
+    await page.waitForTimeout(100);
+    await setNumber(page, 'degree', 6);
+    await page.waitForTimeout(100);
+    let state = await page.evaluate(() => window.shapeSplines!.state());
+    expect(state.family).toBe('gen_bernstein');
+    expect(state.points.length).toBe(7);
+    expect(state.params.length).toBe(6);
+    const preset = page.locator('[data-control="preset"] select');
+    await preset.selectOption({ label: 'Fig. 2-6: λ = 3, μ = 0 (beyond [−3, 1])' });
+    await page.waitForTimeout(200);
+    state = await page.evaluate(() => window.shapeSplines!.state());
+    expect(state.family).toBe('lambda_mu');
+    expect(state.params).toEqual([3, 0]);
+    expect(await page.locator('.warnings').innerText()).toContain('λ = 3 is outside [-3, 1]');
+    const finite = await page.evaluate(() => {
+      const app = window.shapeSplines!;
+      return [app.sampler.line, app.sampler.polygon, app.sampler.basis, app.sampler.curvature].every((a) => a.every(Number.isFinite));
+    });
+    expect(finite).toBe(true);
+    const shot = await analyse(await page.locator('#viewport').screenshot());
+    expect(shot.curvePixels).toBeGreaterThan(800);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('lays out on a 360 px phone screen', async () => {
+    const { page, errors } = await openPage(browser, served.url, { width: 360, height: 740 });
+    const stats = pixelStats(await analyse(await page.locator('#viewport').screenshot()));
+    expect(stats).toBe('ok');
+    const overflow = await page.evaluate(() => document.documentElement.scrollWidth > window.innerWidth);
+    expect(overflow).toBe(false);
+    await page.screenshot({ path: join(ROOT, 'test-results', 'phone-360.png') });
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+});

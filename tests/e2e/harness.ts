@@ -1,0 +1,111 @@
+/**
+ * End-to-end harness: serves the built site (`dist/`) from a static server under a sub-path
+ * (proving the relative base) and drives Debian's chromium with playwright-core. WebGL2 runs
+ * through SwiftShader.
+ */
+import { createServer, type Server } from 'node:http';
+import { readFile, stat } from 'node:fs/promises';
+import { existsSync } from 'node:fs';
+import { extname, join, normalize, resolve } from 'node:path';
+import { chromium, type Browser, type ConsoleMessage, type Page } from 'playwright-core';
+
+export const ROOT = resolve(import.meta.dirname, '../..');
+export const DIST = join(ROOT, 'dist');
+/** The sub-path the site is served under. */
+export const BASE_PATH = '/some/sub/path/';
+
+const TYPES: Record<string, string> = {
+  '.html': 'text/html; charset=utf-8',
+  '.js': 'text/javascript',
+  '.css': 'text/css',
+  '.wasm': 'application/wasm',
+  '.png': 'image/png',
+  '.svg': 'image/svg+xml',
+  '.json': 'application/json',
+};
+
+export interface Served {
+  server: Server;
+  origin: string;
+  url: string;
+  /** Paths requested from the server (to check that nothing else is fetched). */
+  requests: string[];
+}
+
+export async function serveDist(): Promise<Served> {
+  if (!existsSync(join(DIST, 'index.html'))) throw new Error('dist/ is missing: run `vite build` first');
+  const requests: string[] = [];
+  const server = createServer((req, res) => {
+    void (async () => {
+      const url = new URL(req.url ?? '/', 'http://x');
+      requests.push(url.pathname);
+      if (!url.pathname.startsWith(BASE_PATH)) {
+        res.writeHead(404).end();
+        return;
+      }
+      let rel = normalize(decodeURIComponent(url.pathname.slice(BASE_PATH.length)));
+      if (rel === '.' || rel === '' || rel.endsWith('/')) rel = join(rel, 'index.html');
+      const file = join(DIST, rel);
+      if (!file.startsWith(DIST)) {
+        res.writeHead(403).end();
+        return;
+      }
+      try {
+        const s = await stat(file);
+        if (!s.isFile()) throw new Error('not a file');
+        res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' });
+        res.end(await readFile(file));
+      } catch {
+        res.writeHead(404).end();
+      }
+    })();
+  });
+  await new Promise<void>((r) => server.listen(0, '127.0.0.1', r));
+  const addr = server.address();
+  const port = typeof addr === 'object' && addr ? addr.port : 0;
+  const origin = `http://127.0.0.1:${port}`;
+  return { server, origin, url: `${origin}${BASE_PATH}`, requests };
+}
+
+export async function launch(): Promise<Browser> {
+  return chromium.launch({
+    executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
+    headless: true,
+    args: [
+      '--no-sandbox',
+      '--disable-gpu-sandbox',
+      '--use-angle=swiftshader',
+      '--enable-unsafe-swiftshader',
+      '--ignore-gpu-blocklist',
+      '--disable-quic',
+      '--no-first-run',
+      '--disable-background-networking',
+      '--disable-component-update',
+      '--disable-sync',
+    ],
+  });
+}
+
+export interface Watched {
+  page: Page;
+  errors: string[];
+}
+
+/** A new page that records console errors, page errors and requests to other origins. */
+export async function openPage(browser: Browser, url: string, viewport = { width: 1280, height: 800 }): Promise<Watched> {
+  const context = await browser.newContext({ viewport, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const errors: string[] = [];
+  page.on('console', (m: ConsoleMessage) => {
+    if (m.type() === 'error') errors.push(`console: ${m.text()}`);
+  });
+  page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+  const origin = new URL(url).origin;
+  page.on('request', (r) => {
+    const u = new URL(r.url());
+    if (u.protocol.startsWith('http') && u.origin !== origin) errors.push(`external request: ${r.url()}`);
+  });
+  await page.goto(url);
+  await page.waitForFunction(() => document.body.dataset.ready !== undefined, null, { timeout: 30_000 });
+  return { page, errors };
+}

@@ -1,0 +1,222 @@
+/**
+ * The R³ view: a three.js scene with the curve (thick `Line2` fed from wasm memory), its
+ * control polygon, draggable control points (mouse and touch, through `DragControls`), an
+ * orbit camera, a grid in the z = 0 plane and axes. Renders on demand, not in a loop.
+ */
+import {
+  AxesHelper,
+  Color,
+  GridHelper,
+  Mesh,
+  MeshStandardMaterial,
+  AmbientLight,
+  DirectionalLight,
+  PerspectiveCamera,
+  Scene,
+  SphereGeometry,
+  Vector3,
+  WebGLRenderer,
+  type Object3D,
+} from 'three';
+import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
+import { DragControls } from 'three/addons/controls/DragControls.js';
+import { CSS2DObject, CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
+import type { Vec3 } from '../core/api';
+import type { CameraState } from '../state/schema';
+import { CURVE_COLOR, POLYGON_COLOR, seriesColor } from '../ui/palette';
+import { WasmLine } from './wasmLine';
+
+export interface R3ViewEvents {
+  /** A control point moved (during a drag). */
+  onPointMove(index: number, p: Vec3): void;
+  /** A drag ended (commit to history / URL). */
+  onPointCommit(index: number): void;
+  /** The camera stopped moving. */
+  onCameraCommit(camera: CameraState): void;
+}
+
+export class R3View {
+  readonly renderer: WebGLRenderer;
+  readonly scene = new Scene();
+  readonly camera = new PerspectiveCamera(45, 1, 0.01, 1000);
+  readonly curve = new WasmLine(CURVE_COLOR, 4);
+  readonly polygon = new WasmLine(POLYGON_COLOR, 1.5, { opacity: 0.8 });
+  private readonly orbit: OrbitControls;
+  private readonly drag: DragControls;
+  private readonly labels = new CSS2DRenderer();
+  private readonly handles: Mesh[] = [];
+  private readonly handleGeometry = new SphereGeometry(1, 24, 16);
+  private readonly resizeObserver: ResizeObserver;
+  private pendingFrame = 0;
+  private handleRadius = 0.12;
+
+  constructor(
+    private readonly container: HTMLElement,
+    private readonly events: R3ViewEvents,
+  ) {
+    this.renderer = new WebGLRenderer({ antialias: true });
+    this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
+    this.renderer.setClearColor(new Color('#ffffff'));
+    this.renderer.domElement.setAttribute('aria-label', 'Curve view: drag the control points; drag the background to orbit');
+    this.renderer.domElement.tabIndex = 0;
+    container.appendChild(this.renderer.domElement);
+    this.labels.domElement.className = 'labels';
+    container.appendChild(this.labels.domElement);
+
+    const grid = new GridHelper(12, 12, 0xb0b7c3, 0xe2e6ec);
+    grid.rotation.x = Math.PI / 2; // the thesis's planar figures live in z = 0
+    const axes = new AxesHelper(1.5);
+    // Drawn first and without depth writes: planar curves in z = 0 must not z-fight the grid.
+    for (const helper of [grid, axes]) {
+      helper.renderOrder = -1;
+      for (const m of [helper.material].flat()) m.depthWrite = false;
+    }
+    this.scene.add(grid, axes);
+    this.scene.add(new AmbientLight(0xffffff, 1.6));
+    const sun = new DirectionalLight(0xffffff, 1.6);
+    sun.position.set(3, 5, 8);
+    this.scene.add(sun);
+    this.scene.add(this.polygon.object, this.curve.object);
+
+    // DragControls first: its pointerdown runs before OrbitControls' and disables orbiting.
+    this.drag = new DragControls(this.handles, this.camera, this.renderer.domElement);
+    this.drag.addEventListener('dragstart', () => {
+      this.orbit.enabled = false;
+    });
+    this.drag.addEventListener('drag', (e) => {
+      const i = this.handles.indexOf(e.object as Mesh);
+      if (i >= 0) {
+        const p = e.object.position;
+        this.events.onPointMove(i, [p.x, p.y, p.z]);
+      }
+    });
+    this.drag.addEventListener('dragend', (e) => {
+      this.orbit.enabled = true;
+      const i = this.handles.indexOf(e.object as Mesh);
+      if (i >= 0) this.events.onPointCommit(i);
+    });
+    this.drag.addEventListener('hoveron', () => (this.renderer.domElement.style.cursor = 'grab'));
+    this.drag.addEventListener('hoveroff', () => (this.renderer.domElement.style.cursor = ''));
+
+    this.orbit = new OrbitControls(this.camera, this.renderer.domElement);
+    this.orbit.enableDamping = false;
+    this.orbit.addEventListener('change', () => this.requestRender());
+    this.orbit.addEventListener('end', () => this.events.onCameraCommit(this.cameraState()));
+
+    this.resizeObserver = new ResizeObserver(() => this.resize());
+    this.resizeObserver.observe(container);
+    this.resize();
+  }
+
+  private resize(): void {
+    const w = Math.max(1, this.container.clientWidth);
+    const h = Math.max(1, this.container.clientHeight);
+    this.renderer.setSize(w, h);
+    this.labels.setSize(w, h);
+    this.camera.aspect = w / h;
+    this.camera.updateProjectionMatrix();
+    const dpr = this.renderer.getPixelRatio();
+    this.curve.setResolution(w * dpr, h * dpr);
+    this.polygon.setResolution(w * dpr, h * dpr);
+    this.renderNow();
+  }
+
+  /** Shows `points` as draggable handles (rebuilt only when their number changes). */
+  setControlPoints(points: readonly Vec3[]): void {
+    if (this.handles.length !== points.length) {
+      for (const h of this.handles.splice(0)) {
+        this.scene.remove(h);
+        (h.material as MeshStandardMaterial).dispose();
+        for (const c of [...h.children]) c.removeFromParent();
+      }
+      points.forEach((_, i) => {
+        const m = new Mesh(this.handleGeometry, new MeshStandardMaterial({ color: seriesColor(i) }));
+        m.scale.setScalar(this.handleRadius);
+        m.name = `P${i}`;
+        const tag = document.createElement('div');
+        tag.className = 'point-label';
+        tag.textContent = `P${i}`;
+        const label = new CSS2DObject(tag);
+        label.position.set(1.6, 1.6, 0);
+        m.add(label);
+        this.handles.push(m);
+        this.scene.add(m);
+      });
+    }
+    points.forEach((p, i) => this.handles[i]!.position.set(p[0], p[1], p[2]));
+    this.requestRender();
+  }
+
+  /** Moves one handle without rebuilding (for programmatic edits). */
+  setControlPoint(i: number, p: Vec3): void {
+    this.handles[i]?.position.set(p[0], p[1], p[2]);
+    this.requestRender();
+  }
+
+  /** Points the curve and polygon at the sampler's current wasm buffers. */
+  setCurve(line: Float32Array, polygon: Float32Array): void {
+    this.curve.update(line);
+    this.polygon.update(polygon);
+    this.requestRender();
+  }
+
+  /** Hides the curve (for a curve that cannot be evaluated) while keeping the points. */
+  setCurveVisible(visible: boolean): void {
+    this.curve.object.visible = visible;
+    this.requestRender();
+  }
+
+  cameraState(): CameraState {
+    const p = this.camera.position;
+    const t = this.orbit.target;
+    return { position: [p.x, p.y, p.z], target: [t.x, t.y, t.z] };
+  }
+
+  setCamera(c: CameraState): void {
+    this.camera.position.set(...c.position);
+    this.orbit.target.set(...c.target);
+    this.camera.up.set(0, 1, 0);
+    this.orbit.update();
+    this.requestRender();
+  }
+
+  /** Fits the camera to the control points (keeping the viewing direction). */
+  frame(points: readonly Vec3[]): void {
+    if (points.length === 0) return;
+    const lo = new Vector3(Infinity, Infinity, Infinity);
+    const hi = new Vector3(-Infinity, -Infinity, -Infinity);
+    for (const p of points) {
+      lo.min(new Vector3(...p));
+      hi.max(new Vector3(...p));
+    }
+    const centre = lo.clone().add(hi).multiplyScalar(0.5);
+    const radius = Math.max(1, hi.distanceTo(lo) / 2);
+    const dir = this.camera.position.clone().sub(this.orbit.target).normalize();
+    // Fit the bounding sphere in the narrower of the vertical and horizontal fields of view.
+    const half = (this.camera.fov * Math.PI) / 360;
+    const halfH = Math.atan(Math.tan(half) * this.camera.aspect);
+    const dist = (radius / Math.sin(Math.min(half, halfH))) * 1.05;
+    this.orbit.target.copy(centre);
+    this.camera.position.copy(centre).addScaledVector(dir, dist);
+    this.orbit.update();
+    this.requestRender();
+  }
+
+  requestRender(): void {
+    if (this.pendingFrame) return;
+    this.pendingFrame = requestAnimationFrame(() => {
+      this.pendingFrame = 0;
+      this.renderNow();
+    });
+  }
+
+  renderNow(): void {
+    this.renderer.render(this.scene, this.camera);
+    this.labels.render(this.scene, this.camera);
+  }
+
+  /** The drawable objects (for tests that inspect GPU buffers). */
+  objects(): Object3D[] {
+    return [this.curve.object, this.polygon.object, ...this.handles];
+  }
+}

@@ -1,0 +1,57 @@
+/**
+ * The message area: dismissible notices (errors, link problems, confirmations) and the
+ * persistent warnings of the current parameters. Text only: nothing is inserted as HTML.
+ */
+export type NoticeKind = 'error' | 'info' | 'warning';
+
+export class Notices {
+  private readonly list: HTMLElement;
+  private readonly warnings: HTMLElement;
+
+  constructor(root: HTMLElement) {
+    this.warnings = document.createElement('div');
+    this.warnings.className = 'warnings';
+    this.warnings.setAttribute('role', 'status');
+    this.warnings.setAttribute('aria-live', 'polite');
+    this.list = document.createElement('div');
+    this.list.className = 'notices';
+    this.list.setAttribute('role', 'log');
+    this.list.setAttribute('aria-live', 'polite');
+    root.append(this.warnings, this.list);
+  }
+
+  /** Adds a dismissible notice; info notices fade after `ttl` ms (errors stay). */
+  show(message: string, kind: NoticeKind = 'info', ttl = kind === 'info' ? 4000 : 0): void {
+    const item = document.createElement('div');
+    item.className = `notice notice-${kind}`;
+    item.dataset.kind = kind;
+    const text = document.createElement('span');
+    text.textContent = message;
+    const close = document.createElement('button');
+    close.type = 'button';
+    close.className = 'notice-close';
+    close.textContent = '×';
+    close.setAttribute('aria-label', 'Dismiss message');
+    close.addEventListener('click', () => item.remove());
+    item.append(text, close);
+    this.list.appendChild(item);
+    while (this.list.childElementCount > 6) this.list.firstElementChild?.remove();
+    if (ttl > 0) setTimeout(() => item.remove(), ttl);
+  }
+
+  /** Replaces the persistent warnings (one line each). */
+  setWarnings(lines: readonly string[]): void {
+    this.warnings.replaceChildren(
+      ...lines.map((l) => {
+        const d = document.createElement('div');
+        d.className = 'warning';
+        d.textContent = `⚠ ${l}`;
+        return d;
+      }),
+    );
+  }
+
+  clear(): void {
+    this.list.replaceChildren();
+  }
+}

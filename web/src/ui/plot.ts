@@ -1,0 +1,153 @@
+/**
+ * Small line plots on a 2D canvas: the basis functions over t ∈ [0, 1] with their sum, and
+ * the curvature κ(t). Reads the wasm output views directly; draws into a reused canvas.
+ */
+export interface PlotSeries {
+  /** Values: `count` samples starting at `offset` in `data`. */
+  data: ArrayLike<number>;
+  /** Mutable so that a caller can keep one series object and point it at a fresh view. */
+  offset: number;
+  count: number;
+  color: string;
+  label: string;
+  dashed?: boolean;
+  width?: number;
+}
+
+export interface PlotOptions {
+  title: string;
+  /** Fixed y range; when absent the range fits the data (always including 0). */
+  yRange?: [number, number];
+  /** Horizontal reference lines (e.g. 0 and 1 for a basis). */
+  refs?: number[];
+  /** Values the automatic y range always includes. */
+  include?: number[];
+}
+
+export class LinePlot {
+  readonly canvas: HTMLCanvasElement;
+  private readonly ctx: CanvasRenderingContext2D;
+  private readonly legendEl: HTMLElement;
+  private legendOf: readonly PlotSeries[] | undefined;
+
+  constructor(parent: HTMLElement, ariaLabel: string) {
+    const figure = document.createElement('figure');
+    figure.className = 'plot-figure';
+    this.canvas = document.createElement('canvas');
+    this.canvas.className = 'plot';
+    this.canvas.setAttribute('role', 'img');
+    this.canvas.setAttribute('aria-label', ariaLabel);
+    this.legendEl = document.createElement('figcaption');
+    this.legendEl.className = 'plot-legend';
+    figure.append(this.canvas, this.legendEl);
+    parent.appendChild(figure);
+    const ctx = this.canvas.getContext('2d');
+    if (!ctx) throw new Error('2D canvas is not available');
+    this.ctx = ctx;
+  }
+
+  draw(series: readonly PlotSeries[], opts: PlotOptions): void {
+    const { canvas, ctx } = this;
+    const dpr = window.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(canvas.clientWidth * dpr));
+    const h = Math.max(1, Math.round(canvas.clientHeight * dpr));
+    if (canvas.width !== w || canvas.height !== h) {
+      canvas.width = w;
+      canvas.height = h;
+    }
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    const cw = w / dpr;
+    const ch = h / dpr;
+    ctx.clearRect(0, 0, cw, ch);
+
+    let [y0, y1] = opts.yRange ?? [Infinity, -Infinity];
+    if (!opts.yRange) {
+      for (const s of series) {
+        for (let j = 0; j < s.count; j++) {
+          const v = s.data[s.offset + j]!;
+          if (v < y0) y0 = v;
+          if (v > y1) y1 = v;
+        }
+      }
+      for (const v of opts.include ?? [0]) {
+        y0 = Math.min(v, y0);
+        y1 = Math.max(v, y1);
+      }
+      y1 = Math.max(y1, y0 + 1e-9);
+      const pad = 0.06 * (y1 - y0);
+      y1 += pad;
+      if (y0 < 0) y0 -= pad;
+    }
+    const left = 34;
+    const right = 8;
+    const top = 18;
+    const bottom = 18;
+    const X = (t: number): number => left + t * (cw - left - right);
+    const Y = (v: number): number => top + (1 - (v - y0) / (y1 - y0)) * (ch - top - bottom);
+
+    ctx.font = '11px system-ui, sans-serif';
+    ctx.fillStyle = '#374151';
+    ctx.fillText(opts.title, left, 12);
+    ctx.strokeStyle = '#d1d5db';
+    ctx.lineWidth = 1;
+    ctx.beginPath();
+    ctx.rect(X(0), Y(y1), X(1) - X(0), Y(y0) - Y(y1));
+    ctx.stroke();
+    ctx.fillStyle = '#6b7280';
+    for (const r of new Set([...(opts.refs ?? []), y0 < 0 ? 0 : y0])) {
+      if (r < y0 || r > y1) continue;
+      ctx.strokeStyle = '#9ca3af';
+      ctx.setLineDash([2, 3]);
+      ctx.beginPath();
+      ctx.moveTo(X(0), Y(r));
+      ctx.lineTo(X(1), Y(r));
+      ctx.stroke();
+      ctx.setLineDash([]);
+      ctx.fillText(formatTick(r), 2, Y(r) + 4);
+    }
+    ctx.fillText('0', X(0) - 3, ch - 4);
+    ctx.fillText('t', (X(0) + X(1)) / 2, ch - 4);
+    ctx.fillText('1', X(1) - 6, ch - 4);
+
+    for (const s of series) {
+      if (s.count < 2) continue;
+      ctx.strokeStyle = s.color;
+      ctx.lineWidth = s.width ?? 1.6;
+      ctx.setLineDash(s.dashed ? [5, 4] : []);
+      ctx.beginPath();
+      for (let j = 0; j < s.count; j++) {
+        const x = X(j / (s.count - 1));
+        const y = Y(s.data[s.offset + j]!);
+        if (j === 0) ctx.moveTo(x, y);
+        else ctx.lineTo(x, y);
+      }
+      ctx.stroke();
+    }
+    ctx.setLineDash([]);
+    this.legend(series);
+  }
+
+  /** Legend entries as DOM text (rebuilt only when the labels or colours change). */
+  private legend(series: readonly PlotSeries[]): void {
+    // Callers keep one series array per configuration: a new array means new labels.
+    if (series === this.legendOf) return;
+    this.legendOf = series;
+    this.legendEl.replaceChildren(
+      ...series.map((s) => {
+        const item = document.createElement('span');
+        item.className = 'legend-item';
+        const swatch = document.createElement('span');
+        swatch.className = s.dashed ? 'swatch dashed' : 'swatch';
+        swatch.style.borderColor = s.color;
+        item.append(swatch, document.createTextNode(s.label));
+        return item;
+      }),
+    );
+  }
+}
+
+function formatTick(v: number): string {
+  if (v === 0) return '0';
+  const a = Math.abs(v);
+  return a >= 100 || a < 0.01 ? v.toExponential(0) : String(Number(v.toPrecision(2)));
+}
