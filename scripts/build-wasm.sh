@@ -3,7 +3,7 @@
 # from the npm binaryen package. Skips the build when nothing under wasm/ changed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export PATH="$HOME/.cargo/bin:$PATH"
+export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$HOME/.cargo/bin:$PATH"
 OUT=web/pkg
 WASM=$OUT/shape_splines_bg.wasm
 if [ -f "$WASM" ] && [ -z "$(find wasm/src wasm/Cargo.toml wasm/Cargo.lock -newer "$WASM" -print -quit)" ]; then

@@ -2,7 +2,7 @@
 # Every test, in order of cost; stops at the first failure (non-zero exit).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-export PATH="$HOME/.cargo/bin:$PATH"
+export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$HOME/.cargo/bin:$PATH"
 step() { printf '\n\033[1m[test]\033[0m %s\n' "$*"; }
 
 step "cargo fmt --check"
