@@ -3,6 +3,8 @@
 
 pub mod bezier;
 pub mod degree_elevation;
+pub mod piecewise;
 
 pub use bezier::BasisBezier;
 pub use degree_elevation::{de_casteljau, elevate};
+pub use piecewise::Piecewise;
