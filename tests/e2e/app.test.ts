@@ -109,6 +109,34 @@ describe('app', () => {
     await page.context().close();
   });
 
+  it('dragging a control point by touch moves it', async () => {
+    const context = await browser.newContext({ viewport: { width: 800, height: 700 }, hasTouch: true, isMobile: true });
+    const page = await context.newPage();
+    await page.goto(served.url);
+    await page.waitForFunction(() => document.body.dataset.ready === 'true');
+    const box = (await page.locator('#viewport canvas').first().boundingBox())!;
+    const at = await page.evaluate(() => {
+      const app = window.shapeSplines!;
+      const v = app.view.objects().find((o) => o.name === 'P2')!.position.clone().project(app.view.camera);
+      const el = app.view.renderer.domElement;
+      return { x: ((v.x + 1) / 2) * el.clientWidth, y: ((1 - v.y) / 2) * el.clientHeight };
+    });
+    const before = await page.evaluate(() => window.shapeSplines!.state().points[2]!);
+    const cdp = await context.newCDPSession(page);
+    const x0 = box.x + at.x;
+    const y0 = box.y + at.y;
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: x0, y: y0 }] });
+    for (let k = 1; k <= 8; k++) {
+      await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: x0 + 5 * k, y: y0 + 6 * k }] });
+    }
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
+    await page.waitForTimeout(400);
+    const after = await page.evaluate(() => window.shapeSplines!.state().points[2]!);
+    expect(after[0]).toBeGreaterThan(before[0]);
+    expect(after[1]).toBeLessThan(before[1]);
+    await context.close();
+  });
+
   it('a bad link gives clear messages and keeps its valid fields', async () => {
     const bad = `${served.url}#v=1&family=lambda_mu&n=3&p=0.5,99&pts=-3,0,0;-1,2,0;oops;3,0,0&samples=100&cam=0,0,10;0,0,0&zzz=1`;
     const { page, errors } = await openPage(browser, bad);
