@@ -49,6 +49,20 @@ pub enum CurveError {
         /// Index of the first non-finite entry.
         index: usize,
     },
+    /// A polygon has a number of points the family cannot use.
+    PointCount {
+        /// Family id.
+        family: &'static str,
+        /// Points given.
+        given: usize,
+        /// What would be valid, in words (e.g. "4 + 2·k for k ≥ 0").
+        expected: String,
+    },
+    /// The family is a spline, not one curve with one basis.
+    NotSingle {
+        /// Family id.
+        family: &'static str,
+    },
     /// A count (samples, derivative order) is outside its range.
     CountOutOfRange {
         /// What is counted.
@@ -72,6 +86,8 @@ impl CurveError {
             CurveError::WrongLength { .. } => "wrong-length",
             CurveError::NotFinite { .. } => "not-finite",
             CurveError::CountOutOfRange { .. } => "count-out-of-range",
+            CurveError::PointCount { .. } => "point-count",
+            CurveError::NotSingle { .. } => "not-single",
         }
     }
 }
@@ -115,6 +131,18 @@ impl fmt::Display for CurveError {
             CurveError::NotFinite { what, index } => {
                 write!(f, "{what}: entry {index} is not a finite number")
             }
+            CurveError::PointCount {
+                family,
+                given,
+                expected,
+            } => write!(
+                f,
+                "{family} cannot use {given} control points: it needs {expected}"
+            ),
+            CurveError::NotSingle { family } => write!(
+                f,
+                "{family} is a spline of several segments, not a single curve with one basis"
+            ),
             CurveError::CountOutOfRange {
                 what,
                 value,

@@ -75,8 +75,9 @@ fn sampler_fills_its_buffers_and_keeps_them_on_error() {
     s.set_family("lambda_mu", 3).unwrap();
     assert_eq!((s.point_count(), s.param_count()), (4, 2));
     assert!(s.set_family("lambda_mu", 5).is_err());
+    assert!(s.set_topology(5, false).is_err());
     // Inputs are written by JS through views; here the core is fed through the same API.
-    let ok = s.update(100, 64);
+    let ok = s.update(100, 64, 0, 1.0);
     assert!(ok.is_ok());
     assert_eq!(s.points_len(), 300);
     assert_eq!(s.line_len(), 6 * 99);
@@ -84,6 +85,6 @@ fn sampler_fills_its_buffers_and_keeps_them_on_error() {
     assert_eq!(s.basis_len(), 5 * 64);
     // All control points at the origin: a degenerate curve with undefined curvature, no NaN.
     assert_eq!(s.undefined_curvature(), 100);
-    assert!(s.update(1, 64).is_err());
+    assert!(s.update(1, 64, 0, 1.0).is_err());
     assert_eq!(s.points_len(), 300);
 }

@@ -1,247 +1,410 @@
 //! The viewer's allocation-free sampling path.
 //!
-//! A [`Sampler`] owns its input buffers (control points, shape parameters) and output buffers
-//! (curve polyline, control polygon, curvature, basis plot) inside wasm memory. JS writes the
-//! inputs and reads the outputs through typed-array views on `memory.buffer` at the pointers
-//! below — no copies across the boundary, and no allocation per update once the buffers have
-//! reached their size (they only grow when the sample count grows). Views must be re-acquired
-//! after wasm memory grows (their `buffer` is then detached).
+//! A [`Sampler`] owns its input buffers (control polygon, global / per-segment / per-joint
+//! shape parameters) and output buffers (curve polyline, control polygon, segment control
+//! nets, curvature comb, curvature and arc length per sample, basis plot) inside wasm memory.
+//! JS writes the inputs and reads the outputs through typed-array views on `memory.buffer` at
+//! the pointers below — no copies across the boundary, and no allocation per update once the
+//! buffers have reached their size (they grow only when the sample or segment count grows).
+//! Views must be re-acquired after wasm memory grows (their `buffer` is then detached).
 //!
-//! The polyline is written in the segment layout three.js's `LineSegmentsGeometry` (used by
-//! `Line2`) reads: p0 p1, p1 p2, …, each point as f32 xyz.
+//! Line outputs are in the segment layout three.js's `LineSegmentsGeometry` (used by `Line2`)
+//! reads: start xyz, end xyz per line segment, f32.
 
 use glam::DVec3;
 use wasm_bindgen::prelude::*;
 
 use super::error::to_js;
-use crate::analysis::ParamCurve3;
-use crate::basis::{Basis, MAX_FUNCTIONS};
-use crate::curve::BasisBezier;
+use crate::analysis::{curvature_vector, ParamCurve3};
+use crate::basis::Basis;
+use crate::curve::Piecewise;
 use crate::error::CurveError;
-use crate::registry::{self, out_of_range_mask, validate_values, FamilySpec, ParamSpec};
+use crate::registry::{self, FamilySpec, Inputs, Scope, MAX_POINTS};
 
-/// Largest number of curve samples.
+/// Largest number of samples per segment.
 pub const MAX_SAMPLES: usize = 100_000;
+/// Largest number of samples over the whole curve.
+pub const MAX_TOTAL_SAMPLES: usize = 400_000;
 /// Largest number of basis-plot samples.
 pub const MAX_PLOT_SAMPLES: usize = 4_096;
+/// Largest number of parameters of one scope per segment or joint.
+pub const MAX_SCOPED: usize = 4;
+/// Global parameter slots.
+pub const MAX_GLOBAL: usize = 16;
 
 /// Samples one curve of a registry family into reusable buffers (see the module doc).
 #[wasm_bindgen]
 pub struct Sampler {
     family: &'static FamilySpec,
     degree: usize,
-    control_in: [f64; 3 * MAX_FUNCTIONS],
-    params_in: [f64; MAX_FUNCTIONS],
-    specs: Vec<ParamSpec>,
-    curve: Option<BasisBezier>,
-    warning_mask: u32,
-    points: Vec<f64>,
+    closed: bool,
+    point_count: usize,
+    segments: usize,
+    counts: [usize; 3],
+    points_in: Vec<f64>,
+    global_in: [f64; MAX_GLOBAL],
+    segment_in: Vec<f64>,
+    joint_in: Vec<f64>,
+    scratch: Vec<DVec3>,
+    curve: Piecewise,
+    samples: Vec<f64>,
     line: Vec<f32>,
     polygon: Vec<f32>,
+    net: Vec<f32>,
+    comb: Vec<f32>,
     curvature: Vec<f32>,
+    arclen: Vec<f32>,
     basis_plot: Vec<f32>,
     max_curvature: f64,
     undefined_curvature: usize,
+    warning_count: usize,
 }
 
-fn write_segments(out: &mut Vec<f32>, pts: impl Iterator<Item = DVec3> + Clone) {
-    out.clear();
-    let mut prev: Option<DVec3> = None;
-    for p in pts {
-        if let Some(q) = prev {
-            out.extend_from_slice(&[q.x as f32, q.y as f32, q.z as f32]);
-            out.extend_from_slice(&[p.x as f32, p.y as f32, p.z as f32]);
-        }
-        prev = Some(p);
+fn push_segment(out: &mut Vec<f32>, a: DVec3, b: DVec3) {
+    out.extend_from_slice(&[
+        a.x as f32, a.y as f32, a.z as f32, b.x as f32, b.y as f32, b.z as f32,
+    ]);
+}
+
+fn check_count(what: &'static str, v: u32, min: usize, max: usize) -> Result<usize, CurveError> {
+    if (v as usize) < min || v as usize > max {
+        Err(CurveError::CountOutOfRange {
+            what,
+            value: v as i64,
+            min,
+            max,
+        })
+    } else {
+        Ok(v as usize)
     }
 }
 
 impl Sampler {
-    /// Validates the inputs in place (no allocation on success) and rebuilds the curve.
+    fn inputs(&self) -> Inputs<'_> {
+        let [kg, ks, kj] = self.counts;
+        let joints = self.family.joints(self.segments, self.closed);
+        Inputs {
+            degree: self.degree,
+            points: &self.scratch[..self.point_count],
+            closed: self.closed,
+            global: &self.global_in[..kg],
+            segment: &self.segment_in[..ks * self.segments],
+            joint: &self.joint_in[..kj * joints],
+        }
+    }
+
+    /// Reads the polygon from the input buffer and builds the curve (no allocation).
     fn rebuild(&mut self) -> Result<(), CurveError> {
-        let k = self.specs.len();
-        validate_values(&self.specs, &self.params_in[..k])?;
-        let count = self.point_count();
-        let flat = &self.control_in[..3 * count];
-        if let Some(index) = flat.iter().position(|v| !v.is_finite()) {
-            return Err(CurveError::NotFinite {
-                what: "control point coordinates",
-                index,
-            });
+        self.scratch.clear();
+        for c in self.points_in[..3 * self.point_count].chunks_exact(3) {
+            self.scratch.push(DVec3::new(c[0], c[1], c[2]));
         }
-        let mut pts = [DVec3::ZERO; MAX_FUNCTIONS];
-        for (p, c) in pts.iter_mut().zip(flat.chunks_exact(3)) {
-            *p = DVec3::new(c[0], c[1], c[2]);
+        let mut curve = std::mem::replace(&mut self.curve, Piecewise::uniform(Vec::new(), false));
+        let inputs = self.inputs();
+        let result = self.family.build(&inputs, &mut curve);
+        let warnings = if result.is_ok() {
+            self.family.warning_count(&inputs)
+        } else {
+            self.warning_count
+        };
+        self.curve = curve;
+        self.warning_count = warnings;
+        result
+    }
+
+    fn sample(
+        &mut self,
+        per_segment: usize,
+        plot_samples: usize,
+        basis_segment: usize,
+        comb_scale: f64,
+    ) {
+        let curve = &self.curve;
+        let step = 1.0 / (per_segment - 1) as f64;
+        self.samples.clear();
+        self.curvature.clear();
+        self.arclen.clear();
+        self.line.clear();
+        self.comb.clear();
+        self.max_curvature = 0.0;
+        self.undefined_curvature = 0;
+        let mut length = 0.0;
+        let mut prev: Option<DVec3> = None;
+        let mut prev_tooth: Option<DVec3> = None;
+        for seg in &curve.segments {
+            let mut seg_prev: Option<DVec3> = None;
+            for i in 0..per_segment {
+                let t = i as f64 * step;
+                let p = seg.point(t);
+                let (d1, d2) = (seg.d1(t), seg.d2(t));
+                let kv = curvature_vector(d1, d2);
+                let k = match kv {
+                    Some(v) => v.length(),
+                    None => {
+                        self.undefined_curvature += 1;
+                        0.0
+                    }
+                };
+                if let Some(q) = prev {
+                    length += (p - q).length();
+                }
+                prev = Some(p);
+                self.samples.extend_from_slice(&[p.x, p.y, p.z]);
+                self.curvature.push(k as f32);
+                self.arclen.push(length as f32);
+                self.max_curvature = self.max_curvature.max(k);
+                if let Some(q) = seg_prev {
+                    push_segment(&mut self.line, q, p);
+                }
+                seg_prev = Some(p);
+                // Curvature comb: a tooth from the curve against the curvature vector (drawn on
+                // the convex side), and the envelope through the tooth ends.
+                let tip = p - kv.unwrap_or(DVec3::ZERO) * comb_scale;
+                push_segment(&mut self.comb, p, tip);
+                if let Some(q) = prev_tooth.filter(|_| i > 0) {
+                    push_segment(&mut self.comb, q, tip);
+                }
+                prev_tooth = Some(tip);
+            }
         }
-        let basis = self.family.build(self.degree, &self.params_in[..k]);
-        self.warning_mask = out_of_range_mask(&self.specs, &self.params_in[..k]);
-        self.curve = Some(BasisBezier::new(basis, &pts[..count]));
-        Ok(())
+        // The control polygon (closing edge when closed) and the segments' control nets.
+        self.polygon.clear();
+        let pts = &self.scratch[..self.point_count];
+        for w in pts.windows(2) {
+            push_segment(&mut self.polygon, w[0], w[1]);
+        }
+        if self.closed && pts.len() > 2 {
+            push_segment(&mut self.polygon, pts[pts.len() - 1], pts[0]);
+        }
+        self.net.clear();
+        for seg in &curve.segments {
+            for w in seg.points().windows(2) {
+                push_segment(&mut self.net, w[0], w[1]);
+            }
+        }
+        // Basis plot of one segment: each function, then their sum.
+        let seg = &curve.segments[basis_segment.min(curve.segments.len() - 1)];
+        let basis = seg.basis();
+        let k = basis.count();
+        self.basis_plot.clear();
+        self.basis_plot.resize((k + 1) * plot_samples, 0.0);
+        let pstep = 1.0 / (plot_samples - 1) as f64;
+        for j in 0..plot_samples {
+            let v = basis.eval_array(j as f64 * pstep, 0);
+            let mut sum = 0.0;
+            for (i, vi) in v.iter().enumerate().take(k) {
+                self.basis_plot[i * plot_samples + j] = *vi as f32;
+                sum += vi;
+            }
+            self.basis_plot[k * plot_samples + j] = sum as f32;
+        }
     }
 }
 
 #[wasm_bindgen]
 impl Sampler {
-    /// A sampler on the default family (λμ-B, λ = μ = 0, all control points at the origin).
+    /// A sampler on the default family (λμ-B, λ = μ = 0, four control points at the origin).
     #[wasm_bindgen(constructor)]
     pub fn new() -> Sampler {
-        Sampler {
-            family: &registry::FAMILIES[0],
-            degree: registry::FAMILIES[0].default_degree,
-            control_in: [0.0; 3 * MAX_FUNCTIONS],
-            params_in: [0.0; MAX_FUNCTIONS],
-            specs: registry::FAMILIES[0].params(registry::FAMILIES[0].default_degree),
-            curve: None,
-            warning_mask: 0,
-            points: Vec::new(),
+        let family = &registry::FAMILIES[0];
+        let degree = family.default_degree;
+        let mut s = Sampler {
+            family,
+            degree,
+            closed: false,
+            point_count: family.control_points(degree),
+            segments: 1,
+            counts: [0; 3],
+            points_in: vec![0.0; 3 * MAX_POINTS],
+            global_in: [0.0; MAX_GLOBAL],
+            segment_in: vec![0.0; MAX_SCOPED * MAX_POINTS],
+            joint_in: vec![0.0; MAX_SCOPED * MAX_POINTS],
+            scratch: Vec::with_capacity(MAX_POINTS),
+            curve: Piecewise::uniform(Vec::new(), false),
+            samples: Vec::new(),
             line: Vec::new(),
             polygon: Vec::new(),
+            net: Vec::new(),
+            comb: Vec::new(),
             curvature: Vec::new(),
+            arclen: Vec::new(),
             basis_plot: Vec::new(),
             max_curvature: 0.0,
             undefined_curvature: 0,
-        }
+            warning_count: 0,
+        };
+        s.set_counts();
+        s
     }
 
-    /// Chooses the family and degree. The inputs keep their values; call [`Sampler::update`]
-    /// after writing the matching number of control points and parameters.
+    fn set_counts(&mut self) {
+        let n = self.degree;
+        self.counts = [Scope::Global, Scope::Segment, Scope::Joint]
+            .map(|scope| self.family.scoped(n, scope).len());
+    }
+
+    /// Chooses the family and degree, and its default number of control points (change it
+    /// with [`Sampler::set_topology`]). The inputs keep their values.
     #[wasm_bindgen(js_name = setFamily)]
     pub fn set_family(&mut self, id: &str, degree: i32) -> Result<(), JsValue> {
         let spec = registry::family(id).map_err(to_js)?;
         let n = spec.check_degree(degree as i64).map_err(to_js)?;
         self.family = spec;
         self.degree = n;
-        self.specs = spec.params(n);
-        self.curve = None;
+        self.set_counts();
+        self.closed = false;
+        self.point_count = spec.control_points(n);
+        self.segments = spec.segments(n, self.point_count, false).map_err(to_js)?;
         Ok(())
     }
 
-    /// Number of control points the current family and degree take.
+    /// Sets the number of control points and whether the polygon is closed; returns the
+    /// number of segments (an error names the valid point counts).
+    #[wasm_bindgen(js_name = setTopology)]
+    pub fn set_topology(&mut self, points: u32, closed: bool) -> Result<usize, JsValue> {
+        let segments = self
+            .family
+            .segments(self.degree, points as usize, closed)
+            .map_err(to_js)?;
+        self.point_count = points as usize;
+        self.closed = closed;
+        self.segments = segments;
+        Ok(segments)
+    }
+
+    /// Number of control points of the current polygon.
     #[wasm_bindgen(js_name = pointCount)]
     pub fn point_count(&self) -> usize {
-        self.family.control_points(self.degree)
+        self.point_count
     }
 
-    /// Number of shape parameters the current family and degree take.
+    /// Number of segments of the current polygon.
+    #[wasm_bindgen(js_name = segmentCount)]
+    pub fn segment_count(&self) -> usize {
+        self.segments
+    }
+
+    /// Number of joints of the current polygon.
+    #[wasm_bindgen(js_name = jointCount)]
+    pub fn joint_count(&self) -> usize {
+        self.family.joints(self.segments, self.closed)
+    }
+
+    /// Number of global shape parameters.
     #[wasm_bindgen(js_name = paramCount)]
     pub fn param_count(&self) -> usize {
-        self.specs.len()
+        self.counts[0]
     }
 
-    /// Pointer to the control-point input: 3·11 f64 (xyz per point).
+    /// Number of parameters per segment.
+    #[wasm_bindgen(js_name = segmentParamCount)]
+    pub fn segment_param_count(&self) -> usize {
+        self.counts[1]
+    }
+
+    /// Number of parameters per joint.
+    #[wasm_bindgen(js_name = jointParamCount)]
+    pub fn joint_param_count(&self) -> usize {
+        self.counts[2]
+    }
+
+    /// Pointer to the control-polygon input: 3·256 f64 (xyz per point).
     #[wasm_bindgen(js_name = controlPtr)]
     pub fn control_ptr(&self) -> *const f64 {
-        self.control_in.as_ptr()
+        self.points_in.as_ptr()
     }
 
-    /// Pointer to the shape-parameter input: 11 f64.
+    /// Capacity of the control-polygon input, in points.
+    #[wasm_bindgen(js_name = maxPoints)]
+    pub fn max_points(&self) -> usize {
+        MAX_POINTS
+    }
+
+    /// Pointer to the global-parameter input: 16 f64.
     #[wasm_bindgen(js_name = paramsPtr)]
     pub fn params_ptr(&self) -> *const f64 {
-        self.params_in.as_ptr()
+        self.global_in.as_ptr()
     }
 
-    /// Validates the inputs and samples: `samples` curve points (2..=100 000) with their
-    /// curvature, the control polygon, and `plot_samples` values of every basis function
-    /// (2..=4096). On error the previous outputs are kept unchanged.
-    pub fn update(&mut self, samples: u32, plot_samples: u32) -> Result<(), JsValue> {
-        let check = |what, v: u32, max| {
-            if (v as usize) < 2 || v as usize > max {
-                Err(CurveError::CountOutOfRange {
-                    what,
-                    value: v as i64,
-                    min: 2,
-                    max,
-                })
-            } else {
-                Ok(v as usize)
-            }
+    /// Pointer to the segment-parameter input: 4·256 f64 (segment i at i·k, k = segmentParamCount).
+    #[wasm_bindgen(js_name = segmentParamsPtr)]
+    pub fn segment_params_ptr(&self) -> *const f64 {
+        self.segment_in.as_ptr()
+    }
+
+    /// Pointer to the joint-parameter input: 4·256 f64 (joint j at j·k, k = jointParamCount).
+    #[wasm_bindgen(js_name = jointParamsPtr)]
+    pub fn joint_params_ptr(&self) -> *const f64 {
+        self.joint_in.as_ptr()
+    }
+
+    /// Validates the inputs and samples: `samples` points per segment (2..=100 000, at most
+    /// 400 000 in all) with curvature, comb (teeth of length `comb_scale`·κ) and arc length, the
+    /// polygon and control nets, and `plot_samples` values (2..=4096) of every basis function
+    /// of segment `basis_segment`. On error the previous outputs are kept unchanged.
+    pub fn update(
+        &mut self,
+        samples: u32,
+        plot_samples: u32,
+        basis_segment: u32,
+        comb_scale: f64,
+    ) -> Result<(), JsValue> {
+        let per = check_count("samples", samples, 2, MAX_SAMPLES).map_err(to_js)?;
+        let ps = check_count("plot samples", plot_samples, 2, MAX_PLOT_SAMPLES).map_err(to_js)?;
+        if per * self.segments > MAX_TOTAL_SAMPLES {
+            return Err(to_js(CurveError::CountOutOfRange {
+                what: "samples in all segments",
+                value: (per * self.segments) as i64,
+                min: 2,
+                max: MAX_TOTAL_SAMPLES,
+            }));
+        }
+        let comb = if comb_scale.is_finite() {
+            comb_scale
+        } else {
+            0.0
         };
-        let s = check("samples", samples, MAX_SAMPLES).map_err(to_js)?;
-        let ps = check("plot samples", plot_samples, MAX_PLOT_SAMPLES).map_err(to_js)?;
         self.rebuild().map_err(to_js)?;
-        let Some(curve) = self.curve.as_ref() else {
-            return Ok(());
-        };
-        let step = 1.0 / (s - 1) as f64;
-        self.points.clear();
-        self.curvature.clear();
-        self.max_curvature = 0.0;
-        self.undefined_curvature = 0;
-        for i in 0..s {
-            let t = i as f64 * step;
-            let p = curve.point(t);
-            self.points.extend_from_slice(&[p.x, p.y, p.z]);
-            let k = match curve.curvature(t) {
-                Some(k) => k,
-                None => {
-                    self.undefined_curvature += 1;
-                    0.0
-                }
-            };
-            self.max_curvature = self.max_curvature.max(k);
-            self.curvature.push(k as f32);
-        }
-        let pts = &self.points;
-        write_segments(
-            &mut self.line,
-            (0..s).map(|i| DVec3::new(pts[3 * i], pts[3 * i + 1], pts[3 * i + 2])),
-        );
-        write_segments(&mut self.polygon, curve.points().iter().copied());
-        let basis = curve.basis();
-        let k = basis.count();
-        self.basis_plot.clear();
-        self.basis_plot.resize((k + 1) * ps, 0.0);
-        let pstep = 1.0 / (ps - 1) as f64;
-        for j in 0..ps {
-            let v = basis.eval_array(j as f64 * pstep, 0);
-            let mut sum = 0.0;
-            for (i, vi) in v.iter().enumerate().take(k) {
-                self.basis_plot[i * ps + j] = *vi as f32;
-                sum += vi;
-            }
-            self.basis_plot[k * ps + j] = sum as f32;
-        }
+        self.sample(per, ps, basis_segment as usize, comb);
         Ok(())
     }
 
-    /// After a successful update: bit i is set when parameter i lies outside its
-    /// non-negativity range (the basis may then be negative; the UI warns).
-    #[wasm_bindgen(js_name = warningMask)]
-    pub fn warning_mask(&self) -> u32 {
-        self.warning_mask
+    /// Number of parameters (any scope) outside their non-negativity range, last update.
+    #[wasm_bindgen(js_name = warningCount)]
+    pub fn warning_count(&self) -> usize {
+        self.warning_count
     }
 
-    /// The messages for [`Sampler::warning_mask`] (allocates: call when the mask changes).
+    /// The messages for the out-of-range parameters (allocates: call when the count is > 0).
     pub fn warnings(&self) -> Vec<String> {
-        let k = self.specs.len();
-        self.family.warnings(self.degree, &self.params_in[..k])
+        self.family.warnings_for(&self.inputs())
     }
 
-    /// Pointer to the sampled points: f64 xyz, `pointsLen` values.
+    /// Pointer to the sampled points: f64 xyz, segment after segment (`pointsLen` values).
     #[wasm_bindgen(js_name = pointsPtr)]
     pub fn points_ptr(&self) -> *const f64 {
-        self.points.as_ptr()
+        self.samples.as_ptr()
     }
 
     /// Number of f64 values at `pointsPtr`.
     #[wasm_bindgen(js_name = pointsLen)]
     pub fn points_len(&self) -> usize {
-        self.points.len()
+        self.samples.len()
     }
 
-    /// Pointer to the polyline in segment layout: f32, `lineLen` values.
+    /// Pointer to the curve polyline in segment layout (f32, `lineLen` values).
     #[wasm_bindgen(js_name = linePtr)]
     pub fn line_ptr(&self) -> *const f32 {
         self.line.as_ptr()
     }
 
-    /// Number of f32 values at `linePtr` (6 per segment).
+    /// Number of f32 values at `linePtr` (6 per line segment).
     #[wasm_bindgen(js_name = lineLen)]
     pub fn line_len(&self) -> usize {
         self.line.len()
     }
 
-    /// Pointer to the control polygon in segment layout: f32, `polygonLen` values.
+    /// Pointer to the control polygon in segment layout.
     #[wasm_bindgen(js_name = polygonPtr)]
     pub fn polygon_ptr(&self) -> *const f32 {
         self.polygon.as_ptr()
@@ -253,16 +416,46 @@ impl Sampler {
         self.polygon.len()
     }
 
+    /// Pointer to the segments' control nets (for Gamma/Beta: the Bézier points) in segment layout.
+    #[wasm_bindgen(js_name = netPtr)]
+    pub fn net_ptr(&self) -> *const f32 {
+        self.net.as_ptr()
+    }
+
+    /// Number of f32 values at `netPtr`.
+    #[wasm_bindgen(js_name = netLen)]
+    pub fn net_len(&self) -> usize {
+        self.net.len()
+    }
+
+    /// Pointer to the curvature comb (teeth and envelope) in segment layout.
+    #[wasm_bindgen(js_name = combPtr)]
+    pub fn comb_ptr(&self) -> *const f32 {
+        self.comb.as_ptr()
+    }
+
+    /// Number of f32 values at `combPtr`.
+    #[wasm_bindgen(js_name = combLen)]
+    pub fn comb_len(&self) -> usize {
+        self.comb.len()
+    }
+
     /// Pointer to the curvature at each sample (f32; 0 where undefined).
     #[wasm_bindgen(js_name = curvaturePtr)]
     pub fn curvature_ptr(&self) -> *const f32 {
         self.curvature.as_ptr()
     }
 
-    /// Number of curvature values.
+    /// Number of curvature values (one per sample).
     #[wasm_bindgen(js_name = curvatureLen)]
     pub fn curvature_len(&self) -> usize {
         self.curvature.len()
+    }
+
+    /// Pointer to the cumulative arc length (polyline) at each sample (f32).
+    #[wasm_bindgen(js_name = arclenPtr)]
+    pub fn arclen_ptr(&self) -> *const f32 {
+        self.arclen.as_ptr()
     }
 
     /// Largest curvature over the samples.
@@ -289,10 +482,62 @@ impl Sampler {
     pub fn basis_len(&self) -> usize {
         self.basis_plot.len()
     }
+
+    /// Number of functions of the plotted basis.
+    #[wasm_bindgen(js_name = basisFunctions)]
+    pub fn basis_functions(&self) -> usize {
+        self.curve
+            .segments
+            .first()
+            .map(|s| s.basis().count())
+            .unwrap_or(0)
+    }
 }
 
 impl Default for Sampler {
     fn default() -> Self {
         Self::new()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fills_buffers_without_reallocating_on_repeat() {
+        let mut s = Sampler::new();
+        for (i, v) in [0.0, 0.0, 0.0, 1.0, 2.0, 0.0, 3.0, 2.0, 0.0, 4.0, 0.0, 0.0]
+            .iter()
+            .enumerate()
+        {
+            s.points_in[i] = *v;
+        }
+        s.rebuild().unwrap();
+        s.sample(64, 32, 0, 0.5);
+        assert_eq!(s.samples.len(), 3 * 64);
+        assert_eq!(s.line.len(), 6 * 63);
+        assert_eq!(s.polygon.len(), 6 * 3);
+        assert_eq!(s.basis_plot.len(), 5 * 32);
+        let ptrs = (
+            s.samples.as_ptr(),
+            s.line.as_ptr(),
+            s.comb.as_ptr(),
+            s.basis_plot.as_ptr(),
+        );
+        s.global_in[0] = 0.8;
+        s.rebuild().unwrap();
+        s.sample(64, 32, 0, 0.5);
+        assert_eq!(
+            ptrs,
+            (
+                s.samples.as_ptr(),
+                s.line.as_ptr(),
+                s.comb.as_ptr(),
+                s.basis_plot.as_ptr()
+            )
+        );
+        assert!(s.curvature.iter().all(|k| k.is_finite() && *k > 0.0));
+        assert!(s.arclen.windows(2).all(|w| w[1] >= w[0]));
     }
 }

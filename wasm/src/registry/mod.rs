@@ -1,0 +1,560 @@
+//! The registry of curve families: one table of data — ids, names, thesis sections, degree
+//! ranges and, per degree, the shape parameters with their ranges and defaults. Validation
+//! here, the UI panel and the URL schema (through [`to_json`]) all come from it.
+//!
+//! Every parameter has two ranges. The *non-negativity range* `[min, max]` is where the basis
+//! is non-negative (sharp, MATH.md); values there are silent. The *hard range*
+//! `[hard_min, hard_max]` extends it by its own width on each side — wide enough for the
+//! thesis's own figures (figure 2-6 plots λ = 3 outside [−3, 1]) — and values between the
+//! two ranges are accepted with a warning ([`FamilySpec::warnings`]). Values outside the hard
+//! range, or not finite, are errors.
+//!
+//! Parameters have a *scope*: one value for the whole curve ([`Scope::Global`]), one per
+//! segment ([`Scope::Segment`]) or one per joint ([`Scope::Joint`]). A family's
+//! [`Topology`] says how its control polygon is cut into segments; its builder (in
+//! [`build`]) turns validated [`Inputs`] into the shared [`Piecewise`] representation.
+
+pub mod build;
+mod json;
+
+pub use json::to_json;
+
+use glam::DVec3;
+
+use crate::basis::gen_bernstein::{self, MAX_DEGREE};
+use crate::basis::FamilyBasis;
+use crate::curve::Piecewise;
+use crate::error::CurveError;
+
+/// Which part of a curve a parameter belongs to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scope {
+    /// One value for the whole curve.
+    Global,
+    /// One value per segment.
+    Segment,
+    /// One value per joint between consecutive segments.
+    Joint,
+}
+
+impl Scope {
+    /// Stable name used in JSON.
+    pub fn name(self) -> &'static str {
+        match self {
+            Scope::Global => "global",
+            Scope::Segment => "segment",
+            Scope::Joint => "joint",
+        }
+    }
+}
+
+/// How a family's control polygon is cut into segments.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Topology {
+    /// One curve on exactly n + 1 control points (n the degree).
+    Single,
+    /// A spline over a polygon: segment i reads the `window` points starting at i·`step`
+    /// (indices mod the point count when closed). Open: points = window + (s − 1)·step for s
+    /// segments; closed (when `closable`): points = s·step ≥ window.
+    Spline {
+        /// Control points each segment reads.
+        window: usize,
+        /// Points between the first points of consecutive segments.
+        step: usize,
+        /// Whether the polygon may be closed.
+        closable: bool,
+        /// Points of the default polygon.
+        default_points: usize,
+    },
+}
+
+/// Largest number of control points of a polygon.
+pub const MAX_POINTS: usize = 256;
+
+/// The inputs of one curve, as flat arrays (the layout the wasm facade shares with JS).
+#[derive(Clone, Copy, Debug)]
+pub struct Inputs<'a> {
+    /// Degree n (fixed for most spline families).
+    pub degree: usize,
+    /// The control polygon.
+    pub points: &'a [DVec3],
+    /// Closed polygon (spline families with `closable`).
+    pub closed: bool,
+    /// Global parameters, in registry order.
+    pub global: &'a [f64],
+    /// Segment parameters: segment i's values at `i·k .. (i+1)·k`, k = number of segment parameters.
+    pub segment: &'a [f64],
+    /// Joint parameters, laid out like `segment`.
+    pub joint: &'a [f64],
+}
+
+/// One shape parameter of a family at a given degree.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamSpec {
+    /// Stable key, e.g. `lambda`, `mu`, `lambda3`.
+    pub key: String,
+    /// Display label, e.g. `λ`, `λ3`.
+    pub label: String,
+    /// Lower end of the non-negativity range.
+    pub min: f64,
+    /// Upper end of the non-negativity range.
+    pub max: f64,
+    /// Lower end of the hard range.
+    pub hard_min: f64,
+    /// Upper end of the hard range.
+    pub hard_max: f64,
+    /// Default value.
+    pub default: f64,
+    /// Global, per segment or per joint.
+    pub scope: Scope,
+    /// The range the thesis states, where it differs from the sharp one (shown alongside).
+    pub stated: Option<(f64, f64)>,
+}
+
+impl ParamSpec {
+    /// A global parameter with non-negativity range [min, max], hard range widened by the
+    /// range's width on each side, default 0.
+    pub fn new(key: String, label: String, min: f64, max: f64) -> Self {
+        let w = max - min;
+        Self {
+            key,
+            label,
+            min,
+            max,
+            hard_min: min - w,
+            hard_max: max + w,
+            default: 0.0,
+            scope: Scope::Global,
+            stated: None,
+        }
+    }
+
+    /// The same parameter with another scope.
+    pub fn scoped(mut self, scope: Scope) -> Self {
+        self.scope = scope;
+        self
+    }
+
+    /// The same parameter with another default.
+    pub fn with_default(mut self, default: f64) -> Self {
+        self.default = default;
+        self
+    }
+
+    /// The same parameter with an explicit hard range.
+    pub fn with_hard(mut self, hard_min: f64, hard_max: f64) -> Self {
+        self.hard_min = hard_min;
+        self.hard_max = hard_max;
+        self
+    }
+
+    /// The same parameter with the thesis's stated range.
+    pub fn with_stated(mut self, lo: f64, hi: f64) -> Self {
+        self.stated = Some((lo, hi));
+        self
+    }
+}
+
+/// One curve family.
+#[derive(Clone, Copy, Debug)]
+pub struct FamilySpec {
+    /// Stable id used by the API and in URLs.
+    pub id: &'static str,
+    /// Display name.
+    pub name: &'static str,
+    /// Thesis section.
+    pub section: &'static str,
+    /// One-line description.
+    pub summary: &'static str,
+    /// Smallest degree.
+    pub min_degree: usize,
+    /// Largest degree.
+    pub max_degree: usize,
+    /// Default degree.
+    pub default_degree: usize,
+    /// How the polygon is cut into segments.
+    pub topology: Topology,
+    params: fn(usize) -> Vec<ParamSpec>,
+    builder: build::Builder,
+}
+
+fn lambda_mu_params(_n: usize) -> Vec<ParamSpec> {
+    vec![
+        ParamSpec::new("lambda".into(), "λ".into(), -3.0, 1.0),
+        ParamSpec::new("mu".into(), "μ".into(), -3.0, 1.0),
+    ]
+}
+
+fn gen_bernstein_params(n: usize) -> Vec<ParamSpec> {
+    (1..=n)
+        .map(|i| {
+            let (lo, hi) = gen_bernstein::range(n, i);
+            ParamSpec::new(format!("lambda{i}"), format!("λ{i}"), lo, hi)
+        })
+        .collect()
+}
+
+/// The table of families.
+pub static FAMILIES: &[FamilySpec] = &[
+    FamilySpec {
+        id: "lambda_mu",
+        name: "λμ-B cubic Bézier",
+        section: "1.1",
+        summary: "Cubic Bézier curve on the λμ-B basis: λ pulls the curve to P1, μ to P2.",
+        min_degree: 3,
+        max_degree: 3,
+        default_degree: 3,
+        topology: Topology::Single,
+        params: lambda_mu_params,
+        builder: build::single,
+    },
+    FamilySpec {
+        id: "gen_bernstein",
+        name: "Generalized Bernstein Bézier",
+        section: "3.1.1",
+        summary: "Degree-n Bézier curve on the generalized Bernstein basis with λ1..λn.",
+        min_degree: 1,
+        max_degree: MAX_DEGREE,
+        default_degree: 3,
+        topology: Topology::Single,
+        params: gen_bernstein_params,
+        builder: build::single,
+    },
+];
+
+/// The family with this id.
+pub fn family(id: &str) -> Result<&'static FamilySpec, CurveError> {
+    FAMILIES
+        .iter()
+        .find(|f| f.id == id)
+        .ok_or_else(|| CurveError::UnknownFamily { id: id.to_owned() })
+}
+
+impl FamilySpec {
+    /// Checks `1 ≤ min_degree ≤ n ≤ max_degree`.
+    pub fn check_degree(&self, n: i64) -> Result<usize, CurveError> {
+        if n < self.min_degree as i64 || n > self.max_degree as i64 {
+            return Err(CurveError::DegreeOutOfRange {
+                family: self.id,
+                degree: n,
+                min: self.min_degree,
+                max: self.max_degree,
+            });
+        }
+        Ok(n as usize)
+    }
+
+    /// The shape parameters at degree n (n must be valid).
+    pub fn params(&self, n: usize) -> Vec<ParamSpec> {
+        (self.params)(n)
+    }
+
+    /// The parameters of one scope at degree n.
+    pub fn scoped(&self, n: usize, scope: Scope) -> Vec<ParamSpec> {
+        self.params(n)
+            .into_iter()
+            .filter(|p| p.scope == scope)
+            .collect()
+    }
+
+    /// Number of control points of the default polygon at degree n.
+    pub fn control_points(&self, n: usize) -> usize {
+        match self.topology {
+            Topology::Single => n + 1,
+            Topology::Spline { default_points, .. } => default_points,
+        }
+    }
+
+    /// The number of segments for a polygon of `points` points, or an error saying which
+    /// point counts are valid.
+    pub fn segments(&self, n: usize, points: usize, closed: bool) -> Result<usize, CurveError> {
+        let bad = |expected: String| CurveError::PointCount {
+            family: self.id,
+            given: points,
+            expected,
+        };
+        match self.topology {
+            Topology::Single => {
+                if closed {
+                    return Err(bad(format!("{} (an open polygon)", n + 1)));
+                }
+                if points != n + 1 {
+                    return Err(bad(format!("{}", n + 1)));
+                }
+                Ok(1)
+            }
+            Topology::Spline {
+                window,
+                step,
+                closable,
+                ..
+            } => {
+                if points > MAX_POINTS {
+                    return Err(bad(format!("at most {MAX_POINTS}")));
+                }
+                if closed {
+                    if !closable {
+                        return Err(bad("an open polygon".into()));
+                    }
+                    if points < window.max(3) || !points.is_multiple_of(step) {
+                        return Err(bad(format!(
+                            "a multiple of {step}, at least {} (closed)",
+                            window.max(3)
+                        )));
+                    }
+                    Ok(points / step)
+                } else {
+                    if points < window || !(points - window).is_multiple_of(step) {
+                        return Err(bad(format!("{window} + {step}·k for k ≥ 0")));
+                    }
+                    Ok((points - window) / step + 1)
+                }
+            }
+        }
+    }
+
+    /// Number of joints of a curve with `segments` segments.
+    pub fn joints(&self, segments: usize, closed: bool) -> usize {
+        if closed {
+            segments
+        } else {
+            segments.saturating_sub(1)
+        }
+    }
+
+    /// Checks the parameter count, finiteness and hard ranges of global parameters.
+    pub fn validate(&self, n: usize, values: &[f64]) -> Result<(), CurveError> {
+        validate_values(&self.scoped(n, Scope::Global), values)
+    }
+
+    /// Validates every input of a curve: degree, point count, finite coordinates, and every
+    /// parameter of every scope against its hard range. Returns the segment count.
+    pub fn validate_inputs(&self, inputs: &Inputs) -> Result<usize, CurveError> {
+        let n = self.check_degree(inputs.degree as i64)?;
+        let segments = self.segments(n, inputs.points.len(), inputs.closed)?;
+        if let Some(index) = inputs
+            .points
+            .iter()
+            .flat_map(|p| p.to_array())
+            .position(|v| !v.is_finite())
+        {
+            return Err(CurveError::NotFinite {
+                what: "control point coordinates",
+                index,
+            });
+        }
+        let joints = self.joints(segments, inputs.closed);
+        let specs = self.params(n);
+        let scoped = |scope: Scope, values: &[f64], copies: usize| -> Result<(), CurveError> {
+            let list: Vec<&ParamSpec> = specs.iter().filter(|p| p.scope == scope).collect();
+            let k = list.len();
+            if values.len() != k * copies {
+                return Err(CurveError::WrongLength {
+                    what: match scope {
+                        Scope::Global => "shape parameters",
+                        Scope::Segment => "segment parameters",
+                        Scope::Joint => "joint parameters",
+                    },
+                    expected: k * copies,
+                    given: values.len(),
+                });
+            }
+            for (i, v) in values.iter().enumerate() {
+                let s = list[i % k];
+                if !v.is_finite() || *v < s.hard_min || *v > s.hard_max {
+                    let at = match scope {
+                        Scope::Global => String::new(),
+                        Scope::Segment => format!(" of segment {}", i / k),
+                        Scope::Joint => format!(" at joint {}", i / k),
+                    };
+                    return Err(CurveError::ParamOutOfRange {
+                        param: format!("{}{at}", s.label),
+                        value: *v,
+                        min: s.hard_min,
+                        max: s.hard_max,
+                    });
+                }
+            }
+            Ok(())
+        };
+        scoped(Scope::Global, inputs.global, 1)?;
+        scoped(Scope::Segment, inputs.segment, segments)?;
+        scoped(Scope::Joint, inputs.joint, joints)?;
+        Ok(segments)
+    }
+
+    /// Validates `inputs` and builds the curve into `out` (reusing its allocations).
+    pub fn build(&self, inputs: &Inputs, out: &mut Piecewise) -> Result<(), CurveError> {
+        self.validate_inputs(inputs)?;
+        (self.builder)(self, inputs, out)
+    }
+
+    /// One message per global parameter outside its non-negativity range (values valid).
+    pub fn warnings(&self, n: usize, values: &[f64]) -> Vec<String> {
+        self.scoped(n, Scope::Global)
+            .iter()
+            .zip(values)
+            .filter(|(s, v)| **v < s.min || **v > s.max)
+            .map(|(s, v)| warning(&s.label, *v, s))
+            .collect()
+    }
+
+    /// Number of parameters of every scope outside their non-negativity range (no allocation
+    /// beyond the spec list).
+    pub fn warning_count(&self, inputs: &Inputs) -> usize {
+        self.each_param(inputs, |_, _, _| ()).len()
+    }
+
+    /// One message per parameter of any scope outside its non-negativity range.
+    pub fn warnings_for(&self, inputs: &Inputs) -> Vec<String> {
+        self.each_param(inputs, |s, v, at| {
+            warning(&format!("{}{at}", s.label), v, s)
+        })
+    }
+
+    fn each_param<T>(
+        &self,
+        inputs: &Inputs,
+        mut f: impl FnMut(&ParamSpec, f64, String) -> T,
+    ) -> Vec<T> {
+        let specs = self.params(inputs.degree);
+        let mut out = Vec::new();
+        for (scope, values) in [
+            (Scope::Global, inputs.global),
+            (Scope::Segment, inputs.segment),
+            (Scope::Joint, inputs.joint),
+        ] {
+            let list: Vec<&ParamSpec> = specs.iter().filter(|p| p.scope == scope).collect();
+            if list.is_empty() {
+                continue;
+            }
+            for (i, v) in values.iter().enumerate() {
+                let s = list[i % list.len()];
+                if *v < s.min || *v > s.max {
+                    let at = match scope {
+                        Scope::Global => String::new(),
+                        Scope::Segment => format!(" (segment {})", i / list.len()),
+                        Scope::Joint => format!(" (joint {})", i / list.len()),
+                    };
+                    out.push(f(s, *v, at));
+                }
+            }
+        }
+        out
+    }
+
+    /// The validated basis of a single-curve family for degree `n` and parameter values.
+    pub fn basis(&self, n: i64, values: &[f64]) -> Result<FamilyBasis, CurveError> {
+        let n = self.check_degree(n)?;
+        self.validate(n, values)?;
+        build::single_basis(self, n, values)
+    }
+}
+
+fn warning(label: &str, v: f64, s: &ParamSpec) -> String {
+    format!(
+        "{label} = {v} is outside [{}, {}], where the basis is non-negative: \
+         the curve may leave the convex hull of its control polygon",
+        s.min, s.max
+    )
+}
+
+/// Checks `values` against `specs`: the count, finiteness and the hard ranges.
+pub fn validate_values(specs: &[ParamSpec], values: &[f64]) -> Result<(), CurveError> {
+    if values.len() != specs.len() {
+        return Err(CurveError::WrongLength {
+            what: "shape parameters",
+            expected: specs.len(),
+            given: values.len(),
+        });
+    }
+    for (s, v) in specs.iter().zip(values) {
+        if !v.is_finite() || *v < s.hard_min || *v > s.hard_max {
+            return Err(CurveError::ParamOutOfRange {
+                param: s.label.clone(),
+                value: *v,
+                min: s.hard_min,
+                max: s.hard_max,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Bit i set when parameter i lies outside its non-negativity range (no allocation).
+pub fn out_of_range_mask(specs: &[ParamSpec], values: &[f64]) -> u32 {
+    specs
+        .iter()
+        .zip(values)
+        .enumerate()
+        .filter(|(_, (s, v))| **v < s.min || **v > s.max)
+        .fold(0, |m, (i, _)| m | (1 << i))
+}
+
+/// Reads `count` control points from flat xyz coordinates, checking length and finiteness.
+pub fn control_points(flat: &[f64], count: usize) -> Result<Vec<DVec3>, CurveError> {
+    if flat.len() != 3 * count {
+        return Err(CurveError::WrongLength {
+            what: "control point coordinates",
+            expected: 3 * count,
+            given: flat.len(),
+        });
+    }
+    if let Some(index) = flat.iter().position(|v| !v.is_finite()) {
+        return Err(CurveError::NotFinite {
+            what: "control point coordinates",
+            index,
+        });
+    }
+    Ok(flat
+        .chunks_exact(3)
+        .map(|c| DVec3::new(c[0], c[1], c[2]))
+        .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn lambda_mu_ranges() {
+        let f = family("lambda_mu").unwrap();
+        let p = f.params(3);
+        assert_eq!(
+            (p[0].min, p[0].max, p[0].hard_min, p[0].hard_max),
+            (-3.0, 1.0, -7.0, 5.0)
+        );
+        // Figure 2-6's λ = 3 is accepted with a warning.
+        assert!(f.validate(3, &[3.0, 0.0]).is_ok());
+        assert_eq!(f.warnings(3, &[3.0, 0.0]).len(), 1);
+        assert!(f.warnings(3, &[1.0, -3.0]).is_empty());
+    }
+
+    #[test]
+    fn errors_name_param_value_and_range() {
+        let f = family("lambda_mu").unwrap();
+        let e = f.validate(3, &[0.0, 9.5]).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "μ = 9.5 is outside the allowed range [-7, 5]"
+        );
+        let e = f.validate(3, &[f64::NAN, 0.0]).unwrap_err();
+        assert!(e.to_string().contains("not a finite number"));
+        let e = family("gen_bernstein").unwrap().basis(11, &[]).unwrap_err();
+        assert_eq!(e.code(), "degree-out-of-range");
+        assert!(family("nope").is_err());
+        assert!(control_points(&[0.0, 1.0], 1).is_err());
+        assert!(control_points(&[0.0, f64::INFINITY, 1.0], 1).is_err());
+    }
+
+    #[test]
+    fn json_lists_every_family_and_degree() {
+        let j = to_json();
+        assert!(j.starts_with("[{\"id\":\"lambda_mu\""));
+        assert!(j.contains("\"10\":[{\"key\":\"lambda1\""));
+        assert_eq!(
+            j.matches("\"hardMin\"").count(),
+            2 + (1..=10).sum::<usize>()
+        );
+    }
+}
