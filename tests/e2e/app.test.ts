@@ -66,7 +66,7 @@ describe('app', () => {
     const h0 = await hash(page);
     await setNumber(page, 'lambda', 0.75);
     const h1 = await settledHash(page, h0);
-    expect(h1).toContain('p=0.75,0');
+    expect(h1).toContain('g=0.75,0');
     const after = await sampled(page);
     expect(after).not.toEqual(before);
     expect(after.every(Number.isFinite)).toBe(true);
@@ -138,10 +138,10 @@ describe('app', () => {
   });
 
   it('a bad link gives clear messages and keeps its valid fields', async () => {
-    const bad = `${served.url}#v=1&family=lambda_mu&n=3&p=0.5,99&pts=-3,0,0;-1,2,0;oops;3,0,0&samples=100&cam=0,0,10;0,0,0&zzz=1`;
+    const bad = `${served.url}#v=2&family=lambda_mu&n=3&g=0.5,99&pts=-3,0,0;-1,2,0;oops;3,0,0&samples=100&cam=0,0,10;0,0,0&zzz=1`;
     const { page, errors } = await openPage(browser, bad);
     const state = await page.evaluate(() => window.shapeSplines!.state());
-    expect(state.params).toEqual([0.5, 5]);
+    expect(state.sets[0]!.global).toEqual([0.5, 5]);
     expect(state.samples).toBe(100);
     expect(state.points[0]).toEqual([-3, 0, 0]);
     expect(state.points[3]).toEqual([3, 0, 0]);
@@ -164,7 +164,7 @@ describe('app', () => {
     await setNumber(page, 'lambda', 1e9);
     await page.waitForTimeout(100);
     const state = await page.evaluate(() => window.shapeSplines!.state());
-    expect(state.params[0]).toBeLessThanOrEqual(5);
+    expect(state.sets[0]!.global[0]).toBeLessThanOrEqual(5);
     const now = await sampled(page);
     expect(now.every(Number.isFinite)).toBe(true);
     expect(now.length).toBe(good.length);
@@ -181,17 +181,17 @@ describe('app', () => {
     let state = await page.evaluate(() => window.shapeSplines!.state());
     expect(state.family).toBe('gen_bernstein');
     expect(state.points.length).toBe(7);
-    expect(state.params.length).toBe(6);
+    expect(state.sets[0]!.global.length).toBe(6);
     const preset = page.locator('[data-control="preset"] select');
-    await preset.selectOption({ label: 'Fig. 2-6: λ = 3, μ = 0 (beyond [−3, 1])' });
+    await preset.selectOption({ label: 'Fig. 2-6: λ = 0, 1, 3 (μ = 0), planar' });
     await page.waitForTimeout(200);
     state = await page.evaluate(() => window.shapeSplines!.state());
     expect(state.family).toBe('lambda_mu');
-    expect(state.params).toEqual([3, 0]);
-    expect(await page.locator('.warnings').innerText()).toContain('λ = 3 is outside [-3, 1]');
+    expect(state.sets.map((s) => s.global)).toEqual([[0, 0], [1, 0], [3, 0]]);
+    expect(await page.locator('.warnings').innerText()).toContain('Set C: λ = 3 is outside [-3, 1]');
     const finite = await page.evaluate(() => {
       const app = window.shapeSplines!;
-      return [app.sampler.line, app.sampler.polygon, app.sampler.basis, app.sampler.curvature].every((a) => a.every(Number.isFinite));
+      return app.samplers.every((s) => [s.line, s.polygon, s.net, s.comb, s.basis, s.curvature].every((a) => a.every(Number.isFinite)));
     });
     expect(finite).toBe(true);
     const shot = await analyse(await page.locator('#viewport').screenshot());

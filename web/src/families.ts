@@ -4,9 +4,15 @@
  * `[min, max]`, hard range `[hardMin, hardMax]` and default. The panel, the URL schema and
  * validation are generated from this one table.
  */
+export type Scope = 'global' | 'segment' | 'joint';
+
 export interface ParamSpec {
   key: string;
   label: string;
+  /** One value for the curve, one per segment, or one per joint. */
+  scope: Scope;
+  /** The range the thesis states, where it differs from the sharp one. */
+  stated?: [number, number];
   /** Non-negativity range of the basis (sharp; MATH.md). */
   min: number;
   max: number;
@@ -16,7 +22,12 @@ export interface ParamSpec {
   default: number;
 }
 
+export type Topology =
+  | { kind: 'single' }
+  | { kind: 'spline'; window: number; step: number; closable: boolean; defaultPoints: number };
+
 export interface FamilySpec {
+  topology: Topology;
   id: string;
   name: string;
   section: string;
@@ -27,6 +38,9 @@ export interface FamilySpec {
   /** Parameters per degree, keyed by the degree as a string. */
   params: Record<string, ParamSpec[]>;
 }
+
+/** Largest number of control points (the core's MAX_POINTS). */
+export const MAX_POINTS = 256;
 
 export class Registry {
   constructor(readonly families: readonly FamilySpec[]) {}
@@ -49,8 +63,32 @@ export class Registry {
     return family.params[String(degree)] ?? [];
   }
 
-  /** Number of control points of a curve of this family and degree. */
-  pointCount(_family: FamilySpec, degree: number): number {
-    return degree + 1;
+  scoped(family: FamilySpec, degree: number, scope: Scope): ParamSpec[] {
+    return this.params(family, degree).filter((p) => p.scope === scope);
+  }
+
+  /** Number of control points of the default polygon of this family and degree. */
+  pointCount(family: FamilySpec, degree: number): number {
+    return family.topology.kind === 'single' ? degree + 1 : family.topology.defaultPoints;
+  }
+
+  /** Whether a polygon of `points` points (closed or not) is valid for the family. */
+  validPointCount(family: FamilySpec, degree: number, points: number, closed: boolean): boolean {
+    const t = family.topology;
+    if (t.kind === 'single') return !closed && points === degree + 1;
+    if (points > MAX_POINTS) return false;
+    if (closed) return t.closable && points >= Math.max(3, t.window) && points % t.step === 0;
+    return points >= t.window && (points - t.window) % t.step === 0;
+  }
+
+  /** Segments of a valid polygon. */
+  segmentCount(family: FamilySpec, degree: number, points: number, closed: boolean): number {
+    const t = family.topology;
+    if (t.kind === 'single') return 1;
+    return closed ? points / t.step : (points - t.window) / t.step + 1;
+  }
+
+  jointCount(segments: number, closed: boolean): number {
+    return closed ? segments : Math.max(0, segments - 1);
   }
 }

@@ -8,85 +8,104 @@ import { Sampler } from '../../pkg/shape_splines.js';
 import { f32View, f64View } from './views';
 import type { Vec3 } from './api';
 
-const MAX_FUNCTIONS = 11;
+const MAX_GLOBAL = 16;
+const MAX_SCOPED = 4;
 
 export class CurveSampler {
   private readonly s = new Sampler();
   private readonly controlIn = f64View();
-  private readonly paramsIn = f64View();
+  private readonly globalIn = f64View();
+  private readonly segmentIn = f64View();
+  private readonly jointIn = f64View();
   private readonly pointsOut = f64View();
   private readonly lineOut = f32View();
   private readonly polygonOut = f32View();
+  private readonly netOut = f32View();
+  private readonly combOut = f32View();
   private readonly curvatureOut = f32View();
+  private readonly arclenOut = f32View();
   private readonly basisOut = f32View();
-  private mask = 0;
-  private warningList: string[] = [];
   private plotSamples = 2;
+  private messages: string[] = [];
+  readonly maxPoints: number;
+
+  constructor() {
+    this.maxPoints = this.s.maxPoints();
+  }
 
   /** Chooses family and degree (throws a CurveError for an unknown family or degree). */
   setFamily(family: string, degree: number): void {
     this.s.setFamily(family, degree);
   }
 
+  /** Sets the polygon's point count and closure; returns the number of segments. */
+  setTopology(points: number, closed: boolean): number {
+    return this.s.setTopology(points, closed);
+  }
+
   get pointCount(): number {
     return this.s.pointCount();
   }
-
+  get segmentCount(): number {
+    return this.s.segmentCount();
+  }
+  get jointCount(): number {
+    return this.s.jointCount();
+  }
   get paramCount(): number {
     return this.s.paramCount();
   }
 
   /** Writes control point i into wasm memory. */
   setPoint(i: number, p: Vec3): void {
-    this.controlIn.get(this.s.controlPtr(), 3 * MAX_FUNCTIONS).set(p, 3 * i);
+    this.controlIn.get(this.s.controlPtr(), 3 * this.maxPoints).set(p, 3 * i);
   }
 
   setPoints(points: readonly Vec3[]): void {
-    points.slice(0, MAX_FUNCTIONS).forEach((p, i) => this.setPoint(i, p));
+    points.slice(0, this.maxPoints).forEach((p, i) => this.setPoint(i, p));
   }
 
   setParams(params: readonly number[]): void {
-    this.paramsIn.get(this.s.paramsPtr(), MAX_FUNCTIONS).set(params.slice(0, MAX_FUNCTIONS));
+    this.globalIn.get(this.s.paramsPtr(), MAX_GLOBAL).set(params.slice(0, MAX_GLOBAL));
   }
 
   setParam(i: number, value: number): void {
-    this.paramsIn.get(this.s.paramsPtr(), MAX_FUNCTIONS)[i] = value;
+    this.globalIn.get(this.s.paramsPtr(), MAX_GLOBAL)[i] = value;
+  }
+
+  /** Writes per-segment values: `values[i]` is segment i's parameter list. */
+  setSegmentParams(values: readonly (readonly number[])[]): void {
+    const k = this.s.segmentParamCount();
+    const view = this.segmentIn.get(this.s.segmentParamsPtr(), MAX_SCOPED * this.maxPoints);
+    values.forEach((v, i) => view.set(v.slice(0, k), i * k));
+  }
+
+  /** Writes per-joint values: `values[j]` is joint j's parameter list. */
+  setJointParams(values: readonly (readonly number[])[]): void {
+    const k = this.s.jointParamCount();
+    const view = this.jointIn.get(this.s.jointParamsPtr(), MAX_SCOPED * this.maxPoints);
+    values.forEach((v, j) => view.set(v.slice(0, k), j * k));
   }
 
   /** Validates and samples. Throws a CurveError and keeps the previous outputs on bad input. */
-  update(samples: number, plotSamples: number): void {
-    this.s.update(samples, plotSamples);
+  update(samples: number, plotSamples: number, basisSegment = 0, combScale = 0): void {
+    this.s.update(samples, plotSamples, basisSegment, combScale);
     this.plotSamples = plotSamples;
-    const mask = this.s.warningMask();
-    // The messages are built (allocating) only when the set of out-of-range parameters or
-    // their values change the mask; the mask itself is a plain number.
-    if (mask !== this.mask) {
-      this.mask = mask;
-      this.warningList = mask ? this.s.warnings() : [];
-    }
+    // Messages are fetched (allocating) only while some parameter is beyond its range.
+    this.messages = this.s.warningCount() > 0 ? this.s.warnings() : [];
   }
 
-  /** Bit i set when parameter i is outside its non-negativity range (last update). */
-  get warningMask(): number {
-    return this.mask;
-  }
-
-  /** Messages for the out-of-range parameters of the last update whose mask changed. */
+  /** Messages for the parameters outside their non-negativity range (last update). */
   get warnings(): string[] {
-    return this.warningList;
+    return this.messages;
   }
 
-  /** Fresh messages for the current values (allocates; for display when values move). */
-  currentWarnings(): string[] {
-    return this.mask ? this.s.warnings() : [];
-  }
-
-  /** Sampled points, f64 xyz. */
+  /** Sampled points, f64 xyz, segment after segment. */
   get points(): Float64Array {
     return this.pointsOut.get(this.s.pointsPtr(), this.s.pointsLen());
   }
 
-  /** Polyline in Line2's segment layout (f32, 6 per segment). */
+  /** Polyline in Line2's segment layout (f32, 6 per line segment). */
   get line(): Float32Array {
     return this.lineOut.get(this.s.linePtr(), this.s.lineLen());
   }
@@ -96,9 +115,24 @@ export class CurveSampler {
     return this.polygonOut.get(this.s.polygonPtr(), this.s.polygonLen());
   }
 
+  /** The segments' control nets in segment layout. */
+  get net(): Float32Array {
+    return this.netOut.get(this.s.netPtr(), this.s.netLen());
+  }
+
+  /** Curvature comb (teeth and envelope) in segment layout. */
+  get comb(): Float32Array {
+    return this.combOut.get(this.s.combPtr(), this.s.combLen());
+  }
+
   /** Curvature per sample (0 where undefined). */
   get curvature(): Float32Array {
     return this.curvatureOut.get(this.s.curvaturePtr(), this.s.curvatureLen());
+  }
+
+  /** Cumulative arc length per sample. */
+  get arclen(): Float32Array {
+    return this.arclenOut.get(this.s.arclenPtr(), this.s.curvatureLen());
   }
 
   get maxCurvature(): number {
@@ -113,6 +147,10 @@ export class CurveSampler {
   /** Basis plot rows: functions 0..n then their sum, `plotSamples` values each. */
   get basis(): Float32Array {
     return this.basisOut.get(this.s.basisPtr(), this.s.basisLen());
+  }
+
+  get basisFunctions(): number {
+    return this.s.basisFunctions();
   }
 
   get basisSamples(): number {

@@ -23,7 +23,7 @@ import { DragControls } from 'three/addons/controls/DragControls.js';
 import { CSS2DObject, CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { Vec3 } from '../core/api';
 import type { CameraState } from '../state/schema';
-import { CURVE_COLOR, POLYGON_COLOR, seriesColor } from '../ui/palette';
+import { COMB_COLOR, NET_COLOR, POLYGON_COLOR, SET_COLORS, seriesColor } from '../ui/palette';
 import { WasmLine } from './wasmLine';
 
 export interface R3ViewEvents {
@@ -31,6 +31,8 @@ export interface R3ViewEvents {
   onPointMove(index: number, p: Vec3): void;
   /** A drag ended (commit to history / URL). */
   onPointCommit(index: number): void;
+  /** A control point was picked (pointer down on it). */
+  onPointSelect(index: number): void;
   /** The camera stopped moving. */
   onCameraCommit(camera: CameraState): void;
 }
@@ -39,8 +41,13 @@ export class R3View {
   readonly renderer: WebGLRenderer;
   readonly scene = new Scene();
   readonly camera = new PerspectiveCamera(45, 1, 0.01, 1000);
-  readonly curve = new WasmLine(CURVE_COLOR, 4);
+  /** One curve per parameter set A–D (set A drawn last, on top). */
+  readonly curves = SET_COLORS.map((c, i) => new WasmLine(c, i === 0 ? 4 : 3));
   readonly polygon = new WasmLine(POLYGON_COLOR, 1.5, { opacity: 0.8 });
+  readonly net = new WasmLine(NET_COLOR, 1.2, { opacity: 0.9 });
+  readonly comb = new WasmLine(COMB_COLOR, 1, { opacity: 0.85 });
+  private readonly jointLabels: CSS2DObject[] = [];
+  private selected = -1;
   private readonly orbit: OrbitControls;
   private readonly drag: DragControls;
   private readonly labels = new CSS2DRenderer();
@@ -52,7 +59,7 @@ export class R3View {
 
   constructor(
     private readonly container: HTMLElement,
-    private readonly events: R3ViewEvents,
+    readonly events: R3ViewEvents,
   ) {
     this.renderer = new WebGLRenderer({ antialias: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
@@ -76,12 +83,22 @@ export class R3View {
     const sun = new DirectionalLight(0xffffff, 1.6);
     sun.position.set(3, 5, 8);
     this.scene.add(sun);
-    this.scene.add(this.polygon.object, this.curve.object);
+    this.scene.add(this.polygon.object, this.net.object, this.comb.object);
+    for (let i = this.curves.length - 1; i >= 0; i--) {
+      const c = this.curves[i]!;
+      c.object.visible = false;
+      c.object.renderOrder = this.curves.length - i;
+      this.scene.add(c.object);
+    }
+    this.net.object.visible = false;
+    this.comb.object.visible = false;
 
     // DragControls first: its pointerdown runs before OrbitControls' and disables orbiting.
     this.drag = new DragControls(this.handles, this.camera, this.renderer.domElement);
-    this.drag.addEventListener('dragstart', () => {
+    this.drag.addEventListener('dragstart', (e) => {
       this.orbit.enabled = false;
+      const i = this.handles.indexOf(e.object as Mesh);
+      if (i >= 0) this.events.onPointSelect(i);
     });
     this.drag.addEventListener('drag', (e) => {
       const i = this.handles.indexOf(e.object as Mesh);
@@ -116,8 +133,7 @@ export class R3View {
     this.camera.aspect = w / h;
     this.camera.updateProjectionMatrix();
     const dpr = this.renderer.getPixelRatio();
-    this.curve.setResolution(w * dpr, h * dpr);
-    this.polygon.setResolution(w * dpr, h * dpr);
+    for (const l of [...this.curves, this.polygon, this.net, this.comb]) l.setResolution(w * dpr, h * dpr);
     this.renderNow();
   }
 
@@ -144,6 +160,17 @@ export class R3View {
       });
     }
     points.forEach((p, i) => this.handles[i]!.position.set(p[0], p[1], p[2]));
+    this.select(this.selected);
+    this.requestRender();
+  }
+
+  /** Highlights control point `i` (−1: none). */
+  select(i: number): void {
+    this.selected = i;
+    this.handles.forEach((h, k) => {
+      h.scale.setScalar(k === i ? this.handleRadius * 1.5 : this.handleRadius);
+      (h.material as MeshStandardMaterial).emissive.set(k === i ? 0x333333 : 0x000000);
+    });
     this.requestRender();
   }
 
@@ -153,16 +180,61 @@ export class R3View {
     this.requestRender();
   }
 
-  /** Points the curve and polygon at the sampler's current wasm buffers. */
-  setCurve(line: Float32Array, polygon: Float32Array): void {
-    this.curve.update(line);
+  /** Points curve `set` at a sampler's current wasm buffer (null hides it). */
+  setCurve(set: number, line: Float32Array | null): void {
+    const c = this.curves[set];
+    if (!c) return;
+    c.object.visible = line !== null && line.length > 0;
+    if (line && line.length) c.update(line);
+    this.requestRender();
+  }
+
+  setPolygon(polygon: Float32Array): void {
     this.polygon.update(polygon);
     this.requestRender();
   }
 
-  /** Hides the curve (for a curve that cannot be evaluated) while keeping the points. */
-  setCurveVisible(visible: boolean): void {
-    this.curve.object.visible = visible;
+  /** The segments' control nets (null hides them). */
+  setNet(net: Float32Array | null): void {
+    this.net.object.visible = net !== null && net.length > 0;
+    if (net && net.length) this.net.update(net);
+    this.requestRender();
+  }
+
+  /** The curvature comb (null hides it). */
+  setComb(comb: Float32Array | null): void {
+    this.comb.object.visible = comb !== null && comb.length > 0;
+    if (comb && comb.length) this.comb.update(comb);
+    this.requestRender();
+  }
+
+  /**
+   * Joint markers: a badge per joint at its position with its class (e.g. "G2") and the
+   * measured residuals as its tooltip (and on tap). Rebuilt only when the joint count changes.
+   */
+  setJoints(joints: readonly { position: Vec3; badge: string; level: number; detail: string }[]): void {
+    while (this.jointLabels.length > joints.length) this.jointLabels.pop()!.removeFromParent();
+    while (this.jointLabels.length < joints.length) {
+      const el = document.createElement('button');
+      el.type = 'button';
+      el.className = 'joint-badge';
+      el.addEventListener('click', () => el.classList.toggle('open'));
+      const o = new CSS2DObject(el);
+      this.scene.add(o);
+      this.jointLabels.push(o);
+    }
+    joints.forEach((j, i) => {
+      const o = this.jointLabels[i]!;
+      o.position.set(...j.position);
+      const el = o.element as HTMLButtonElement;
+      if (el.dataset.badge !== j.badge) {
+        el.dataset.badge = j.badge;
+        el.textContent = j.badge;
+      }
+      el.dataset.level = String(j.level);
+      el.title = j.detail;
+      el.setAttribute('aria-label', `Joint ${i}: ${j.badge}. ${j.detail}`);
+    });
     this.requestRender();
   }
 
@@ -217,6 +289,6 @@ export class R3View {
 
   /** The drawable objects (for tests that inspect GPU buffers). */
   objects(): Object3D[] {
-    return [this.curve.object, this.polygon.object, ...this.handles];
+    return [...this.curves.map((c) => c.object), this.polygon.object, this.net.object, this.comb.object, ...this.handles];
   }
 }

@@ -8,3 +8,8 @@ export const seriesColor = (i: number): string => SERIES[i % SERIES.length]!;
 
 export const CURVE_COLOR = '#d62828';
 export const POLYGON_COLOR = '#6b7280';
+
+/** Curve colours of parameter sets A–D (set A is CURVE_COLOR). */
+export const SET_COLORS = ['#d62828', '#1d4ed8', '#059669', '#7c3aed'] as const;
+export const NET_COLOR = '#60a5fa';
+export const COMB_COLOR = '#f59e0b';

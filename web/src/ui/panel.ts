@@ -1,32 +1,62 @@
 /**
- * The parameter panel (lil-gui), generated from the registry: family, degree, one slider per
- * shape parameter over its hard range (with the non-negativity range in its label and a
- * numeric entry field), samples, presets, and the share / reset actions.
+ * The parameter panel (lil-gui), generated from the registry: family, degree, closure,
+ * samples; the active parameter set's global sliders; the selected segment's and joint's
+ * sliders (or all at once); parameter sets A–D for overlays; display toggles; point editing;
+ * presets and share / reset actions. Every slider spans its parameter's hard range, shows the
+ * non-negativity range (and the thesis's stated range where it differs) in its label, and
+ * has a numeric entry field.
  */
 import GUI, { type Controller } from 'lil-gui';
-import type { Registry } from '../families';
+import type { ParamSpec, Registry, Scope } from '../families';
 import { PRESETS } from '../presets';
-import { SAMPLES, type ViewState } from '../state/schema';
+import { COMB_SCALE, MAX_SETS, SAMPLES, SET_NAMES, type ViewState } from '../state/schema';
 
 export interface PanelEvents {
   onFamily(id: string): void;
   onDegree(n: number): void;
-  onParam(i: number, value: number, final: boolean): void;
+  onClosed(closed: boolean): void;
+  onParam(scope: Scope, i: number, value: number, final: boolean): void;
+  onSelect(kind: 'segment' | 'joint', index: number): void;
+  onAllAtOnce(all: boolean): void;
+  onActiveSet(i: number): void;
+  onAddSet(): void;
+  onRemoveSet(): void;
   onSamples(n: number, final: boolean): void;
+  onDisplay(change: Partial<ViewState['display']>, final: boolean): void;
+  onPointAction(action: 'add' | 'insert' | 'delete'): void;
   onPreset(id: string): void;
   onShare(): void;
   onResetPoints(): void;
   onResetView(): void;
 }
 
+type Model = Record<string, number | string | boolean | (() => void)>;
+
+function label(spec: ParamSpec): string {
+  const stated = spec.stated ? `; thesis: [${spec.stated[0]}, ${spec.stated[1]}]` : '';
+  return `${spec.label}  [${fmt(spec.min)}, ${fmt(spec.max)}]${stated}`;
+}
+
+const fmt = (x: number): string => String(Number(x.toPrecision(6)));
+
 export class Panel {
   readonly gui: GUI;
-  private readonly model: Record<string, number | string | (() => void)> = {};
-  private params: GUI;
-  private paramControllers: Controller[] = [];
-  private degreeController: Controller;
-  private familyController: Controller;
-  private samplesController: Controller;
+  private readonly model: Model = {};
+  private readonly globalFolder: GUI;
+  private readonly segmentFolder: GUI;
+  private readonly jointFolder: GUI;
+  private readonly setsFolder: GUI;
+  private readonly pointsFolder: GUI;
+  private sliders: Record<Scope, Controller[]> = { global: [], segment: [], joint: [] };
+  private readonly familyController: Controller;
+  private readonly degreeController: Controller;
+  private readonly closedController: Controller;
+  private readonly samplesController: Controller;
+  private segmentSel: Controller | undefined;
+  private jointSel: Controller | undefined;
+  private readonly allController: Controller;
+  private activeController: Controller | undefined;
+  private readonly displayControllers: Controller[] = [];
   private configKey = '';
 
   constructor(
@@ -38,84 +68,184 @@ export class Panel {
     // Fill the side panel instead of lil-gui's fixed default width.
     this.gui.domElement.style.setProperty('--width', '100%');
     this.gui.domElement.style.width = '100%';
+    const m = this.model;
     const familyOptions = Object.fromEntries(registry.families.map((f) => [`${f.name} (${f.section})`, f.id]));
-    this.model.family = registry.families[0]!.id;
-    this.model.degree = registry.families[0]!.defaultDegree;
-    this.model.samples = SAMPLES.default;
-    this.model.preset = '';
-    this.familyController = this.gui
-      .add(this.model, 'family', familyOptions)
-      .name('Family')
-      .onChange((v: string) => events.onFamily(v));
-    this.degreeController = this.gui
-      .add(this.model, 'degree', 1, 10, 1)
-      .name('Degree n')
-      .onFinishChange((v: number) => events.onDegree(v));
-    this.params = this.gui.addFolder('Shape parameters');
+    Object.assign(m, {
+      family: registry.families[0]!.id,
+      degree: registry.families[0]!.defaultDegree,
+      closed: false,
+      samples: SAMPLES.default,
+      preset: '',
+      all: true,
+      comb: false,
+      combScale: COMB_SCALE.default,
+      net: false,
+      plotX: 't',
+    });
+    this.familyController = this.gui.add(m, 'family', familyOptions).name('Family').onChange((v: string) => events.onFamily(v));
+    this.degreeController = this.gui.add(m, 'degree', 1, 10, 1).name('Degree n').onFinishChange((v: number) => events.onDegree(v));
+    this.closedController = this.gui.add(m, 'closed').name('Closed polygon').onChange((v: boolean) => events.onClosed(v));
     this.samplesController = this.gui
-      .add(this.model, 'samples', SAMPLES.min, SAMPLES.max, 1)
-      .name('Samples')
+      .add(m, 'samples', SAMPLES.min, SAMPLES.max, 1)
+      .name('Samples per segment')
       .onChange((v: number) => events.onSamples(v, false))
       .onFinishChange((v: number) => events.onSamples(v, true));
+    this.globalFolder = this.gui.addFolder('Shape parameters');
+    this.segmentFolder = this.gui.addFolder('Segment parameters');
+    this.jointFolder = this.gui.addFolder('Joint parameters');
+    this.allController = this.gui.add(m, 'all').name('Set all segments / joints at once').onChange((v: boolean) => events.onAllAtOnce(v));
+    this.setsFolder = this.gui.addFolder('Parameter sets (overlay)');
+    m.addSet = () => events.onAddSet();
+    m.removeSet = () => events.onRemoveSet();
+    this.setsFolder.add(m, 'addSet').name('Add a set (copy of the active one)');
+    this.setsFolder.add(m, 'removeSet').name('Remove the active set');
+    const display = this.gui.addFolder('Display');
+    this.displayControllers.push(
+      display.add(m, 'comb').name('Curvature comb').onChange((v: boolean) => events.onDisplay({ comb: v }, true)),
+      display
+        .add(m, 'combScale', COMB_SCALE.min, COMB_SCALE.max, 0.01)
+        .name('Comb scale')
+        .onChange((v: number) => events.onDisplay({ combScale: v }, false))
+        .onFinishChange((v: number) => events.onDisplay({ combScale: v }, true)),
+      display.add(m, 'net').name('Segment control nets').onChange((v: boolean) => events.onDisplay({ net: v }, true)),
+      display
+        .add(m, 'plotX', { 'parameter t': 't', 'arc length s': 's' })
+        .name('Plot κ, τ over')
+        .onChange((v: 't' | 's') => events.onDisplay({ plotX: v }, true)),
+    );
+    this.pointsFolder = this.gui.addFolder('Control points');
+    m.addPoint = () => events.onPointAction('add');
+    m.insertPoint = () => events.onPointAction('insert');
+    m.deletePoint = () => events.onPointAction('delete');
+    this.pointsFolder.add(m, 'addPoint').name('Add at the end (A)');
+    this.pointsFolder.add(m, 'insertPoint').name('Insert after the selected (Insert)');
+    this.pointsFolder.add(m, 'deletePoint').name('Delete the selected (Delete)');
     const presetOptions = Object.fromEntries([['— choose —', ''], ...PRESETS.map((p) => [p.label, p.id])]);
     const preset = this.gui
-      .add(this.model, 'preset', presetOptions)
+      .add(m, 'preset', presetOptions)
       .name('Preset')
       .onChange((id: string) => {
         if (id) events.onPreset(id);
       });
-    preset.domElement.dataset.control = 'preset';
-    this.model.share = () => events.onShare();
-    this.model.resetPoints = () => events.onResetPoints();
-    this.model.resetView = () => events.onResetView();
-    this.gui.add(this.model, 'share').name('Share link');
-    this.gui.add(this.model, 'resetPoints').name('Reset control points');
-    this.gui.add(this.model, 'resetView').name('Reset view');
-    for (const [c, id] of [
-      [this.familyController, 'family'],
-      [this.degreeController, 'degree'],
-      [this.samplesController, 'samples'],
-    ] as const) {
+    m.share = () => events.onShare();
+    m.resetPoints = () => events.onResetPoints();
+    m.resetView = () => events.onResetView();
+    this.gui.add(m, 'share').name('Share link');
+    this.gui.add(m, 'resetPoints').name('Reset control points');
+    this.gui.add(m, 'resetView').name('Reset view');
+    const tag = (c: Controller, id: string): void => {
       c.domElement.dataset.control = id;
-    }
+    };
+    tag(this.familyController, 'family');
+    tag(this.degreeController, 'degree');
+    tag(this.closedController, 'closed');
+    tag(this.samplesController, 'samples');
+    tag(this.allController, 'all');
+    tag(preset, 'preset');
+    ['comb', 'combScale', 'net', 'plotX'].forEach((id, i) => tag(this.displayControllers[i]!, id));
   }
 
-  /** Shows `s` in the panel; rebuilds the parameter sliders when family or degree changed. */
+  private sliders_(folder: GUI, scope: Scope, specs: ParamSpec[]): Controller[] {
+    return specs.map((spec, i) => {
+      const k = `${scope}${i}`;
+      this.model[k] = spec.default;
+      const c = folder
+        .add(this.model, k, spec.hardMin, spec.hardMax, 0.01)
+        .name(label(spec))
+        .onChange((v: number) => this.events.onParam(scope, i, v, false))
+        .onFinishChange((v: number) => this.events.onParam(scope, i, v, true));
+      c.domElement.dataset.control = scope === 'global' ? spec.key : `${scope}-${spec.key}`;
+      c.domElement.title = `${spec.label}: non-negative basis for ${fmt(spec.min)} ≤ ${spec.label} ≤ ${fmt(spec.max)}; allowed ${fmt(spec.hardMin)} … ${fmt(spec.hardMax)}`;
+      return c;
+    });
+  }
+
+  /** Shows `s` in the panel; rebuilds sliders when family, degree or topology changed. */
   sync(s: ViewState): void {
     const family = this.registry.familyOrDefault(s.family);
-    this.model.family = s.family;
-    this.model.degree = s.degree;
-    this.model.samples = s.samples;
+    const set = s.sets[s.active]!;
+    const m = this.model;
+    Object.assign(m, { family: s.family, degree: s.degree, closed: s.closed, samples: s.samples, all: s.allAtOnce, preset: '' });
+    Object.assign(m, { comb: s.display.comb, combScale: s.display.combScale, net: s.display.net, plotX: s.display.plotX });
     this.familyController.updateDisplay();
     this.degreeController.min(family.minDegree).max(family.maxDegree).updateDisplay();
     this.degreeController.show(family.minDegree !== family.maxDegree);
+    const spline = family.topology.kind === 'spline';
+    this.closedController.show(family.topology.kind === 'spline' && family.topology.closable).updateDisplay();
+    this.pointsFolder.show(spline);
     this.samplesController.updateDisplay();
-    const key = `${s.family}/${s.degree}`;
+    for (const c of this.displayControllers) c.updateDisplay();
+
+    const segSpecs = this.registry.scoped(family, s.degree, 'segment');
+    const jointSpecs = this.registry.scoped(family, s.degree, 'joint');
+    const key = `${s.family}/${s.degree}/${set.segment.length}/${set.joint.length}/${s.sets.length}`;
     if (key !== this.configKey) {
       this.configKey = key;
-      for (const c of this.paramControllers) c.destroy();
-      this.paramControllers = this.registry.params(family, s.degree).map((spec, i) => {
-        const k = `p${i}`;
-        this.model[k] = s.params[i] ?? spec.default;
-        const c = this.params
-          .add(this.model, k, spec.hardMin, spec.hardMax, 0.01)
-          .name(`${spec.label}  [${spec.min}, ${spec.max}]`)
-          .onChange((v: number) => this.events.onParam(i, v, false))
-          .onFinishChange((v: number) => this.events.onParam(i, v, true));
-        c.domElement.dataset.control = spec.key;
-        c.domElement.title = `${spec.label}: non-negative basis for ${spec.min} ≤ ${spec.label} ≤ ${spec.max}; allowed ${spec.hardMin} … ${spec.hardMax}`;
-        return c;
-      });
+      for (const c of [...this.sliders.global, ...this.sliders.segment, ...this.sliders.joint]) c.destroy();
+      this.segmentSel?.destroy();
+      this.jointSel?.destroy();
+      this.activeController?.destroy();
+      this.sliders.global = this.sliders_(this.globalFolder, 'global', this.registry.scoped(family, s.degree, 'global'));
+      m.segmentSel = s.segmentSel;
+      m.jointSel = s.jointSel;
+      this.segmentSel = undefined;
+      this.jointSel = undefined;
+      if (segSpecs.length && set.segment.length > 1) {
+        this.segmentSel = this.segmentFolder
+          .add(m, 'segmentSel', 0, set.segment.length - 1, 1)
+          .name('Segment')
+          .onFinishChange((v: number) => this.events.onSelect('segment', v));
+        this.segmentSel.domElement.dataset.control = 'segmentSel';
+      }
+      this.sliders.segment = this.sliders_(this.segmentFolder, 'segment', segSpecs);
+      if (jointSpecs.length && set.joint.length > 1) {
+        this.jointSel = this.jointFolder
+          .add(m, 'jointSel', 0, set.joint.length - 1, 1)
+          .name('Joint')
+          .onFinishChange((v: number) => this.events.onSelect('joint', v));
+        this.jointSel.domElement.dataset.control = 'jointSel';
+      }
+      this.sliders.joint = this.sliders_(this.jointFolder, 'joint', jointSpecs);
+      const names = Object.fromEntries(s.sets.map((_, i) => [`Set ${SET_NAMES[i]}`, i]));
+      m.active = s.active;
+      this.activeController = this.setsFolder.add(m, 'active', names).name('Editing').onChange((v: number) => this.events.onActiveSet(Number(v)));
+      this.activeController.domElement.dataset.control = 'active';
     }
-    this.paramControllers.forEach((c, i) => {
-      this.model[`p${i}`] = s.params[i] ?? 0;
-      c.updateDisplay();
-    });
-    this.model.preset = '';
+    this.globalFolder.show(this.sliders.global.length > 0);
+    this.segmentFolder.show(segSpecs.length > 0 && set.segment.length > 0);
+    this.jointFolder.show(jointSpecs.length > 0 && set.joint.length > 0);
+    this.allController.show(segSpecs.length + jointSpecs.length > 0 && set.segment.length + set.joint.length > 1);
+    this.segmentFolder.title(s.allAtOnce ? 'Segment parameters (all segments)' : `Segment ${s.segmentSel} parameters`);
+    this.jointFolder.title(s.allAtOnce ? 'Joint parameters (all joints)' : `Joint ${s.jointSel} parameters`);
+    this.segmentSel?.show(!s.allAtOnce);
+    this.jointSel?.show(!s.allAtOnce);
+    m.segmentSel = s.segmentSel;
+    m.jointSel = s.jointSel;
+    m.active = s.active;
+    this.segmentSel?.updateDisplay();
+    this.jointSel?.updateDisplay();
+    this.activeController?.updateDisplay();
+    this.allController.updateDisplay();
+    const fill = (scope: Scope, values: readonly number[] | undefined): void => {
+      this.sliders[scope].forEach((c, i) => {
+        m[`${scope}${i}`] = values?.[i] ?? 0;
+        c.updateDisplay();
+      });
+    };
+    fill('global', set.global);
+    fill('segment', set.segment[s.segmentSel]);
+    fill('joint', set.joint[s.jointSel]);
+    this.setsFolder.show(true);
+    this.setsFolder.controllers[0]?.enable(s.sets.length < MAX_SETS);
+    this.setsFolder.controllers[1]?.enable(s.sets.length > 1);
   }
 
-  /** Marks the sliders whose values are outside the non-negativity range. */
-  markWarnings(mask: number): void {
-    this.paramControllers.forEach((c, i) => c.domElement.classList.toggle('beyond-range', ((mask >> i) & 1) === 1));
+  /** Marks the global sliders whose values are outside the non-negativity range. */
+  markWarnings(global: readonly number[], specs: readonly ParamSpec[]): void {
+    this.sliders.global.forEach((c, i) => {
+      const v = global[i] ?? 0;
+      const spec = specs[i];
+      c.domElement.classList.toggle('beyond-range', !!spec && (v < spec.min || v > spec.max));
+    });
   }
 }

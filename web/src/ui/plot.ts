@@ -8,6 +8,8 @@ export interface PlotSeries {
   /** Mutable so that a caller can keep one series object and point it at a fresh view. */
   offset: number;
   count: number;
+  /** Optional x values (same offset and count); without them x runs uniformly over [0, 1]. */
+  x?: ArrayLike<number> | undefined;
   color: string;
   label: string;
   dashed?: boolean;
@@ -22,6 +24,8 @@ export interface PlotOptions {
   refs?: number[];
   /** Values the automatic y range always includes. */
   include?: number[];
+  /** Label of the x axis (default t). */
+  xLabel?: string;
 }
 
 export class LinePlot {
@@ -82,6 +86,9 @@ export class LinePlot {
     const right = 8;
     const top = 18;
     const bottom = 18;
+    let xMax = 0;
+    for (const s of series) if (s.x && s.count > 0) xMax = Math.max(xMax, s.x[s.offset + s.count - 1]!);
+    const xScale = xMax > 0 ? 1 / xMax : 1;
     const X = (t: number): number => left + t * (cw - left - right);
     const Y = (v: number): number => top + (1 - (v - y0) / (y1 - y0)) * (ch - top - bottom);
 
@@ -106,8 +113,9 @@ export class LinePlot {
       ctx.fillText(formatTick(r), 2, Y(r) + 4);
     }
     ctx.fillText('0', X(0) - 3, ch - 4);
-    ctx.fillText('t', (X(0) + X(1)) / 2, ch - 4);
-    ctx.fillText('1', X(1) - 6, ch - 4);
+    ctx.fillText(opts.xLabel ?? 't', (X(0) + X(1)) / 2, ch - 4);
+    const xEnd = xMax > 0 ? formatTick(xMax) : '1';
+    ctx.fillText(xEnd, X(1) - ctx.measureText(xEnd).width, ch - 4);
 
     for (const s of series) {
       if (s.count < 2) continue;
@@ -116,7 +124,7 @@ export class LinePlot {
       ctx.setLineDash(s.dashed ? [5, 4] : []);
       ctx.beginPath();
       for (let j = 0; j < s.count; j++) {
-        const x = X(j / (s.count - 1));
+        const x = X(s.x ? s.x[s.offset + j]! * xScale : j / (s.count - 1));
         const y = Y(s.data[s.offset + j]!);
         if (j === 0) ctx.moveTo(x, y);
         else ctx.lineTo(x, y);
