@@ -70,6 +70,10 @@ export async function mountApp(root: HTMLElement): Promise<AppHandle> {
   const side = root.querySelector<HTMLElement>('#side')!;
   const notices = new Notices(root.querySelector<HTMLElement>('#messages')!);
   const summary = root.querySelector<HTMLElement>('#summary')!;
+  const legend = document.createElement('ol');
+  legend.className = 'set-legend';
+  legend.setAttribute('aria-label', 'Parameter sets');
+  viewport.appendChild(legend);
 
   const parsed = hashToState(location.hash, registry);
   let state = parsed.state;
@@ -404,8 +408,29 @@ export async function mountApp(root: HTMLElement): Promise<AppHandle> {
       );
     }
     notices.setWarnings(warnings);
+    drawLegend();
     panel.markWarnings(activeSet().global, registry.scoped(family(), state.degree, 'global'));
     return true;
+  }
+
+  /** The overlay legend: one line per parameter set with its colour and global values. */
+  let legendText = '';
+  function drawLegend(): void {
+    const specs = registry.scoped(family(), state.degree, 'global');
+    const lines = state.sets.length > 1 ? state.sets.map((set, i) => `${SET_NAMES[i]}: ${specs.map((p, k) => `${p.label} = ${set.global[k]}`).join(', ') || 'per-segment values'}`) : [];
+    const text = lines.join('\n') + `|${state.active}`;
+    if (text === legendText) return;
+    legendText = text;
+    legend.replaceChildren(
+      ...lines.map((line, i) => {
+        const li = document.createElement('li');
+        li.style.setProperty('--set-color', SET_COLORS[i]!);
+        li.classList.toggle('active', i === state.active);
+        li.textContent = line;
+        return li;
+      }),
+    );
+    legend.hidden = lines.length === 0;
   }
 
   // Keyboard on the focused canvas: edit and nudge the selected control point.
