@@ -6,9 +6,17 @@
 pub mod bernstein;
 pub mod gen_bernstein;
 pub mod lambda_mu;
+pub mod liu_tan;
+pub mod wu;
+pub mod wu_xia;
+pub mod xu_wang;
 
 pub use gen_bernstein::GenBernstein;
 pub use lambda_mu::LambdaMu;
+pub use liu_tan::{LiuTanCubic, LiuTanQuartic};
+pub use wu::{WuB, WuU};
+pub use wu_xia::WuXia;
+pub use xu_wang::{XuWangCubic, XuWangQuartic};
 
 /// Largest number of functions any basis here has (degree 10 + 1), so that evaluation can
 /// use fixed-size stack buffers and never allocate.
@@ -41,6 +49,20 @@ pub enum FamilyBasis {
     LambdaMu(LambdaMu),
     /// Generalized Bernstein basis of degree n (3.1.1).
     GenBernstein(GenBernstein),
+    /// Wu et al.'s type-1 quartic extension, degree 5 (1.2.1).
+    WuB(WuB),
+    /// Wu et al.'s type-2 quartic extension, degree 5 (1.2.1).
+    WuU(WuU),
+    /// Wu–Xia blending functions of degree n with λ_i, μ_i (1.2.2).
+    WuXia(WuXia),
+    /// Liu–Tan cubic, 3 functions per B-spline-like segment (1.2.3).
+    LiuTanCubic(LiuTanCubic),
+    /// Liu–Tan quartic, 3 functions per B-spline-like segment (1.2.3).
+    LiuTanQuartic(LiuTanQuartic),
+    /// Xu–Wang cubic, 4 functions per B-spline-like segment (1.2.4).
+    XuWangCubic(XuWangCubic),
+    /// Xu–Wang quartic, 4 functions per B-spline-like segment (1.2.4).
+    XuWangQuartic(XuWangQuartic),
 }
 
 impl Basis for FamilyBasis {
@@ -48,6 +70,13 @@ impl Basis for FamilyBasis {
         match self {
             FamilyBasis::LambdaMu(b) => b.count(),
             FamilyBasis::GenBernstein(b) => b.count(),
+            FamilyBasis::WuB(b) => b.count(),
+            FamilyBasis::WuU(b) => b.count(),
+            FamilyBasis::WuXia(b) => b.count(),
+            FamilyBasis::LiuTanCubic(b) => b.count(),
+            FamilyBasis::LiuTanQuartic(b) => b.count(),
+            FamilyBasis::XuWangCubic(b) => b.count(),
+            FamilyBasis::XuWangQuartic(b) => b.count(),
         }
     }
 
@@ -55,6 +84,13 @@ impl Basis for FamilyBasis {
         match self {
             FamilyBasis::LambdaMu(b) => b.eval(t, order, out),
             FamilyBasis::GenBernstein(b) => b.eval(t, order, out),
+            FamilyBasis::WuB(b) => b.eval(t, order, out),
+            FamilyBasis::WuU(b) => b.eval(t, order, out),
+            FamilyBasis::WuXia(b) => b.eval(t, order, out),
+            FamilyBasis::LiuTanCubic(b) => b.eval(t, order, out),
+            FamilyBasis::LiuTanQuartic(b) => b.eval(t, order, out),
+            FamilyBasis::XuWangCubic(b) => b.eval(t, order, out),
+            FamilyBasis::XuWangQuartic(b) => b.eval(t, order, out),
         }
     }
 }

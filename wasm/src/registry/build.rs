@@ -2,7 +2,12 @@
 //! Each registry entry names its builder; a builder reuses the allocations of `out`.
 
 use super::{FamilySpec, Inputs};
-use crate::basis::{FamilyBasis, GenBernstein, LambdaMu};
+use glam::DVec3;
+
+use crate::basis::{
+    FamilyBasis, GenBernstein, LambdaMu, LiuTanCubic, LiuTanQuartic, WuB, WuU, WuXia, XuWangCubic,
+    XuWangQuartic, MAX_FUNCTIONS,
+};
 use crate::curve::{BasisBezier, Piecewise};
 use crate::error::CurveError;
 
@@ -14,6 +19,9 @@ pub fn single_basis(f: &FamilySpec, n: usize, global: &[f64]) -> Result<FamilyBa
     match f.id {
         "lambda_mu" => Ok(FamilyBasis::LambdaMu(LambdaMu::new(global[0], global[1]))),
         "gen_bernstein" => Ok(FamilyBasis::GenBernstein(GenBernstein::new(n, global))),
+        "wu_b" => Ok(FamilyBasis::WuB(WuB::new(global[0]))),
+        "wu_u" => Ok(FamilyBasis::WuU(WuU::new(global[0]))),
+        "wu_xia" => Ok(FamilyBasis::WuXia(WuXia::from_params(n, global))),
         _ => Err(CurveError::NotSingle { family: f.id }),
     }
 }
@@ -26,5 +34,44 @@ pub fn single(f: &FamilySpec, inputs: &Inputs, out: &mut Piecewise) -> Result<()
     out.segments.push(BasisBezier::new(basis, inputs.points));
     out.spans.push(1.0);
     out.closed = false;
+    Ok(())
+}
+
+/// The per-segment basis of a B-spline-like family (1.2.3, 1.2.4) for segment parameter λ.
+fn segment_basis(f: &FamilySpec, lambda: f64) -> Result<FamilyBasis, CurveError> {
+    match f.id {
+        "liu_tan_cubic" => Ok(FamilyBasis::LiuTanCubic(LiuTanCubic::new(lambda))),
+        "liu_tan_quartic" => Ok(FamilyBasis::LiuTanQuartic(LiuTanQuartic::new(lambda))),
+        "xu_wang_cubic" => Ok(FamilyBasis::XuWangCubic(XuWangCubic::new(lambda))),
+        "xu_wang_quartic" => Ok(FamilyBasis::XuWangQuartic(XuWangQuartic::new(lambda))),
+        _ => Err(CurveError::NotSingle { family: f.id }),
+    }
+}
+
+/// B-spline-like families: segment i is Σ_j b_j(t; λ_i) d_{i+j} over the `window`
+/// consecutive points from d_i (indices mod N for a closed polygon).
+pub fn b_spline_like(
+    f: &FamilySpec,
+    inputs: &Inputs,
+    out: &mut Piecewise,
+) -> Result<(), CurveError> {
+    let super::Topology::Spline { window, .. } = f.topology else {
+        return Err(CurveError::NotSingle { family: f.id });
+    };
+    let pts = inputs.points;
+    let n = pts.len();
+    let segments = f.segments(inputs.degree, n, inputs.closed)?;
+    out.segments.clear();
+    out.spans.clear();
+    out.closed = inputs.closed;
+    let mut local = [DVec3::ZERO; MAX_FUNCTIONS];
+    for i in 0..segments {
+        for (j, p) in local.iter_mut().enumerate().take(window) {
+            *p = pts[(i + j) % n];
+        }
+        let basis = segment_basis(f, inputs.segment[i])?;
+        out.segments.push(BasisBezier::new(basis, &local[..window]));
+        out.spans.push(1.0);
+    }
     Ok(())
 }

@@ -23,6 +23,7 @@ use glam::DVec3;
 
 use crate::basis::gen_bernstein::{self, MAX_DEGREE};
 use crate::basis::FamilyBasis;
+use crate::basis::{liu_tan, wu, wu_xia, xu_wang};
 use crate::curve::Piecewise;
 use crate::error::CurveError;
 
@@ -194,6 +195,68 @@ fn gen_bernstein_params(n: usize) -> Vec<ParamSpec> {
         .collect()
 }
 
+fn single_lambda(range: (f64, f64), stated: Option<(f64, f64)>) -> Vec<ParamSpec> {
+    let p = ParamSpec::new("lambda".into(), "λ".into(), range.0, range.1);
+    vec![match stated {
+        Some((lo, hi)) => p.with_stated(lo, hi),
+        None => p,
+    }]
+}
+
+fn wu_params(_n: usize) -> Vec<ParamSpec> {
+    // Type b: the thesis says λ ∈ R, but the basis goes negative outside [−4, 1] (MATH.md).
+    single_lambda(wu::SHARP_RANGE, None)
+}
+
+fn wu_xia_params(n: usize) -> Vec<ParamSpec> {
+    wu_xia::layout(n)
+        .enumerate()
+        .map(|(k, p)| {
+            let (lo, hi) = wu_xia::param_range(n, k);
+            let (key, label) = match p {
+                wu_xia::Param::Lambda(i) => (format!("lambda{i}"), format!("λ{i}")),
+                wu_xia::Param::Mu(i) => (format!("mu{i}"), format!("μ{i}")),
+            };
+            ParamSpec::new(key, label, lo, hi)
+        })
+        .collect()
+}
+
+fn segment_lambda(range: (f64, f64), stated: (f64, f64), default: f64) -> Vec<ParamSpec> {
+    vec![
+        ParamSpec::new("lambda".into(), "λ".into(), range.0, range.1)
+            .scoped(Scope::Segment)
+            .with_stated(stated.0, stated.1)
+            .with_default(default),
+    ]
+}
+
+fn liu_tan_cubic_params(_n: usize) -> Vec<ParamSpec> {
+    segment_lambda(liu_tan::CUBIC_SHARP_RANGE, liu_tan::THESIS_RANGE, 0.0)
+}
+
+fn liu_tan_quartic_params(_n: usize) -> Vec<ParamSpec> {
+    segment_lambda(liu_tan::QUARTIC_SHARP_RANGE, liu_tan::THESIS_RANGE, 0.0)
+}
+
+fn xu_wang_cubic_params(_n: usize) -> Vec<ParamSpec> {
+    // λ = 1 is the uniform cubic B-spline.
+    segment_lambda(xu_wang::CUBIC_SHARP_RANGE, xu_wang::THESIS_RANGE, 1.0)
+}
+
+fn xu_wang_quartic_params(_n: usize) -> Vec<ParamSpec> {
+    segment_lambda(xu_wang::QUARTIC_SHARP_RANGE, xu_wang::THESIS_RANGE, 0.0)
+}
+
+const fn b_spline_like(window: usize) -> Topology {
+    Topology::Spline {
+        window,
+        step: 1,
+        closable: true,
+        default_points: 7,
+    }
+}
+
 /// The table of families.
 pub static FAMILIES: &[FamilySpec] = &[
     FamilySpec {
@@ -219,6 +282,90 @@ pub static FAMILIES: &[FamilySpec] = &[
         topology: Topology::Single,
         params: gen_bernstein_params,
         builder: build::single,
+    },
+    FamilySpec {
+        id: "wu_b",
+        name: "Wu quartic extension, type b",
+        section: "1.2.1",
+        summary: "Five control points, quintic polynomial blending functions with one λ (λ = 0: quartic Bernstein); non-negative for λ ∈ [−4, 1], not all λ ∈ R as printed.",
+        min_degree: 4,
+        max_degree: 4,
+        default_degree: 4,
+        topology: Topology::Single,
+        params: wu_params,
+        builder: build::single,
+    },
+    FamilySpec {
+        id: "wu_u",
+        name: "Wu quartic extension, type u",
+        section: "1.2.1",
+        summary: "Five control points, quintic polynomial blending functions with one λ (λ = 0: quartic Bernstein); non-negative for λ ∈ [−4, 1].",
+        min_degree: 4,
+        max_degree: 4,
+        default_degree: 4,
+        topology: Topology::Single,
+        params: wu_params,
+        builder: build::single,
+    },
+    FamilySpec {
+        id: "wu_xia",
+        name: "Wu–Xia multi-parameter blending",
+        section: "1.2.2",
+        summary: "Degree-n blending functions with λ_i, μ_i (middle function with +μ_m t, MATH.md); all zero: Bernstein.",
+        min_degree: wu_xia::MIN_DEGREE,
+        max_degree: wu_xia::MAX_DEGREE,
+        default_degree: 4,
+        topology: Topology::Single,
+        params: wu_xia_params,
+        builder: build::single,
+    },
+    FamilySpec {
+        id: "liu_tan_cubic",
+        name: "Liu–Tan cubic (B-spline-like)",
+        section: "1.2.3",
+        summary: "Three functions per segment over consecutive points, λ per segment (λ = 0: quadratic B-spline); the thesis's −2 ≤ λ ≤ 1 keeps joints G¹.",
+        min_degree: 3,
+        max_degree: 3,
+        default_degree: 3,
+        topology: b_spline_like(liu_tan::SEGMENT_POINTS),
+        params: liu_tan_cubic_params,
+        builder: build::b_spline_like,
+    },
+    FamilySpec {
+        id: "liu_tan_quartic",
+        name: "Liu–Tan quartic (B-spline-like)",
+        section: "1.2.3",
+        summary: "Quartic form, λ per segment (middle function corrected, MATH.md); quartic(λ = 0) = cubic(λ = 1); curvature 0 at every joint.",
+        min_degree: 4,
+        max_degree: 4,
+        default_degree: 4,
+        topology: b_spline_like(liu_tan::SEGMENT_POINTS),
+        params: liu_tan_quartic_params,
+        builder: build::b_spline_like,
+    },
+    FamilySpec {
+        id: "xu_wang_cubic",
+        name: "Xu–Wang cubic (B-spline-like)",
+        section: "1.2.4",
+        summary: "Four functions per segment, λ per segment (b0 = (1−λt)(1−t)²/6 corrected, MATH.md); λ = 1: uniform cubic B-spline.",
+        min_degree: 3,
+        max_degree: 3,
+        default_degree: 3,
+        topology: b_spline_like(xu_wang::SEGMENT_POINTS),
+        params: xu_wang_cubic_params,
+        builder: build::b_spline_like,
+    },
+    FamilySpec {
+        id: "xu_wang_quartic",
+        name: "Xu–Wang quartic (B-spline-like)",
+        section: "1.2.4",
+        summary: "Quartic form, λ per segment; λ = 0: uniform cubic B-spline; G² for any common λ.",
+        min_degree: 4,
+        max_degree: 4,
+        default_degree: 4,
+        topology: b_spline_like(xu_wang::SEGMENT_POINTS),
+        params: xu_wang_quartic_params,
+        builder: build::b_spline_like,
     },
 ];
 
@@ -547,14 +694,97 @@ mod tests {
         assert!(control_points(&[0.0, f64::INFINITY, 1.0], 1).is_err());
     }
 
+    /// Every family builds from its default inputs at every degree, open and (where it can)
+    /// closed, into segments that join continuously in position.
+    #[test]
+    fn every_family_builds_from_defaults() {
+        use crate::analysis::ParamCurve3;
+        for f in FAMILIES {
+            for n in f.min_degree..=f.max_degree {
+                for closed in [false, true] {
+                    let count = match (f.topology, closed) {
+                        (Topology::Single, true) => continue,
+                        (
+                            Topology::Spline {
+                                closable: false, ..
+                            },
+                            true,
+                        ) => continue,
+                        _ => f.control_points(n),
+                    };
+                    let points: Vec<DVec3> = (0..count)
+                        .map(|i| {
+                            let a = i as f64 * 0.9;
+                            DVec3::new(a.cos() * (1.0 + 0.1 * i as f64), a.sin(), 0.2 * i as f64)
+                        })
+                        .collect();
+                    let segs = f.segments(n, count, closed).unwrap();
+                    let joints = f.joints(segs, closed);
+                    let k = |scope| {
+                        f.scoped(n, scope)
+                            .into_iter()
+                            .map(|p| p.default)
+                            .collect::<Vec<_>>()
+                    };
+                    let (g, sv, jv) = (k(Scope::Global), k(Scope::Segment), k(Scope::Joint));
+                    let segment: Vec<f64> = (0..segs).flat_map(|_| sv.clone()).collect();
+                    let joint: Vec<f64> = (0..joints).flat_map(|_| jv.clone()).collect();
+                    let inputs = Inputs {
+                        degree: n,
+                        points: &points,
+                        closed,
+                        global: &g,
+                        segment: &segment,
+                        joint: &joint,
+                    };
+                    let mut out = Piecewise::uniform(Vec::new(), false);
+                    f.build(&inputs, &mut out)
+                        .unwrap_or_else(|e| panic!("{} n={n}: {e}", f.id));
+                    assert_eq!(out.len(), segs, "{}", f.id);
+                    for (a, b) in out.joints() {
+                        let gap =
+                            (out.segments[a].point(1.0) - out.segments[b].point(0.0)).length();
+                        assert!(gap < 1e-12, "{} n={n} closed={closed}: gap {gap}", f.id);
+                    }
+                    assert_eq!(
+                        f.warning_count(&inputs),
+                        0,
+                        "{}: defaults must be in range",
+                        f.id
+                    );
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn point_counts_are_checked() {
+        let xw = family("xu_wang_cubic").unwrap();
+        assert_eq!(xw.segments(3, 4, false), Ok(1));
+        assert_eq!(xw.segments(3, 7, false), Ok(4));
+        assert_eq!(xw.segments(3, 7, true), Ok(7));
+        let e = xw.segments(3, 3, false).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "xu_wang_cubic cannot use 3 control points: it needs 4 + 1·k for k ≥ 0"
+        );
+        assert!(family("lambda_mu").unwrap().segments(3, 4, true).is_err());
+    }
+
     #[test]
     fn json_lists_every_family_and_degree() {
         let j = to_json();
         assert!(j.starts_with("[{\"id\":\"lambda_mu\""));
         assert!(j.contains("\"10\":[{\"key\":\"lambda1\""));
-        assert_eq!(
-            j.matches("\"hardMin\"").count(),
-            2 + (1..=10).sum::<usize>()
-        );
+        let expected: usize = FAMILIES
+            .iter()
+            .map(|f| {
+                (f.min_degree..=f.max_degree)
+                    .map(|n| f.params(n).len())
+                    .sum::<usize>()
+            })
+            .sum();
+        assert_eq!(j.matches("\"hardMin\"").count(), expected);
+        assert!(j.contains("\"stated\":[-2,1]"));
     }
 }
