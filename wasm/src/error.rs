@@ -63,6 +63,21 @@ pub enum CurveError {
         /// Family id.
         family: &'static str,
     },
+    /// A value that must be strictly positive (a spacing Δ, a shape parameter r or β1) is not.
+    NotPositive {
+        /// Parameter label, e.g. `Δ2` or `β1 at joint 3`.
+        param: String,
+        /// The offending value.
+        value: f64,
+    },
+    /// A construction divides by a quantity that these parameter values make zero (or that
+    /// overflows): e.g. the denominator of g_j in the Beta-spline (2.2.2).
+    ZeroDenominator {
+        /// The quantity, in the thesis's terms and with its index.
+        what: String,
+        /// Its value.
+        value: f64,
+    },
     /// A count (samples, derivative order) is outside its range.
     CountOutOfRange {
         /// What is counted.
@@ -88,6 +103,8 @@ impl CurveError {
             CurveError::CountOutOfRange { .. } => "count-out-of-range",
             CurveError::PointCount { .. } => "point-count",
             CurveError::NotSingle { .. } => "not-single",
+            CurveError::NotPositive { .. } => "not-positive",
+            CurveError::ZeroDenominator { .. } => "zero-denominator",
         }
     }
 }
@@ -142,6 +159,13 @@ impl fmt::Display for CurveError {
             CurveError::NotSingle { family } => write!(
                 f,
                 "{family} is a spline of several segments, not a single curve with one basis"
+            ),
+            CurveError::NotPositive { param, value } => {
+                write!(f, "{param} = {value} must be a positive number")
+            }
+            CurveError::ZeroDenominator { what, value } => write!(
+                f,
+                "{what} = {value} vanishes for these parameters: the construction divides by it"
             ),
             CurveError::CountOutOfRange {
                 what,

@@ -10,7 +10,8 @@
 //!   Bernstein polynomials.
 //! - [`curve`] — curves built on a basis: the Bézier curve of any basis and the degree
 //!   elevation of a generalized Bernstein curve to an ordinary Bézier curve.
-//! - [`analysis`] — written once against [`analysis::ParamCurve3`]: curvature.
+//! - [`analysis`] — written once against [`analysis::ParamCurve3`]: curvature, torsion,
+//!   Frenet and rotation-minimizing frames, arc length, per-joint continuity, sampling.
 //! - [`registry`] — the table of curve families and their parameters (names, ranges,
 //!   defaults, thesis sections) from which validation, the UI panel and the URL schema come.
 //! - [`error`] — typed errors; nothing in the core panics on user input.
