@@ -47,12 +47,72 @@ const lambdaMu = (id: string, label: string, points: Vec3[], sets: [number, numb
   state: { family: 'lambda_mu', degree: 3, points, sets: sets.map((g) => ({ global: [...g] })) },
 });
 
+/** Gamma-spline example (after 2.1.3, example 1): λ of segments 1 and 2 varied over 0, 1, 3. */
+const GAMMA_POLYGON: Vec3[] = [
+  [-4, -1, 0],
+  [-3, 2, 0],
+  [-1, 2.5, 0],
+  [0.5, 0, 0],
+  [2, -1.5, 0],
+  [3.5, 1, 0],
+  [5, 2, 0],
+];
+const gammaSet = (l: number): Partial<ParamSet> => ({
+  segment: [
+    [0, 0, 1],
+    [l, 0, 1],
+    [l, 0, 1],
+    [0, 0, 1],
+  ],
+  joint: [[1], [1], [1]],
+});
+
+/** Closed Beta-spline example: a hexagon alternating in height, β1 ≠ 1, β2 ≠ 0 and μ = −1 together. */
+const HEXAGON: Vec3[] = Array.from({ length: 6 }, (_, i) => [
+  Number((3 * Math.cos((i * Math.PI) / 3)).toFixed(6)),
+  Number((3 * Math.sin((i * Math.PI) / 3)).toFixed(6)),
+  i % 2 === 0 ? 1 : -1,
+]);
+
 export const PRESETS: readonly Preset[] = [
   lambdaMu('fig2-6', 'Fig. 2-6: λ = 0, 1, 3 (μ = 0), planar', PLANAR, [[0, 0], [1, 0], [3, 0]]),
   lambdaMu('fig2-7', 'Fig. 2-7: μ = 0, 1, 3 (λ = 0), planar', PLANAR, [[0, 0], [0, 1], [0, 3]]),
   lambdaMu('fig2-8', 'Fig. 2-8: λ = 0, 1, 3 (μ = 0), spatial', SPATIAL, [[0, 0], [1, 0], [3, 0]]),
   lambdaMu('fig2-9', 'Fig. 2-9: μ = 0, 1, 3 (λ = 0), spatial', SPATIAL, [[0, 0], [0, 1], [0, 3]]),
   lambdaMu('lm-neg', 'λ = μ = −3 (flattest: P′(0) = P′(1) = 0)', PLANAR, [[-3, -3]]),
+  {
+    id: 'gamma-example',
+    label: 'Gamma-spline: λ of segments 1–2 = 0, 1, 3',
+    state: { family: 'gamma', degree: 3, points: GAMMA_POLYGON, sets: [gammaSet(0), gammaSet(1), gammaSet(3)], display: { net: true } },
+  },
+  {
+    id: 'beta-closed',
+    label: 'Beta-spline, closed: β1, β2 and μ = −1',
+    state: {
+      family: 'beta',
+      degree: 3,
+      points: HEXAGON,
+      closed: true,
+      sets: [
+        {
+          segment: [[0, 0], [1, -1], [0, 0], [-1, 0.5], [0, 0], [0, 0]],
+          joint: [[1, 0], [1.5, 2], [1, 8], [0.6, 0], [1, 0], [1, 0]],
+        },
+        {},
+      ],
+      display: { net: true, comb: true, combScale: 1 },
+    },
+  },
+  {
+    id: 'xu-wang',
+    label: 'Xu–Wang cubic: λ = 1 (B-spline) vs λ = −2',
+    state: {
+      family: 'xu_wang_cubic',
+      degree: 3,
+      points: GAMMA_POLYGON,
+      sets: [{ segment: [[1], [1], [1], [1]] }, { segment: [[-2], [-2], [-2], [-2]] }],
+    },
+  },
   {
     id: 'gb-5',
     label: 'Generalized Bernstein, n = 5',

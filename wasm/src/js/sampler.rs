@@ -15,6 +15,7 @@ use glam::DVec3;
 use wasm_bindgen::prelude::*;
 
 use super::error::to_js;
+use crate::analysis::continuity::{piecewise_continuity, Tolerances};
 use crate::analysis::{curvature_vector, ParamCurve3};
 use crate::basis::Basis;
 use crate::curve::Piecewise;
@@ -31,6 +32,8 @@ pub const MAX_PLOT_SAMPLES: usize = 4_096;
 pub const MAX_SCOPED: usize = 4;
 /// Global parameter slots.
 pub const MAX_GLOBAL: usize = 16;
+/// f64 values per joint in the joint output (see [`Sampler::joints_ptr`]).
+pub const JOINT_STRIDE: usize = 11;
 
 /// Samples one curve of a registry family into reusable buffers (see the module doc).
 #[wasm_bindgen]
@@ -53,7 +56,9 @@ pub struct Sampler {
     net: Vec<f32>,
     comb: Vec<f32>,
     curvature: Vec<f32>,
+    torsion: Vec<f32>,
     arclen: Vec<f32>,
+    joints: Vec<f64>,
     basis_plot: Vec<f32>,
     max_curvature: f64,
     undefined_curvature: usize,
@@ -123,6 +128,7 @@ impl Sampler {
         let step = 1.0 / (per_segment - 1) as f64;
         self.samples.clear();
         self.curvature.clear();
+        self.torsion.clear();
         self.arclen.clear();
         self.line.clear();
         self.comb.clear();
@@ -151,6 +157,15 @@ impl Sampler {
                 prev = Some(p);
                 self.samples.extend_from_slice(&[p.x, p.y, p.z]);
                 self.curvature.push(k as f32);
+                // Torsion (r‴ by the analysis layer's stencil); 0 where the osculating plane is
+                // undefined (straight parts, inflections).
+                let tau = if kv.is_some() {
+                    seg.torsion(t).unwrap_or(0.0)
+                } else {
+                    0.0
+                };
+                self.torsion
+                    .push(if tau.is_finite() { tau as f32 } else { 0.0 });
                 self.arclen.push(length as f32);
                 self.max_curvature = self.max_curvature.max(k);
                 if let Some(q) = seg_prev {
@@ -181,6 +196,27 @@ impl Sampler {
             for w in seg.points().windows(2) {
                 push_segment(&mut self.net, w[0], w[1]);
             }
+        }
+        // Joint continuity: position, tangent angle, derivative and curvature-vector residuals.
+        self.joints.clear();
+        for j in piecewise_continuity(curve, &Tolerances::default()) {
+            let p = curve.segments[j.outgoing].point(0.0);
+            let level = |l: Option<u8>| l.map_or(-1.0, f64::from);
+            let rel =
+                |r: Option<crate::analysis::continuity::Residual>| r.map_or(-1.0, |r| r.relative);
+            self.joints.extend_from_slice(&[
+                p.x,
+                p.y,
+                p.z,
+                j.position.relative,
+                j.tangent_angle.unwrap_or(-1.0),
+                rel(j.d1),
+                rel(j.d2),
+                rel(j.curvature_vector),
+                level(j.c_level),
+                level(j.g_level),
+                j.incoming as f64,
+            ]);
         }
         // Basis plot of one segment: each function, then their sum.
         let seg = &curve.segments[basis_segment.min(curve.segments.len() - 1)];
@@ -227,7 +263,9 @@ impl Sampler {
             net: Vec::new(),
             comb: Vec::new(),
             curvature: Vec::new(),
+            torsion: Vec::new(),
             arclen: Vec::new(),
+            joints: Vec::new(),
             basis_plot: Vec::new(),
             max_curvature: 0.0,
             undefined_curvature: 0,
@@ -450,6 +488,27 @@ impl Sampler {
     #[wasm_bindgen(js_name = curvatureLen)]
     pub fn curvature_len(&self) -> usize {
         self.curvature.len()
+    }
+
+    /// Pointer to the torsion at each sample (f32; 0 where undefined).
+    #[wasm_bindgen(js_name = torsionPtr)]
+    pub fn torsion_ptr(&self) -> *const f32 {
+        self.torsion.as_ptr()
+    }
+
+    /// Pointer to the joint analysis: per joint 11 f64 — x, y, z, position gap (relative),
+    /// tangent angle (rad), |ΔS′| and |ΔS″| in the global parameter and the curvature-vector
+    /// difference (relative; −1 where undefined), C level, G level (−1: not even C0/G0 or
+    /// undefined), incoming segment index.
+    #[wasm_bindgen(js_name = jointsPtr)]
+    pub fn joints_ptr(&self) -> *const f64 {
+        self.joints.as_ptr()
+    }
+
+    /// Number of f64 values at `jointsPtr`.
+    #[wasm_bindgen(js_name = jointsLen)]
+    pub fn joints_len(&self) -> usize {
+        self.joints.len()
     }
 
     /// Pointer to the cumulative arc length (polyline) at each sample (f32).

@@ -8,7 +8,8 @@ use crate::basis::{
     FamilyBasis, GenBernstein, LambdaMu, LiuTanCubic, LiuTanQuartic, WuB, WuU, WuXia, XuWangCubic,
     XuWangQuartic, MAX_FUNCTIONS,
 };
-use crate::curve::{BasisBezier, Piecewise};
+use crate::curve::joining::{join_chain, Joint};
+use crate::curve::{beta_spline, gamma_spline, BasisBezier, BetaJoint, Piecewise};
 use crate::error::CurveError;
 
 /// A builder: fills `out` from inputs the registry has already validated.
@@ -73,5 +74,59 @@ pub fn b_spline_like(
         out.segments.push(BasisBezier::new(basis, &local[..window]));
         out.spans.push(1.0);
     }
+    Ok(())
+}
+
+/// The (λ, μ) pair of each segment of a λμ-B spline (segment parameters 0 and 1).
+fn segment_bases(inputs: &Inputs, stride: usize, segments: usize) -> Vec<LambdaMu> {
+    (0..segments)
+        .map(|i| LambdaMu::new(inputs.segment[i * stride], inputs.segment[i * stride + 1]))
+        .collect()
+}
+
+/// Joined λμ-B segments (2.2.1): G¹ when joints carry β1 only, G² with β1, β2.
+pub fn chain(f: &FamilySpec, inputs: &Inputs, out: &mut Piecewise) -> Result<(), CurveError> {
+    let segments = f.segments(inputs.degree, inputs.points.len(), false)?;
+    let bases = segment_bases(inputs, 2, segments);
+    let per_joint = f.scoped(inputs.degree, super::Scope::Joint).len();
+    let joints: Vec<Joint> = (0..segments - 1)
+        .map(|j| {
+            let beta1 = inputs.joint[j * per_joint];
+            if per_joint == 2 {
+                Joint::G2 {
+                    beta1,
+                    beta2: inputs.joint[j * per_joint + 1],
+                }
+            } else {
+                Joint::G1 { beta1 }
+            }
+        })
+        .collect();
+    *out = join_chain(inputs.points, &bases, &joints)?;
+    Ok(())
+}
+
+/// Gamma-spline with λ, μ (2.1.2): segment parameters (λ, μ, Δ), joint parameter r.
+pub fn gamma(f: &FamilySpec, inputs: &Inputs, out: &mut Piecewise) -> Result<(), CurveError> {
+    let segments = f.segments(inputs.degree, inputs.points.len(), inputs.closed)?;
+    let bases = segment_bases(inputs, 3, segments);
+    let spans: Vec<f64> = (0..segments).map(|i| inputs.segment[i * 3 + 2]).collect();
+    *out = gamma_spline(inputs.points, &spans, inputs.joint, &bases, inputs.closed)?;
+    Ok(())
+}
+
+/// Beta-spline with β1, β2, λ, μ (2.2): segment parameters (λ, μ), joint parameters (β1, β2).
+pub fn beta(f: &FamilySpec, inputs: &Inputs, out: &mut Piecewise) -> Result<(), CurveError> {
+    let segments = f.segments(inputs.degree, inputs.points.len(), inputs.closed)?;
+    let bases = segment_bases(inputs, 2, segments);
+    let joints: Vec<BetaJoint> = inputs
+        .joint
+        .chunks_exact(2)
+        .map(|c| BetaJoint {
+            beta1: c[0],
+            beta2: c[1],
+        })
+        .collect();
+    *out = beta_spline(inputs.points, &joints, &bases, inputs.closed)?;
     Ok(())
 }

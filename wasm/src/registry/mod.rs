@@ -257,6 +257,61 @@ const fn b_spline_like(window: usize) -> Topology {
     }
 }
 
+/// λ, μ of a λμ-B segment in a spline: non-negative basis on [−3, 1]; accepted up to 5
+/// (figures 2-6 to 2-9 use 3). At −3 the end tangent vanishes and joints degenerate (the
+/// builders report the zero denominator).
+fn segment_lambda_mu() -> [ParamSpec; 2] {
+    [
+        ParamSpec::new("lambda".into(), "λ".into(), -3.0, 1.0)
+            .scoped(Scope::Segment)
+            .with_hard(-3.0, 5.0),
+        ParamSpec::new("mu".into(), "μ".into(), -3.0, 1.0)
+            .scoped(Scope::Segment)
+            .with_hard(-3.0, 5.0),
+    ]
+}
+
+/// A joint or segment quantity without a non-negativity range (its range is its hard range).
+fn free(key: &str, label: &str, scope: Scope, lo: f64, hi: f64, default: f64) -> ParamSpec {
+    ParamSpec::new(key.into(), label.into(), lo, hi)
+        .scoped(scope)
+        .with_hard(lo, hi)
+        .with_default(default)
+}
+
+fn beta1() -> ParamSpec {
+    free("beta1", "β1", Scope::Joint, 0.05, 10.0, 1.0)
+}
+
+fn beta2() -> ParamSpec {
+    free("beta2", "β2", Scope::Joint, -40.0, 40.0, 0.0)
+}
+
+fn chain_g2_params(_n: usize) -> Vec<ParamSpec> {
+    let [l, m] = segment_lambda_mu();
+    vec![l, m, beta1(), beta2()]
+}
+
+fn chain_g1_params(_n: usize) -> Vec<ParamSpec> {
+    let [l, m] = segment_lambda_mu();
+    vec![l, m, beta1()]
+}
+
+fn gamma_params(_n: usize) -> Vec<ParamSpec> {
+    let [l, m] = segment_lambda_mu();
+    vec![
+        l,
+        m,
+        free("delta", "Δ", Scope::Segment, 0.05, 10.0, 1.0),
+        free("r", "r", Scope::Joint, 0.05, 10.0, 1.0),
+    ]
+}
+
+fn beta_params(_n: usize) -> Vec<ParamSpec> {
+    let [l, m] = segment_lambda_mu();
+    vec![l, m, beta1(), beta2()]
+}
+
 /// The table of families.
 pub static FAMILIES: &[FamilySpec] = &[
     FamilySpec {
@@ -366,6 +421,74 @@ pub static FAMILIES: &[FamilySpec] = &[
         topology: b_spline_like(xu_wang::SEGMENT_POINTS),
         params: xu_wang_quartic_params,
         builder: build::b_spline_like,
+    },
+    FamilySpec {
+        id: "lambda_mu_g1",
+        name: "λμ-B segments joined G¹",
+        section: "2.2.1",
+        summary: "Cubic λμ-B segments; at each joint S1′(0) = β1·S0′(1) fixes the next segment's P4 (two free points per new segment).",
+        min_degree: 3,
+        max_degree: 3,
+        default_degree: 3,
+        topology: Topology::Spline {
+            window: 4,
+            step: 2,
+            closable: false,
+            default_points: 8,
+        },
+        params: chain_g1_params,
+        builder: build::chain,
+    },
+    FamilySpec {
+        id: "lambda_mu_g2",
+        name: "λμ-B segments joined G²",
+        section: "2.2.1",
+        summary: "Cubic λμ-B segments; the Beta-constraints with β1, β2 (β1² in the third, MATH.md) fix P4, P5 of each next segment (one free point).",
+        min_degree: 3,
+        max_degree: 3,
+        default_degree: 3,
+        topology: Topology::Spline {
+            window: 4,
+            step: 1,
+            closable: false,
+            default_points: 6,
+        },
+        params: chain_g2_params,
+        builder: build::chain,
+    },
+    FamilySpec {
+        id: "gamma",
+        name: "Gamma-spline with λ, μ",
+        section: "2.1.2",
+        summary: "Piecewise λμ-B Bézier curve from a control polygon by insertion ratios: spacings Δ, shape r per joint, λ, μ per segment; C¹ in the global parameter, G² at every joint.",
+        min_degree: 3,
+        max_degree: 3,
+        default_degree: 3,
+        topology: Topology::Spline {
+            window: 4,
+            step: 1,
+            closable: true,
+            default_points: 7,
+        },
+        params: gamma_params,
+        builder: build::gamma,
+    },
+    FamilySpec {
+        id: "beta",
+        name: "Beta-spline with β1, β2, λ, μ",
+        section: "2.2",
+        summary: "Piecewise λμ-B Bézier curve from a control polygon with β1, β2 per joint and λ, μ per segment; G² at every joint; open or closed.",
+        min_degree: 3,
+        max_degree: 3,
+        default_degree: 3,
+        topology: Topology::Spline {
+            window: 4,
+            step: 1,
+            closable: true,
+            default_points: 7,
+        },
+        params: beta_params,
+        builder: build::beta,
     },
 ];
 

@@ -24,6 +24,8 @@ export class CurveSampler {
   private readonly combOut = f32View();
   private readonly curvatureOut = f32View();
   private readonly arclenOut = f32View();
+  private readonly torsionOut = f32View();
+  private readonly jointsOut = f64View();
   private readonly basisOut = f32View();
   private plotSamples = 2;
   private messages: string[] = [];
@@ -128,6 +130,20 @@ export class CurveSampler {
   /** Curvature per sample (0 where undefined). */
   get curvature(): Float32Array {
     return this.curvatureOut.get(this.s.curvaturePtr(), this.s.curvatureLen());
+  }
+
+  /** Torsion per sample (0 where undefined). */
+  get torsion(): Float32Array {
+    return this.torsionOut.get(this.s.torsionPtr(), this.s.curvatureLen());
+  }
+
+  /**
+   * Joint analysis, 11 values per joint: x, y, z, position gap (relative), tangent angle (rad),
+   * |ΔS′|, |ΔS″| (relative, global parameter), curvature-vector difference (relative; −1 where
+   * undefined), C level, G level (−1: none), incoming segment.
+   */
+  get joints(): Float64Array {
+    return this.jointsOut.get(this.s.jointsPtr(), this.s.jointsLen());
   }
 
   /** Cumulative arc length per sample. */

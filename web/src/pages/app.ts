@@ -310,8 +310,10 @@ export async function mountApp(root: HTMLElement): Promise<AppHandle> {
   const plots = side.querySelector<HTMLElement>('#plots')!;
   const basisPlot = new LinePlot(plots, 'Basis functions of the selected segment over t from 0 to 1, and their sum');
   const curvaturePlot = new LinePlot(plots, 'Curvature of each parameter set’s curve');
+  const torsionPlot = new LinePlot(plots, 'Torsion of each parameter set’s curve');
   let basisSeries: PlotSeries[] = [];
   let curvatureSeries: PlotSeries[] = [];
+  let torsionSeries: PlotSeries[] = [];
 
   function pushSet(i: number): void {
     const s = samplerFor(i);
@@ -356,10 +358,21 @@ export async function mountApp(root: HTMLElement): Promise<AppHandle> {
       color: SET_COLORS[i]!,
       label: state.sets.length > 1 ? `κ, set ${SET_NAMES[i]}` : 'κ',
     }));
+    torsionSeries = state.sets.map((_, i) => ({
+      data: new Float32Array(0),
+      offset: 0,
+      count: 0,
+      color: SET_COLORS[i]!,
+      label: state.sets.length > 1 ? `τ, set ${SET_NAMES[i]}` : 'τ',
+    }));
     summary.textContent = `${f.name} — thesis §${f.section}. ${f.summary}`;
     view.setControlPoints(state.points);
     panel.sync(state);
-    if (frameCamera) view.frame(state.points);
+    if (frameCamera) {
+      view.frame(state.points);
+      const c = view.cameraState();
+      state.camera = { position: quantize3(c.position), target: quantize3(c.target) };
+    }
     recompute();
   }
 
@@ -397,6 +410,14 @@ export async function mountApp(root: HTMLElement): Promise<AppHandle> {
       title: `Curvature κ   max ${active.maxCurvature.toPrecision(3)}`,
       xLabel: overArc ? 'arc length s' : 't',
     });
+    torsionSeries.forEach((s, i) => {
+      const sm = samplers[i]!;
+      s.data = sm.torsion;
+      s.count = sm.curvature.length;
+      s.x = overArc ? sm.arclen : undefined;
+    });
+    torsionPlot.draw(torsionSeries, { title: 'Torsion τ', xLabel: overArc ? 'arc length s' : 't' });
+    view.setJoints(jointMarkers(active.joints));
 
     const warnings: string[] = [];
     state.sets.forEach((_, i) => {
@@ -413,11 +434,43 @@ export async function mountApp(root: HTMLElement): Promise<AppHandle> {
     return true;
   }
 
+  /** Joint badges from the active set's joint analysis (see CurveSampler.joints). */
+  function jointMarkers(j: Float64Array): { position: Vec3; badge: string; level: number; detail: string }[] {
+    const out: { position: Vec3; badge: string; level: number; detail: string }[] = [];
+    const e = (x: number): string => (x < 0 ? 'undefined' : x.toExponential(1));
+    for (let k = 0; k + 11 <= j.length; k += 11) {
+      const c = j[k + 8]!;
+      const g = j[k + 9]!;
+      const badge = g < 0 ? 'broken' : c >= 1 ? `C${c} G${g}` : `G${g}`;
+      out.push({
+        position: [j[k]!, j[k + 1]!, j[k + 2]!],
+        badge,
+        level: g,
+        detail:
+          `Joint of segments ${j[k + 10]} → ${j[k + 10]! + 1}: position gap ${e(j[k + 3]!)} (relative), ` +
+          `tangent angle ${e(j[k + 4]!)} rad, curvature-vector jump ${e(j[k + 7]!)} (relative), ` +
+          `|ΔS′| ${e(j[k + 5]!)}, |ΔS″| ${e(j[k + 6]!)} (relative, global parameter). Tolerance 1e-9.`,
+      });
+    }
+    return out;
+  }
+
   /** The overlay legend: one line per parameter set with its colour and global values. */
   let legendText = '';
   function drawLegend(): void {
-    const specs = registry.scoped(family(), state.degree, 'global');
-    const lines = state.sets.length > 1 ? state.sets.map((set, i) => `${SET_NAMES[i]}: ${specs.map((p, k) => `${p.label} = ${set.global[k]}`).join(', ') || 'per-segment values'}`) : [];
+    const f = family();
+    const g = registry.scoped(f, state.degree, 'global');
+    const sg = registry.scoped(f, state.degree, 'segment');
+    const describe = (set: ParamSet): string => {
+      const parts = g.map((p, k) => `${p.label} = ${set.global[k]}`);
+      // Per-segment parameters that differ between segments are listed segment by segment.
+      sg.forEach((p, k) => {
+        const v = set.segment.map((l) => l[k]!);
+        parts.push(v.every((x) => x === v[0]) ? `${p.label} = ${v[0]}` : `${p.label} = (${v.join(', ')})`);
+      });
+      return parts.join(', ');
+    };
+    const lines = state.sets.length > 1 ? state.sets.map((set, i) => `${SET_NAMES[i]}: ${describe(set)}`) : [];
     const text = lines.join('\n') + `|${state.active}`;
     if (text === legendText) return;
     legendText = text;
@@ -489,10 +542,6 @@ export async function mountApp(root: HTMLElement): Promise<AppHandle> {
   // A link without a camera gets a view fitted to its polygon and to this screen's aspect.
   const linkHasCamera = new URLSearchParams(location.hash.slice(1)).has('cam');
   load(!linkHasCamera);
-  if (!linkHasCamera) {
-    const c = view.cameraState();
-    state.camera = { position: quantize3(c.position), target: quantize3(c.target) };
-  }
   writeUrl();
 
   return {

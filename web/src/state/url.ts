@@ -48,7 +48,7 @@ export function stateToHash(s: ViewState): string {
   q.set('pts', lists(s.points));
   if (s.closed) q.set('closed', '1');
   s.sets.forEach((set, i) => {
-    q.set(setKey('g', i), list(set.global));
+    if (set.global.length || i === 0) q.set(setKey('g', i), list(set.global));
     if (set.segment.length && set.segment[0]!.length) q.set(setKey('s', i), lists(set.segment));
     if (set.joint.length && set.joint[0]!.length) q.set(setKey('j', i), lists(set.joint));
   });
