@@ -292,7 +292,9 @@ export async function mountApp(root: HTMLElement): Promise<AppHandle> {
       return;
     }
     state.points = pts;
-    selectedPoint = action === 'delete' ? -1 : Math.min(pts.length - 1, at + (action === 'insert' ? 1 : 0));
+    // Keep a selection so that repeated Delete / Insert keep working.
+    selectedPoint = action === 'delete' ? Math.min(at, pts.length - 1) : Math.min(pts.length - 1, at + (action === 'insert' ? 1 : 0));
+    view.select(selectedPoint);
     refit();
   }
 

@@ -1,0 +1,177 @@
+/**
+ * The R³ half in the browser: every family renders, polygons are edited by pointer and
+ * keyboard, per-joint parameters, joint badges, overlays of parameter sets and the comb.
+ */
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { launch, openPage, serveDist, type Served } from './harness';
+import { analyse } from './pixels';
+
+let served: Served;
+let browser: Browser;
+
+beforeAll(async () => {
+  served = await serveDist();
+  browser = await launch();
+});
+
+afterAll(async () => {
+  await browser?.close();
+  served?.server.close();
+});
+
+const state = (page: Page) => page.evaluate(() => window.shapeSplines!.state());
+
+/** Counts pixels near an sRGB colour in a screenshot of the viewport. */
+async function colourPixels(page: Page, hex: string): Promise<number> {
+  const { PNG } = await import('pngjs');
+  const img = PNG.sync.read(await page.locator('#viewport').screenshot());
+  const r0 = parseInt(hex.slice(1, 3), 16);
+  const g0 = parseInt(hex.slice(3, 5), 16);
+  const b0 = parseInt(hex.slice(5, 7), 16);
+  let n = 0;
+  for (let i = 0; i < img.data.length; i += 4) {
+    if (Math.abs(img.data[i]! - r0) < 40 && Math.abs(img.data[i + 1]! - g0) < 40 && Math.abs(img.data[i + 2]! - b0) < 40) n++;
+  }
+  return n;
+}
+
+async function preset(page: Page, label: string): Promise<void> {
+  await page.locator('[data-control="preset"] select').selectOption({ label });
+  await page.waitForTimeout(250);
+}
+
+describe('R³ families and analysis', () => {
+  it('every family of chapters 1–2 can be chosen and draws a finite curve without errors', async () => {
+    const { page, errors } = await openPage(browser, served.url);
+    const families = await page.evaluate(() => window.shapeSplines!.registry.families.map((f) => [f.id, `${f.name} (${f.section})`] as const));
+    expect(families.map((f) => f[0])).toEqual([
+      'lambda_mu', 'gen_bernstein', 'wu_b', 'wu_u', 'wu_xia', 'liu_tan_cubic', 'liu_tan_quartic',
+      'xu_wang_cubic', 'xu_wang_quartic', 'lambda_mu_g1', 'lambda_mu_g2', 'gamma', 'beta',
+    ]);
+    for (const [id, label] of families) {
+      await page.locator('[data-control="family"] select').selectOption({ label });
+      await page.waitForTimeout(150);
+      const s = await state(page);
+      expect(s.family).toBe(id);
+      const ok = await page.evaluate(() => {
+        const app = window.shapeSplines!;
+        const sm = app.samplers[0]!;
+        return sm.line.length > 0 && [sm.line, sm.polygon, sm.comb, sm.curvature, sm.torsion, sm.joints].every((a) => a.every(Number.isFinite));
+      });
+      expect(ok, id).toBe(true);
+      expect((await analyse(await page.locator('#viewport').screenshot())).curvePixels, id).toBeGreaterThan(300);
+    }
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('adds, inserts and deletes control points by buttons and keys; segment lists follow', async () => {
+    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=xu_wang_cubic`);
+    expect((await state(page)).points.length).toBe(7);
+    await page.getByText('Add at the end (A)').click();
+    let s = await state(page);
+    expect(s.points.length).toBe(8);
+    expect(s.sets[0]!.segment.length).toBe(5);
+    // Select P2 through the app's own pick event, then insert and delete with the keyboard.
+    await page.evaluate(() => window.shapeSplines!.view.events.onPointSelect(2));
+    await page.locator('#viewport canvas').first().focus();
+    await page.keyboard.press('Insert');
+    s = await state(page);
+    expect(s.points.length).toBe(9);
+    await page.keyboard.press('Delete');
+    await page.keyboard.press('Delete');
+    s = await state(page);
+    expect(s.points.length).toBe(7);
+    expect(s.sets[0]!.segment.length).toBe(4);
+    // Arrow keys nudge the selected point.
+    await page.evaluate(() => window.shapeSplines!.view.events.onPointSelect(1));
+    const before = (await state(page)).points[1]!;
+    await page.keyboard.press('ArrowUp');
+    await page.keyboard.press('ArrowRight');
+    const after = (await state(page)).points[1]!;
+    expect(after[1]).toBeCloseTo(before[1] + 0.1, 9);
+    expect(after[0]).toBeCloseTo(before[0] + 0.1, 9);
+    // Too few points is refused with a message, the polygon kept.
+    for (let k = 0; k < 4; k++) await page.keyboard.press('Delete');
+    s = await state(page);
+    expect(s.points.length).toBe(4);
+    expect(await page.locator('#messages').innerText()).toContain('cannot use 3 control points');
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('per-joint parameters: one joint at a time, or all at once; badges show G2 at every Beta joint', async () => {
+    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=beta`);
+    await page.locator('[data-control="all"] input').uncheck();
+    await page.locator('[data-control="jointSel"] input').fill('2');
+    await page.locator('[data-control="jointSel"] input').press('Enter');
+    await page.locator('[data-control="joint-beta1"] input').fill('2.5');
+    await page.locator('[data-control="joint-beta1"] input').press('Enter');
+    await page.waitForTimeout(150);
+    let s = await state(page);
+    expect(s.sets[0]!.joint.map((j) => j[0])).toEqual([1, 1, 2.5]);
+    const badges = await page.locator('.joint-badge').allTextContents();
+    expect(badges).toEqual(['C2 G2', 'C2 G2', 'G2']);
+    // The residuals are in the badge's tooltip.
+    const title = await page.locator('.joint-badge').nth(2).getAttribute('title');
+    expect(title).toMatch(/tangent angle .* rad, curvature-vector jump .*\(relative\)/);
+    await page.locator('[data-control="all"] input').check();
+    await page.locator('[data-control="joint-beta2"] input').fill('3');
+    await page.locator('[data-control="joint-beta2"] input').press('Enter');
+    await page.waitForTimeout(150);
+    s = await state(page);
+    expect(s.sets[0]!.joint.map((j) => j[1])).toEqual([3, 3, 3]);
+    expect(await page.locator('.joint-badge').allTextContents()).toEqual(['C1 G2', 'C1 G2', 'G2']);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('overlays the parameter sets of figure 2-6 in distinct colours with a legend, and draws the comb', async () => {
+    const { page, errors } = await openPage(browser, served.url);
+    await preset(page, 'Fig. 2-6: λ = 0, 1, 3 (μ = 0), planar');
+    expect(await page.locator('.set-legend').innerText()).toBe('A: λ = 0, μ = 0\nB: λ = 1, μ = 0\nC: λ = 3, μ = 0');
+    expect(await colourPixels(page, '#1d4ed8')).toBeGreaterThan(200);
+    expect(await colourPixels(page, '#059669')).toBeGreaterThan(200);
+    const combBefore = await colourPixels(page, '#f59e0b');
+    await page.locator('[data-control="comb"] input').check();
+    await page.waitForTimeout(200);
+    expect(await colourPixels(page, '#f59e0b')).toBeGreaterThan(combBefore + 1000);
+    expect(page.url()).toContain('comb=1');
+    // The spatial figure 2-8 too.
+    await preset(page, 'Fig. 2-8: λ = 0, 1, 3 (μ = 0), spatial');
+    const s = await state(page);
+    expect(s.points.some((p) => p[2] !== 0)).toBe(true);
+    expect(s.sets.length).toBe(3);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('every preset reproduces from its share link', async () => {
+    const { page, errors } = await openPage(browser, served.url);
+    const labels = await page.locator('[data-control="preset"] option').allTextContents();
+    for (const label of labels.filter((l) => !l.startsWith('—'))) {
+      await preset(page, label);
+      await page.waitForTimeout(300);
+      const link = page.url();
+      const points = await page.evaluate(() => window.shapeSplines!.samplers.slice(0, window.shapeSplines!.state().sets.length).map((s) => Array.from(s.points)));
+      const fresh = await openPage(browser, link);
+      const again = await fresh.page.evaluate(() => window.shapeSplines!.samplers.slice(0, window.shapeSplines!.state().sets.length).map((s) => Array.from(s.points)));
+      expect(again, label).toEqual(points);
+      expect(fresh.errors).toEqual([]);
+      await fresh.page.context().close();
+    }
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('reads a version-1 link', async () => {
+    const { page, errors } = await openPage(browser, `${served.url}#v=1&family=lambda_mu&n=3&p=0.5,-1&pts=-3,0,0;-1,2,0;1,2,0;3,0,0&samples=100`);
+    const s = await state(page);
+    expect(s.sets[0]!.global).toEqual([0.5, -1]);
+    expect(page.url()).toContain('v=2');
+    expect(page.url()).toContain('g=0.5,-1');
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+});
