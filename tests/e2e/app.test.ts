@@ -46,7 +46,7 @@ describe('app', () => {
     const { page, errors } = await openPage(browser, served.url);
     expect(await page.evaluate(() => document.body.dataset.ready)).toBe('true');
     await page.waitForTimeout(300);
-    const viewport = page.locator('#viewport');
+    const viewport = page.locator('.viewport');
     const shot = await viewport.screenshot();
     const stats = await analyse(shot);
     // The curve is drawn in #d62828: a real line of red pixels, not an empty canvas.
@@ -87,7 +87,7 @@ describe('app', () => {
     const before = await sampled(page);
     const h0 = await hash(page);
     // Screen position of P1 from the app's own camera.
-    const box = (await page.locator('#viewport canvas').first().boundingBox())!;
+    const box = (await page.locator('.viewport canvas').first().boundingBox())!;
     const at = await page.evaluate(() => {
       const app = window.shapeSplines!;
       const handle = app.view.objects().find((o) => o.name === 'P1')!;
@@ -114,7 +114,7 @@ describe('app', () => {
     const page = await context.newPage();
     await page.goto(served.url);
     await page.waitForFunction(() => document.body.dataset.ready === 'true');
-    const box = (await page.locator('#viewport canvas').first().boundingBox())!;
+    const box = (await page.locator('.viewport canvas').first().boundingBox())!;
     const at = await page.evaluate(() => {
       const app = window.shapeSplines!;
       const v = app.view.objects().find((o) => o.name === 'P2')!.position.clone().project(app.view.camera);
@@ -145,7 +145,7 @@ describe('app', () => {
     expect(state.samples).toBe(100);
     expect(state.points[0]).toEqual([-3, 0, 0]);
     expect(state.points[3]).toEqual([3, 0, 0]);
-    const text = await page.locator('#messages').innerText();
+    const text = await page.locator('.messages').innerText();
     expect(text).toContain('μ = 99 is outside the allowed range [-7, 5]; clamped to 5');
     expect(text).toContain('Control point P2');
     expect(text).toContain('Unknown field "zzz"');
@@ -194,7 +194,7 @@ describe('app', () => {
       return app.samplers.every((s) => [s.line, s.polygon, s.net, s.comb, s.basis, s.curvature].every((a) => a.every(Number.isFinite)));
     });
     expect(finite).toBe(true);
-    const shot = await analyse(await page.locator('#viewport').screenshot());
+    const shot = await analyse(await page.locator('.viewport').screenshot());
     expect(shot.curvePixels).toBeGreaterThan(800);
     expect(errors).toEqual([]);
     await page.context().close();
@@ -202,7 +202,7 @@ describe('app', () => {
 
   it('lays out on a 360 px phone screen', async () => {
     const { page, errors } = await openPage(browser, served.url, { width: 360, height: 740 });
-    const stats = pixelStats(await analyse(await page.locator('#viewport').screenshot()));
+    const stats = pixelStats(await analyse(await page.locator('.viewport').screenshot()));
     expect(stats).toBe('ok');
     const overflow = await page.evaluate(() => document.documentElement.scrollWidth > window.innerWidth);
     expect(overflow).toBe(false);

@@ -25,7 +25,7 @@ const state = (page: Page) => page.evaluate(() => window.shapeSplines!.state());
 /** Counts pixels near an sRGB colour in a screenshot of the viewport. */
 async function colourPixels(page: Page, hex: string): Promise<number> {
   const { PNG } = await import('pngjs');
-  const img = PNG.sync.read(await page.locator('#viewport').screenshot());
+  const img = PNG.sync.read(await page.locator('.viewport').screenshot());
   const r0 = parseInt(hex.slice(1, 3), 16);
   const g0 = parseInt(hex.slice(3, 5), 16);
   const b0 = parseInt(hex.slice(5, 7), 16);
@@ -60,7 +60,7 @@ describe('R³ families and analysis', () => {
         return sm.line.length > 0 && [sm.line, sm.polygon, sm.comb, sm.curvature, sm.torsion, sm.joints].every((a) => a.every(Number.isFinite));
       });
       expect(ok, id).toBe(true);
-      expect((await analyse(await page.locator('#viewport').screenshot())).curvePixels, id).toBeGreaterThan(300);
+      expect((await analyse(await page.locator('.viewport').screenshot())).curvePixels, id).toBeGreaterThan(300);
     }
     expect(errors).toEqual([]);
     await page.context().close();
@@ -75,7 +75,7 @@ describe('R³ families and analysis', () => {
     expect(s.sets[0]!.segment.length).toBe(5);
     // Select P2 through the app's own pick event, then insert and delete with the keyboard.
     await page.evaluate(() => window.shapeSplines!.view.events.onPointSelect(2));
-    await page.locator('#viewport canvas').first().focus();
+    await page.locator('.viewport canvas').first().focus();
     await page.keyboard.press('Insert');
     s = await state(page);
     expect(s.points.length).toBe(9);
@@ -96,7 +96,7 @@ describe('R³ families and analysis', () => {
     for (let k = 0; k < 4; k++) await page.keyboard.press('Delete');
     s = await state(page);
     expect(s.points.length).toBe(4);
-    expect(await page.locator('#messages').innerText()).toContain('cannot use 3 control points');
+    expect(await page.locator('.messages').innerText()).toContain('cannot use 3 control points');
     expect(errors).toEqual([]);
     await page.context().close();
   });

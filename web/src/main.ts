@@ -1,10 +1,11 @@
 /** Entry of the app page. */
-import { mountApp, type AppHandle } from './pages/app';
+import type { R3Figure } from './figure/r3figure';
+import { mountApp } from './pages/app';
 
 declare global {
   interface Window {
     /** Automation hook for the end-to-end tests and for scripting the app from the console. */
-    shapeSplines?: AppHandle;
+    shapeSplines?: R3Figure;
     shapeSplinesError?: string;
   }
 }

@@ -1,556 +1,60 @@
 /**
- * The app page: one R³ view, the panel, the basis and curvature plots, the message area, and
- * the URL state. Data flows one way: UI event → state → wasm samplers (one per parameter set)
- * → typed-array views → three.js buffers and plots; the URL is written from the state
- * (debounced `replaceState`) and read at load and when the user edits the hash.
+ * The app page: the R³ figure with its full panel, and the URL state. The URL is written
+ * from the state (debounced `replaceState`) and read at load and when the user edits the
+ * hash; "Share link" copies it.
  */
-import { isCurveError, loadShapeSplines, type Vec3 } from '../core/api';
-import { CurveSampler } from '../core/sampler';
-import type { FamilySpec, Registry, Scope } from '../families';
-import { PRESETS, type PresetState } from '../presets';
-import { R3View } from '../scene/r3view';
-import {
-  DEFAULT_CAMERA,
-  MAX_SETS,
-  SET_NAMES,
-  defaultPoints,
-  defaultSet,
-  defaultStateFor,
-  fitSet,
-  quantize,
-  quantize3,
-  withPreset,
-  type ParamSet,
-  type ViewState,
-} from '../state/schema';
+import { loadShapeSplines } from '../core/api';
+import { mountR3Figure, type R3Figure } from '../figure/r3figure';
+import type { ViewState } from '../state/schema';
 import { hashToState, stateToHash } from '../state/url';
-import { Notices } from '../ui/notices';
-import { Panel } from '../ui/panel';
-import { LinePlot, type PlotSeries } from '../ui/plot';
-import { SET_COLORS, seriesColor } from '../ui/palette';
 
-const PLOT_SAMPLES = 256;
 const URL_DEBOUNCE_MS = 250;
-const NUDGE = 0.1;
 
-const snap = (x: number): number => quantize(Math.round(x * 1000) / 1000);
-
-function message(e: unknown): string {
-  if (isCurveError(e)) return e.message;
-  return e instanceof Error ? e.message : String(e);
-}
-
-/** Resamples a polygon to `count` points, uniformly along its vertex index (keeps its shape). */
-export function resamplePolygon(points: readonly Vec3[], count: number): Vec3[] {
-  if (points.length === count) return points.map((p) => [...p] as Vec3);
-  if (points.length < 2) return defaultPoints(count);
-  return Array.from({ length: count }, (_, j) => {
-    const u = (j / (count - 1)) * (points.length - 1);
-    const k = Math.min(points.length - 2, Math.floor(u));
-    const f = u - k;
-    const a = points[k]!;
-    const b = points[k + 1]!;
-    return quantize3([a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])]);
-  });
-}
-
-export interface AppHandle {
-  state(): ViewState;
-  /** Sampled points of parameter set `set` (default A), f64 xyz. */
-  sampledPoints(set?: number): number[];
-  view: R3View;
-  samplers: CurveSampler[];
-  registry: Registry;
-}
-
-export async function mountApp(root: HTMLElement): Promise<AppHandle> {
-  const ss = await loadShapeSplines();
-  const registry = ss.registry;
-  const viewport = root.querySelector<HTMLElement>('#viewport')!;
-  const side = root.querySelector<HTMLElement>('#side')!;
-  const notices = new Notices(root.querySelector<HTMLElement>('#messages')!);
+export async function mountApp(root: HTMLElement): Promise<R3Figure> {
+  const { registry } = await loadShapeSplines();
+  const host = root.querySelector<HTMLElement>('#figure')!;
   const summary = root.querySelector<HTMLElement>('#summary')!;
-  const legend = document.createElement('ol');
-  legend.className = 'set-legend';
-  legend.setAttribute('aria-label', 'Parameter sets');
-  viewport.appendChild(legend);
-
   const parsed = hashToState(location.hash, registry);
-  let state = parsed.state;
-  for (const n of parsed.notices) notices.show(n, 'warning', 0);
-  let selectedPoint = -1;
+  // A link without a camera gets a view fitted to its polygon and to this screen's aspect.
+  const linkHasCamera = new URLSearchParams(location.hash.slice(1)).has('cam');
 
-  const samplers: CurveSampler[] = [];
-  const samplerFor = (i: number): CurveSampler => (samplers[i] ??= new CurveSampler());
-  const family = (): FamilySpec => registry.familyOrDefault(state.family);
-  const activeSet = (): ParamSet => state.sets[state.active]!;
+  let latest: ViewState = parsed.state;
+  let timer = 0;
+  const writeUrl = (): void => {
+    clearTimeout(timer);
+    timer = 0;
+    const hash = `#${stateToHash(latest)}`;
+    if (location.hash !== hash) history.replaceState(null, '', hash);
+  };
 
-  const view = new R3View(viewport, {
-    onPointMove(i, p) {
-      const q: Vec3 = [snap(p[0]), snap(p[1]), snap(p[2])];
-      const old = state.points[i]!;
-      state.points[i] = q;
-      state.sets.forEach((_, k) => samplerFor(k).setPoint(i, q));
-      if (!recompute()) {
-        state.points[i] = old;
-        state.sets.forEach((_, k) => samplerFor(k).setPoint(i, old));
-        recompute();
-      }
-    },
-    onPointCommit() {
-      scheduleUrl();
-    },
-    onPointSelect(i) {
-      selectedPoint = i;
-      view.select(i);
-    },
-    onCameraCommit(c) {
-      state.camera = { position: quantize3(c.position), target: quantize3(c.target) };
-      scheduleUrl();
-    },
-  });
-
-  /** Writes a parameter change; reverts it (and says why) when the core refuses it. */
-  function setParam(scope: Scope, i: number, v: number, final: boolean): void {
-    const set = activeSet();
-    const before = structuredClone(set);
-    const value = quantize(v);
-    if (scope === 'global') set.global[i] = value;
-    else {
-      const lists = scope === 'segment' ? set.segment : set.joint;
-      const sel = scope === 'segment' ? state.segmentSel : state.jointSel;
-      lists.forEach((l, k) => {
-        if (state.allAtOnce || k === sel) l[i] = value;
-      });
-    }
-    pushSet(state.active);
-    if (!recompute()) {
-      state.sets[state.active] = before;
-      pushSet(state.active);
-      recompute();
-      panel.sync(state);
-    }
-    if (final) scheduleUrl();
-  }
-
-  const panel = new Panel(side.querySelector<HTMLElement>('#panel')!, registry, {
-    onFamily(id) {
-      const f = registry.familyOrDefault(id);
-      const next = defaultStateFor(registry, f);
-      // Keep the polygon where the new family can use it.
-      if (f.topology.kind === 'spline' && registry.validPointCount(f, next.degree, state.points.length, false)) {
-        next.points = state.points;
-        next.sets = [defaultSet(registry, f, next.degree, state.points.length, false)];
-      } else if (f.topology.kind === 'single' && family().topology.kind === 'single') {
-        next.points = resamplePolygon(state.points, next.points.length);
-      }
-      state = { ...next, camera: state.camera, display: state.display, samples: state.samples };
-      load(false);
-      scheduleUrl();
-    },
-    onDegree(n) {
-      const f = family();
-      const count = registry.pointCount(f, n);
-      const specs = registry.scoped(f, n, 'global');
-      state.degree = n;
-      state.points = f.topology.kind === 'single' ? resamplePolygon(state.points, count) : state.points;
-      // Keep λ1..λk that still lie in the new degree's hard ranges.
-      state.sets = state.sets.map((set) => ({
-        ...defaultSet(registry, f, n, state.points.length, state.closed),
-        global: specs.map((s, i) => {
-          const v = set.global[i];
-          return v !== undefined && v >= s.hardMin && v <= s.hardMax ? v : s.default;
-        }),
-      }));
-      load(false);
-      scheduleUrl();
-    },
-    onClosed(closed) {
-      const f = family();
-      if (!registry.validPointCount(f, state.degree, state.points.length, closed)) {
-        notices.show(`${f.name} cannot ${closed ? 'close' : 'open'} a polygon of ${state.points.length} points.`, 'error');
-        panel.sync(state);
-        return;
-      }
-      state.closed = closed;
-      refit();
-    },
-    onParam: setParam,
-    onSelect(kind, index) {
-      if (kind === 'segment') state.segmentSel = index;
-      else state.jointSel = index;
-      panel.sync(state);
-      recompute();
-      scheduleUrl();
-    },
-    onAllAtOnce(all) {
-      state.allAtOnce = all;
-      panel.sync(state);
-      scheduleUrl();
-    },
-    onActiveSet(i) {
-      state.active = Math.min(state.sets.length - 1, Math.max(0, i));
-      panel.sync(state);
-      recompute();
-      scheduleUrl();
-    },
-    onAddSet() {
-      if (state.sets.length >= MAX_SETS) return;
-      state.sets.push(structuredClone(activeSet()));
-      state.active = state.sets.length - 1;
-      load(false);
-      scheduleUrl();
-      notices.show(`Added parameter set ${SET_NAMES[state.active]} (a copy of the one you were editing).`, 'info');
-    },
-    onRemoveSet() {
-      if (state.sets.length <= 1) return;
-      state.sets.splice(state.active, 1);
-      state.active = Math.max(0, state.active - 1);
-      load(false);
-      scheduleUrl();
-    },
-    onSamples(n, final) {
-      state.samples = Math.round(n);
-      recompute();
-      if (final) scheduleUrl();
-    },
-    onDisplay(change, final) {
-      state.display = { ...state.display, ...change };
-      if (change.combScale !== undefined) state.display.combScale = quantize(change.combScale);
-      recompute();
-      if (final) scheduleUrl();
-    },
-    onPointAction: editPoints,
-    onPreset(id) {
-      const p = PRESETS.find((x) => x.id === id);
-      if (!p) return;
-      applyPreset(p.state);
-      notices.show(`Preset: ${p.label}`, 'info');
+  const figure = await mountR3Figure(host, {
+    initial: parsed.state,
+    notices: parsed.notices,
+    frameCamera: !linkHasCamera,
+    onSummary: (text) => (summary.textContent = text),
+    onChange(s, final) {
+      latest = s;
+      clearTimeout(timer);
+      if (final) timer = window.setTimeout(writeUrl, URL_DEBOUNCE_MS);
     },
     onShare() {
       writeUrl();
       const link = location.href;
-      const done = (): void => notices.show('Link copied to the clipboard.', 'info');
-      const manual = (): void => notices.show(`Copy this link: ${link}`, 'info', 15000);
+      const done = (): void => figure.notify('Link copied to the clipboard.');
+      const manual = (): void => figure.notify(`Copy this link: ${link}`);
       if (navigator.clipboard?.writeText) navigator.clipboard.writeText(link).then(done, manual);
       else manual();
     },
-    onResetPoints() {
-      state.points = defaultPoints(state.points.length, family().topology.kind === 'spline');
-      load(false);
-      scheduleUrl();
-    },
-    onResetView() {
-      view.setCamera(DEFAULT_CAMERA);
-      view.frame(state.points);
-      const c = view.cameraState();
-      state.camera = { position: quantize3(c.position), target: quantize3(c.target) };
-      scheduleUrl();
-    },
   });
-
-  function applyPreset(p: PresetState): void {
-    state = withPreset(registry, state, p);
-    load(true);
-    scheduleUrl();
-  }
-
-  /** Add, insert or delete control points of a spline polygon (by the family's step). */
-  function editPoints(action: 'add' | 'insert' | 'delete'): void {
-    const f = family();
-    if (f.topology.kind !== 'spline') {
-      notices.show(`${f.name} has exactly ${state.degree + 1} control points: change the degree instead.`, 'error');
-      return;
-    }
-    const step = f.topology.step;
-    const pts = state.points.map((p) => [...p] as Vec3);
-    const at = selectedPoint >= 0 && selectedPoint < pts.length ? selectedPoint : pts.length - 1;
-    if (action === 'delete') {
-      if (selectedPoint < 0) {
-        notices.show('Select a control point first (click it), then delete it.', 'error');
-        return;
-      }
-      pts.splice(Math.min(at, pts.length - step), step);
-    } else {
-      const i = action === 'add' ? pts.length - 1 : at;
-      const a = pts[i]!;
-      const b = pts[i + 1];
-      const fresh: Vec3[] = [];
-      for (let k = 1; k <= step; k++) {
-        if (b) {
-          const f2 = k / (step + 1);
-          fresh.push(quantize3([a[0] + f2 * (b[0] - a[0]), a[1] + f2 * (b[1] - a[1]), a[2] + f2 * (b[2] - a[2])]));
-        } else {
-          const prev = pts[i - 1] ?? [a[0] - 1, a[1], a[2]];
-          fresh.push(quantize3([a[0] + k * (a[0] - prev[0]), a[1] + k * (a[1] - prev[1]), a[2] + k * (a[2] - prev[2])]));
-        }
-      }
-      pts.splice(i + 1, 0, ...fresh);
-    }
-    if (!registry.validPointCount(f, state.degree, pts.length, state.closed)) {
-      notices.show(`${f.name} cannot use ${pts.length} control points${state.closed ? ' (closed)' : ''}.`, 'error');
-      return;
-    }
-    state.points = pts;
-    // Keep a selection so that repeated Delete / Insert keep working.
-    selectedPoint = action === 'delete' ? Math.min(at, pts.length - 1) : Math.min(pts.length - 1, at + (action === 'insert' ? 1 : 0));
-    view.select(selectedPoint);
-    refit();
-  }
-
-  /** After a topology change: resize every set's per-segment / per-joint lists. */
-  function refit(): void {
-    const f = family();
-    state.sets = state.sets.map((s) => fitSet(registry, f, state.degree, s, state.points.length, state.closed));
-    const segs = state.sets[0]!.segment.length || 1;
-    state.segmentSel = Math.min(state.segmentSel, segs - 1);
-    state.jointSel = Math.min(state.jointSel, Math.max(0, state.sets[0]!.joint.length - 1));
-    load(false);
-    scheduleUrl();
-  }
-
-  const plots = side.querySelector<HTMLElement>('#plots')!;
-  const basisPlot = new LinePlot(plots, 'Basis functions of the selected segment over t from 0 to 1, and their sum');
-  const curvaturePlot = new LinePlot(plots, 'Curvature of each parameter set’s curve');
-  const torsionPlot = new LinePlot(plots, 'Torsion of each parameter set’s curve');
-  let basisSeries: PlotSeries[] = [];
-  let curvatureSeries: PlotSeries[] = [];
-  let torsionSeries: PlotSeries[] = [];
-
-  function pushSet(i: number): void {
-    const s = samplerFor(i);
-    const set = state.sets[i]!;
-    s.setParams(set.global);
-    s.setSegmentParams(set.segment);
-    s.setJointParams(set.joint);
-  }
-
-  /** Pushes the whole state into the samplers, view and panel. */
-  function load(frameCamera: boolean): void {
-    try {
-      state.sets.forEach((_, i) => {
-        const s = samplerFor(i);
-        s.setFamily(state.family, state.degree);
-        s.setTopology(state.points.length, state.closed);
-        s.setPoints(state.points);
-        pushSet(i);
-      });
-    } catch (e) {
-      notices.show(message(e), 'error');
-      return;
-    }
-    const f = family();
-    const functions = f.topology.kind === 'single' ? state.degree + 1 : f.topology.window;
-    basisSeries = Array.from({ length: functions + 1 }, (_, i): PlotSeries => {
-      const sum = i === functions;
-      return {
-        data: new Float32Array(0),
-        offset: i * PLOT_SAMPLES,
-        count: PLOT_SAMPLES,
-        color: sum ? '#111827' : seriesColor(i),
-        label: sum ? 'Σ bᵢ' : `b${i}`,
-        dashed: sum,
-        width: sum ? 2 : 1.6,
-      };
-    });
-    curvatureSeries = state.sets.map((_, i) => ({
-      data: new Float32Array(0),
-      offset: 0,
-      count: 0,
-      color: SET_COLORS[i]!,
-      label: state.sets.length > 1 ? `κ, set ${SET_NAMES[i]}` : 'κ',
-    }));
-    torsionSeries = state.sets.map((_, i) => ({
-      data: new Float32Array(0),
-      offset: 0,
-      count: 0,
-      color: SET_COLORS[i]!,
-      label: state.sets.length > 1 ? `τ, set ${SET_NAMES[i]}` : 'τ',
-    }));
-    summary.textContent = `${f.name} — thesis §${f.section}. ${f.summary}`;
-    view.setControlPoints(state.points);
-    panel.sync(state);
-    if (frameCamera) {
-      view.frame(state.points);
-      const c = view.cameraState();
-      state.camera = { position: quantize3(c.position), target: quantize3(c.target) };
-    }
-    recompute();
-  }
-
-  /** Samples every set and redraws; false (with the error shown) when an input is invalid. */
-  function recompute(): boolean {
-    const comb = state.display.comb ? state.display.combScale : 0;
-    for (let i = 0; i < state.sets.length; i++) {
-      try {
-        samplerFor(i).update(state.samples, PLOT_SAMPLES, state.segmentSel, comb);
-      } catch (e) {
-        notices.show(state.sets.length > 1 ? `Set ${SET_NAMES[i]}: ${message(e)}` : message(e), 'error');
-        return false;
-      }
-    }
-    view.setControlPoints(state.points);
-    for (let i = 0; i < MAX_SETS; i++) view.setCurve(i, i < state.sets.length ? samplers[i]!.line : null);
-    const active = samplers[state.active]!;
-    const primary = samplers[0]!;
-    view.setPolygon(primary.polygon);
-    view.setNet(state.display.net ? active.net : null);
-    view.setComb(state.display.comb ? active.comb : null);
-
-    const basis = active.basis;
-    for (const s of basisSeries) s.data = basis;
-    const title = family().topology.kind === 'spline' ? `Basis of segment ${state.segmentSel}, set ${SET_NAMES[state.active]}` : 'Basis functions bᵢ(t) and Σ bᵢ';
-    basisPlot.draw(basisSeries, { title, refs: [0, 1], include: [0, 1] });
-    const overArc = state.display.plotX === 's';
-    curvatureSeries.forEach((s, i) => {
-      const sm = samplers[i]!;
-      s.data = sm.curvature;
-      s.count = sm.curvature.length;
-      s.x = overArc ? sm.arclen : undefined;
-    });
-    curvaturePlot.draw(curvatureSeries, {
-      title: `Curvature κ   max ${active.maxCurvature.toPrecision(3)}`,
-      xLabel: overArc ? 'arc length s' : 't',
-    });
-    torsionSeries.forEach((s, i) => {
-      const sm = samplers[i]!;
-      s.data = sm.torsion;
-      s.count = sm.curvature.length;
-      s.x = overArc ? sm.arclen : undefined;
-    });
-    torsionPlot.draw(torsionSeries, { title: 'Torsion τ', xLabel: overArc ? 'arc length s' : 't' });
-    view.setJoints(jointMarkers(active.joints));
-
-    const warnings: string[] = [];
-    state.sets.forEach((_, i) => {
-      for (const w of samplers[i]!.warnings) warnings.push(state.sets.length > 1 ? `Set ${SET_NAMES[i]}: ${w}` : w);
-    });
-    if (active.undefinedCurvature > 0) {
-      warnings.push(
-        `The curve is degenerate at ${active.undefinedCurvature} samples (r′ = 0, e.g. coincident control points): curvature is undefined there and shown as 0.`,
-      );
-    }
-    notices.setWarnings(warnings);
-    drawLegend();
-    panel.markWarnings(activeSet().global, registry.scoped(family(), state.degree, 'global'));
-    return true;
-  }
-
-  /** Joint badges from the active set's joint analysis (see CurveSampler.joints). */
-  function jointMarkers(j: Float64Array): { position: Vec3; badge: string; level: number; detail: string }[] {
-    const out: { position: Vec3; badge: string; level: number; detail: string }[] = [];
-    const e = (x: number): string => (x < 0 ? 'undefined' : x.toExponential(1));
-    for (let k = 0; k + 11 <= j.length; k += 11) {
-      const c = j[k + 8]!;
-      const g = j[k + 9]!;
-      const badge = g < 0 ? 'broken' : c >= 1 ? `C${c} G${g}` : `G${g}`;
-      out.push({
-        position: [j[k]!, j[k + 1]!, j[k + 2]!],
-        badge,
-        level: g,
-        detail:
-          `Joint of segments ${j[k + 10]} → ${j[k + 10]! + 1}: position gap ${e(j[k + 3]!)} (relative), ` +
-          `tangent angle ${e(j[k + 4]!)} rad, curvature-vector jump ${e(j[k + 7]!)} (relative), ` +
-          `|ΔS′| ${e(j[k + 5]!)}, |ΔS″| ${e(j[k + 6]!)} (relative, global parameter). Tolerance 1e-9.`,
-      });
-    }
-    return out;
-  }
-
-  /** The overlay legend: one line per parameter set with its colour and global values. */
-  let legendText = '';
-  function drawLegend(): void {
-    const f = family();
-    const g = registry.scoped(f, state.degree, 'global');
-    const sg = registry.scoped(f, state.degree, 'segment');
-    const describe = (set: ParamSet): string => {
-      const parts = g.map((p, k) => `${p.label} = ${set.global[k]}`);
-      // Per-segment parameters that differ between segments are listed segment by segment.
-      sg.forEach((p, k) => {
-        const v = set.segment.map((l) => l[k]!);
-        parts.push(v.every((x) => x === v[0]) ? `${p.label} = ${v[0]}` : `${p.label} = (${v.join(', ')})`);
-      });
-      return parts.join(', ');
-    };
-    const lines = state.sets.length > 1 ? state.sets.map((set, i) => `${SET_NAMES[i]}: ${describe(set)}`) : [];
-    const text = lines.join('\n') + `|${state.active}`;
-    if (text === legendText) return;
-    legendText = text;
-    legend.replaceChildren(
-      ...lines.map((line, i) => {
-        const li = document.createElement('li');
-        li.style.setProperty('--set-color', SET_COLORS[i]!);
-        li.classList.toggle('active', i === state.active);
-        li.textContent = line;
-        return li;
-      }),
-    );
-    legend.hidden = lines.length === 0;
-  }
-
-  // Keyboard on the focused canvas: edit and nudge the selected control point.
-  view.renderer.domElement.addEventListener('keydown', (e) => {
-    const key = e.key;
-    if (key === 'Delete' || key === 'Backspace') editPoints('delete');
-    else if (key === 'Insert') editPoints('insert');
-    else if (key === 'a' || key === 'A') editPoints('add');
-    else if (key === 'Tab' && e.shiftKey === false && e.altKey) return;
-    else if (key.startsWith('Arrow') || key === 'PageUp' || key === 'PageDown') {
-      if (selectedPoint < 0) {
-        selectedPoint = 0;
-        view.select(0);
-      }
-      const d = e.shiftKey ? NUDGE / 10 : NUDGE;
-      const p: [number, number, number] = [...state.points[selectedPoint]!];
-      if (key === 'ArrowLeft') p[0] -= d;
-      if (key === 'ArrowRight') p[0] += d;
-      if (key === 'ArrowUp') p[1] += d;
-      if (key === 'ArrowDown') p[1] -= d;
-      if (key === 'PageUp') p[2] += d;
-      if (key === 'PageDown') p[2] -= d;
-      view.setControlPoint(selectedPoint, p);
-      view.events.onPointMove(selectedPoint, p);
-      scheduleUrl();
-    } else if (key === 'n' || key === 'N') {
-      selectedPoint = (selectedPoint + 1) % state.points.length;
-      view.select(selectedPoint);
-    } else return;
-    e.preventDefault();
-  });
-
-  let urlTimer = 0;
-  function writeUrl(): void {
-    clearTimeout(urlTimer);
-    urlTimer = 0;
-    const hash = `#${stateToHash(state)}`;
-    if (location.hash !== hash) history.replaceState(null, '', hash);
-  }
-  function scheduleUrl(): void {
-    clearTimeout(urlTimer);
-    urlTimer = window.setTimeout(writeUrl, URL_DEBOUNCE_MS);
-  }
+  latest = figure.state();
+  writeUrl();
 
   // A hash edited by hand (or a pasted link) is read like a fresh load.
   window.addEventListener('hashchange', () => {
-    if (location.hash === `#${stateToHash(state)}`) return;
+    if (location.hash === `#${stateToHash(latest)}`) return;
     const p = hashToState(location.hash, registry);
-    state = p.state;
-    for (const n of p.notices) notices.show(n, 'warning', 0);
-    view.setCamera(state.camera);
-    load(false);
+    for (const n of p.notices) figure.notify(n, 'warning');
+    figure.setState(p.state);
   });
-
-  view.setCamera(state.camera);
-  // A link without a camera gets a view fitted to its polygon and to this screen's aspect.
-  const linkHasCamera = new URLSearchParams(location.hash.slice(1)).has('cam');
-  load(!linkHasCamera);
-  writeUrl();
-
-  return {
-    state: () => structuredClone(state),
-    sampledPoints: (set = 0) => Array.from(samplers[set]?.points ?? []),
-    view,
-    samplers,
-    registry,
-  };
+  return figure;
 }

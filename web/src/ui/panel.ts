@@ -130,7 +130,8 @@ export class Panel {
     m.share = () => events.onShare();
     m.resetPoints = () => events.onResetPoints();
     m.resetView = () => events.onResetView();
-    this.gui.add(m, 'share').name('Share link');
+    this.shareController = this.gui.add(m, 'share').name('Share link');
+    this.shareController.domElement.dataset.control = 'share';
     this.gui.add(m, 'resetPoints').name('Reset control points');
     this.gui.add(m, 'resetView').name('Reset view');
     const tag = (c: Controller, id: string): void => {
@@ -238,6 +239,42 @@ export class Panel {
     this.setsFolder.show(true);
     this.setsFolder.controllers[0]?.enable(s.sets.length < MAX_SETS);
     this.setsFolder.controllers[1]?.enable(s.sets.length > 1);
+    this.applyFilter();
+  }
+
+  /**
+   * Restricts the panel: 'full', or only the controllers whose data-control id is listed
+   * (folders left empty are hidden); `share` shows or hides the Share button.
+   */
+  configure(opts: { controls: 'full' | readonly string[]; share: boolean }): void {
+    this.only = opts.controls === 'full' ? undefined : new Set(opts.controls);
+    this.shareController?.show(opts.share);
+    this.applyFilter();
+  }
+
+  private only: Set<string> | undefined;
+  private shareController: Controller | undefined;
+
+  private applyFilter(): void {
+    const only = this.only;
+    if (!only) return;
+    const walk = (gui: GUI): boolean => {
+      let any = false;
+      for (const c of gui.controllers) {
+        const id = c.domElement.dataset.control ?? '';
+        const keep = only.has(id) || only.has(id.replace(/^(segment|joint)-/, ''));
+        c.show(keep && !c.domElement.classList.contains('hidden-by-sync'));
+        if (keep) any = true;
+      }
+      for (const f of gui.folders) {
+        const keep = walk(f);
+        f.show(keep);
+        any ||= keep;
+      }
+      return any;
+    };
+    walk(this.gui);
+    this.gui.title('Parameters');
   }
 
   /** Marks the global sliders whose values are outside the non-negativity range. */
