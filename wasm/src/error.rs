@@ -89,6 +89,24 @@ pub enum CurveError {
         /// Largest allowed.
         max: usize,
     },
+    /// A quaternion is zero and cannot be normalised onto the unit sphere S³.
+    ZeroNorm {
+        /// What the array holds.
+        what: &'static str,
+        /// Index of the zero entry.
+        index: usize,
+    },
+    /// Two points of S³ are antipodal (to within `sphere::ANTIPODAL_TOLERANCE`): the
+    /// great circle through them — so their slerp, bisector and the log of their quotient — is
+    /// not determined.
+    Antipodal {
+        /// What the points are.
+        what: &'static str,
+        /// Index of the first point of the pair.
+        first: usize,
+        /// Index of the second point of the pair.
+        second: usize,
+    },
 }
 
 impl CurveError {
@@ -105,6 +123,8 @@ impl CurveError {
             CurveError::NotSingle { .. } => "not-single",
             CurveError::NotPositive { .. } => "not-positive",
             CurveError::ZeroDenominator { .. } => "zero-denominator",
+            CurveError::ZeroNorm { .. } => "zero-norm",
+            CurveError::Antipodal { .. } => "antipodal",
         }
     }
 }
@@ -173,6 +193,21 @@ impl fmt::Display for CurveError {
                 min,
                 max,
             } => write!(f, "{what} = {value} is outside the range [{min}, {max}]"),
+            CurveError::ZeroNorm { what, index } => {
+                write!(
+                    f,
+                    "{what}: entry {index} is zero and has no direction on S³"
+                )
+            }
+            CurveError::Antipodal {
+                what,
+                first,
+                second,
+            } => write!(
+                f,
+                "{what}: entries {first} and {second} are antipodal on S³, so the great circle \
+                 through them is not determined"
+            ),
         }
     }
 }

@@ -10,6 +10,8 @@
 //!   Bernstein polynomials.
 //! - [`curve`] — curves built on a basis: the Bézier curve of any basis and the degree
 //!   elevation of a generalized Bernstein curve to an ordinary Bézier curve.
+//! - [`sphere`] — curves on S³ (chapter 3): quaternion algebra, slerp, Algorithm 1 of any
+//!   degree, the G¹ interpolating spline, the cumulative-basis curve, projections to R³.
 //! - [`analysis`] — written once against [`analysis::ParamCurve3`]: curvature, torsion,
 //!   Frenet and rotation-minimizing frames, arc length, per-joint continuity, sampling.
 //! - [`registry`] — the table of curve families and their parameters (names, ranges,
@@ -27,3 +29,4 @@ pub mod curve;
 pub mod error;
 pub mod js;
 pub mod registry;
+pub mod sphere;

@@ -1,0 +1,593 @@
+//! The shape-parameter spherical Bézier curve: Algorithm 1 (thesis 3.1.2) for the
+//! generalized Bernstein basis of any degree n (1 ≤ n ≤ 10) with λ1..λn (MATH.md).
+//!
+//! *Construction*: normalise P0..Pn; with the degree-elevation weights
+//! w_k = (C(n,k) + s_k λ_k)/C(n+1,k) of [`GenBernstein::weight`],
+//!
+//! ```text
+//! Q⁰_0 = P0,   Q⁰_k = Slerp(P_{k−1}, P_k, w_k)  (k = 1..n),   Q⁰_{n+1} = P_n,
+//! Q^{r+1}_j = Slerp(Q^r_j, Q^r_{j+1}, t),   q(t) = Q^{n+1}_0,
+//! ```
+//!
+//! the degree-(n+1) slerp de Casteljau algorithm on the elevated points (the thesis's step 1
+//! omits Q⁰_{n+1} = P_n). In R³ the same recursion with lerp gives Σ P_i B_i^n(t) exactly
+//! ([`crate::curve::elevate`]); for n = 3, w = ((3+λ1)/4, (3+λ2)/6, (1−λ3)/4).
+//!
+//! *Interpolation*: q(0) = P0, q(1) = Pn. *On S³*: every slerp of unit points is unit.
+//! *Span*: q(t) lies in the linear span of the control points (so points with z = 0 give a
+//! curve with z ≡ 0, the thesis's figures).
+//!
+//! *Tangency* (3-7..3-9): q′(0) = (n+1) w_1 P0 ln(P0⁻¹P1) = (n+λ1) P0 ln(P0⁻¹P1) and
+//! q′(1) = (n+1)(1−w_n) Pn ln(P_{n−1}⁻¹Pn) = (n − s_n λ_n) Pn ln(P_{n−1}⁻¹Pn), which is
+//! (n+λn) for n ≥ 2 but **(1 − λ1) for n = 1** (there s_1 = +1: the degree-1 basis
+//! B_1 = t(1 + λ1 − λ1 t) has B_1′(1) = 1 − λ1). MATH.md's "(n+λn)" holds for n ≥ 2 only.
+//!
+//! *Derivative*: dq/dt by differentiating the recursion: level 1 has fixed end points
+//! (∂/∂t of a slerp), every further level moves its end points ([`GreatArc::moving`]).
+//!
+//! *Reduction*: all λ = 0 gives w_k = (n+1−k)/(n+1), the Bernstein degree elevation; the curve is
+//! then the Shoemake slerp de Casteljau curve of those elevated points. It equals Shoemake's
+//! degree-n curve on P0..Pn itself only when the control points lie on one great circle —
+//! unlike in R³, degree elevation does not commute with slerp (tested; see the report in
+//! the tests below), so the thesis's remark that the spline of reference \[31\] is the special case
+//! λ = 0 holds for the elevated construction, not for Shoemake's cubic.
+//!
+//! *Usage*:
+//! ```
+//! use shape_splines::sphere::bezier::SphereBezier;
+//! use shape_splines::sphere::quat::from_wxyz;
+//! use shape_splines::sphere::SphereCurve;
+//! let p = [[1.0, 0.0, 0.0, 0.0], [0.8, 0.6, 0.0, 0.0], [0.6, 0.0, 0.8, 0.0], [0.0, 0.0, 1.0, 0.0]];
+//! let c = SphereBezier::new(&p.map(from_wxyz), &[0.5, -1.0, 0.25]).unwrap();
+//! let q = c.point(0.3).unwrap();
+//! assert!((q.length() - 1.0).abs() < 1e-15);
+//! assert!((c.point(1.0).unwrap() - from_wxyz(p[3])).length() < 1e-15);
+//! ```
+
+use glam::DQuat;
+
+use super::quat::{conj, log_unit, mul, normalize_all, pure};
+use super::slerp::{check_parameter, GreatArc};
+use super::SphereCurve;
+use crate::basis::gen_bernstein::{range, sign, MAX_DEGREE as BASIS_MAX_DEGREE};
+use crate::basis::GenBernstein;
+use crate::error::CurveError;
+
+/// Family id used in errors.
+pub const FAMILY: &str = "sphere-bezier";
+
+/// Largest supported degree n (that of the generalized Bernstein basis).
+pub const MAX_DEGREE: usize = BASIS_MAX_DEGREE;
+
+/// Number of elevated points Q⁰_0..Q⁰_{n+1} at the largest degree.
+const MAX_ELEVATED: usize = MAX_DEGREE + 2;
+
+const ZERO: DQuat = DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0);
+
+/// A spherical Bézier curve of Algorithm 1, with its per-curve constants hoisted: the
+/// elevated points Q⁰ and the n+1 first-level arcs between them (their angles are fixed).
+#[derive(Clone, Debug, PartialEq)]
+pub struct SphereBezier {
+    basis: GenBernstein,
+    points: Vec<DQuat>,
+    elevated: Vec<DQuat>,
+    first_level: Vec<GreatArc>,
+    start_tangent: DQuat,
+    end_tangent: DQuat,
+}
+
+impl SphereBezier {
+    /// The curve of degree n = `points.len() − 1` on `points` (normalised on entry) with
+    /// `lambdas` = [λ1, …, λn]. Parameters outside the non-negativity box are accepted (their
+    /// weights extrapolate, MATH.md); see [`SphereBezier::outside_range`].
+    ///
+    /// Errors: [`CurveError::DegreeOutOfRange`] (n ∉ 1..=10), [`CurveError::WrongLength`]
+    /// (λ count ≠ n), [`CurveError::ParamOutOfRange`] (λ not finite),
+    /// [`CurveError::NotFinite`] / [`CurveError::ZeroNorm`] (bad point),
+    /// [`CurveError::Antipodal`] (consecutive control points, or consecutive elevated
+    /// points Q⁰, antipodal).
+    pub fn new(points: &[DQuat], lambdas: &[f64]) -> Result<Self, CurveError> {
+        let n = points.len().saturating_sub(1);
+        if !(1..=MAX_DEGREE).contains(&n) {
+            return Err(CurveError::DegreeOutOfRange {
+                family: FAMILY,
+                degree: points.len() as i64 - 1,
+                min: 1,
+                max: MAX_DEGREE,
+            });
+        }
+        if lambdas.len() != n {
+            return Err(CurveError::WrongLength {
+                what: "shape parameters λ1..λn",
+                expected: n,
+                given: lambdas.len(),
+            });
+        }
+        for (k, &l) in lambdas.iter().enumerate() {
+            if !l.is_finite() {
+                let (min, max) = range(n, k + 1);
+                return Err(CurveError::ParamOutOfRange {
+                    param: format!("λ{}", k + 1),
+                    value: l,
+                    min,
+                    max,
+                });
+            }
+        }
+        let points = normalize_all(points, "control points")?;
+        let basis = GenBernstein::new(n, lambdas);
+        let mut elevated = Vec::with_capacity(n + 2);
+        elevated.push(points[0]);
+        for k in 1..=n {
+            let arc = GreatArc::new_unit(points[k - 1], points[k], "control points", k - 1)?;
+            elevated.push(arc.point(basis.weight(k)));
+        }
+        elevated.push(points[n]);
+        let first_level = (0..=n)
+            .map(|j| {
+                GreatArc::new_unit(
+                    elevated[j],
+                    elevated[j + 1],
+                    "elevated control points Q⁰ of Algorithm 1",
+                    j,
+                )
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        // End tangents (3-8), (3-9), generalised: the log is defined because the slerps above
+        // were (same antipodal tolerance).
+        let antipodal = |k: usize| CurveError::Antipodal {
+            what: "control points",
+            first: k - 1,
+            second: k,
+        };
+        let nf = n as f64;
+        let l0 = log_unit(mul(conj(points[0]), points[1])).ok_or_else(|| antipodal(1))?;
+        let ln = log_unit(mul(conj(points[n - 1]), points[n])).ok_or_else(|| antipodal(n))?;
+        let start_tangent = mul(points[0], pure(l0)) * (nf + lambdas[0]);
+        let end_tangent = mul(points[n], pure(ln)) * (nf - sign(n, n) * lambdas[n - 1]);
+        Ok(Self {
+            basis,
+            points,
+            elevated,
+            first_level,
+            start_tangent,
+            end_tangent,
+        })
+    }
+
+    /// The degree n.
+    pub fn degree(&self) -> usize {
+        self.basis.degree()
+    }
+
+    /// The (normalised) control points P0..Pn.
+    pub fn control_points(&self) -> &[DQuat] {
+        &self.points
+    }
+
+    /// The elevated points Q⁰_0..Q⁰_{n+1} of step 1 of Algorithm 1.
+    pub fn elevated_points(&self) -> &[DQuat] {
+        &self.elevated
+    }
+
+    /// The basis (degree and λ1..λn; its weights are the slerp parameters of step 1).
+    pub fn basis(&self) -> &GenBernstein {
+        &self.basis
+    }
+
+    /// The indices k (1-based) of the λ_k outside their non-negativity box, i.e. whose weight
+    /// w_k lies outside [0, 1] and extrapolates along the great circle (the UI warns).
+    pub fn outside_range(&self) -> Vec<usize> {
+        let n = self.degree();
+        (1..=n)
+            .filter(|&k| {
+                let (lo, hi) = range(n, k);
+                let l = self.basis.lambda(k);
+                l < lo || l > hi
+            })
+            .collect()
+    }
+
+    /// q′(0) = (n+λ1) P0 ln(P0⁻¹P1) (3-8).
+    pub fn start_tangent(&self) -> DQuat {
+        self.start_tangent
+    }
+
+    /// q′(1) = (n − s_n λn) Pn ln(P_{n−1}⁻¹Pn) (3-9): (n+λn) for n ≥ 2, (1−λ1) for n = 1.
+    pub fn end_tangent(&self) -> DQuat {
+        self.end_tangent
+    }
+
+    /// q(t) by the slerp de Casteljau recursion (any finite t; outside [0, 1] it extrapolates).
+    ///
+    /// Errors: [`CurveError::NotFinite`] for t; [`CurveError::Antipodal`] if two points of
+    /// a de Casteljau level are antipodal (possible only for extreme parameters).
+    pub fn point(&self, t: f64) -> Result<DQuat, CurveError> {
+        check_parameter(t, "curve parameter t")?;
+        let mut p = [ZERO; MAX_ELEVATED];
+        let mut len = self.first_level.len();
+        for (dst, arc) in p.iter_mut().zip(&self.first_level) {
+            *dst = arc.point(t);
+        }
+        while len > 1 {
+            for j in 0..len - 1 {
+                p[j] = GreatArc::new_unit(p[j], p[j + 1], DE_CASTELJAU, j)?.point(t);
+            }
+            len -= 1;
+        }
+        Ok(p[0])
+    }
+
+    /// q(t) and dq/dt by the differentiated recursion (see the module doc).
+    pub fn point_and_derivative(&self, t: f64) -> Result<(DQuat, DQuat), CurveError> {
+        check_parameter(t, "curve parameter t")?;
+        let mut p = [ZERO; MAX_ELEVATED];
+        let mut d = [ZERO; MAX_ELEVATED];
+        let mut len = self.first_level.len();
+        for (j, arc) in self.first_level.iter().enumerate() {
+            p[j] = arc.point(t);
+            d[j] = arc.tangent(t);
+        }
+        while len > 1 {
+            for j in 0..len - 1 {
+                let arc = GreatArc::new_unit(p[j], p[j + 1], DE_CASTELJAU, j)?;
+                (p[j], d[j]) = arc.moving(t, d[j], d[j + 1], 1.0);
+            }
+            len -= 1;
+        }
+        Ok((p[0], d[0]))
+    }
+}
+
+const DE_CASTELJAU: &str = "intermediate de Casteljau points of Algorithm 1";
+
+impl SphereCurve for SphereBezier {
+    fn domain(&self) -> (f64, f64) {
+        (0.0, 1.0)
+    }
+
+    fn point(&self, t: f64) -> Result<DQuat, CurveError> {
+        SphereBezier::point(self, t)
+    }
+
+    fn derivative(&self, t: f64) -> Result<DQuat, CurveError> {
+        Ok(self.point_and_derivative(t)?.1)
+    }
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+#[allow(clippy::needless_range_loop)]
+pub(crate) mod tests {
+    use super::*;
+    use crate::sphere::examples::*;
+    use crate::sphere::quat::{from_wxyz, pow_unit, try_normalize};
+    use crate::sphere::slerp::angle_between;
+    use proptest::prelude::*;
+
+    pub(crate) fn unit_quat() -> impl Strategy<Value = DQuat> {
+        (-1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64, -1.0..1.0f64)
+            .prop_filter_map("non-zero", |(w, x, y, z)| {
+                try_normalize(from_wxyz([w, x, y, z])).filter(|q| q.length() > 0.5)
+            })
+    }
+
+    /// n+1 control points within `spread` radians of a random centre (so the polygon is not
+    /// near-antipodal anywhere), and λ anywhere in (a margin around) the range box.
+    fn curve_input() -> impl Strategy<Value = (Vec<DQuat>, Vec<f64>)> {
+        (1usize..=MAX_DEGREE).prop_flat_map(|n| {
+            (
+                unit_quat(),
+                prop::collection::vec((unit_quat(), 0.0..1.2f64), n + 1),
+                prop::collection::vec(-0.2..1.2f64, n),
+            )
+                .prop_map(move |(c, offs, u)| {
+                    let pts = offs
+                        .iter()
+                        .map(|(v, a)| {
+                            let dir = try_normalize(*v - c * v.dot(c)).unwrap_or(c);
+                            c * a.cos() + dir * a.sin()
+                        })
+                        .collect();
+                    let lam = (1..=n)
+                        .map(|k| {
+                            let (lo, hi) = range(n, k);
+                            lo + (hi - lo) * u[k - 1]
+                        })
+                        .collect();
+                    (pts, lam)
+                })
+        })
+    }
+
+    /// Slerp in the quaternion form a (a⁻¹b)ᵗ (3-4): an independent reference.
+    fn slerp_ref(a: DQuat, b: DQuat, t: f64) -> DQuat {
+        mul(a, pow_unit(mul(conj(a), b), t).unwrap())
+    }
+
+    /// Shoemake's slerp de Casteljau on `pts`, with the reference slerp.
+    pub(crate) fn shoemake(pts: &[DQuat], t: f64) -> DQuat {
+        let mut l = pts.to_vec();
+        while l.len() > 1 {
+            for j in 0..l.len() - 1 {
+                l[j] = slerp_ref(l[j], l[j + 1], t);
+            }
+            l.pop();
+        }
+        l[0]
+    }
+
+    fn quats(p: &[[f64; 4]]) -> Vec<DQuat> {
+        p.iter().map(|a| from_wxyz(*a)).collect()
+    }
+
+    proptest! {
+        #[test]
+        fn unit_and_interpolating((pts, lam) in curve_input(), t in 0.0..=1.0f64) {
+            let c = SphereBezier::new(&pts, &lam).unwrap();
+            let q = c.point(t).unwrap();
+            prop_assert!((q.length() - 1.0).abs() < 1e-12);
+            let (q2, d) = c.point_and_derivative(t).unwrap();
+            prop_assert_eq!(q, q2);
+            // The derivative is tangent to S³.
+            prop_assert!(q.dot(d).abs() < 1e-11 * (1.0 + d.length()));
+            // Exactly the (normalised) end points.
+            let p = c.control_points();
+            prop_assert_eq!(c.point(0.0).unwrap(), p[0]);
+            prop_assert_eq!(c.point(1.0).unwrap(), p[p.len() - 1]);
+        }
+
+        #[test]
+        fn derivative_matches_central_differences((pts, lam) in curve_input(), t in 0.0..=1.0f64) {
+            let c = SphereBezier::new(&pts, &lam).unwrap();
+            let d = c.point_and_derivative(t).unwrap().1;
+            let h = 1e-5;
+            let fd = (c.point(t + h).unwrap() - c.point(t - h).unwrap()) * (0.5 / h);
+            prop_assert!((fd - d).length() < 1e-7 * (1.0 + d.length()), "{fd} vs {d}");
+        }
+
+        #[test]
+        fn end_tangents_match_the_derivative_and_differences((pts, lam) in curve_input()) {
+            let c = SphereBezier::new(&pts, &lam).unwrap();
+            let (s, e) = (c.start_tangent(), c.end_tangent());
+            let scale = 1.0 + s.length().max(e.length());
+            prop_assert!((c.point_and_derivative(0.0).unwrap().1 - s).length() < 1e-12 * scale);
+            prop_assert!((c.point_and_derivative(1.0).unwrap().1 - e).length() < 1e-12 * scale);
+            let h = 1e-5;
+            let fd0 = (c.point(h).unwrap() - c.point(-h).unwrap()) * (0.5 / h);
+            let fd1 = (c.point(1.0 + h).unwrap() - c.point(1.0 - h).unwrap()) * (0.5 / h);
+            prop_assert!((fd0 - s).length() < 1e-7 * scale, "{fd0} vs {s}");
+            prop_assert!((fd1 - e).length() < 1e-7 * scale, "{fd1} vs {e}");
+        }
+
+        #[test]
+        fn zero_parameters_give_shoemake_on_the_bernstein_elevation(
+            (pts, _) in curve_input(), t in 0.0..=1.0f64,
+        ) {
+            let n = pts.len() - 1;
+            let c = SphereBezier::new(&pts, &vec![0.0; n]).unwrap();
+            // λ = 0: the weights are those of Bernstein degree elevation,
+            // Q_k = (k/(n+1)) P_{k−1} + (1 − k/(n+1)) P_k, i.e. w_k = (n+1−k)/(n+1).
+            let mut q = vec![pts[0]];
+            for k in 1..=n {
+                let w = (n + 1 - k) as f64 / (n + 1) as f64;
+                prop_assert!((c.basis().weight(k) - w).abs() < 1e-15);
+                q.push(slerp_ref(pts[k - 1], pts[k], w));
+            }
+            q.push(pts[n]);
+            let (a, b) = (c.point(t).unwrap(), shoemake(&q, t));
+            prop_assert!((a - b).length() < 1e-13, "{a} vs {b}");
+        }
+
+        #[test]
+        fn zero_parameters_on_one_great_circle_give_shoemake_degree_n(
+            n in 1usize..=MAX_DEGREE, a in unit_quat(), b in unit_quat(),
+            angles in prop::collection::vec(-1.4..1.4f64, MAX_DEGREE + 1), t in 0.0..=1.0f64,
+        ) {
+            let u = try_normalize(b - a * b.dot(a));
+            prop_assume!(u.is_some());
+            let u = u.unwrap();
+            let pts: Vec<DQuat> = angles[..=n].iter().map(|&s| a * s.cos() + u * s.sin()).collect();
+            let c = SphereBezier::new(&pts, &vec![0.0; n]).unwrap();
+            let (x, y) = (c.point(t).unwrap(), shoemake(&pts, t));
+            prop_assert!((x - y).length() < 1e-13, "{x} vs {y}");
+        }
+
+        #[test]
+        fn stays_in_the_span_of_its_control_points((pts, lam) in curve_input(), t in 0.0..=1.0f64) {
+            // With z = 0 everywhere the curve has z = 0 exactly (the thesis's figures).
+            let flat: Vec<DQuat> = pts.iter().filter_map(|q| try_normalize(DQuat::from_xyzw(q.x, q.y, 0.0, q.w))).collect();
+            prop_assume!(flat.len() == pts.len());
+            if let Ok(c) = SphereBezier::new(&flat, &lam) {
+                let (q, d) = c.point_and_derivative(t).unwrap();
+                prop_assert_eq!(q.z, 0.0);
+                prop_assert_eq!(d.z, 0.0);
+            }
+        }
+    }
+
+    #[test]
+    fn lerp_recursion_of_the_same_weights_is_the_r3_curve() {
+        // The same weights with lerp instead of slerp reproduce Σ P_i B_i^n (sanity check of
+        // the construction on the basis code): compare in R⁴ by components.
+        let pts = quats(&EXAMPLE1_POINTS);
+        let c = SphereBezier::new(&pts, &EXAMPLE1_A.lambdas).unwrap();
+        let b = c.basis();
+        let mut q: Vec<DQuat> = vec![c.control_points()[0]];
+        for k in 1..=3 {
+            let (a, e) = (c.control_points()[k - 1], c.control_points()[k]);
+            q.push(a * (1.0 - b.weight(k)) + e * b.weight(k));
+        }
+        q.push(c.control_points()[3]);
+        use crate::basis::Basis;
+        for j in 0..=10 {
+            let t = j as f64 / 10.0;
+            let mut l = q.clone();
+            while l.len() > 1 {
+                for i in 0..l.len() - 1 {
+                    l[i] = l[i] * (1.0 - t) + l[i + 1] * t;
+                }
+                l.pop();
+            }
+            let bv = b.eval_array(t, 0);
+            let direct: DQuat = (0..4).map(|i| c.control_points()[i] * bv[i]).sum();
+            assert!((l[0] - direct).length() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn zero_parameters_differ_from_shoemake_degree_n_in_general() {
+        // Example 1's points span a 3-space (z = 0 only): the elevated construction and
+        // Shoemake's cubic are different curves on S³ — measured, not assumed.
+        let pts = quats(&EXAMPLE1_POINTS)
+            .into_iter()
+            .map(|q| try_normalize(q).unwrap())
+            .collect::<Vec<_>>();
+        let c = SphereBezier::new(&pts, &[0.0; 3]).unwrap();
+        let worst = (0..=100)
+            .map(|j| {
+                let t = j as f64 / 100.0;
+                (c.point(t).unwrap() - shoemake(&pts, t)).length()
+            })
+            .fold(0.0, f64::max);
+        assert!(worst > 1e-3, "difference {worst:e}");
+        assert!(worst < 5e-2, "difference {worst:e}");
+    }
+
+    #[test]
+    fn degree_one_end_tangent_has_the_sign_of_the_elevation_weights() {
+        // n = 1: q′(1) = (1 − λ1) P1 ln(P0⁻¹P1), not (1 + λ1) — MATH.md's (n + λn) is for n ≥ 2.
+        let p = [
+            from_wxyz([1.0, 0.0, 0.0, 0.0]),
+            from_wxyz([0.6, 0.8, 0.0, 0.0]),
+        ];
+        for l in [-0.9, -0.5, 0.0, 0.3, 0.9] {
+            let c = SphereBezier::new(&p, &[l]).unwrap();
+            let theta = angle_between(p[0], p[1]);
+            let h = 1e-6;
+            let fd = (c.point(1.0 + h).unwrap() - c.point(1.0 - h).unwrap()) * (0.5 / h);
+            assert!((fd.length() - (1.0 - l) * theta).abs() < 1e-8, "λ = {l}");
+            assert!((c.end_tangent() - fd).length() < 1e-8);
+            if l != 0.0 {
+                assert!((fd.length() - (1.0 + l) * theta).abs() > 0.1);
+            }
+            // ... and q′(0) = (1 + λ1) P0 ln(P0⁻¹P1).
+            let fd0 = (c.point(h).unwrap() - c.point(-h).unwrap()) * (0.5 / h);
+            assert!((fd0.length() - (1.0 + l) * theta).abs() < 1e-8);
+        }
+    }
+
+    #[test]
+    fn tiny_and_near_pi_polygons_stay_finite_and_unit() {
+        let a = from_wxyz([0.5, 0.5, 0.5, 0.5]);
+        let axis = glam::DVec3::new(0.0, 0.6, 0.8);
+        for step in [1e-12, 1e-6, 1.0, 3.0] {
+            let pts: Vec<DQuat> = (0..4)
+                .map(|k| mul(a, crate::sphere::quat::exp_pure(axis * (step * k as f64))))
+                .collect();
+            let c = SphereBezier::new(&pts, &[0.3, -0.5, 0.7]).unwrap();
+            for j in 0..=50 {
+                let (q, d) = c.point_and_derivative(j as f64 / 50.0).unwrap();
+                assert!(q.is_finite() && d.is_finite());
+                assert!((q.length() - 1.0).abs() < 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn typed_errors() {
+        let p = quats(&EXAMPLE1_POINTS);
+        assert!(matches!(
+            SphereBezier::new(&p[..1], &[]),
+            Err(CurveError::DegreeOutOfRange { degree: 0, .. })
+        ));
+        assert!(matches!(
+            SphereBezier::new(&[], &[]),
+            Err(CurveError::DegreeOutOfRange { degree: -1, .. })
+        ));
+        assert!(matches!(
+            SphereBezier::new(&vec![p[0]; 12], &[0.0; 11]),
+            Err(CurveError::DegreeOutOfRange { degree: 11, .. })
+        ));
+        assert!(matches!(
+            SphereBezier::new(&p, &[0.0; 2]),
+            Err(CurveError::WrongLength {
+                expected: 3,
+                given: 2,
+                ..
+            })
+        ));
+        assert!(matches!(
+            SphereBezier::new(&p, &[0.0, f64::NAN, 0.0]),
+            Err(CurveError::ParamOutOfRange { .. })
+        ));
+        let mut bad = p.clone();
+        bad[2] = -bad[1];
+        assert_eq!(
+            SphereBezier::new(&bad, &[0.0; 3]),
+            Err(CurveError::Antipodal {
+                what: "control points",
+                first: 1,
+                second: 2
+            })
+        );
+        bad[2] = DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0);
+        assert!(matches!(
+            SphereBezier::new(&bad, &[0.0; 3]),
+            Err(CurveError::ZeroNorm { index: 2, .. })
+        ));
+        let c = SphereBezier::new(&p, &[0.0; 3]).unwrap();
+        assert!(c.point(f64::NAN).is_err());
+        assert!(c.point_and_derivative(f64::INFINITY).is_err());
+    }
+
+    /// Examples 1 and 2 of 3.3: every listed parameter set (both readings of B) gives a unit
+    /// curve through P0 and P3 whose fourth component z stays 0.
+    #[test]
+    fn thesis_examples_1_and_2() {
+        for (points, sets) in [
+            (&EXAMPLE1_POINTS, &EXAMPLE1_SETS),
+            (&EXAMPLE2_POINTS, &EXAMPLE2_SETS),
+        ] {
+            let pts = quats(points);
+            for set in sets.iter() {
+                let c = SphereBezier::new(&pts, &set.lambdas).unwrap();
+                let p = c.control_points();
+                assert!(
+                    (c.point(0.0).unwrap() - p[0]).length() < 1e-15,
+                    "{}",
+                    set.name
+                );
+                assert!(
+                    (c.point(1.0).unwrap() - p[3]).length() < 1e-15,
+                    "{}",
+                    set.name
+                );
+                for j in 0..=200 {
+                    let (q, d) = c.point_and_derivative(j as f64 / 200.0).unwrap();
+                    assert!((q.length() - 1.0).abs() < 1e-12);
+                    assert_eq!((q.z, d.z), (0.0, 0.0), "{}: fourth component", set.name);
+                }
+                let h = 1e-5;
+                let fd0 = (c.point(h).unwrap() - c.point(-h).unwrap()) * (0.5 / h);
+                assert!((fd0 - c.start_tangent()).length() < 1e-8);
+            }
+        }
+        // Example 1's P0 is (12,3,1,0)/√154 exactly.
+        let p0 = SphereBezier::new(&quats(&EXAMPLE1_POINTS), &[0.0; 3])
+            .unwrap()
+            .control_points()[0];
+        assert!((p0 - from_wxyz([12.0, 3.0, 1.0, 0.0]) / 154f64.sqrt()).length() < 4e-16);
+        // Out-of-box sets are flagged (Examples 1 B, 1 D, 2 D — MATH.md).
+        let flagged = |p: &[[f64; 4]; 4], s: ParamSet| {
+            SphereBezier::new(&quats(p), &s.lambdas)
+                .unwrap()
+                .outside_range()
+        };
+        assert_eq!(flagged(&EXAMPLE1_POINTS, EXAMPLE1_B_TEXT), vec![3]);
+        assert_eq!(flagged(&EXAMPLE1_POINTS, EXAMPLE1_B_CAPTION), vec![3]);
+        assert_eq!(flagged(&EXAMPLE1_POINTS, EXAMPLE1_D), vec![3]);
+        assert_eq!(flagged(&EXAMPLE2_POINTS, EXAMPLE2_D), vec![1, 3]);
+        assert!(flagged(&EXAMPLE1_POINTS, EXAMPLE1_A).is_empty());
+        assert!(flagged(&EXAMPLE2_POINTS, EXAMPLE2_B_CAPTION).is_empty());
+    }
+}

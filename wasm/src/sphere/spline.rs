@@ -1,0 +1,521 @@
+//! G¹ interpolating spline on S³ of shape-parameter cubic segments (thesis 3.2.2, MATH.md
+//! "Joining and interpolation on S³").
+//!
+//! *Construction*: data q0..qm (normalised), auxiliary end points q_{−1} = q0 and
+//! q_{m+1} = qm (the thesis's "端节点重复选取", repeated end points), and for i = 0..m
+//!
+//! ```text
+//! v_i = Bisect(Double(q_{i−1}, q_i), q_{i+1})        after q_i,
+//! ω_i = normalize(Double(v_i, q_i))                  before q_i,
+//! v_i ← Slerp(q_i, v_i, s),  ω_i ← Slerp(q_i, ω_i, s)     (tangent scale s; s = 1 thesis),
+//! segment i = Algorithm 1, n = 3, on [q_i, v_i, ω_{i+1}, q_{i+1}] with its own (λ1, λ2, λ3).
+//! ```
+//!
+//! Double(p, q) = 2(p·q)q − p, Bisect(p, q) = (p+q)/‖p+q‖. s = 1/3 gives Catmull-Rom-sized
+//! tangents; s = 1 (the thesis) about three times that.
+//!
+//! *End conditions*: with q_{−1} = q0, Double(q0, q0) = q0, so v_0 is the arc midpoint of q0
+//! and q1; with q_{m+1} = qm, ω_m is the arc midpoint of q_{m−1} and qm. The end tangents
+//! therefore point along the first and last chords' great circles, with half their arc
+//! lengths (times s and (3+λ)).
+//!
+//! *Interpolation*: q(t_i) = q_i. *Continuity*: G¹ at every joint for any per-segment λ with
+//! λ1, λ3 > −3 (Theorem 1): q_i is the arc midpoint of ω_i and v_i, so the two end tangents
+//! (3+λ3⁽ⁱ⁻¹⁾) q_i ln(ω_i⁻¹q_i) and (3+λ1⁽ⁱ⁾) q_i ln(q_i⁻¹v_i) are parallel, with length ratio
+//! μ_i = (3+λ1⁽ⁱ⁾)/(3+λ3⁽ⁱ⁻¹⁾) in local parameters. [`SphereSpline::g1_residual`] measures
+//! the angle between them. C¹ would also need λ1⁽ⁱ⁾ = λ3⁽ⁱ⁻¹⁾ and equal knot spans.
+//!
+//! *Parametrization*: chord-length knots t0 = 0, t_{i+1} = t_i + ‖q_{i+1} − q_i‖, local
+//! τ = (u − t_i)/(t_{i+1} − t_i); knots only reparametrise. A segment between two equal data
+//! points has a zero span: the global parameter skips it (it is still reachable by
+//! [`SphereSpline::point_local`]).
+//!
+//! *Usage*:
+//! ```
+//! use shape_splines::sphere::examples::EXAMPLE3_POINTS;
+//! use shape_splines::sphere::quat::from_wxyz;
+//! use shape_splines::sphere::spline::SphereSpline;
+//! use shape_splines::sphere::SphereCurve;
+//! let data: Vec<_> = EXAMPLE3_POINTS.iter().map(|p| from_wxyz(*p)).collect();
+//! let s = SphereSpline::new(&data, &[[0.0; 3]; 5], 1.0).unwrap();
+//! let q2 = s.point(s.knots()[2]).unwrap();
+//! assert!((q2 - s.data_points()[2]).length() < 1e-12);
+//! assert!(s.g1_residuals().unwrap().iter().all(|r| r.unwrap() < 1e-9));
+//! ```
+
+use glam::DQuat;
+
+use super::bezier::SphereBezier;
+use super::quat::{normalize, normalize_all};
+use super::slerp::{bisect, check_parameter, double, GreatArc};
+use super::SphereCurve;
+use crate::error::CurveError;
+
+/// Most data points a spline takes.
+pub const MAX_DATA_POINTS: usize = 4096;
+
+/// Largest tangent scale s (hard range [0, 4]).
+pub const MAX_TANGENT_SCALE: f64 = 4.0;
+
+/// Below this ratio of the shorter to the longer tangent at a joint, a tangent counts as
+/// vanishing and the joint angle is undefined.
+const VANISHING_TANGENT: f64 = 1e-10;
+
+const ZERO: DQuat = DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0);
+
+/// A G¹ spline through q0..qm: m cubic [`SphereBezier`] segments and chord-length knots.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SphereSpline {
+    data: Vec<DQuat>,
+    knots: Vec<f64>,
+    segments: Vec<SphereBezier>,
+    tangent_scale: f64,
+}
+
+impl SphereSpline {
+    /// The spline through `data` (m+1 ≥ 2 points, normalised on entry) with one
+    /// [λ1, λ2, λ3] per segment (`lambdas.len() == m`) and tangent scale `s` ∈ [0, 4].
+    ///
+    /// Errors: [`CurveError::CountOutOfRange`] (fewer than 2 or more than
+    /// [`MAX_DATA_POINTS`] points), [`CurveError::WrongLength`] (λ count),
+    /// [`CurveError::ParamOutOfRange`] (λ not finite, s outside [0, 4]),
+    /// [`CurveError::NotFinite`] / [`CurveError::ZeroNorm`] (a data point),
+    /// [`CurveError::Antipodal`] — data points i, i+1 whose construction meets an antipodal
+    /// pair (consecutive data points antipodal, or Double(q_{i−1}, q_i) antipodal to q_{i+1}).
+    pub fn new(data: &[DQuat], lambdas: &[[f64; 3]], s: f64) -> Result<Self, CurveError> {
+        if !(2..=MAX_DATA_POINTS).contains(&data.len()) {
+            return Err(CurveError::CountOutOfRange {
+                what: "spline data points",
+                value: data.len() as i64,
+                min: 2,
+                max: MAX_DATA_POINTS,
+            });
+        }
+        let m = data.len() - 1;
+        if lambdas.len() != m {
+            return Err(CurveError::WrongLength {
+                what: "spline shape parameters (one [λ1, λ2, λ3] per segment)",
+                expected: m,
+                given: lambdas.len(),
+            });
+        }
+        for (i, l) in lambdas.iter().enumerate() {
+            for (k, &v) in l.iter().enumerate() {
+                if !v.is_finite() {
+                    let (min, max) = crate::basis::gen_bernstein::range(3, k + 1);
+                    return Err(CurveError::ParamOutOfRange {
+                        param: format!("segment {i} λ{}", k + 1),
+                        value: v,
+                        min,
+                        max,
+                    });
+                }
+            }
+        }
+        if !(0.0..=MAX_TANGENT_SCALE).contains(&s) {
+            return Err(CurveError::ParamOutOfRange {
+                param: "tangent scale s".to_owned(),
+                value: s,
+                min: 0.0,
+                max: MAX_TANGENT_SCALE,
+            });
+        }
+        let q = normalize_all(data, "spline data points")?;
+        let antipodal = |i: usize| CurveError::Antipodal {
+            what: "spline data points (their tangent construction)",
+            first: i,
+            second: (i + 1).min(m),
+        };
+        // Auxiliary end points q_{−1} = q0, q_{m+1} = qm.
+        let at = |i: isize| q[i.clamp(0, m as isize) as usize];
+        let mut v = Vec::with_capacity(m + 1);
+        let mut w = Vec::with_capacity(m + 1);
+        for (i, &qi) in q.iter().enumerate() {
+            let ii = i as isize;
+            let vi = bisect(double(at(ii - 1), qi), at(ii + 1)).map_err(|_| antipodal(i))?;
+            let wi = normalize(double(vi, qi), "spline inner Bézier points", i)?;
+            if s == 1.0 {
+                v.push(vi);
+                w.push(wi);
+            } else {
+                let scale = |p: DQuat| {
+                    GreatArc::new_unit(qi, p, "spline data points", i)
+                        .map(|a| a.point(s))
+                        .map_err(|_| antipodal(i))
+                };
+                v.push(scale(vi)?);
+                w.push(scale(wi)?);
+            }
+        }
+        let segments = (0..m)
+            .map(|i| {
+                SphereBezier::new(&[q[i], v[i], w[i + 1], q[i + 1]], &lambdas[i]).map_err(|e| {
+                    match e {
+                        CurveError::Antipodal { .. } => antipodal(i),
+                        other => other,
+                    }
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let mut knots = Vec::with_capacity(m + 1);
+        knots.push(0.0);
+        for i in 0..m {
+            knots.push(knots[i] + (q[i + 1] - q[i]).length());
+        }
+        Ok(Self {
+            data: q,
+            knots,
+            segments,
+            tangent_scale: s,
+        })
+    }
+
+    /// The (normalised) data points q0..qm.
+    pub fn data_points(&self) -> &[DQuat] {
+        &self.data
+    }
+
+    /// The chord-length knots t0 = 0 < … < tm.
+    pub fn knots(&self) -> &[f64] {
+        &self.knots
+    }
+
+    /// The segments, segment i on [q_i, v_i, ω_{i+1}, q_{i+1}].
+    pub fn segments(&self) -> &[SphereBezier] {
+        &self.segments
+    }
+
+    /// The number m of segments.
+    pub fn segment_count(&self) -> usize {
+        self.segments.len()
+    }
+
+    /// The tangent scale s.
+    pub fn tangent_scale(&self) -> f64 {
+        self.tangent_scale
+    }
+
+    fn segment_at(&self, segment: usize) -> Result<&SphereBezier, CurveError> {
+        self.segments
+            .get(segment)
+            .ok_or(CurveError::CountOutOfRange {
+                what: "spline segment index",
+                value: segment as i64,
+                min: 0,
+                max: self.segments.len() - 1,
+            })
+    }
+
+    /// Segment `segment` at its local parameter t (any finite t).
+    pub fn point_local(&self, segment: usize, t: f64) -> Result<DQuat, CurveError> {
+        self.segment_at(segment)?.point(t)
+    }
+
+    /// d/dt of segment `segment` at its local parameter t.
+    pub fn derivative_local(&self, segment: usize, t: f64) -> Result<DQuat, CurveError> {
+        Ok(self.segment_at(segment)?.point_and_derivative(t)?.1)
+    }
+
+    /// The segment and local parameter of the global parameter u, clamped to [t0, tm].
+    /// Zero-span segments are skipped; the span (0 only if all data points coincide) is
+    /// returned too.
+    pub fn locate(&self, u: f64) -> Result<(usize, f64, f64), CurveError> {
+        check_parameter(u, "spline parameter u")?;
+        let m = self.segments.len();
+        let u = u.clamp(0.0, self.knots[m]);
+        let mut i = self
+            .knots
+            .partition_point(|&k| k <= u)
+            .saturating_sub(1)
+            .min(m - 1);
+        while i > 0 && self.knots[i + 1] <= self.knots[i] {
+            i -= 1;
+        }
+        let span = self.knots[i + 1] - self.knots[i];
+        let tau = if span > 0.0 {
+            ((u - self.knots[i]) / span).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        Ok((i, tau, span))
+    }
+
+    /// The point at the global (chord-length) parameter u ∈ [t0, tm] (clamped).
+    pub fn point_global(&self, u: f64) -> Result<DQuat, CurveError> {
+        let (i, tau, _) = self.locate(u)?;
+        self.segments[i].point(tau)
+    }
+
+    /// dq/du at the global parameter u: the local derivative divided by the span (zero if
+    /// all data points coincide).
+    pub fn derivative_global(&self, u: f64) -> Result<DQuat, CurveError> {
+        let (i, tau, span) = self.locate(u)?;
+        if span > 0.0 {
+            Ok(self.segments[i].point_and_derivative(tau)?.1 * (1.0 / span))
+        } else {
+            Ok(ZERO)
+        }
+    }
+
+    /// The incoming and outgoing local tangents at interior joint i (1 ≤ i ≤ m−1): q′ of
+    /// segment i−1 at 1 and of segment i at 0, from the differentiated de Casteljau recursion
+    /// (not from the end-tangent formula, so that the G¹ check is independent of Theorem 1).
+    pub fn joint_tangents(&self, joint: usize) -> Result<(DQuat, DQuat), CurveError> {
+        let m = self.segments.len();
+        if joint == 0 || joint >= m {
+            return Err(CurveError::CountOutOfRange {
+                what: "spline joint index",
+                value: joint as i64,
+                min: 1,
+                max: m.saturating_sub(1),
+            });
+        }
+        let incoming = self.segments[joint - 1].point_and_derivative(1.0)?.1;
+        let outgoing = self.segments[joint].point_and_derivative(0.0)?.1;
+        Ok((incoming, outgoing))
+    }
+
+    /// The G¹ residual at interior joint i: the angle (radians) between the incoming and
+    /// outgoing tangent directions, both projected into the tangent space of S³ at q_i.
+    /// `None` if a tangent vanishes (λ1 or λ3 = −3, or s = 0), where G¹ is undefined.
+    pub fn g1_residual(&self, joint: usize) -> Result<Option<f64>, CurveError> {
+        let (a, b) = self.joint_tangents(joint)?;
+        let q = self.data[joint];
+        let (a, b) = (a - q * a.dot(q), b - q * b.dot(q));
+        let (la, lb) = (a.length(), b.length());
+        if la.min(lb) <= VANISHING_TANGENT * la.max(lb) || la.max(lb) == 0.0 {
+            return Ok(None);
+        }
+        let (a, b) = (a * (1.0 / la), b * (1.0 / lb));
+        Ok(Some(2.0 * (a - b).length().atan2((a + b).length())))
+    }
+
+    /// [`SphereSpline::g1_residual`] at every interior joint 1..m−1 (empty for m = 1).
+    pub fn g1_residuals(&self) -> Result<Vec<Option<f64>>, CurveError> {
+        (1..self.segments.len())
+            .map(|i| self.g1_residual(i))
+            .collect()
+    }
+}
+
+impl SphereCurve for SphereSpline {
+    fn domain(&self) -> (f64, f64) {
+        (0.0, self.knots[self.knots.len() - 1])
+    }
+
+    fn point(&self, u: f64) -> Result<DQuat, CurveError> {
+        self.point_global(u)
+    }
+
+    fn derivative(&self, u: f64) -> Result<DQuat, CurveError> {
+        self.derivative_global(u)
+    }
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+#[allow(clippy::needless_range_loop)]
+mod tests {
+    use super::*;
+    use crate::sphere::bezier::tests::unit_quat;
+    use crate::sphere::examples::*;
+    use crate::sphere::quat::{from_wxyz, try_normalize};
+    use crate::sphere::slerp::angle_between;
+    use proptest::prelude::*;
+
+    /// A random walk q0..qm with steps of 0.05..1.2 rad, and λ1, λ3 ∈ [−2.9, 1],
+    /// λ2 ∈ [−3, 3] per segment.
+    fn spline_input() -> impl Strategy<Value = (Vec<DQuat>, Vec<[f64; 3]>)> {
+        (1usize..=8).prop_flat_map(|m| {
+            (
+                unit_quat(),
+                prop::collection::vec((unit_quat(), 0.05..1.2f64), m),
+                prop::collection::vec((-2.9..1.0f64, -3.0..3.0f64, -2.9..1.0f64), m),
+            )
+                .prop_map(|(start, steps, lam)| {
+                    let mut q = vec![start];
+                    for (v, a) in steps {
+                        let c = *q.last().unwrap();
+                        let dir = try_normalize(v - c * v.dot(c)).unwrap_or(c);
+                        q.push(c * a.cos() + dir * a.sin());
+                    }
+                    (q, lam.into_iter().map(|(a, b, c)| [a, b, c]).collect())
+                })
+        })
+    }
+
+    proptest! {
+        #[test]
+        fn interpolates_unit_and_g1((q, lam) in spline_input(), s in 0.2..=1.5f64, u in 0.0..=1.0f64) {
+            let sp = match SphereSpline::new(&q, &lam, s) {
+                Ok(sp) => sp,
+                // Random walks can fold back onto an antipodal configuration: then the typed
+                // error is the right answer.
+                Err(CurveError::Antipodal { .. }) => return Ok(()),
+                Err(e) => return Err(TestCaseError::fail(e.to_string())),
+            };
+            for (i, k) in sp.knots().iter().enumerate() {
+                prop_assert!((sp.point_global(*k).unwrap() - sp.data_points()[i]).length() < 1e-12);
+            }
+            for i in 0..sp.segment_count() {
+                prop_assert!((sp.point_local(i, 0.0).unwrap() - sp.data_points()[i]).length() < 1e-15);
+                prop_assert!((sp.point_local(i, 1.0).unwrap() - sp.data_points()[i + 1]).length() < 1e-15);
+            }
+            let x = sp.point_global(u * sp.domain().1).unwrap();
+            prop_assert!((x.length() - 1.0).abs() < 1e-12);
+            for (j, r) in sp.g1_residuals().unwrap().into_iter().enumerate() {
+                let r = r.expect("λ1, λ3 > −3: tangents do not vanish");
+                prop_assert!(r <= 1e-9, "joint {}: {r:e}", j + 1);
+                // The length ratio is (3+λ1⁽ⁱ⁾)/(3+λ3⁽ⁱ⁻¹⁾).
+                let (a, b) = sp.joint_tangents(j + 1).unwrap();
+                let mu = (3.0 + lam[j + 1][0]) / (3.0 + lam[j][2]);
+                prop_assert!((b.length() / a.length() - mu).abs() < 1e-9 * mu);
+            }
+        }
+
+        #[test]
+        fn global_derivative_matches_central_differences((q, lam) in spline_input(), u in 0.01..0.99f64) {
+            let Ok(sp) = SphereSpline::new(&q, &lam, 1.0) else { return Ok(()) };
+            let u = u * sp.domain().1;
+            let (i, tau, _) = sp.locate(u).unwrap();
+            let h = 1e-6 * sp.domain().1;
+            // Stay inside one segment (the global derivative jumps in length at joints).
+            prop_assume!(sp.locate(u - h).unwrap().0 == i && sp.locate(u + h).unwrap().0 == i && tau > 0.0 && tau < 1.0);
+            let d = sp.derivative_global(u).unwrap();
+            let fd = (sp.point_global(u + h).unwrap() - sp.point_global(u - h).unwrap()) * (0.5 / h);
+            prop_assert!((fd - d).length() < 1e-5 * (1.0 + d.length()), "{fd} vs {d}");
+        }
+    }
+
+    #[test]
+    fn end_conditions_point_at_the_chord_midpoints() {
+        let q: Vec<DQuat> = EXAMPLE3_POINTS.iter().map(|p| from_wxyz(*p)).collect();
+        let sp = SphereSpline::new(&q, &[[0.0; 3]; 5], 1.0).unwrap();
+        let d = sp.data_points();
+        let first = sp.segments()[0].control_points()[1];
+        let last = sp.segments()[4].control_points()[2];
+        assert!((first - bisect(d[0], d[1]).unwrap()).length() < 1e-15);
+        assert!((last - bisect(d[4], d[5]).unwrap()).length() < 1e-15);
+        // Interior: q_i is the arc midpoint of ω_i and v_i.
+        for i in 1..5 {
+            let (w, v) = (
+                sp.segments()[i - 1].control_points()[2],
+                sp.segments()[i].control_points()[1],
+            );
+            assert!((bisect(w, v).unwrap() - d[i]).length() < 1e-14);
+            assert!((angle_between(w, d[i]) - angle_between(d[i], v)).abs() < 1e-14);
+        }
+    }
+
+    #[test]
+    fn tangent_scale_shrinks_tangents_keeping_g1() {
+        let q: Vec<DQuat> = EXAMPLE3_POINTS.iter().map(|p| from_wxyz(*p)).collect();
+        let one = SphereSpline::new(&q, &EXAMPLE3_C, 1.0).unwrap();
+        let third = SphereSpline::new(&q, &EXAMPLE3_C, 1.0 / 3.0).unwrap();
+        for i in 1..5 {
+            let (a1, _) = one.joint_tangents(i).unwrap();
+            let (a3, _) = third.joint_tangents(i).unwrap();
+            assert!((a3.length() / a1.length() - 1.0 / 3.0).abs() < 1e-12);
+            assert!(third.g1_residual(i).unwrap().unwrap() < 1e-9);
+        }
+        // s = 0: tangents vanish, G¹ undefined (reported, not faked).
+        let zero = SphereSpline::new(&q, &EXAMPLE3_C, 0.0).unwrap();
+        assert_eq!(zero.g1_residual(2).unwrap(), None);
+    }
+
+    /// Example 3 of 3.3: the splines interpolate the six data points, stay on S³ with z ≡ 0,
+    /// and are G¹ (measured).
+    #[test]
+    fn thesis_example_3() {
+        let q: Vec<DQuat> = EXAMPLE3_POINTS.iter().map(|p| from_wxyz(*p)).collect();
+        let mut worst: f64 = 0.0;
+        for lam in [EXAMPLE3_A, EXAMPLE3_B, EXAMPLE3_C] {
+            let sp = SphereSpline::new(&q, &lam, 1.0).unwrap();
+            for (i, k) in sp.knots().iter().enumerate() {
+                assert!((sp.point_global(*k).unwrap() - sp.data_points()[i]).length() < 1e-15);
+            }
+            let t_end = sp.domain().1;
+            for j in 0..=1000 {
+                let p = sp.point_global(j as f64 / 1000.0 * t_end).unwrap();
+                assert!((p.length() - 1.0).abs() < 1e-12);
+                assert_eq!(p.z, 0.0);
+            }
+            for r in sp.g1_residuals().unwrap() {
+                worst = worst.max(r.unwrap());
+            }
+        }
+        assert!(worst < 1e-9, "G¹ residual {worst:e}");
+        // P2 and P5 are the printed exact values.
+        let d = SphereSpline::new(&q, &EXAMPLE3_A, 1.0)
+            .unwrap()
+            .data_points()
+            .to_vec();
+        let r5 = 5f64.sqrt();
+        assert!((d[2] - from_wxyz([0.0, 2.0 / r5, -1.0 / r5, 0.0])).length() < 1e-16);
+        assert!((d[5] - from_wxyz([-(0.6f64).sqrt(), 1.0 / r5, -1.0 / r5, 0.0])).length() < 1e-15);
+    }
+
+    #[test]
+    fn typed_errors_and_edge_cases() {
+        let q: Vec<DQuat> = EXAMPLE3_POINTS.iter().map(|p| from_wxyz(*p)).collect();
+        assert!(matches!(
+            SphereSpline::new(&q[..1], &[], 1.0),
+            Err(CurveError::CountOutOfRange { .. })
+        ));
+        assert!(matches!(
+            SphereSpline::new(&q, &[[0.0; 3]; 4], 1.0),
+            Err(CurveError::WrongLength {
+                expected: 5,
+                given: 4,
+                ..
+            })
+        ));
+        assert!(matches!(
+            SphereSpline::new(&q, &[[0.0; 3]; 5], -0.1),
+            Err(CurveError::ParamOutOfRange { .. })
+        ));
+        assert!(matches!(
+            SphereSpline::new(&q, &[[0.0; 3]; 5], f64::NAN),
+            Err(CurveError::ParamOutOfRange { .. })
+        ));
+        let mut lam = [[0.0; 3]; 5];
+        lam[3][1] = f64::INFINITY;
+        match SphereSpline::new(&q, &lam, 1.0) {
+            Err(CurveError::ParamOutOfRange { param, .. }) => assert_eq!(param, "segment 3 λ2"),
+            other => panic!("{other:?}"),
+        }
+        let anti = [q[0], -q[0]];
+        assert!(matches!(
+            SphereSpline::new(&anti, &[[0.0; 3]], 1.0),
+            Err(CurveError::Antipodal {
+                first: 0,
+                second: 1,
+                ..
+            })
+        ));
+        // One segment: no interior joints.
+        let two = SphereSpline::new(&q[..2], &[[0.0; 3]], 1.0).unwrap();
+        assert!(two.g1_residuals().unwrap().is_empty());
+        assert!(two.g1_residual(1).is_err());
+        assert!(two.point_local(1, 0.5).is_err());
+        assert!(two.point_global(f64::NAN).is_err());
+        // Clamping of the global parameter.
+        assert_eq!(
+            two.point_global(-1.0).unwrap(),
+            two.point_global(0.0).unwrap()
+        );
+        assert_eq!(
+            two.point_global(9.0).unwrap(),
+            two.point_global(two.domain().1).unwrap()
+        );
+        // Repeated data points: a zero span, skipped by the global parameter, no panic.
+        let rep = [q[0], q[1], q[1], q[2]];
+        let sp = SphereSpline::new(&rep, &[[0.0; 3]; 3], 1.0).unwrap();
+        assert_eq!(sp.knots()[1], sp.knots()[2]);
+        for j in 0..=20 {
+            let u = j as f64 / 20.0 * sp.domain().1;
+            assert!((sp.point_global(u).unwrap().length() - 1.0).abs() < 1e-12);
+            assert!(sp.derivative_global(u).unwrap().is_finite());
+        }
+        assert_ne!(sp.locate(sp.knots()[1]).unwrap().0, 1);
+    }
+}
