@@ -15,6 +15,12 @@ export default defineConfig({
     assetsInlineLimit: 0,
     // three.js is most of the bundle (≈ 165 kB gzip in all).
     chunkSizeWarningLimit: 900,
+    rolldownOptions: {
+      input: {
+        main: fileURLToPath(new URL('web/index.html', import.meta.url)),
+        embed: fileURLToPath(new URL('web/embed.html', import.meta.url)),
+      },
+    },
   },
   server: { port: 5173, strictPort: false },
   preview: { port: 4173, strictPort: false },

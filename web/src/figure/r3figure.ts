@@ -26,7 +26,10 @@ import {
 } from '../state/schema';
 import { Notices } from '../ui/notices';
 import { Panel } from '../ui/panel';
-import { LinePlot, type PlotSeries } from '../ui/plot';
+import { LinePlot, plotToSvg, type PlotSeries } from '../ui/plot';
+import { sampledCsv } from '../export/csv';
+import { download } from '../export/download';
+import { MAX_IMPORT_BYTES, jsonToState, stateToJson } from '../export/json';
 import { SET_COLORS, seriesColor } from '../ui/palette';
 
 const PLOT_SAMPLES = 256;
@@ -84,6 +87,8 @@ export interface R3FigureOptions {
   onShare?(): void;
   /** Receives the one-line description of the current family. */
   onSummary?(text: string): void;
+  /** The "Embed this figure" action (the app shows the iframe snippet); hidden without it. */
+  onEmbed?(): void;
 }
 
 /** Builds the figure's DOM inside `host` and returns its handle. */
@@ -269,6 +274,9 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     },
     onShare() {
       opts.onShare?.();
+    },
+    onExport(kind) {
+      exportAs(kind);
     },
     onResetPoints() {
       state.points = defaultPoints(state.points.length, family().topology.kind === 'spline');
@@ -557,7 +565,62 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     opts.onChange?.(state, final);
   }
 
-  panel.configure({ controls: opts.controls ?? 'full', share: opts.onShare !== undefined });
+  // Export / import (JSON, CSV, PNG, SVG) and drag-and-drop of a state file.
+  const fileInput = document.createElement('input');
+  fileInput.type = 'file';
+  fileInput.accept = '.json,application/json';
+  fileInput.hidden = true;
+  fileInput.setAttribute('aria-label', 'Open a Shape Splines state file');
+  root.appendChild(fileInput);
+  fileInput.addEventListener('change', () => {
+    const file = fileInput.files?.[0];
+    if (file) void importFile(file);
+    fileInput.value = '';
+  });
+  root.addEventListener('dragover', (e) => {
+    if (e.dataTransfer?.types.includes('Files')) e.preventDefault();
+  });
+  root.addEventListener('drop', (e) => {
+    const file = e.dataTransfer?.files[0];
+    if (!file) return;
+    e.preventDefault();
+    void importFile(file);
+  });
+
+  async function importFile(file: File): Promise<void> {
+    if (file.size > MAX_IMPORT_BYTES) {
+      notices.show(`${file.name} is too large (${file.size} bytes; at most ${MAX_IMPORT_BYTES}); nothing was changed.`, 'error');
+      return;
+    }
+    const result = jsonToState(await file.text(), registry);
+    if (!result.ok) {
+      notices.show(`${file.name}: ${result.error}`, 'error');
+      return;
+    }
+    for (const n of result.parsed.notices) notices.show(`${file.name}: ${n}`, 'warning', 0);
+    state = result.parsed.state;
+    view.setCamera(state.camera);
+    load(false);
+    changed();
+    notices.show(`Opened ${file.name}.`, 'info');
+  }
+
+  function exportAs(kind: 'json' | 'open' | 'csv' | 'png' | 'svg' | 'embed'): void {
+    if (kind === 'json') download('shape-splines-state.json', stateToJson(state), 'application/json');
+    else if (kind === 'open') fileInput.click();
+    else if (kind === 'csv') download('shape-splines-samples.csv', sampledCsv(state, samplers), 'text/csv');
+    else if (kind === 'png') {
+      // Render and read back in the same task (the drawing buffer is not preserved).
+      view.renderNow();
+      view.renderer.domElement.toBlob((b) => (b ? download('shape-splines-view.png', b) : notices.show('The view could not be captured.', 'error')), 'image/png');
+    } else if (kind === 'svg') {
+      const svgs = [basisPlot, curvaturePlot, torsionPlot].map((p) => plotToSvg(p));
+      const doc = `<svg xmlns="http://www.w3.org/2000/svg" width="480" height="${240 * svgs.length}">\n${svgs.map((x, i) => x.replace('<svg ', `<svg y="${240 * i}" `)).join('\n')}\n</svg>\n`;
+      download('shape-splines-plots.svg', doc, 'image/svg+xml');
+    } else if (kind === 'embed') opts.onEmbed?.();
+  }
+
+  panel.configure({ controls: opts.controls ?? 'full', share: opts.onShare !== undefined, embed: opts.onEmbed !== undefined });
   for (const [name, plot] of [['basis', basisPlot], ['curvature', curvaturePlot], ['torsion', torsionPlot]] as const) {
     plot.canvas.parentElement!.hidden = opts.plots !== undefined && !opts.plots.includes(name);
   }

@@ -6,7 +6,9 @@
 import { loadShapeSplines } from '../core/api';
 import { mountR3Figure, type R3Figure } from '../figure/r3figure';
 import type { ViewState } from '../state/schema';
+import { packHash, unpackHash } from '../state/link';
 import { hashToState, stateToHash } from '../state/url';
+import { openEmbedDialog } from '../ui/embedDialog';
 
 const URL_DEBOUNCE_MS = 250;
 
@@ -14,16 +16,22 @@ export async function mountApp(root: HTMLElement): Promise<R3Figure> {
   const { registry } = await loadShapeSplines();
   const host = root.querySelector<HTMLElement>('#figure')!;
   const summary = root.querySelector<HTMLElement>('#summary')!;
-  const parsed = hashToState(location.hash, registry);
+  const read = (hash: string): ReturnType<typeof hashToState> => {
+    const unpacked = unpackHash(hash);
+    const p = hashToState(unpacked.hash, registry);
+    if (unpacked.notice) p.notices.unshift(unpacked.notice);
+    return p;
+  };
+  const parsed = read(location.hash);
   // A link without a camera gets a view fitted to its polygon and to this screen's aspect.
-  const linkHasCamera = new URLSearchParams(location.hash.slice(1)).has('cam');
+  const linkHasCamera = new URLSearchParams(unpackHash(location.hash).hash).has('cam');
 
   let latest: ViewState = parsed.state;
   let timer = 0;
   const writeUrl = (): void => {
     clearTimeout(timer);
     timer = 0;
-    const hash = `#${stateToHash(latest)}`;
+    const hash = `#${packHash(stateToHash(latest))}`;
     if (location.hash !== hash) history.replaceState(null, '', hash);
   };
 
@@ -36,6 +44,17 @@ export async function mountApp(root: HTMLElement): Promise<R3Figure> {
       latest = s;
       clearTimeout(timer);
       if (final) timer = window.setTimeout(writeUrl, URL_DEBOUNCE_MS);
+    },
+    onEmbed() {
+      const s = figure.state();
+      const f = registry.familyOrDefault(s.family);
+      const controls = [...registry.scoped(f, s.degree, 'global'), ...registry.scoped(f, s.degree, 'segment')].map((p) => p.key);
+      openEmbedDialog(new URL('embed.html', location.href).href.split('#')[0]!, () => packHash(stateToHash(figure.state())), {
+        width: 640,
+        height: 420,
+        controls,
+        plots: [],
+      });
     },
     onShare() {
       writeUrl();
@@ -51,8 +70,8 @@ export async function mountApp(root: HTMLElement): Promise<R3Figure> {
 
   // A hash edited by hand (or a pasted link) is read like a fresh load.
   window.addEventListener('hashchange', () => {
-    if (location.hash === `#${stateToHash(latest)}`) return;
-    const p = hashToState(location.hash, registry);
+    if (location.hash === `#${packHash(stateToHash(latest))}`) return;
+    const p = read(location.hash);
     for (const n of p.notices) figure.notify(n, 'warning');
     figure.setState(p.state);
   });

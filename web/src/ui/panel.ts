@@ -26,6 +26,7 @@ export interface PanelEvents {
   onPointAction(action: 'add' | 'insert' | 'delete'): void;
   onPreset(id: string): void;
   onShare(): void;
+  onExport(kind: 'json' | 'open' | 'csv' | 'png' | 'svg' | 'embed'): void;
   onResetPoints(): void;
   onResetView(): void;
 }
@@ -127,6 +128,21 @@ export class Panel {
       .onChange((id: string) => {
         if (id) events.onPreset(id);
       });
+    const io = this.gui.addFolder('Export / import');
+    const actions: [string, string, Parameters<PanelEvents['onExport']>[0]][] = [
+      ['saveJson', 'Save the state (JSON)', 'json'],
+      ['openJson', 'Open a state (JSON)… or drop a file', 'open'],
+      ['csv', 'Sampled points (CSV)', 'csv'],
+      ['png', 'The view (PNG)', 'png'],
+      ['svg', 'The plots (SVG)', 'svg'],
+      ['embed', 'Embed this figure…', 'embed'],
+    ];
+    for (const [key, name, kind] of actions) {
+      m[key] = () => events.onExport(kind);
+      const c = io.add(m, key).name(name);
+      c.domElement.dataset.control = `export-${kind}`;
+    }
+    io.close();
     m.share = () => events.onShare();
     m.resetPoints = () => events.onResetPoints();
     m.resetView = () => events.onResetView();
@@ -246,9 +262,10 @@ export class Panel {
    * Restricts the panel: 'full', or only the controllers whose data-control id is listed
    * (folders left empty are hidden); `share` shows or hides the Share button.
    */
-  configure(opts: { controls: 'full' | readonly string[]; share: boolean }): void {
+  configure(opts: { controls: 'full' | readonly string[]; share: boolean; embed: boolean }): void {
     this.only = opts.controls === 'full' ? undefined : new Set(opts.controls);
     this.shareController?.show(opts.share);
+    this.gui.controllersRecursive().find((c) => c.domElement.dataset.control === 'export-embed')?.show(opts.embed);
     this.applyFilter();
   }
 

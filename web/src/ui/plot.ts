@@ -50,7 +50,11 @@ export class LinePlot {
     this.ctx = ctx;
   }
 
+  /** The last drawn series and options (for the SVG export). */
+  lastDrawn: { series: readonly PlotSeries[]; opts: PlotOptions } | undefined;
+
   draw(series: readonly PlotSeries[], opts: PlotOptions): void {
+    this.lastDrawn = { series, opts };
     const { canvas, ctx } = this;
     const dpr = window.devicePixelRatio || 1;
     const w = Math.max(1, Math.round(canvas.clientWidth * dpr));
@@ -152,6 +156,62 @@ export class LinePlot {
       }),
     );
   }
+}
+
+const esc = (t: string): string => t.replace(/&/g, '&amp;').replace(/</g, '&lt;').replace(/>/g, '&gt;').replace(/"/g, '&quot;');
+
+/** The last drawn plot as a standalone SVG document (vector, for papers and slides). */
+export function plotToSvg(plot: LinePlot, width = 480, height = 240): string {
+  const last = plot.lastDrawn;
+  const series = last?.series ?? [];
+  const opts = last?.opts ?? { title: '' };
+  let y0 = Infinity;
+  let y1 = -Infinity;
+  let xMax = 0;
+  for (const s of series) {
+    for (let j = 0; j < s.count; j++) {
+      const v = s.data[s.offset + j]!;
+      y0 = Math.min(y0, v);
+      y1 = Math.max(y1, v);
+    }
+    if (s.x && s.count) xMax = Math.max(xMax, s.x[s.offset + s.count - 1]!);
+  }
+  for (const v of opts.include ?? [0]) {
+    y0 = Math.min(y0, v);
+    y1 = Math.max(y1, v);
+  }
+  if (opts.yRange) [y0, y1] = opts.yRange;
+  if (!(y1 > y0)) y1 = y0 + 1;
+  const L = 44, R = 10, T = 24, B = 28;
+  const X = (u: number): number => L + u * (width - L - R);
+  const Y = (v: number): number => T + (1 - (v - y0) / (y1 - y0)) * (height - T - B);
+  const parts: string[] = [
+    `<svg xmlns="http://www.w3.org/2000/svg" width="${width}" height="${height}" viewBox="0 0 ${width} ${height}" font-family="sans-serif" font-size="11">`,
+    `<rect width="100%" height="100%" fill="#fff"/>`,
+    `<text x="${L}" y="14">${esc(opts.title)}</text>`,
+    `<rect x="${L}" y="${T}" width="${width - L - R}" height="${height - T - B}" fill="none" stroke="#d1d5db"/>`,
+  ];
+  for (const r of opts.refs ?? []) {
+    if (r < y0 || r > y1) continue;
+    parts.push(`<line x1="${X(0)}" x2="${X(1)}" y1="${Y(r).toFixed(2)}" y2="${Y(r).toFixed(2)}" stroke="#9ca3af" stroke-dasharray="2 3"/>`);
+    parts.push(`<text x="4" y="${(Y(r) + 4).toFixed(2)}">${esc(formatTick(r))}</text>`);
+  }
+  parts.push(`<text x="${(X(0) + X(1)) / 2}" y="${height - 6}">${esc(opts.xLabel ?? 't')}</text>`);
+  for (const s of series) {
+    const pts: string[] = [];
+    for (let j = 0; j < s.count; j++) {
+      const u = s.x && xMax > 0 ? s.x[s.offset + j]! / xMax : j / Math.max(1, s.count - 1);
+      pts.push(`${X(u).toFixed(2)},${Y(s.data[s.offset + j]!).toFixed(2)}`);
+    }
+    parts.push(`<polyline fill="none" stroke="${esc(s.color)}" stroke-width="${s.width ?? 1.6}"${s.dashed ? ' stroke-dasharray="5 4"' : ''} points="${pts.join(' ')}"><title>${esc(s.label)}</title></polyline>`);
+  }
+  let lx = L;
+  for (const s of series) {
+    parts.push(`<line x1="${lx}" x2="${lx + 14}" y1="${height - 16}" y2="${height - 16}" stroke="${esc(s.color)}" stroke-width="3"/><text x="${lx + 17}" y="${height - 12}">${esc(s.label)}</text>`);
+    lx += 30 + 7 * s.label.length;
+  }
+  parts.push('</svg>');
+  return parts.join('\n');
 }
 
 function formatTick(v: number): string {

@@ -1,0 +1,75 @@
+/**
+ * The full state as a JSON file, and its import. An imported file is validated by the same
+ * field-by-field parser as a link (every field is re-encoded as link text and parsed): a
+ * wrong field falls back with a notice, and a file that is not a Shape Splines state at all
+ * is refused with a message, the current state kept.
+ */
+import type { Registry } from '../families';
+import { STATE_VERSION, type ViewState } from '../state/schema';
+import { hashToState, type ParsedState } from '../state/url';
+
+export const FORMAT = 'shape-splines';
+/** Largest accepted file (bytes). */
+export const MAX_IMPORT_BYTES = 1 << 20;
+
+export function stateToJson(s: ViewState): string {
+  return JSON.stringify({ format: FORMAT, version: STATE_VERSION, space: 'r3', state: s }, null, 2);
+}
+
+const text = (v: unknown): string => (typeof v === 'number' || typeof v === 'string' || typeof v === 'boolean' ? String(v) : '');
+const list = (v: unknown): string => (Array.isArray(v) ? v.map(text).join(',') : text(v));
+const lists = (v: unknown): string => (Array.isArray(v) ? v.map(list).join(';') : text(v));
+const flag = (v: unknown): string => (v === true ? '1' : v === false ? '0' : text(v));
+
+/** Re-encodes a parsed JSON state as link text, without trusting any field's type. */
+function toHash(state: Record<string, unknown>, version: unknown): string {
+  const q = new URLSearchParams();
+  q.set('v', text(version));
+  const put = (k: string, v: string | undefined): void => {
+    if (v !== undefined) q.set(k, v);
+  };
+  if ('family' in state) put('family', text(state.family));
+  if ('degree' in state) put('n', text(state.degree));
+  if ('points' in state) put('pts', lists(state.points));
+  if ('closed' in state) put('closed', flag(state.closed));
+  if (Array.isArray(state.sets)) {
+    state.sets.slice(0, 8).forEach((set: unknown, i: number) => {
+      const s = (set ?? {}) as Record<string, unknown>;
+      const key = (b: string): string => (i === 0 ? b : `${b}${i}`);
+      put(key('g'), list(s.global));
+      if (Array.isArray(s.segment) && s.segment.length && Array.isArray(s.segment[0]) && s.segment[0].length) put(key('s'), lists(s.segment));
+      if (Array.isArray(s.joint) && s.joint.length && Array.isArray(s.joint[0]) && s.joint[0].length) put(key('j'), lists(s.joint));
+    });
+  }
+  if ('active' in state) put('active', text(state.active));
+  if ('segmentSel' in state || 'jointSel' in state) put('sel', `${text(state.segmentSel ?? 0)},${text(state.jointSel ?? 0)}`);
+  if ('allAtOnce' in state) put('all', flag(state.allAtOnce));
+  if ('samples' in state) put('samples', text(state.samples));
+  const d = (state.display ?? {}) as Record<string, unknown>;
+  if ('comb' in d) put('comb', flag(d.comb));
+  if ('combScale' in d) put('cs', text(d.combScale));
+  if ('net' in d) put('net', flag(d.net));
+  if ('plotX' in d) put('x', text(d.plotX));
+  const c = (state.camera ?? undefined) as Record<string, unknown> | undefined;
+  if (c) put('cam', lists([c.position, c.target]));
+  return q.toString();
+}
+
+export type ImportResult = { ok: true; parsed: ParsedState } | { ok: false; error: string };
+
+/** Validates an imported file's text. */
+export function jsonToState(textIn: string, registry: Registry): ImportResult {
+  if (textIn.length > MAX_IMPORT_BYTES) return { ok: false, error: `The file is too large (${textIn.length} bytes; at most ${MAX_IMPORT_BYTES}).` };
+  let doc: unknown;
+  try {
+    doc = JSON.parse(textIn);
+  } catch (e) {
+    return { ok: false, error: `The file is not valid JSON (${e instanceof Error ? e.message : String(e)}); nothing was changed.` };
+  }
+  if (typeof doc !== 'object' || doc === null || Array.isArray(doc)) return { ok: false, error: 'The file is not a Shape Splines state (no JSON object); nothing was changed.' };
+  const o = doc as Record<string, unknown>;
+  if (o.format !== FORMAT) return { ok: false, error: `The file is not a Shape Splines state (format ${JSON.stringify(o.format ?? null)}); nothing was changed.` };
+  if (o.space !== undefined && o.space !== 'r3') return { ok: false, error: `The file holds a ${text(o.space)} state; open it in that view.` };
+  if (typeof o.state !== 'object' || o.state === null) return { ok: false, error: 'The file has no state object; nothing was changed.' };
+  return { ok: true, parsed: hashToState(toHash(o.state as Record<string, unknown>, o.version), registry) };
+}
