@@ -12,7 +12,9 @@ step "cargo clippy -D warnings"
 step "cargo test"
 (cd wasm && cargo test)
 step "wasm-pack test --node"
-(cd wasm && wasm-pack test --node -- --test facade)
+# The facade tests run with simd128, as the release build does (the scalar fallbacks are
+# covered by the native cargo test).
+(cd wasm && RUSTFLAGS="-C target-feature=+simd128" wasm-pack test --node -- --test facade)
 step "tsc --noEmit"
 npx tsc --noEmit
 step "vitest (unit)"

@@ -5,7 +5,7 @@
 use js_sys::Reflect;
 use shape_splines::js::api::{basis_values, curvature_at, elevate_degree, evaluate, families};
 use shape_splines::js::Sampler;
-use wasm_bindgen::JsValue;
+use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
 
 const PTS: [f64; 12] = [0.0, 0.0, 0.0, 1.0, 2.0, 0.0, 3.0, 2.0, 0.0, 4.0, 0.0, 1.0];
@@ -87,4 +87,52 @@ fn sampler_fills_its_buffers_and_keeps_them_on_error() {
     assert_eq!(s.undefined_curvature(), 100);
     assert!(s.update(1, 64, 0, 1.0).is_err());
     assert_eq!(s.points_len(), 300);
+}
+
+#[wasm_bindgen_test]
+fn sample_points_matches_evaluate_in_both_code_paths() {
+    // Under `RUSTFLAGS=-C target-feature=+simd128` (as scripts/test.sh runs it) this checks
+    // the f64x2 path; the scalar fallback is checked by the native `cargo test`.
+    let mut s = Sampler::new();
+    s.set_family("lambda_mu", 3).unwrap();
+    for n in [2u32, 3, 64, 1001] {
+        for (l, m) in [(0.0, 0.0), (1.0, -2.0), (3.0, -6.5)] {
+            let pts = [0.0, 0.0, 0.0, 1.0, 2.0, 0.5, 3.0, 2.0, -0.5, 4.0, 0.0, 1.0];
+            let ts: Vec<f64> = (0..n).map(|i| i as f64 / (n - 1) as f64).collect();
+            let expected = evaluate("lambda_mu", 3, &[l, m], &pts, &ts, 0).unwrap();
+            set_inputs(&mut s, &pts, &[l, m]);
+            s.sample_points(n).unwrap();
+            let got = sampled(&s);
+            assert_eq!(got.len(), expected.len());
+            for (a, b) in got.iter().zip(&expected) {
+                assert!(
+                    (a - b).abs() <= 1e-14 * (1.0 + b.abs()),
+                    "n={n} λ={l} μ={m}: {a} vs {b}"
+                );
+            }
+        }
+    }
+}
+
+fn set_inputs(s: &mut Sampler, pts: &[f64], params: &[f64]) {
+    // The facade's inputs live in wasm memory; in a wasm test the pointers are plain addresses.
+    let mem = wasm_bindgen::memory().unchecked_into::<js_sys::WebAssembly::Memory>();
+    let f64s = js_sys::Float64Array::new(&mem.buffer());
+    f64s.subarray(
+        s.control_ptr() as u32 / 8,
+        s.control_ptr() as u32 / 8 + pts.len() as u32,
+    )
+    .copy_from(pts);
+    f64s.subarray(
+        s.params_ptr() as u32 / 8,
+        s.params_ptr() as u32 / 8 + params.len() as u32,
+    )
+    .copy_from(params);
+}
+
+fn sampled(s: &Sampler) -> Vec<f64> {
+    let mem = wasm_bindgen::memory().unchecked_into::<js_sys::WebAssembly::Memory>();
+    let f64s = js_sys::Float64Array::new(&mem.buffer());
+    let start = s.points_ptr() as u32 / 8;
+    f64s.subarray(start, start + s.points_len() as u32).to_vec()
 }

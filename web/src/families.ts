@@ -40,7 +40,7 @@ export interface FamilySpec {
 }
 
 /** Largest number of control points (the core's MAX_POINTS). */
-export const MAX_POINTS = 256;
+export const MAX_POINTS = 16_384;
 
 export class Registry {
   constructor(readonly families: readonly FamilySpec[]) {}

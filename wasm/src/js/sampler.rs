@@ -17,10 +17,10 @@ use wasm_bindgen::prelude::*;
 use super::error::to_js;
 use crate::analysis::continuity::{piecewise_continuity, Tolerances};
 use crate::analysis::{curvature_vector, ParamCurve3};
-use crate::basis::Basis;
+use crate::basis::{Basis, FamilyBasis};
 use crate::curve::Piecewise;
 use crate::error::CurveError;
-use crate::registry::{self, FamilySpec, Inputs, Scope, MAX_POINTS};
+use crate::registry::{self, FamilySpec, Inputs, Scope};
 
 /// Largest number of samples per segment.
 pub const MAX_SAMPLES: usize = 100_000;
@@ -32,6 +32,9 @@ pub const MAX_PLOT_SAMPLES: usize = 4_096;
 pub const MAX_SCOPED: usize = 4;
 /// Global parameter slots.
 pub const MAX_GLOBAL: usize = 16;
+/// Input capacity (points) before the first growth; inputs grow with the polygon, up to
+/// [`MAX_POINTS`], and never shrink.
+const INITIAL_POINTS: usize = 64;
 /// f64 values per joint in the joint output (see [`Sampler::joints_ptr`]).
 pub const JOINT_STRIDE: usize = 11;
 
@@ -69,6 +72,85 @@ fn push_segment(out: &mut Vec<f32>, a: DVec3, b: DVec3) {
     out.extend_from_slice(&[
         a.x as f32, a.y as f32, a.z as f32, b.x as f32, b.y as f32, b.z as f32,
     ]);
+}
+
+/// Points of a λμ-B segment at t = i·step into `out` (xyz per point), with the basis in
+/// the factored form of [`crate::basis::LambdaMu`] and the control points hoisted. With
+/// `simd128` two parameters are evaluated per step in f64x2 lanes (same operations, same
+/// rounding as the scalar loop, which remains the fallback and handles an odd last sample).
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+fn sample_lambda_mu(lambda: f64, mu: f64, p: &[DVec3], step: f64, out: &mut [f64]) {
+    use core::arch::wasm32::*;
+    let n = out.len() / 3;
+    let pairs = n / 2;
+    let (one, three) = (f64x2_splat(1.0), f64x2_splat(3.0));
+    let (l, m) = (f64x2_splat(lambda), f64x2_splat(mu));
+    let c = |v: f64| f64x2_splat(v);
+    let px = [c(p[0].x), c(p[1].x), c(p[2].x), c(p[3].x)];
+    let py = [c(p[0].y), c(p[1].y), c(p[2].y), c(p[3].y)];
+    let pz = [c(p[0].z), c(p[1].z), c(p[2].z), c(p[3].z)];
+    for k in 0..pairs {
+        let i = 2 * k;
+        let t = f64x2(i as f64 * step, (i + 1) as f64 * step);
+        let s = f64x2_sub(one, t);
+        let ss = f64x2_mul(s, s);
+        let tt = f64x2_mul(t, t);
+        let b0 = f64x2_mul(f64x2_sub(one, f64x2_mul(l, t)), f64x2_mul(ss, s));
+        let b1 = f64x2_mul(f64x2_add(three, f64x2_mul(l, s)), f64x2_mul(ss, t));
+        let b2 = f64x2_mul(f64x2_add(three, f64x2_mul(m, t)), f64x2_mul(s, tt));
+        let b3 = f64x2_mul(f64x2_sub(one, f64x2_mul(m, s)), f64x2_mul(tt, t));
+        let dot = |q: &[v128; 4]| {
+            f64x2_add(
+                f64x2_add(
+                    f64x2_add(f64x2_mul(b0, q[0]), f64x2_mul(b1, q[1])),
+                    f64x2_mul(b2, q[2]),
+                ),
+                f64x2_mul(b3, q[3]),
+            )
+        };
+        let (x, y, z) = (dot(&px), dot(&py), dot(&pz));
+        let o = &mut out[3 * i..3 * i + 6];
+        o[0] = f64x2_extract_lane::<0>(x);
+        o[1] = f64x2_extract_lane::<0>(y);
+        o[2] = f64x2_extract_lane::<0>(z);
+        o[3] = f64x2_extract_lane::<1>(x);
+        o[4] = f64x2_extract_lane::<1>(y);
+        o[5] = f64x2_extract_lane::<1>(z);
+    }
+    if n % 2 == 1 {
+        let i = n - 1;
+        sample_lambda_mu_scalar(lambda, mu, p, i as f64 * step, &mut out[3 * i..3 * i + 3]);
+    }
+}
+
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+fn sample_lambda_mu_scalar(lambda: f64, mu: f64, p: &[DVec3], t: f64, o: &mut [f64]) {
+    let s = 1.0 - t;
+    let b0 = (1.0 - lambda * t) * (s * s * s);
+    let b1 = (3.0 + lambda * s) * (s * s * t);
+    let b2 = (3.0 + mu * t) * (s * t * t);
+    let b3 = (1.0 - mu * s) * (t * t * t);
+    o[0] = b0 * p[0].x + b1 * p[1].x + b2 * p[2].x + b3 * p[3].x;
+    o[1] = b0 * p[0].y + b1 * p[1].y + b2 * p[2].y + b3 * p[3].y;
+    o[2] = b0 * p[0].z + b1 * p[1].z + b2 * p[2].z + b3 * p[3].z;
+}
+
+/// The scalar path (no `simd128`).
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+fn sample_lambda_mu(lambda: f64, mu: f64, p: &[DVec3], step: f64, out: &mut [f64]) {
+    let [p0, p1, p2, p3] = [p[0], p[1], p[2], p[3]];
+    for (i, o) in out.chunks_exact_mut(3).enumerate() {
+        let t = i as f64 * step;
+        let s = 1.0 - t;
+        let (ss, tt) = (s * s, t * t);
+        let b0 = (1.0 - lambda * t) * (ss * s);
+        let b1 = (3.0 + lambda * s) * (ss * t);
+        let b2 = (3.0 + mu * t) * (s * tt);
+        let b3 = (1.0 - mu * s) * (tt * t);
+        o[0] = b0 * p0.x + b1 * p1.x + b2 * p2.x + b3 * p3.x;
+        o[1] = b0 * p0.y + b1 * p1.y + b2 * p2.y + b3 * p3.y;
+        o[2] = b0 * p0.z + b1 * p1.z + b2 * p2.z + b3 * p3.z;
+    }
 }
 
 fn check_count(what: &'static str, v: u32, min: usize, max: usize) -> Result<usize, CurveError> {
@@ -251,11 +333,11 @@ impl Sampler {
             point_count: family.control_points(degree),
             segments: 1,
             counts: [0; 3],
-            points_in: vec![0.0; 3 * MAX_POINTS],
+            points_in: vec![0.0; 3 * INITIAL_POINTS],
             global_in: [0.0; MAX_GLOBAL],
-            segment_in: vec![0.0; MAX_SCOPED * MAX_POINTS],
-            joint_in: vec![0.0; MAX_SCOPED * MAX_POINTS],
-            scratch: Vec::with_capacity(MAX_POINTS),
+            segment_in: vec![0.0; MAX_SCOPED * INITIAL_POINTS],
+            joint_in: vec![0.0; MAX_SCOPED * INITIAL_POINTS],
+            scratch: Vec::with_capacity(INITIAL_POINTS),
             curve: Piecewise::uniform(Vec::new(), false),
             samples: Vec::new(),
             line: Vec::new(),
@@ -304,7 +386,17 @@ impl Sampler {
             .family
             .segments(self.degree, points as usize, closed)
             .map_err(to_js)?;
-        self.point_count = points as usize;
+        let n = points as usize;
+        // Grow the inputs (existing values kept); the JS side re-acquires its views because
+        // the pointers and capacities change.
+        if self.points_in.len() < 3 * n {
+            self.points_in.resize(3 * n, 0.0);
+        }
+        if self.segment_in.len() < MAX_SCOPED * n {
+            self.segment_in.resize(MAX_SCOPED * n, 0.0);
+            self.joint_in.resize(MAX_SCOPED * n, 0.0);
+        }
+        self.point_count = n;
         self.closed = closed;
         self.segments = segments;
         Ok(segments)
@@ -346,16 +438,23 @@ impl Sampler {
         self.counts[2]
     }
 
-    /// Pointer to the control-polygon input: 3·256 f64 (xyz per point).
+    /// Pointer to the control-polygon input: 3·`maxPoints` f64 (xyz per point).
     #[wasm_bindgen(js_name = controlPtr)]
     pub fn control_ptr(&self) -> *const f64 {
         self.points_in.as_ptr()
     }
 
-    /// Capacity of the control-polygon input, in points.
+    /// Current capacity of the control-polygon input, in points (grows with `setTopology`
+    /// up to the registry's MAX_POINTS).
     #[wasm_bindgen(js_name = maxPoints)]
     pub fn max_points(&self) -> usize {
-        MAX_POINTS
+        self.points_in.len() / 3
+    }
+
+    /// Current capacity of the segment- and joint-parameter inputs, in f64 values.
+    #[wasm_bindgen(js_name = scopedCapacity)]
+    pub fn scoped_capacity(&self) -> usize {
+        self.segment_in.len()
     }
 
     /// Pointer to the global-parameter input: 16 f64.
@@ -364,13 +463,13 @@ impl Sampler {
         self.global_in.as_ptr()
     }
 
-    /// Pointer to the segment-parameter input: 4·256 f64 (segment i at i·k, k = segmentParamCount).
+    /// Pointer to the segment-parameter input: `scopedCapacity` f64 (segment i at i·k, k = segmentParamCount).
     #[wasm_bindgen(js_name = segmentParamsPtr)]
     pub fn segment_params_ptr(&self) -> *const f64 {
         self.segment_in.as_ptr()
     }
 
-    /// Pointer to the joint-parameter input: 4·256 f64 (joint j at j·k, k = jointParamCount).
+    /// Pointer to the joint-parameter input: `scopedCapacity` f64 (joint j at j·k, k = jointParamCount).
     #[wasm_bindgen(js_name = jointParamsPtr)]
     pub fn joint_params_ptr(&self) -> *const f64 {
         self.joint_in.as_ptr()
@@ -404,6 +503,46 @@ impl Sampler {
         };
         self.rebuild().map_err(to_js)?;
         self.sample(per, ps, basis_segment as usize, comb);
+        Ok(())
+    }
+
+    /// Validates and samples only the points (f64 xyz at `pointsPtr`), `samples` per segment:
+    /// the lean path for scripting and benchmarks (no analysis, no display buffers).
+    #[wasm_bindgen(js_name = samplePoints)]
+    pub fn sample_points(&mut self, samples: u32) -> Result<(), JsValue> {
+        let per = check_count("samples", samples, 2, MAX_TOTAL_SAMPLES).map_err(to_js)?;
+        if per * self.segments > MAX_TOTAL_SAMPLES {
+            return Err(to_js(CurveError::CountOutOfRange {
+                what: "samples in all segments",
+                value: (per * self.segments) as i64,
+                min: 2,
+                max: MAX_TOTAL_SAMPLES,
+            }));
+        }
+        self.rebuild().map_err(to_js)?;
+        let step = 1.0 / (per - 1) as f64;
+        self.samples.clear();
+        self.samples
+            .resize(3 * per * self.curve.segments.len(), 0.0);
+        for (seg, out) in self
+            .curve
+            .segments
+            .iter()
+            .zip(self.samples.chunks_exact_mut(3 * per))
+        {
+            match seg.basis() {
+                // The cubic λμ-B basis inline, in the core's factored form (same rounding).
+                FamilyBasis::LambdaMu(b) => {
+                    sample_lambda_mu(b.lambda, b.mu, seg.points(), step, out)
+                }
+                _ => {
+                    for (i, o) in out.chunks_exact_mut(3).enumerate() {
+                        let p = seg.point(i as f64 * step);
+                        o.copy_from_slice(&[p.x, p.y, p.z]);
+                    }
+                }
+            }
+        }
         Ok(())
     }
 
@@ -597,6 +736,12 @@ mod tests {
             )
         );
         assert!(s.curvature.iter().all(|k| k.is_finite() && *k > 0.0));
+        // The lean path gives the same points as the full one.
+        let full = s.samples.clone();
+        s.sample_points(64).unwrap();
+        for (a, b) in s.samples.iter().zip(&full) {
+            assert!((a - b).abs() <= 1e-14 * (1.0 + b.abs()));
+        }
         assert!(s.arclen.windows(2).all(|w| w[1] >= w[0]));
     }
 }

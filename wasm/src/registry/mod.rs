@@ -70,7 +70,7 @@ pub enum Topology {
 }
 
 /// Largest number of control points of a polygon.
-pub const MAX_POINTS: usize = 256;
+pub const MAX_POINTS: usize = 16_384;
 
 /// The inputs of one curve, as flat arrays (the layout the wasm facade shares with JS).
 #[derive(Clone, Copy, Debug)]

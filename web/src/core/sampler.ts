@@ -9,7 +9,6 @@ import { f32View, f64View } from './views';
 import type { Vec3 } from './api';
 
 const MAX_GLOBAL = 16;
-const MAX_SCOPED = 4;
 
 export class CurveSampler {
   private readonly s = new Sampler();
@@ -29,10 +28,9 @@ export class CurveSampler {
   private readonly basisOut = f32View();
   private plotSamples = 2;
   private messages: string[] = [];
-  readonly maxPoints: number;
-
-  constructor() {
-    this.maxPoints = this.s.maxPoints();
+  /** Current input capacity in points (grows with setTopology). */
+  get maxPoints(): number {
+    return this.s.maxPoints();
   }
 
   /** Chooses family and degree (throws a CurveError for an unknown family or degree). */
@@ -78,15 +76,21 @@ export class CurveSampler {
   /** Writes per-segment values: `values[i]` is segment i's parameter list. */
   setSegmentParams(values: readonly (readonly number[])[]): void {
     const k = this.s.segmentParamCount();
-    const view = this.segmentIn.get(this.s.segmentParamsPtr(), MAX_SCOPED * this.maxPoints);
+    const view = this.segmentIn.get(this.s.segmentParamsPtr(), this.s.scopedCapacity());
     values.forEach((v, i) => view.set(v.slice(0, k), i * k));
   }
 
   /** Writes per-joint values: `values[j]` is joint j's parameter list. */
   setJointParams(values: readonly (readonly number[])[]): void {
     const k = this.s.jointParamCount();
-    const view = this.jointIn.get(this.s.jointParamsPtr(), MAX_SCOPED * this.maxPoints);
+    const view = this.jointIn.get(this.s.jointParamsPtr(), this.s.scopedCapacity());
     values.forEach((v, j) => view.set(v.slice(0, k), j * k));
+  }
+
+  /** Samples only the points (f64 xyz, `samples` per segment): the lean scripting path. */
+  samplePoints(samples: number): Float64Array {
+    this.s.samplePoints(samples);
+    return this.points;
   }
 
   /** Validates and samples. Throws a CurveError and keeps the previous outputs on bad input. */

@@ -282,9 +282,16 @@ export class R3View {
     });
   }
 
+  private firstFrameMarked = false;
+
   renderNow(): void {
     this.renderer.render(this.scene, this.camera);
     this.labels.render(this.scene, this.camera);
+    // The first frame that shows a curve is marked (time-to-first-frame benchmark).
+    if (!this.firstFrameMarked && this.curves[0]!.object.visible) {
+      this.firstFrameMarked = true;
+      performance.mark('shape-splines:first-frame');
+    }
   }
 
   /** The drawable objects (for tests that inspect GPU buffers). */

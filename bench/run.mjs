@@ -1,0 +1,15 @@
+/**
+ * `npm run bench`: every benchmark in one process, side by side, with ratios and the issue's
+ * targets marked met / not met. Nothing here is a test: no assertion fails the run.
+ */
+import os from 'node:os';
+import { loadWasm } from './common.mjs';
+import { runR3 } from './r3.mjs';
+
+const wasm = await loadWasm();
+console.log(`Shape Splines benchmark — ${new Date().toISOString()}`);
+console.log(`machine: ${os.cpus()[0]?.model ?? 'unknown CPU'} × ${os.cpus().length}, ${Math.round(os.totalmem() / 2 ** 30)} GiB, Node ${process.version}, ${os.platform()} ${os.release()}`);
+const r3 = runR3(wasm);
+void r3;
+const { runBrowser } = await import('./browser.mjs');
+await runBrowser();
