@@ -23,11 +23,21 @@ fn curve(
     Ok(BasisBezier::new(basis, &pts))
 }
 
+/// Every t must be finite and lie in the local parameter range [0, 1] (beyond it the
+/// polynomials extrapolate and overflow for huge t).
 fn check_ts(ts: &[f64]) -> Result<(), CurveError> {
-    match ts.iter().position(|t| !t.is_finite()) {
-        Some(index) => Err(CurveError::NotFinite {
+    if let Some(index) = ts.iter().position(|t| !t.is_finite()) {
+        return Err(CurveError::NotFinite {
             what: "parameter values t",
             index,
+        });
+    }
+    match ts.iter().find(|t| !(0.0..=1.0).contains(*t)) {
+        Some(t) => Err(CurveError::ParamOutOfRange {
+            param: "t".into(),
+            value: *t,
+            min: 0.0,
+            max: 1.0,
         }),
         None => Ok(()),
     }

@@ -68,9 +68,20 @@ pub struct Sampler {
     warning_count: usize,
 }
 
+/// f64 → f32 for display buffers, saturating at ±f32::MAX (a finite f64 beyond the f32
+/// range must not become ∞ in a GPU buffer).
+fn f32s(x: f64) -> f32 {
+    x.clamp(-(f32::MAX as f64), f32::MAX as f64) as f32
+}
+
 fn push_segment(out: &mut Vec<f32>, a: DVec3, b: DVec3) {
     out.extend_from_slice(&[
-        a.x as f32, a.y as f32, a.z as f32, b.x as f32, b.y as f32, b.z as f32,
+        f32s(a.x),
+        f32s(a.y),
+        f32s(a.z),
+        f32s(b.x),
+        f32s(b.y),
+        f32s(b.z),
     ]);
 }
 
@@ -238,7 +249,7 @@ impl Sampler {
                 }
                 prev = Some(p);
                 self.samples.extend_from_slice(&[p.x, p.y, p.z]);
-                self.curvature.push(k as f32);
+                self.curvature.push(f32s(k));
                 // Torsion (r‴ by the analysis layer's stencil); 0 where the osculating plane is
                 // undefined (straight parts, inflections).
                 let tau = if kv.is_some() {
@@ -247,8 +258,12 @@ impl Sampler {
                     0.0
                 };
                 self.torsion
-                    .push(if tau.is_finite() { tau as f32 } else { 0.0 });
-                self.arclen.push(length as f32);
+                    .push(if tau.is_finite() { f32s(tau) } else { 0.0 });
+                self.arclen.push(if length.is_finite() {
+                    f32s(length)
+                } else {
+                    f32::MAX
+                });
                 self.max_curvature = self.max_curvature.max(k);
                 if let Some(q) = seg_prev {
                     push_segment(&mut self.line, q, p);
@@ -311,10 +326,10 @@ impl Sampler {
             let v = basis.eval_array(j as f64 * pstep, 0);
             let mut sum = 0.0;
             for (i, vi) in v.iter().enumerate().take(k) {
-                self.basis_plot[i * plot_samples + j] = *vi as f32;
+                self.basis_plot[i * plot_samples + j] = f32s(*vi);
                 sum += vi;
             }
-            self.basis_plot[k * plot_samples + j] = sum as f32;
+            self.basis_plot[k * plot_samples + j] = f32s(sum);
         }
     }
 }
@@ -503,6 +518,71 @@ impl Sampler {
         };
         self.rebuild().map_err(to_js)?;
         self.sample(per, ps, basis_segment as usize, comb);
+        Ok(())
+    }
+
+    /// Whether every output of the last update is finite (no NaN or ±∞ can reach a GPU
+    /// buffer or a plot): the invariant the fuzz suite and the browser tests check.
+    #[wasm_bindgen(js_name = outputsFinite)]
+    pub fn outputs_finite(&self) -> bool {
+        self.samples.iter().all(|v| v.is_finite())
+            && self.joints.iter().all(|v| v.is_finite())
+            && [
+                &self.line,
+                &self.polygon,
+                &self.net,
+                &self.comb,
+                &self.curvature,
+                &self.torsion,
+                &self.arclen,
+                &self.basis_plot,
+            ]
+            .iter()
+            .all(|b| b.iter().all(|v| v.is_finite()))
+    }
+
+    /// Writes control point `i` (for callers that do not use the input views).
+    #[wasm_bindgen(js_name = setPoint)]
+    pub fn set_point(&mut self, i: u32, x: f64, y: f64, z: f64) -> Result<(), JsValue> {
+        let i =
+            check_count("point index", i, 0, self.point_count.saturating_sub(1)).map_err(to_js)?;
+        self.points_in[3 * i..3 * i + 3].copy_from_slice(&[x, y, z]);
+        Ok(())
+    }
+
+    /// Writes shape parameter `k` of a scope (0 global, 1 segment, 2 joint) for segment or
+    /// joint `at` (ignored for global), for callers that do not use the input views.
+    #[wasm_bindgen(js_name = setParam)]
+    pub fn set_param(&mut self, scope: u32, at: u32, k: u32, value: f64) -> Result<(), JsValue> {
+        let scope = check_count("parameter scope", scope, 0, 2).map_err(to_js)?;
+        let per = self.counts[scope];
+        let k = check_count("parameter index", k, 0, per.saturating_sub(1)).map_err(to_js)?;
+        if per == 0 {
+            return Err(to_js(CurveError::CountOutOfRange {
+                what: "parameter index",
+                value: k as i64,
+                min: 0,
+                max: 0,
+            }));
+        }
+        match scope {
+            0 => self.global_in[k] = value,
+            _ => {
+                let copies = if scope == 1 {
+                    self.segments
+                } else {
+                    self.joint_count()
+                };
+                let at = check_count("segment or joint index", at, 0, copies.saturating_sub(1))
+                    .map_err(to_js)?;
+                let buf = if scope == 1 {
+                    &mut self.segment_in
+                } else {
+                    &mut self.joint_in
+                };
+                buf[at * per + k] = value;
+            }
+        }
         Ok(())
     }
 

@@ -69,6 +69,9 @@ pub enum Topology {
     },
 }
 
+/// Largest magnitude of a control-point coordinate.
+pub const MAX_COORDINATE: f64 = 1e12;
+
 /// Largest number of control points of a polygon.
 pub const MAX_POINTS: usize = 16_384;
 
@@ -611,6 +614,21 @@ impl FamilySpec {
             return Err(CurveError::NotFinite {
                 what: "control point coordinates",
                 index,
+            });
+        }
+        // Coordinates are bounded so that every derived value (up to r‴ · 6³ of a degree-10
+        // basis) stays far inside the f64 range and sampled points stay representable in f32.
+        if let Some(v) = inputs
+            .points
+            .iter()
+            .flat_map(|p| p.to_array())
+            .find(|v| v.abs() > MAX_COORDINATE)
+        {
+            return Err(CurveError::ParamOutOfRange {
+                param: "control point coordinate".into(),
+                value: v,
+                min: -MAX_COORDINATE,
+                max: MAX_COORDINATE,
             });
         }
         let joints = self.joints(segments, inputs.closed);
