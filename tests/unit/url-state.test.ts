@@ -14,24 +14,13 @@ import {
   type ViewState,
 } from '../../web/src/state/schema';
 import { hashToState, stateToHash } from '../../web/src/state/url';
+import { rng } from './rng';
 import { loadCore } from './wasm';
 
 let registry: Registry;
 beforeAll(async () => {
   registry = (await loadCore()).registry;
 });
-
-/** A deterministic pseudo-random generator (mulberry32). */
-export function rng(seed: number): () => number {
-  let a = seed >>> 0;
-  return () => {
-    a = (a + 0x6d2b79f5) >>> 0;
-    let t = a;
-    t = Math.imul(t ^ (t >>> 15), t | 1);
-    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
-    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
-  };
-}
 
 function randomState(r: () => number): ViewState {
   const family = registry.families[Math.floor(r() * registry.families.length)]!;
@@ -196,7 +185,7 @@ describe('URL state', () => {
   });
 
   it('refuses over-long fields without parsing them', () => {
-    const { state, notices } = hashToState(`#v=2&g=${'1,'.repeat(9000)}1`, registry);
+    const { state, notices } = hashToState(`#v=2&g=${'1,'.repeat(600_000)}1`, registry);
     expect(state.sets[0]!.global).toEqual([0, 0]);
     expect(notices[0]).toMatch(/^Field "g" is too long/);
   });

@@ -32,7 +32,7 @@ import {
 const SET_FIELDS = ['g', 's', 'j', 'g1', 's1', 'j1', 'g2', 's2', 'j2', 'g3', 's3', 'j3'];
 const KNOWN = new Set(['v', 'family', 'n', 'pts', 'closed', 'active', 'sel', 'all', 'samples', 'comb', 'cs', 'net', 'x', 'cam', ...SET_FIELDS]);
 /** Longest field value read (longer ones are refused, not parsed). */
-const MAX_FIELD = 16384;
+const MAX_FIELD = 1 << 20;
 
 const num = (x: number): string => String(quantize(x));
 const list = (v: readonly number[]): string => v.map(num).join(',');
