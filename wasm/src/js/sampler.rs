@@ -74,15 +74,21 @@ fn f32s(x: f64) -> f32 {
     x.clamp(-(f32::MAX as f64), f32::MAX as f64) as f32
 }
 
+/// Appends one line segment. A segment whose f32 end points coincide (consecutive samples
+/// at a cusp, a zero-length comb tooth) gets its end moved by one ulp: the line shader
+/// normalises the segment's direction, and a zero direction gives NaN vertices that software
+/// rasterizers (SwiftShader) can turn into screen-filling triangles — seconds per frame.
 fn push_segment(out: &mut Vec<f32>, a: DVec3, b: DVec3) {
-    out.extend_from_slice(&[
-        f32s(a.x),
-        f32s(a.y),
-        f32s(a.z),
-        f32s(b.x),
-        f32s(b.y),
-        f32s(b.z),
-    ]);
+    let a = [f32s(a.x), f32s(a.y), f32s(a.z)];
+    let mut b = [f32s(b.x), f32s(b.y), f32s(b.z)];
+    if a == b {
+        b[0] = if b[0] < f32::MAX {
+            b[0].next_up()
+        } else {
+            b[0].next_down()
+        };
+    }
+    out.extend_from_slice(&[a[0], a[1], a[2], b[0], b[1], b[2]]);
 }
 
 /// Points of a λμ-B segment at t = i·step into `out` (xyz per point), with the basis in
@@ -230,6 +236,13 @@ impl Sampler {
         let mut length = 0.0;
         let mut prev: Option<DVec3> = None;
         let mut prev_tooth: Option<DVec3> = None;
+        // Teeth are capped at the polygon's diagonal: near a cusp κ grows without bound, and a
+        // tooth thousands of polygons long is unreadable and very slow to rasterize.
+        let (lo, hi) = self.scratch[..self.point_count].iter().fold(
+            (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
+            |(a, b), p| (a.min(*p), b.max(*p)),
+        );
+        let max_tooth = (hi - lo).length().max(1e-12);
         for seg in &curve.segments {
             let mut seg_prev: Option<DVec3> = None;
             for i in 0..per_segment {
@@ -271,7 +284,12 @@ impl Sampler {
                 seg_prev = Some(p);
                 // Curvature comb: a tooth from the curve against the curvature vector (drawn on
                 // the convex side), and the envelope through the tooth ends.
-                let tip = p - kv.unwrap_or(DVec3::ZERO) * comb_scale;
+                let mut tooth = kv.unwrap_or(DVec3::ZERO) * comb_scale;
+                let len = tooth.length();
+                if len > max_tooth {
+                    tooth *= max_tooth / len;
+                }
+                let tip = p - tooth;
                 push_segment(&mut self.comb, p, tip);
                 if let Some(q) = prev_tooth.filter(|_| i > 0) {
                     push_segment(&mut self.comb, q, tip);

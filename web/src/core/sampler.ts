@@ -6,6 +6,7 @@
  */
 import { Sampler } from '../../pkg/shape_splines.js';
 import { f32View, f64View } from './views';
+import { wasmMemory } from './wasm';
 import type { Vec3 } from './api';
 
 const MAX_GLOBAL = 16;
@@ -91,6 +92,16 @@ export class CurveSampler {
   samplePoints(samples: number): Float64Array {
     this.s.samplePoints(samples);
     return this.points;
+  }
+
+  /** Whether every output of the last update is finite (nothing non-finite reaches the GPU). */
+  outputsFinite(): boolean {
+    return this.s.outputsFinite();
+  }
+
+  /** Size of the wasm linear memory in bytes (for the long-session check). */
+  wasmBytes(): number {
+    return wasmMemory().buffer.byteLength;
   }
 
   /** Validates and samples. Throws a CurveError and keeps the previous outputs on bad input. */

@@ -1,0 +1,136 @@
+/**
+ * Hardening in the real browser: 200 mutated share links (no uncaught exception, nothing
+ * rendered as HTML, valid fields kept, the user told what was dropped); degenerate geometry
+ * (points dragged onto each other: no NaN in a GPU buffer, a visible note, recovery); and a
+ * long session of 10⁴ scripted updates (heap and wasm memory stable, three.js geometry and
+ * material counts constant, no slow frames after warm-up).
+ */
+import type { Browser } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { rng } from '../unit/rng';
+import { launch, openPage, serveDist, type Served } from './harness';
+
+let served: Served;
+let browser: Browser;
+
+beforeAll(async () => {
+  served = await serveDist();
+  browser = await launch();
+});
+
+afterAll(async () => {
+  await browser?.close();
+  served?.server.close();
+});
+
+const HOSTILE = ['<img src=x onerror="window.__pwned=1">', '<script>window.__pwned=1</script>', '"><svg onload=window.__pwned=1>', 'javascript:window.__pwned=1', 'NaN', '1e999', '', ';;', ',,,'];
+
+describe('hardening', () => {
+  it('200 mutated links in the browser: no exception, no HTML from the URL, notices shown', async () => {
+    const { page, errors } = await openPage(browser, served.url);
+    const r = rng(99);
+    const base = 'v=2&family=beta&n=3&pts=3,0,1;1.5,2.6,-1;-1.5,2.6,1;-3,0,-1;-1.5,-2.6,1;1.5,-2.6,-1&closed=1&s=0,0;1,-1;0,0;-1,0.5;0,0;0,0&j=1,0;1.5,2;1,8;0.6,0;1,0;1,0&samples=64';
+    let noticed = 0;
+    for (let k = 0; k < 200; k++) {
+      const parts = base.split('&');
+      const i = Math.floor(r() * parts.length);
+      const key = parts[i]!.split('=')[0];
+      const hostile = HOSTILE[Math.floor(r() * HOSTILE.length)]!;
+      parts[i] = r() < 0.5 ? `${key}=${encodeURIComponent(hostile)}` : parts[i]!.slice(0, Math.floor(r() * parts[i]!.length));
+      if (r() < 0.3) parts.push(`${encodeURIComponent(hostile)}=1`);
+      await page.evaluate((h) => (location.hash = h), parts.join('&'));
+      await page.waitForTimeout(20);
+      const check = await page.evaluate(() => ({
+        pwned: (window as unknown as { __pwned?: number }).__pwned ?? 0,
+        injected: document.querySelectorAll('.messages img, .messages script, .messages svg, .set-legend img').length,
+        notices: document.querySelectorAll('.notice').length,
+        finite: window.shapeSplines!.samplers.every((s) => s.outputsFinite()),
+        family: window.shapeSplines!.state().family,
+      }));
+      expect(check.pwned).toBe(0);
+      expect(check.injected).toBe(0);
+      expect(check.finite).toBe(true);
+      if (check.notices > 0) noticed++;
+    }
+    expect(noticed).toBeGreaterThan(100);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('points dragged onto each other: the curve degenerates visibly, no NaN on the GPU, and it recovers', async () => {
+    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=lambda_mu`);
+    const before = await page.evaluate(() => window.shapeSplines!.state().points);
+    await page.evaluate(() => {
+      const f = window.shapeSplines!;
+      for (let i = 0; i < 4; i++) f.view.events.onPointMove(i, [1, 1, 0]);
+    });
+    const collapsed = await page.evaluate(() => {
+      const f = window.shapeSplines!;
+      const geo = f.view.curves[0]!.geometry;
+      const attr = geo.getAttribute('instanceStart');
+      const arr = (attr as unknown as { data: { array: Float32Array } }).data.array;
+      return { finite: Array.from(arr).every(Number.isFinite) && f.samplers[0]!.outputsFinite(), warnings: document.querySelector('.warnings')?.textContent ?? '' };
+    });
+    expect(collapsed.finite).toBe(true);
+    expect(collapsed.warnings).toContain('degenerate');
+    await page.evaluate((pts) => {
+      const f = window.shapeSplines!;
+      pts.forEach((p, i) => f.view.events.onPointMove(i, p));
+    }, before);
+    const recovered = await page.evaluate(() => ({ warnings: document.querySelector('.warnings')?.textContent ?? '', k: window.shapeSplines!.samplers[0]!.maxCurvature }));
+    expect(recovered.warnings).toBe('');
+    expect(recovered.k).toBeGreaterThan(0);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('a long session: 10⁴ slider and drag updates keep memory, GPU resources and frame times steady', { timeout: 300_000 }, async () => {
+    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=beta&comb=1`);
+    const cdp = await page.context().newCDPSession(page);
+    const measure = async () => {
+      await cdp.send('HeapProfiler.collectGarbage');
+      return page.evaluate(() => {
+        const f = window.shapeSplines!;
+        const mem = (performance as unknown as { memory?: { usedJSHeapSize: number } }).memory;
+        const info = f.view.renderer.info.memory;
+        return { heap: mem?.usedJSHeapSize ?? 0, wasm: f.samplers[0]!.wasmBytes(), geometries: info.geometries, textures: info.textures };
+      });
+    };
+    const run = (n: number) =>
+      page.evaluate((count) => {
+        const f = window.shapeSplines!;
+        const home = f.state().points;
+        const slow: number[] = [];
+        for (let i = 0; i < count; i++) {
+          const t0 = performance.now();
+          // Slider moves alternate with drags of each point around its own place.
+          if (i % 2 === 0) f.setParam('joint', 0, 1 + 0.5 * Math.sin(i / 50));
+          else {
+            const k = i % home.length;
+            const h = home[k]!;
+            f.view.events.onPointMove(k, [h[0] + 0.6 * Math.cos(i / 40), h[1] + 0.6 * Math.sin(i / 40), h[2] + 0.4 * Math.sin(i / 30)]);
+          }
+          // The app's share of a frame: the update of every curve, comb, plot and badge. The
+          // render itself (one per 8 updates, as a browser renders once per animation frame)
+          // runs in SwiftShader here — the CPU standing in for a GPU — and is not timed.
+          const dt = performance.now() - t0;
+          if (dt > 50) slow.push(dt);
+          if (i % 8 === 0) f.view.renderNow();
+        }
+        return slow;
+      }, n);
+    await run(500); // warm-up
+    const m0 = await measure();
+    const slow = await run(10_000);
+    const m1 = await measure();
+    // At most 0.1 % of updates over 50 ms: on this 2-core machine a busy neighbour process or
+    // a major GC can stall one update; a systematic slow path fails this at once.
+    expect(slow.length, `updates over 50 ms: ${slow.slice(0, 10).join(', ')}`).toBeLessThanOrEqual(10);
+    expect(m1.geometries).toBe(m0.geometries);
+    expect(m1.textures).toBe(m0.textures);
+    expect(m1.wasm - m0.wasm).toBeLessThanOrEqual(2 * 2 ** 20);
+    expect(m1.heap - m0.heap).toBeLessThanOrEqual(2 * 2 ** 20);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+});
