@@ -9,5 +9,6 @@
 pub mod api;
 pub mod error;
 pub mod sampler;
+pub mod sphere;
 
 pub use sampler::Sampler;

@@ -1,0 +1,222 @@
+//! The S³ facade as JS sees it (run by `wasm-pack test --node -- --test sphere_facade`):
+//! flat scalar-first Float64Arrays in and out, JS `Error`s with `code` (and `param`, `value`,
+//! `min`, `max` for ranges, `index` for projection failures), and the `S3Sampler` buffers.
+#![cfg(target_arch = "wasm32")]
+
+use js_sys::Reflect;
+use shape_splines::js::sphere::{
+    s3_angular_velocity, s3_end_tangents, s3_evaluate, s3_examples, s3_g1_residuals, s3_knots,
+    s3_param_ranges, s3_param_warnings, s3_project, s3_rotation, s3_slerp_orientations,
+    s3_slerp_points, s3_unproject, S3Sampler,
+};
+use wasm_bindgen::JsValue;
+use wasm_bindgen_test::*;
+
+/// Example 1 of 3.3 as printed (normalised on entry).
+const EX1: [f64; 16] = [
+    12.0, 3.0, 1.0, 0.0, 4.0, 2.0, 4.0, 0.0, -1.0, 1.0, 1.0, 0.0, -2.0, 5.0, 1.0, 0.0,
+];
+/// Example 3 of 3.3.
+const EX3: [f64; 24] = [
+    0.953,
+    0.095,
+    0.286,
+    0.0,
+    0.632,
+    0.632,
+    0.447,
+    0.0,
+    0.0,
+    2.0,
+    -1.0,
+    0.0,
+    -0.635,
+    0.629,
+    0.449,
+    0.0,
+    -0.880,
+    0.176,
+    -0.440,
+    0.0,
+    -1.732_050_807_568_877_2,
+    1.0,
+    -1.0,
+    0.0,
+];
+const EX3_C: [f64; 15] = [
+    -2.0, -1.0, 0.5, 0.5, 2.0, -1.5, 1.0, -3.0, 1.0, -1.0, 0.0, -2.5, 0.8, 1.5, 0.2,
+];
+
+fn field(e: &JsValue, k: &str) -> JsValue {
+    Reflect::get(e, &JsValue::from_str(k)).unwrap()
+}
+
+fn norm(q: &[f64]) -> f64 {
+    q.iter().map(|x| x * x).sum::<f64>().sqrt()
+}
+
+fn unit(q: &[f64]) -> Vec<f64> {
+    let n = norm(q);
+    q.iter().map(|x| x / n).collect()
+}
+
+#[wasm_bindgen_test]
+fn bezier_points_are_unit_interpolate_and_keep_z_zero() {
+    let ts: Vec<f64> = (0..=20).map(|k| k as f64 / 20.0).collect();
+    let q = s3_evaluate("bezier", &EX1, &[-2.8, -2.6, -2.6], 1.0, &ts, 0).unwrap();
+    assert_eq!(q.len(), 4 * 21);
+    for c in q.chunks_exact(4) {
+        assert!((norm(c) - 1.0).abs() < 1e-14);
+        assert_eq!(c[3], 0.0);
+    }
+    let p0 = unit(&EX1[0..4]);
+    let p3 = unit(&EX1[12..16]);
+    for k in 0..4 {
+        assert!((q[k] - p0[k]).abs() < 1e-15 && (q[80 + k] - p3[k]).abs() < 1e-15);
+    }
+    // End tangents against central differences.
+    let t = s3_end_tangents("bezier", &EX1, &[-2.8, -2.6, -2.6], 1.0).unwrap();
+    let h = 1e-6;
+    let a = s3_evaluate("bezier", &EX1, &[-2.8, -2.6, -2.6], 1.0, &[-h, h], 0).unwrap();
+    for k in 0..4 {
+        assert!(((a[4 + k] - a[k]) / (2.0 * h) - t[k]).abs() < 1e-6);
+    }
+    let d = s3_evaluate("bezier", &EX1, &[-2.8, -2.6, -2.6], 1.0, &[0.0, 1.0], 1).unwrap();
+    for k in 0..8 {
+        assert!((d[k] - t[k]).abs() < 1e-12);
+    }
+    // ω = q⁻¹q′ is pure, with |ω| = |q′| on S³.
+    let w = s3_angular_velocity("bezier", &EX1, &[0.0; 3], 1.0, &[0.4]).unwrap();
+    let d = s3_evaluate("bezier", &EX1, &[0.0; 3], 1.0, &[0.4], 1).unwrap();
+    assert!((norm(&w) - norm(&d)).abs() < 1e-12);
+}
+
+#[wasm_bindgen_test]
+fn spline_knots_and_g1() {
+    let k = s3_knots(&EX3, &EX3_C, 1.0).unwrap();
+    assert_eq!(k.len(), 6);
+    let q = s3_evaluate("spline", &EX3, &EX3_C, 1.0, &k, 0).unwrap();
+    for i in 0..6 {
+        let d = unit(&EX3[4 * i..4 * i + 4]);
+        for c in 0..4 {
+            assert!((q[4 * i + c] - d[c]).abs() < 1e-12);
+        }
+    }
+    let g = s3_g1_residuals(&EX3, &EX3_C, 1.0).unwrap();
+    assert_eq!(g.len(), 4);
+    assert!(g.iter().all(|r| (0.0..=1e-9).contains(r)));
+    let z = s3_g1_residuals(&EX3, &EX3_C, 0.0).unwrap();
+    assert!(z.iter().all(|r| *r == -1.0), "{z:?}");
+}
+
+#[wasm_bindgen_test]
+fn cumulative_second_derivative_only_there() {
+    let p = [0.5, -1.0];
+    assert_eq!(
+        s3_evaluate("cumulative", &EX1, &p, 1.0, &[0.3], 2)
+            .unwrap()
+            .len(),
+        4
+    );
+    let e = s3_evaluate("bezier", &EX1, &[0.0; 3], 1.0, &[0.3], 2).unwrap_err();
+    assert_eq!(field(&e, "code"), JsValue::from_str("count-out-of-range"));
+    let e = s3_evaluate("cumulative", &EX1[..12], &p, 1.0, &[0.3], 0).unwrap_err();
+    assert_eq!(field(&e, "code"), JsValue::from_str("point-count"));
+}
+
+#[wasm_bindgen_test]
+fn errors_are_typed() {
+    // Beyond the hard range (the box widened by twice its width).
+    let e = s3_evaluate("bezier", &EX1, &[0.0, 0.0, 9.5], 1.0, &[0.5], 0).unwrap_err();
+    assert_eq!(field(&e, "code"), JsValue::from_str("param-out-of-range"));
+    assert_eq!(field(&e, "param"), JsValue::from_str("λ3"));
+    assert_eq!(field(&e, "min"), JsValue::from_f64(-11.0));
+    assert_eq!(field(&e, "max"), JsValue::from_f64(9.0));
+    // Antipodal end points of the point slerp; the orientation slerp is fine.
+    let a = [0.5, 0.5, -0.5, 0.5];
+    let b = [-0.5, -0.5, 0.5, -0.5];
+    let e = s3_slerp_points(&a, &b, &[0.5]).unwrap_err();
+    assert_eq!(field(&e, "code"), JsValue::from_str("antipodal"));
+    let o = s3_slerp_orientations(&a, &b, &[0.5]).unwrap();
+    assert!((norm(&o) - 1.0).abs() < 1e-15);
+    assert!(s3_evaluate("nope", &EX1, &[], 1.0, &[0.5], 0).is_err());
+    assert!(s3_evaluate("bezier", &EX1, &[0.0; 3], 1.0, &[f64::NAN], 0).is_err());
+    // The pole of the stereographic projection: a typed error with the index.
+    let e = s3_project(
+        "stereo-neg",
+        &[],
+        &[1.0, 0.0, 0.0, 0.0, -1.0, 0.0, 0.0, 0.0],
+    )
+    .unwrap_err();
+    assert_eq!(field(&e, "code"), JsValue::from_str("projection-pole"));
+    assert_eq!(field(&e, "index"), JsValue::from_f64(1.0));
+    let e = s3_unproject("w0", &[], &[2.0, 0.0, 0.0]).unwrap_err();
+    assert_eq!(field(&e, "code"), JsValue::from_str("projection-domain"));
+    assert!(s3_project("mercator", &[], &[1.0, 0.0, 0.0, 0.0]).is_err());
+}
+
+#[wasm_bindgen_test]
+fn projections_rotations_and_ranges() {
+    let q = unit(&[0.3, -0.4, 0.5, 0.2]);
+    for pr in ["stereo-neg", "stereo-pos"] {
+        let p = s3_project(pr, &[], &q).unwrap();
+        let back = s3_unproject(pr, &[], &p).unwrap();
+        for k in 0..4 {
+            assert!((back[k] - q[k]).abs() < 1e-14);
+        }
+    }
+    let p = s3_project("w0", &[], &q).unwrap();
+    for k in 0..3 {
+        assert!((p[k] - q[k]).abs() < 1e-15);
+    }
+    // A rotation of π/2 in the wz plane moves the identity to k, which stereo-neg shows at z = 1.
+    let r = s3_rotation(&[0.0, 0.0, std::f64::consts::FRAC_PI_2, 0.0, 0.0, 0.0]).unwrap();
+    let p = s3_project("stereo-neg", &r, &[1.0, 0.0, 0.0, 0.0]).unwrap();
+    assert!((p[2] - 1.0).abs() < 1e-15 && p[0].abs() < 1e-15);
+    let r = s3_param_ranges("bezier", 4).unwrap();
+    assert_eq!(
+        r,
+        vec![-3.0, 1.0, -11.0, 9.0, -3.0, 3.0, -15.0, 15.0, -3.0, 1.0, -11.0, 9.0]
+    );
+    assert_eq!(s3_param_ranges("spline", 3).unwrap().len(), 4 * 6);
+    let w = s3_param_warnings("bezier", 4, &[0.96, 0.0, 1.2]).unwrap();
+    assert_eq!(w.len(), 1);
+    assert!(s3_examples().contains("\"example3\""));
+}
+
+#[wasm_bindgen_test]
+fn sampler_outputs() {
+    let mut s = S3Sampler::new();
+    assert_eq!(s.configure("spline", 6).unwrap(), 15);
+    assert!(s.configure("cumulative", 5).is_err());
+    assert!(s.set_projection("stereo-zero").is_err());
+    s.set_projection("stereo-neg").unwrap();
+    // Inputs are written by JS through views; here through raw pointers' owners is not
+    // possible, so write the curve by moving points from their projected positions.
+    s.configure("bezier", 4).unwrap();
+    s.update(64).unwrap();
+    assert_eq!(s.quats_len(), 4 * 64);
+    assert_eq!(s.omega_len(), 64);
+    assert_eq!(s.control_len(), 16);
+    // Identity points: a constant curve at the origin, |ω| = 0, nothing long.
+    assert_eq!(s.max_omega(), 0.0);
+    assert!(s.norm_error() < 1e-15);
+    assert!(s.grid_len() > 0);
+    assert!(s.move_point(3, 1.0, 0.0, 0.0));
+    s.update(64).unwrap();
+    assert!(s.max_omega() > 0.0);
+    assert!(s.line_len() > 0);
+    assert!(s.longest_segment() <= s.max_chord());
+    assert!(s.evaluate_at(1.0));
+    assert!(!s.evaluate_at(f64::NAN));
+    assert!(s.update(1).is_err());
+    assert!(s.set_tangent_scale(5.0).is_err());
+    assert!(s.set_clip(-1.0, 0.1).is_err());
+    assert!(s
+        .set_rotation(0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0)
+        .is_err());
+    s.set_rotation_angles(0.1, 0.2, 0.3, 0.4, 0.5, 0.6).unwrap();
+    assert_eq!(s.hidden_radius(0), -1.0);
+    s.set_projection("w0").unwrap();
+    assert!(s.hidden_radius(0) >= 0.0);
+}

@@ -1,0 +1,177 @@
+/**
+ * The programmatic JS API for curves on S³ (unit quaternions, thesis chapter 3), mirroring the
+ * wasm facade `wasm/src/js/sphere.rs` (documented in README, "S³ API"). Stable: later versions
+ * only add to it.
+ *
+ * Conventions: a quaternion is `[w, x, y, z]` (scalar first) everywhere; inputs are normalised
+ * on entry; points of S³ are not orientations (q and −q differ, no hemisphere flip, antipodal
+ * neighbours throw a CurveError with code `antipodal`).
+ *
+ * ```ts
+ * const s3 = await loadS3();
+ * const c = { kind: 'bezier', points: [[1,0,0,0], [0.8,0.6,0,0], [0.6,0,0.8,0], [0,0,1,0]], lambdas: [0.5, -1, 0.25] } as const;
+ * s3.evaluate(c, [0, 0.5, 1]);            // Float64Array, wxyz per t (unit)
+ * s3.endTangents(c);                      // { start: q′(0), end: q′(1) } (3-8), (3-9)
+ * s3.project(s3.evaluate(c, [0.5]), 'stereo-neg');   // xyz per quaternion
+ * ```
+ */
+import * as core from '../../pkg/shape_splines.js';
+import { loadWasm } from './wasm';
+
+/** A quaternion [w, x, y, z]. */
+export type Quat = readonly [number, number, number, number];
+export type S3Kind = 'bezier' | 'spline' | 'cumulative';
+export type ProjectionId = 'stereo-neg' | 'stereo-pos' | 'w0';
+
+export const S3_KINDS: readonly { id: S3Kind; label: string; section: string }[] = [
+  { id: 'bezier', label: 'Algorithm 1 spherical Bézier', section: '3.1.2' },
+  { id: 'spline', label: 'G¹ spherical spline', section: '3.2' },
+  { id: 'cumulative', label: 'Cumulative-basis curve', section: '3.4' },
+];
+
+export const PROJECTIONS: readonly { id: ProjectionId; label: string }[] = [
+  { id: 'stereo-neg', label: 'Stereographic from −1 (identity at the origin)' },
+  { id: 'stereo-pos', label: 'Stereographic from +1' },
+  { id: 'w0', label: 'w = 0 view: drop z, show (w, x, y) (thesis figures)' },
+];
+
+/** A curve on S³. Points: quaternions or a flat wxyz Float64Array. */
+export type S3CurveSpec =
+  | { kind: 'bezier'; points: readonly Quat[] | Float64Array; lambdas: readonly number[] }
+  | {
+      kind: 'spline';
+      points: readonly Quat[] | Float64Array;
+      /** One [λ1, λ2, λ3] per segment (m = points − 1 of them). */
+      lambdas: readonly (readonly number[])[];
+      /** Tangent scale s ∈ [0, 4]; 1 is the thesis, 1/3 Catmull-Rom. Default 1. */
+      tangentScale?: number;
+    }
+  | { kind: 'cumulative'; points: readonly Quat[] | Float64Array; lambda: number; mu: number };
+
+/** A rotation of R⁴ = ℍ, p ↦ l p r. */
+export interface Rotation4 {
+  left: Quat;
+  right: Quat;
+}
+
+/** Angles (radians) in the coordinate planes, applied in the order wx, wy, wz, xy, xz, yz. */
+export type PlaneAngles = readonly [number, number, number, number, number, number];
+
+/** One shape parameter: its non-negativity box [min, max] and its accepted (hard) range. */
+export interface S3ParamSpec {
+  key: string;
+  label: string;
+  min: number;
+  max: number;
+  hardMin: number;
+  hardMax: number;
+}
+
+/** The thesis's examples 1–3 (3.3) as printed (not normalised), from the core. */
+export interface S3Examples {
+  example1: { points: Quat[]; sets: { name: string; lambdas: number[] }[] };
+  example2: { points: Quat[]; sets: { name: string; lambdas: number[] }[] };
+  example3: { points: Quat[]; sets: { name: string; segments: number[][] }[] };
+}
+
+export interface S3Api {
+  /** q(t) at each t (wxyz per t). Spline: t is the chord-length parameter u ∈ [0, t_m] (see `knots`). */
+  evaluate(curve: S3CurveSpec, t: ArrayLike<number>): Float64Array;
+  /** dq/dt (order 1) or d²q/dt² (order 2, cumulative curve only) at each t, wxyz per t. */
+  derivative(curve: S3CurveSpec, t: ArrayLike<number>, order: 1 | 2): Float64Array;
+  /** ω(t) = q⁻¹q′ (pure: xyz per t); an orientation q(t) turns at angular speed 2|ω|. */
+  angularVelocity(curve: S3CurveSpec, t: ArrayLike<number>): Float64Array;
+  /** q′ at the start and the end of the domain (3-8, 3-9; cumulative (3+λ)q0 ln(q0⁻¹q1), (3+μ)q3 ln(q2⁻¹q3)). */
+  endTangents(curve: S3CurveSpec): { start: Float64Array; end: Float64Array };
+  /** A spline's chord-length knots t_0 = 0 < … < t_m. */
+  knots(curve: Extract<S3CurveSpec, { kind: 'spline' }>): Float64Array;
+  /** A spline's G¹ residual (tangent angle, radians) per interior joint; −1 where undefined. */
+  g1Residuals(curve: Extract<S3CurveSpec, { kind: 'spline' }>): Float64Array;
+  /** Slerp of points of S³ at each t (no hemisphere flip; antipodal a, b throw). */
+  slerpPoints(a: Quat, b: Quat, t: ArrayLike<number>): Float64Array;
+  /** Shortest-path slerp of orientations (q ≡ −q). */
+  slerpOrientations(a: Quat, b: Quat, t: ArrayLike<number>): Float64Array;
+  /** Projects quaternions (rotated first) to R³: xyz per quaternion; at the pole a CurveError `projection-pole`. */
+  project(quats: readonly Quat[] | Float64Array, projection?: ProjectionId, rotation?: Rotation4): Float64Array;
+  /** The inverse of `project` (w0: the unit ball, lifted to z ≥ 0; else `projection-domain`). */
+  unproject(points: ArrayLike<number>, projection?: ProjectionId, rotation?: Rotation4): Float64Array;
+  /** The rotation by plane angles (radians, order wx, wy, wz, xy, xz, yz). */
+  rotation(angles: PlaneAngles): Rotation4;
+  /** The shape parameters of a kind on `points` points (flat: bezier λ1..λn; spline λ1..λ3 per segment; λ, μ). */
+  params(kind: S3Kind, points: number): S3ParamSpec[];
+  /** Messages for valid parameters outside their non-negativity box (their slerp weights extrapolate). */
+  warnings(curve: S3CurveSpec): string[];
+  /** The thesis's example data (both readings of 1 B and 2 B). */
+  readonly examples: S3Examples;
+}
+
+/** Flat wxyz of quaternions. */
+export function flatQuats(points: readonly Quat[] | Float64Array): Float64Array {
+  if (points instanceof Float64Array) return points;
+  const out = new Float64Array(points.length * 4);
+  points.forEach((q, i) => out.set(q, 4 * i));
+  return out;
+}
+
+/** The flat shape-parameter list of a curve, in the facade's order. */
+export function flatParams(c: S3CurveSpec): Float64Array {
+  if (c.kind === 'bezier') return Float64Array.from(c.lambdas);
+  if (c.kind === 'cumulative') return Float64Array.of(c.lambda, c.mu);
+  return Float64Array.from(c.lambdas.flatMap((l) => [...l]));
+}
+
+const tangentScale = (c: S3CurveSpec): number => (c.kind === 'spline' ? (c.tangentScale ?? 1) : 1);
+const pointCount = (c: S3CurveSpec): number => (c.points instanceof Float64Array ? c.points.length / 4 : c.points.length);
+const f64 = (a: ArrayLike<number>): Float64Array => (a instanceof Float64Array ? a : Float64Array.from(a));
+const rot = (r: Rotation4 | undefined): Float64Array => (r ? Float64Array.from([...r.left, ...r.right]) : new Float64Array(0));
+
+/** Labels and keys of the flat parameters of `kind` with `count` points. */
+function paramNames(kind: S3Kind, count: number): { key: string; label: string }[] {
+  if (kind === 'cumulative') return [{ key: 'lambda', label: 'λ' }, { key: 'mu', label: 'μ' }];
+  if (kind === 'bezier') return Array.from({ length: count - 1 }, (_, k) => ({ key: `lambda${k + 1}`, label: `λ${k + 1}` }));
+  return Array.from({ length: 3 * (count - 1) }, (_, k) => ({ key: `lambda${(k % 3) + 1}`, label: `λ${(k % 3) + 1}` }));
+}
+
+/** Parameter specs from the core's ranges (4 values per parameter). */
+export function paramSpecs(kind: S3Kind, count: number): S3ParamSpec[] {
+  const r = core.s3ParamRanges(kind, count);
+  return paramNames(kind, count).map((n, k) => ({
+    ...n,
+    min: r[4 * k]!,
+    max: r[4 * k + 1]!,
+    hardMin: r[4 * k + 2]!,
+    hardMax: r[4 * k + 3]!,
+  }));
+}
+
+let cachedExamples: S3Examples | undefined;
+
+/** Loads the wasm core (once) and returns the S³ API. In Node pass the wasm bytes. */
+export async function loadS3(wasmBytes?: BufferSource): Promise<S3Api> {
+  await loadWasm(wasmBytes);
+  cachedExamples ??= JSON.parse(core.s3Examples()) as S3Examples;
+  const examples = cachedExamples;
+  const args = (c: S3CurveSpec): [string, Float64Array, Float64Array, number] => [c.kind, flatQuats(c.points), flatParams(c), tangentScale(c)];
+  return {
+    evaluate: (c, t) => core.s3Evaluate(...args(c), f64(t), 0),
+    derivative: (c, t, order) => core.s3Evaluate(...args(c), f64(t), order),
+    angularVelocity: (c, t) => core.s3AngularVelocity(...args(c), f64(t)),
+    endTangents(c) {
+      const e = core.s3EndTangents(...args(c));
+      return { start: e.slice(0, 4), end: e.slice(4, 8) };
+    },
+    knots: (c) => core.s3Knots(flatQuats(c.points), flatParams(c), tangentScale(c)),
+    g1Residuals: (c) => core.s3G1Residuals(flatQuats(c.points), flatParams(c), tangentScale(c)),
+    slerpPoints: (a, b, t) => core.s3SlerpPoints(Float64Array.from(a), Float64Array.from(b), f64(t)),
+    slerpOrientations: (a, b, t) => core.s3SlerpOrientations(Float64Array.from(a), Float64Array.from(b), f64(t)),
+    project: (q, projection = 'stereo-neg', r) => core.s3Project(projection, rot(r), flatQuats(q)),
+    unproject: (p, projection = 'stereo-neg', r) => core.s3Unproject(projection, rot(r), f64(p)),
+    rotation(angles) {
+      const v = core.s3Rotation(Float64Array.from(angles));
+      return { left: [v[0]!, v[1]!, v[2]!, v[3]!], right: [v[4]!, v[5]!, v[6]!, v[7]!] };
+    },
+    params: (kind, count) => paramSpecs(kind, count),
+    warnings: (c) => core.s3ParamWarnings(c.kind, pointCount(c), flatParams(c)),
+    examples,
+  };
+}

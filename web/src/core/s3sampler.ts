@@ -1,0 +1,187 @@
+/**
+ * The S³ viewer's sampling path: a wasm `S3Sampler` whose inputs (quaternions, shape
+ * parameters) and outputs (projected polylines in Line2 segment layout, projected points,
+ * sampled quaternions, |ω|, knots, G¹ residuals, the reference grid, a probe) are typed-array
+ * views on wasm memory (see `wasm/src/js/sphere.rs`). Views are cached and re-acquired only
+ * when a buffer moved or wasm memory grew; reading an output copies nothing.
+ */
+import { S3Sampler } from '../../pkg/shape_splines.js';
+import type { ProjectionId, Quat, S3Kind } from './s3api';
+import { f32View, f64View } from './views';
+
+/** Fields of the probe (see `probe`). */
+export const PROBE = { w: 0, x: 1, y: 2, z: 3, px: 4, py: 5, pz: 6, visible: 7, omega: 8, t: 9 } as const;
+
+export class S3CurveSampler {
+  private readonly s = new S3Sampler();
+  private readonly pointsIn = f64View();
+  private readonly paramsIn = f64View();
+  private readonly probeOut = f64View();
+  private readonly lineOut = f32View();
+  private readonly polygonOut = f32View();
+  private readonly netOut = f32View();
+  private readonly gridOut = f32View();
+  private readonly controlOut = f32View();
+  private readonly quatsOut = f64View();
+  private readonly omegaOut = f32View();
+  private readonly knotsOut = f64View();
+  private readonly keyTimesOut = f64View();
+  private readonly g1Out = f64View();
+  private messages: string[] = [];
+  readonly maxPoints: number;
+  readonly maxParams: number;
+
+  constructor() {
+    this.maxPoints = this.s.maxPoints();
+    this.maxParams = this.s.maxParams();
+  }
+
+  /** Chooses kind and number of points; returns the number of shape parameters (throws a CurveError). */
+  configure(kind: S3Kind, points: number): number {
+    return this.s.configure(kind, points);
+  }
+
+  get pointCount(): number {
+    return this.s.pointCount();
+  }
+  get paramCount(): number {
+    return this.s.paramCount();
+  }
+
+  private pointsView(): Float64Array {
+    return this.pointsIn.get(this.s.pointsPtr(), 4 * this.maxPoints);
+  }
+
+  /** Writes point i (wxyz) into wasm memory. */
+  setPoint(i: number, q: Quat): void {
+    this.pointsView().set(q, 4 * i);
+  }
+
+  setPoints(points: readonly Quat[]): void {
+    const v = this.pointsView();
+    points.slice(0, this.maxPoints).forEach((q, i) => v.set(q, 4 * i));
+  }
+
+  /** Point i as written in wasm memory (after `movePoint`: the unprojected quaternion). */
+  point(i: number): [number, number, number, number] {
+    const v = this.pointsView();
+    return [v[4 * i]!, v[4 * i + 1]!, v[4 * i + 2]!, v[4 * i + 3]!];
+  }
+
+  /** Writes the flat shape parameters (bezier λ1..λn; spline λ1..λ3 per segment; λ, μ). */
+  setParams(flat: readonly number[]): void {
+    this.paramsIn.get(this.s.paramsPtr(), this.maxParams).set(flat.slice(0, this.maxParams));
+  }
+
+  setTangentScale(s: number): void {
+    this.s.setTangentScale(s);
+  }
+
+  setProjection(id: ProjectionId): void {
+    this.s.setProjection(id);
+  }
+
+  /** Angles in radians in the planes wx, wy, wz, xy, xz, yz (applied in that order). */
+  setRotationAngles(a: readonly number[]): void {
+    this.s.setRotationAngles(a[0] ?? 0, a[1] ?? 0, a[2] ?? 0, a[3] ?? 0, a[4] ?? 0, a[5] ?? 0);
+  }
+
+  setClip(clipRadius: number, maxChord: number): void {
+    this.s.setClip(clipRadius, maxChord);
+  }
+
+  get clipRadius(): number {
+    return this.s.clipRadius();
+  }
+  get maxChord(): number {
+    return this.s.maxChord();
+  }
+
+  /** Validates, builds and samples. Throws a CurveError (keeping the previous outputs) on bad input. */
+  update(samples: number): void {
+    this.s.update(samples);
+    this.messages = this.s.warningCount() > 0 ? this.s.warnings() : [];
+  }
+
+  /** Messages for the parameters outside their non-negativity box (last update). */
+  get warnings(): string[] {
+    return this.messages;
+  }
+
+  /** Moves point i to the point of S³ shown at (x, y, z) (see `movePoint` in the facade). */
+  movePoint(i: number, x: number, y: number, z: number): boolean {
+    return this.s.movePoint(i, x, y, z);
+  }
+
+  /** w0 view: the radius of the sphere point i is dragged on; −1 for stereographic views. */
+  hiddenRadius(i: number): number {
+    return this.s.hiddenRadius(i);
+  }
+
+  /**
+   * Evaluates at a fraction of the domain and returns the probe view (see PROBE); undefined
+   * before the first successful update. Allocates nothing (the player calls it every frame).
+   */
+  probe(fraction: number): Float64Array | undefined {
+    if (!this.s.evaluateAt(fraction)) return undefined;
+    return this.probeOut.get(this.s.probePtr(), 10);
+  }
+
+  get domainEnd(): number {
+    return this.s.domainEnd();
+  }
+  get normError(): number {
+    return this.s.normError();
+  }
+  get maxOmega(): number {
+    return this.s.maxOmega();
+  }
+  /** Separate polylines of the projected curve (> 1 where it was split at infinity or the clip). */
+  get runs(): number {
+    return this.s.runs();
+  }
+  get longestSegment(): number {
+    return this.s.longestSegment();
+  }
+
+  /** The projected curve in segment layout (f32, 6 per segment). */
+  get line(): Float32Array {
+    return this.lineOut.get(this.s.linePtr(), this.s.lineLen());
+  }
+  /** The control polygon: projected great arcs between consecutive points. */
+  get polygon(): Float32Array {
+    return this.polygonOut.get(this.s.polygonPtr(), this.s.polygonLen());
+  }
+  /** Elevated points Q⁰ (bezier) or each segment's Bézier net (spline), as projected arcs. */
+  get net(): Float32Array {
+    return this.netOut.get(this.s.netPtr(), this.s.netLen());
+  }
+  /** The reference grid (S² for w0; projected great circles for stereographic views). */
+  get grid(): Float32Array {
+    return this.gridOut.get(this.s.gridPtr(), this.s.gridLen());
+  }
+  /** Projected points: x, y, z, visible per point. */
+  get control(): Float32Array {
+    return this.controlOut.get(this.s.controlPtr(), this.s.controlLen());
+  }
+  /** Sampled quaternions (wxyz f64) at uniform parameters over the domain. */
+  get quats(): Float64Array {
+    return this.quatsOut.get(this.s.quatsPtr(), this.s.quatsLen());
+  }
+  /** |ω| per sample. */
+  get omega(): Float32Array {
+    return this.omegaOut.get(this.s.omegaPtr(), this.s.omegaLen());
+  }
+  /** Spline knots t_0..t_m (empty otherwise). */
+  get knots(): Float64Array {
+    return this.knotsOut.get(this.s.knotsPtr(), this.s.knotsLen());
+  }
+  /** Keyframe times as fractions of the domain, one per point. */
+  get keyTimes(): Float64Array {
+    return this.keyTimesOut.get(this.s.keyTimesPtr(), this.s.keyTimesLen());
+  }
+  /** G¹ residual per interior spline joint (rad; −1 undefined). */
+  get g1(): Float64Array {
+    return this.g1Out.get(this.s.g1Ptr(), this.s.g1Len());
+  }
+}

@@ -1,0 +1,808 @@
+/**
+ * The S³ figure: the projected view of curves on S³, the orientation view (a rigid body turned
+ * by q(t)), the panel, a plot of |ω(t)|, an analysis box and a message area, mounted into any
+ * element. The app page mounts it with the full panel; the teaching page and the embed mode
+ * can mount it with a preset and a reduced control list (same option and handle shape as
+ * `mountR3Figure`). Data flows one way: UI event → state → wasm samplers (one per parameter
+ * set) → typed-array views → three.js buffers, body, plot; every state change is reported
+ * through `onChange` (the app writes it to the URL).
+ */
+import '../s3.css';
+import { loadS3, type S3Api, type S3ParamSpec, S3_KINDS } from '../core/s3api';
+import { isCurveError } from '../core/api';
+import { PROBE, S3CurveSampler } from '../core/s3sampler';
+import { buildS3Presets, defaultS3State, withS3Preset, type S3Preset } from '../presets_s3';
+import { BodyView, LOOP_SECONDS, Player, prefersReducedMotion } from '../scene/body';
+import { S3View } from '../scene/s3view';
+import { quantize, type CameraState } from '../state/schema';
+import {
+  POINT_COUNTS,
+  S3_DEFAULT_CAMERA,
+  S3_MAX_SETS,
+  S3_SET_NAMES,
+  fallbackPoints,
+  fitS3Set,
+  flatSet,
+  isValidLabel,
+  normalizeQuat,
+  zeroSet,
+  type Quat4,
+  type S3State,
+} from '../state/s3';
+import { Notices } from '../ui/notices';
+import { LinePlot, type PlotSeries } from '../ui/plot';
+import { SET_COLORS } from '../ui/palette';
+import { S3Panel } from '../ui/s3panel';
+
+/** Drawn segments at most this long, points within this radius of the origin. */
+export const S3_CLIP_RADIUS = 12;
+export const S3_MAX_CHORD = 0.03;
+const READOUT_MS = 120;
+
+export interface S3Figure {
+  state(): S3State;
+  /** Replaces the whole state (a pasted link, a preset). */
+  setState(s: S3State, frameCamera?: boolean): void;
+  /** Sampled quaternions q(t_k) (wxyz, f64) of parameter set `set` (default: the active set), at t_k = k/(samples − 1) of the domain. */
+  sampledQuaternions(set?: number): number[];
+  /** Keyframe times as fractions of the domain (spline: the chord-length knots t_i/t_m; otherwise i/n), active set. */
+  keyframeTimes(): number[];
+  /** The spline's knots t_0..t_m of the active set (empty for other kinds). */
+  knots(): number[];
+  /**
+   * The orientation track of set `set` (default: the active set) as the player shows it, for
+   * exporters (e.g. a glTF rotation channel — note glTF stores quaternions as xyzw): one loop
+   * lasts `seconds` (6 s at speed 1); `times` (s) and `quaternions` (wxyz, continuous on S³:
+   * no sign flips between samples) are the sampled curve; `keyTimes` (s) and `keyframes`
+   * (wxyz, normalised) are its points (for a spline the data points, at their chord-length knots).
+   */
+  animation(set?: number): { seconds: number; times: number[]; quaternions: number[]; keyTimes: number[]; keyframes: number[] };
+  /** The body's orientation [w, x, y, z]. */
+  bodyQuaternion(): [number, number, number, number];
+  play(): void;
+  pause(): void;
+  readonly playing: boolean;
+  /** Moves the player to t ∈ [0, 1] (pauses, leaves keyframe editing). */
+  scrub(t: number): void;
+  /** Sets parameter k of the active set as its slider would (spline: of the selected segment, or all). */
+  setParam(k: number, value: number): void;
+  notify(message: string, kind?: 'error' | 'info' | 'warning'): void;
+  view: S3View;
+  body: BodyView;
+  samplers: S3CurveSampler[];
+  api: S3Api;
+  presets: readonly S3Preset[];
+  root: HTMLElement;
+}
+
+export interface S3FigureOptions {
+  initial: S3State;
+  /** Messages to show at once (e.g. what was wrong with a link). */
+  notices?: readonly string[];
+  /** 'full' panel, or only the listed controls (data-control ids, e.g. ['lambda1', 'proj', 'play', 't']). */
+  controls?: 'full' | readonly string[];
+  /** Which plots to show (default all). */
+  plots?: readonly 'omega'[];
+  /** Show the orientation view (default true). */
+  body?: boolean;
+  /** Fit the camera to the points on mount. */
+  frameCamera?: boolean;
+  /** Called after every state change (debounce on the caller's side). */
+  onChange?(s: S3State, final: boolean): void;
+  /** The Share action; without it the Share button is hidden. */
+  onShare?(): void;
+  /** Receives the one-line description of the current curve kind. */
+  onSummary?(text: string): void;
+}
+
+const SUMMARIES: Record<S3State['kind'], string> = {
+  bezier:
+    'Algorithm 1: slerp the control polygon with the generalized Bernstein degree-elevation weights, then the slerp de Casteljau algorithm — a shape-parameter Bézier curve on S³.',
+  spline: 'G¹ interpolation of unit quaternions by shape-parameter cubic segments (Catmull-Rom-type inner points, chord-length knots), G¹ at every joint for any per-segment λ.',
+  cumulative: 'q0 · Π exp(ω_i B̃_i(t)) with the cumulative λμ-B basis: end tangents (3+λ) q0 ln(q0⁻¹q1) and (3+μ) q3 ln(q2⁻¹q3).',
+};
+
+const quantizeCamera = (c: CameraState): CameraState => ({
+  position: [quantize(c.position[0]), quantize(c.position[1]), quantize(c.position[2])],
+  target: [quantize(c.target[0]), quantize(c.target[1]), quantize(c.target[2])],
+});
+
+function message(e: unknown): string {
+  if (isCurveError(e)) return e.message;
+  return e instanceof Error ? e.message : String(e);
+}
+
+const e1 = (x: number): string => (x < 0 ? 'undefined' : x === 0 ? '0' : x.toExponential(1));
+const f3 = (x: number): string => (Math.abs(x) < 5e-4 ? '0.000' : x.toFixed(3));
+const dot4 = (a: readonly number[], b: readonly number[]): number => a[0]! * b[0]! + a[1]! * b[1]! + a[2]! * b[2]! + a[3]! * b[3]!;
+
+/** Builds the figure's DOM inside `host` and returns its handle. */
+export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): Promise<S3Figure> {
+  const api = await loadS3();
+  const presets = buildS3Presets(api.examples);
+  const root = document.createElement('div');
+  root.className = 'figure s3-figure';
+  const main = document.createElement('div');
+  main.className = 'layout';
+  const views = document.createElement('div');
+  views.className = 's3-views';
+  const viewport = document.createElement('section');
+  viewport.className = 'viewport s3-viewport';
+  viewport.setAttribute('aria-label', 'S³ view');
+  const bodyport = document.createElement('section');
+  bodyport.className = 'viewport body-viewport';
+  bodyport.setAttribute('aria-label', 'Orientation view');
+  bodyport.hidden = opts.body === false;
+  views.append(viewport, bodyport);
+  const side = document.createElement('aside');
+  side.className = 'side';
+  side.setAttribute('aria-label', 'Controls and plots');
+  const panelHost = document.createElement('div');
+  panelHost.className = 'panel';
+  const analysis = document.createElement('div');
+  analysis.className = 's3-analysis';
+  analysis.setAttribute('role', 'status');
+  const plots = document.createElement('div');
+  plots.className = 'plots';
+  side.append(panelHost, analysis, plots);
+  main.append(views, side);
+  const messages = document.createElement('div');
+  messages.className = 'messages';
+  root.append(main, messages);
+  host.appendChild(root);
+  const notices = new Notices(messages);
+  const legend = document.createElement('ol');
+  legend.className = 'set-legend';
+  legend.setAttribute('aria-label', 'Parameter sets');
+  viewport.appendChild(legend);
+  const readout = document.createElement('div');
+  readout.className = 'body-readout';
+  readout.setAttribute('aria-live', 'off');
+  const editHint = document.createElement('div');
+  editHint.className = 'body-hint';
+  bodyport.append(readout, editHint);
+
+  let state: S3State = structuredClone(opts.initial);
+  for (const n of opts.notices ?? []) notices.show(n, 'warning', 0);
+  const samplers: S3CurveSampler[] = [];
+  const samplerFor = (i: number): S3CurveSampler => {
+    let s = samplers[i];
+    if (!s) {
+      s = new S3CurveSampler();
+      s.setClip(S3_CLIP_RADIUS, S3_MAX_CHORD);
+      samplers[i] = s;
+    }
+    return s;
+  };
+  const active = (): S3CurveSampler => samplerFor(state.active);
+  const names = (): string[] => state.points.map((_, i) => (state.kind === 'spline' ? `q${i}` : `P${i}`));
+  const listSpecs = (): S3ParamSpec[] => api.params(state.kind, state.kind === 'spline' ? 2 : state.points.length);
+  const rotated = (): boolean => state.rotation.some((a) => a !== 0);
+  const radians = (): number[] => state.rotation.map((d) => (d * Math.PI) / 180);
+
+  const view = new S3View(viewport, {
+    onPointSelect(i) {
+      selectPoint(i);
+      if (state.keyframe >= 0 && state.keyframe !== i) setKeyframe(i);
+    },
+    onPointMove(i, p) {
+      const s0 = samplerFor(0);
+      const old = state.points[i]!;
+      if (!s0.movePoint(i, p[0], p[1], p[2])) return;
+      const q = normalizeQuat(s0.point(i));
+      if (!q) return;
+      setPointEverywhere(i, q);
+      if (!recompute()) {
+        setPointEverywhere(i, old);
+        recompute();
+      }
+      panel.showPoint(state, i);
+    },
+    onPointCommit() {
+      changed();
+    },
+    onCameraCommit(c) {
+      state.camera = quantizeCamera(c);
+      changed();
+    },
+  });
+  view.dragRadius = (i) => samplerFor(0).hiddenRadius(i);
+
+  const body = new BodyView(bodyport, {
+    onRotate(w, x, y, z) {
+      const k = state.keyframe;
+      if (k < 0) return;
+      const old = state.points[k]!;
+      // Orientation → point of S³: the representative nearest the old keyframe (q ≡ −q as a
+      // rotation, but not as a point of the curve).
+      const s = dot4([w, x, y, z], old) < 0 ? -1 : 1;
+      const q = normalizeQuat([s * w, s * x, s * y, s * z]);
+      if (!q) return;
+      setPointEverywhere(k, q);
+      if (!recompute(false)) {
+        setPointEverywhere(k, old);
+        recompute(false);
+        body.setOrientation(...old);
+      }
+      panel.showPoint(state, k);
+    },
+    onRotateEnd() {
+      updateBody();
+      changed();
+    },
+  });
+
+  let lastReadout = 0;
+  const player = new Player((t) => {
+    state.t = t;
+    updateBody();
+    const now = performance.now();
+    if (now - lastReadout > 250) panel.showT(quantize(t));
+  });
+  player.speed = state.speed;
+  player.t = state.t;
+
+  function setPointEverywhere(i: number, q: Quat4): void {
+    state.points[i] = q;
+    state.sets.forEach((_, k) => samplerFor(k).setPoint(i, q));
+  }
+
+  function selectPoint(i: number): void {
+    view.select(i);
+    panel.showPoint(state, i);
+  }
+
+  /** Writes one set's inputs into its sampler. */
+  function pushSet(i: number): void {
+    const s = samplerFor(i);
+    s.configure(state.kind, state.points.length);
+    s.setPoints(state.points);
+    s.setParams(flatSet(state.sets[i]!));
+    s.setTangentScale(state.tangentScale);
+    s.setProjection(state.projection);
+    s.setRotationAngles(radians());
+  }
+
+  /** Pushes the whole state into the samplers, views and panel. */
+  function load(frameCamera: boolean): boolean {
+    try {
+      state.sets.forEach((_, i) => pushSet(i));
+    } catch (e) {
+      notices.show(message(e), 'error');
+      return false;
+    }
+    opts.onSummary?.(`${S3_KINDS.find((k) => k.id === state.kind)!.label} — thesis §${S3_KINDS.find((k) => k.id === state.kind)!.section}. ${SUMMARIES[state.kind]}`);
+    panel.sync(state, listSpecs(), names());
+    omegaSeries = state.sets.map((set, i) => ({
+      data: new Float32Array(0),
+      offset: 0,
+      count: 0,
+      color: SET_COLORS[i]!,
+      label: state.sets.length > 1 ? `|ω|, ${S3_SET_NAMES[i]}: ${set.label}` : '|ω|',
+    }));
+    const ok = recompute();
+    if (frameCamera) {
+      view.frame(samplerFor(0).control, true);
+      const c = view.cameraState();
+      state.camera = quantizeCamera(c);
+    }
+    return ok;
+  }
+
+  const omegaPlot = new LinePlot(plots, 'Angular speed |ω(t)| of each parameter set’s curve over t from 0 to 1');
+  omegaPlot.canvas.parentElement!.hidden = opts.plots !== undefined && !opts.plots.includes('omega');
+  let omegaSeries: PlotSeries[] = [];
+
+  /** Samples every set and redraws; false (with the error shown) when an input is invalid. */
+  function recompute(moveBody = true): boolean {
+    for (let i = 0; i < state.sets.length; i++) {
+      try {
+        samplerFor(i).update(state.samples);
+      } catch (e) {
+        notices.show(state.sets.length > 1 ? `Set ${S3_SET_NAMES[i]}: ${message(e)}` : message(e), 'error');
+        return false;
+      }
+    }
+    const a = active();
+    for (let i = 0; i < S3_MAX_SETS; i++) view.setCurve(i, i < state.sets.length ? samplers[i]!.line : null, i === state.active);
+    view.setPolygon(state.display.polygon ? a.polygon : null);
+    view.setNet(state.display.net ? a.net : null);
+    view.setGrid(state.display.grid ? samplerFor(0).grid : null);
+    view.setControlPoints(samplerFor(0).control, names());
+    view.setProjection(state.projection, rotated());
+    omegaSeries.forEach((s, i) => {
+      const sm = samplers[i]!;
+      s.data = sm.omega;
+      s.count = sm.omega.length;
+    });
+    omegaPlot.draw(omegaSeries, { title: `|ω(t)| = |q⁻¹q′|   max ${a.maxOmega.toPrecision(3)} (the body turns at 2|ω|)` });
+    const warnings: string[] = [];
+    state.sets.forEach((_, i) => {
+      for (const w of samplers[i]!.warnings) warnings.push(state.sets.length > 1 ? `Set ${S3_SET_NAMES[i]}: ${w}` : w);
+    });
+    if (state.kind === 'spline' && Array.from(a.g1).some((r) => r < 0)) {
+      warnings.push('A joint tangent vanishes (λ1 or λ3 = −3, or s = 0): G¹ is undefined there.');
+    }
+    if (state.kind === 'cumulative' && state.projection === 'w0') {
+      warnings.push('The w = 0 view drops z; the cumulative curve leaves the z = 0 sphere, so this view of it is not exact.');
+    }
+    if (a.runs > 1) warnings.push(`The curve passes near the pole of the projection: it is drawn in ${a.runs} pieces, never across infinity.`);
+    notices.setWarnings(warnings);
+    drawLegend();
+    drawAnalysis();
+    if (moveBody) updateBody();
+    else {
+      view.renderNow();
+      body.requestRender();
+    }
+    return true;
+  }
+
+  /** Body, marker and readout from the keyframe being edited, or from q(t). */
+  function updateBody(): void {
+    const probe = active().probe(state.t);
+    if (!probe) return;
+    const k = state.keyframe;
+    if (k >= 0 && k < state.points.length) {
+      const q = state.points[k]!;
+      if (!body.isEditing || !gizmoDragging) body.setOrientation(...q);
+      const c = samplerFor(0).control;
+      view.setMarker(c[4 * k]!, c[4 * k + 1]!, c[4 * k + 2]!, c[4 * k + 3]! > 0);
+      editHint.textContent = `Editing keyframe ${names()[k]}: turn the body with the rings; the curve follows.`;
+    } else {
+      body.setOrientation(probe[PROBE.w]!, probe[PROBE.x]!, probe[PROBE.y]!, probe[PROBE.z]!);
+      view.setMarker(probe[PROBE.px]!, probe[PROBE.py]!, probe[PROBE.pz]!, probe[PROBE.visible]! > 0);
+      editHint.textContent = '';
+    }
+    const now = performance.now();
+    if (!player.playing || now - lastReadout > READOUT_MS) {
+      lastReadout = now;
+      readout.textContent =
+        `t = ${state.t.toFixed(3)}   q(t) = (${f3(probe[PROBE.w]!)}, ${f3(probe[PROBE.x]!)}, ${f3(probe[PROBE.y]!)}, ${f3(probe[PROBE.z]!)})` +
+        `   |ω| = ${probe[PROBE.omega]!.toPrecision(3)}`;
+    }
+    if (player.playing) {
+      view.renderNow();
+      body.renderNow();
+    }
+  }
+  let gizmoDragging = false;
+  body.gizmo.addEventListener('dragging-changed', (e) => (gizmoDragging = !!e.value));
+
+  let legendText = '';
+  function drawLegend(): void {
+    const fmtList = (l: readonly number[]): string => `(${l.join(', ')})`;
+    const describe = (i: number): string => {
+      const set = state.sets[i]!;
+      const letter = S3_SET_NAMES[i]!;
+      const uniform = set.params.every((l) => l.every((v, k) => v === set.params[0]![k]));
+      const values = `${state.kind === 'cumulative' ? '(λ, μ)' : 'λ'} = ${uniform ? fmtList(set.params[0]!) : 'per segment'}`;
+      const head = set.label === letter ? letter : set.label.startsWith(letter) ? set.label : `${letter}: ${set.label}`;
+      return set.label.includes('=') || set.label.includes('per segment') ? head : `${head}: ${values}`;
+    };
+    const lines = state.sets.length > 1 ? state.sets.map((_, i) => describe(i)) : [];
+    const text = `${lines.join('\n')}|${state.active}`;
+    if (text === legendText) return;
+    legendText = text;
+    legend.replaceChildren(
+      ...lines.map((line, i) => {
+        const li = document.createElement('li');
+        li.style.setProperty('--set-color', SET_COLORS[i]!);
+        li.classList.toggle('active', i === state.active);
+        li.textContent = line;
+        return li;
+      }),
+    );
+    legend.hidden = lines.length === 0;
+  }
+
+  function drawAnalysis(): void {
+    const a = active();
+    const rows: [string, string][] = [];
+    rows.push(['max |‖q‖ − 1|', `${a.normError.toExponential(1)} over ${state.samples} samples (set ${S3_SET_NAMES[state.active]})`]);
+    if (state.kind === 'spline') {
+      const g = Array.from(a.g1);
+      rows.push(['G¹ residual per joint (rad)', g.length ? g.map(e1).join(', ') : 'no interior joints']);
+      rows.push(['Knots (chord length)', Array.from(a.knots, (k) => k.toFixed(3)).join(', ')]);
+    }
+    rows.push(['Drawn', a.runs > 1 ? `${a.runs} pieces (split at the projection pole / clip radius ${S3_CLIP_RADIUS})` : 'one piece']);
+    analysis.replaceChildren(
+      ...rows.map(([k, v]) => {
+        const p = document.createElement('p');
+        const b = document.createElement('b');
+        b.textContent = `${k}: `;
+        p.append(b, document.createTextNode(v));
+        return p;
+      }),
+    );
+  }
+
+  /** Reports the state to the host. */
+  function changed(final = true): void {
+    opts.onChange?.(state, final);
+  }
+
+  function setPlaying(on: boolean): void {
+    if (on) {
+      if (state.keyframe >= 0) setKeyframe(-1, false);
+      player.t = state.t;
+      player.speed = state.speed;
+      player.play();
+    } else {
+      player.pause();
+      state.t = quantize(state.t);
+      panel.showT(state.t);
+    }
+    state.play = on;
+    panel.setPlaying(on);
+  }
+
+  function setKeyframe(i: number, report = true): void {
+    state.keyframe = i;
+    if (i >= 0) {
+      if (player.playing) setPlaying(false);
+      const times = active().keyTimes;
+      state.t = quantize(times[i] ?? 0);
+      panel.showT(state.t);
+      selectPoint(i);
+    }
+    body.setEditing(i >= 0);
+    panel.sync(state, listSpecs(), names());
+    updateBody();
+    if (report) changed();
+  }
+
+  /** Points resampled to `count` along the control polygon (piecewise slerp by index). */
+  function resample(points: readonly Quat4[], count: number): Quat4[] {
+    if (points.length === count) return points.map((q) => [...q] as Quat4);
+    if (points.length < 2) return fallbackPoints(count);
+    try {
+      return Array.from({ length: count }, (_, j) => {
+        const u = (j / (count - 1)) * (points.length - 1);
+        const k = Math.min(points.length - 2, Math.floor(u));
+        const q = api.slerpPoints(points[k]!, points[k + 1]!, [u - k]);
+        return normalizeQuat(q)!;
+      });
+    } catch {
+      return fallbackPoints(count);
+    }
+  }
+
+  function applyPreset(p: S3Preset): void {
+    const next = withS3Preset(state, p.state);
+    const before = state;
+    state = next;
+    if (p.state.camera) view.setCamera(state.camera);
+    if (!load(!p.state.camera)) {
+      state = before;
+      load(false);
+      return;
+    }
+    body.setEditing(false);
+    changed();
+    // One preset's note at a time (older messages are about the previous scene).
+    notices.clear();
+    notices.show(p.note, 'info', 9000);
+  }
+
+  /** Writes a parameter change of the active set; reverts it (and says why) when refused. */
+  function setParam(k: number, v: number, final: boolean): void {
+    const set = state.sets[state.active]!;
+    const before = structuredClone(set);
+    const value = quantize(v);
+    set.params.forEach((l, i) => {
+      if (state.kind !== 'spline' || state.allAtOnce || i === state.segmentSel) l[k] = value;
+    });
+    active().setParams(flatSet(set));
+    if (!recompute()) {
+      state.sets[state.active] = before;
+      active().setParams(flatSet(before));
+      recompute();
+      panel.sync(state, listSpecs(), names());
+    } else panel.sync(state, listSpecs(), names());
+    if (final) changed();
+  }
+
+  /** Changes the spline's data points (add / insert / delete), keeping the per-segment lists aligned. */
+  function editPoints(action: 'add' | 'insert' | 'delete'): void {
+    if (state.kind !== 'spline') {
+      notices.show('Only the spline takes any number of points; change the degree of the Bézier curve instead.', 'error');
+      return;
+    }
+    const pts = state.points.map((q) => [...q] as Quat4);
+    const sets = structuredClone(state.sets);
+    const m = pts.length - 1;
+    const sel = Math.min(panel.selectedPoint, m);
+    if (action === 'delete') {
+      if (pts.length <= POINT_COUNTS.spline.min) {
+        notices.show('A spline needs at least two data points.', 'error');
+        return;
+      }
+      pts.splice(sel, 1);
+      // Segment sel (sel − 1 for the last point) goes: its neighbour now spans the gap.
+      for (const s of sets) s.params.splice(Math.min(sel, s.params.length - 1), 1);
+    } else {
+      if (pts.length >= POINT_COUNTS.spline.max) {
+        notices.show(`A spline takes at most ${POINT_COUNTS.spline.max} data points here.`, 'error');
+        return;
+      }
+      const i = action === 'add' || sel === m ? m : sel;
+      try {
+        // Insert: the arc midpoint to the next point; add: continue the last arc by half its length.
+        const q = action === 'insert' && i < m ? api.slerpPoints(pts[i]!, pts[i + 1]!, [0.5]) : api.slerpPoints(pts[m - 1]!, pts[m]!, [1.5]);
+        pts.splice(i + 1, 0, normalizeQuat(q)!);
+      } catch (e) {
+        notices.show(message(e), 'error');
+        return;
+      }
+      // The new segment copies the parameters of the one it splits (or of the last one).
+      for (const s of sets) {
+        const j = Math.min(i, s.params.length - 1);
+        s.params.splice(j + 1, 0, [...s.params[j]!]);
+      }
+    }
+    const before = structuredClone(state);
+    state.points = pts;
+    state.sets = sets.map((s) => fitS3Set('spline', pts.length, s));
+    state.segmentSel = Math.min(state.segmentSel, pts.length - 2);
+    state.keyframe = Math.min(state.keyframe, pts.length - 1);
+    if (!load(false)) {
+      state = before;
+      load(false);
+      return;
+    }
+    const nextSel = action === 'delete' ? Math.min(sel, pts.length - 1) : action === 'add' ? pts.length - 1 : sel + 1;
+    selectPoint(nextSel);
+    changed();
+  }
+
+  const panel = new S3Panel(panelHost, presets, {
+    onKind(kind) {
+      const range = POINT_COUNTS[kind];
+      const count = Math.min(range.max, Math.max(range.min, state.points.length));
+      const points = resample(state.points, count);
+      const before = state;
+      state = { ...state, kind, points, sets: [zeroSet(kind, count)], active: 0, segmentSel: 0, keyframe: -1 };
+      if (!load(false)) {
+        state = before;
+        load(false);
+      }
+      body.setEditing(false);
+      changed();
+    },
+    onDegree(n) {
+      if (state.kind !== 'bezier') return;
+      const points = resample(state.points, n + 1);
+      const specs = api.params('bezier', n + 1);
+      const before = state;
+      state = {
+        ...state,
+        points,
+        sets: state.sets.map((s) => {
+          const f = fitS3Set('bezier', n + 1, s);
+          f.params[0] = f.params[0]!.map((v, k) => (v >= specs[k]!.hardMin && v <= specs[k]!.hardMax ? v : 0));
+          return f;
+        }),
+        keyframe: -1,
+      };
+      if (!load(false)) {
+        state = before;
+        load(false);
+      }
+      body.setEditing(false);
+      changed();
+    },
+    onPreset(id) {
+      const p = presets.find((x) => x.id === id);
+      if (p) applyPreset(p);
+    },
+    onProjection(id) {
+      state.projection = id;
+      state.sets.forEach((_, i) => samplerFor(i).setProjection(id));
+      recompute();
+      changed();
+    },
+    onRotation(plane, degrees, final) {
+      state.rotation[plane] = quantize(degrees);
+      state.sets.forEach((_, i) => samplerFor(i).setRotationAngles(radians()));
+      recompute();
+      if (final) changed();
+    },
+    onResetRotation() {
+      state.rotation = [0, 0, 0, 0, 0, 0];
+      state.sets.forEach((_, i) => samplerFor(i).setRotationAngles(radians()));
+      panel.sync(state, listSpecs(), names());
+      recompute();
+      changed();
+    },
+    onDisplay(change) {
+      state.display = { ...state.display, ...change };
+      recompute();
+      changed();
+    },
+    onSamples(n, final) {
+      state.samples = Math.round(n);
+      recompute();
+      if (final) changed();
+    },
+    onParam: setParam,
+    onTangentScale(s, final) {
+      const before = state.tangentScale;
+      state.tangentScale = quantize(s);
+      try {
+        state.sets.forEach((_, i) => samplerFor(i).setTangentScale(state.tangentScale));
+      } catch (e) {
+        notices.show(message(e), 'error');
+      }
+      if (!recompute()) {
+        state.tangentScale = before;
+        state.sets.forEach((_, i) => samplerFor(i).setTangentScale(before));
+        recompute();
+        panel.sync(state, listSpecs(), names());
+      }
+      if (final) changed();
+    },
+    onSegment(i) {
+      state.segmentSel = i;
+      panel.sync(state, listSpecs(), names());
+      changed();
+    },
+    onAllAtOnce(all) {
+      state.allAtOnce = all;
+      panel.sync(state, listSpecs(), names());
+      changed();
+    },
+    onActiveSet(i) {
+      state.active = Math.min(state.sets.length - 1, Math.max(0, i));
+      panel.sync(state, listSpecs(), names());
+      recompute();
+      changed();
+    },
+    onLabel(text) {
+      const set = state.sets[state.active]!;
+      if (!isValidLabel(text)) {
+        notices.show('A label can have up to 40 letters, digits, spaces and ( ) - − – — . , : = + · ′ \' / ≤ ≥ — not this one.', 'error');
+      } else set.label = text;
+      panel.sync(state, listSpecs(), names());
+      drawLegend();
+      changed();
+    },
+    onAddSet() {
+      if (state.sets.length >= S3_MAX_SETS) return;
+      const copy = structuredClone(state.sets[state.active]!);
+      copy.label = S3_SET_NAMES[state.sets.length]!;
+      state.sets.push(copy);
+      state.active = state.sets.length - 1;
+      load(false);
+      changed();
+      notices.show(`Added parameter set ${S3_SET_NAMES[state.active]} (a copy of the one you were editing).`, 'info');
+    },
+    onRemoveSet() {
+      if (state.sets.length <= 1) return;
+      state.sets.splice(state.active, 1);
+      state.active = Math.max(0, state.active - 1);
+      load(false);
+      changed();
+    },
+    onPointSelect(i) {
+      selectPoint(i);
+    },
+    onPointComponent(c, value) {
+      const i = panel.selectedPoint;
+      const old = state.points[i]!;
+      const q = [...old];
+      q[c] = value;
+      const n = normalizeQuat(q);
+      if (!n) {
+        notices.show('That quaternion is zero and has no direction on S³; the point was kept.', 'error');
+      } else {
+        setPointEverywhere(i, n);
+        if (!recompute()) {
+          setPointEverywhere(i, old);
+          recompute();
+        } else changed();
+      }
+      panel.showPoint(state, i);
+    },
+    onPointAction: editPoints,
+    onPlay() {
+      setPlaying(!player.playing);
+      changed();
+    },
+    onScrub(t, final) {
+      if (player.playing) setPlaying(false);
+      if (state.keyframe >= 0) setKeyframe(-1, false);
+      state.t = quantize(t);
+      updateBody();
+      if (final) changed();
+    },
+    onSpeed(v, final) {
+      state.speed = quantize(v);
+      player.speed = state.speed;
+      if (final) changed();
+    },
+    onKeyframe(i) {
+      setKeyframe(i);
+    },
+    onShare() {
+      opts.onShare?.();
+    },
+    onResetView() {
+      view.setCamera(S3_DEFAULT_CAMERA);
+      view.frame(samplerFor(0).control);
+      const c = view.cameraState();
+      state.camera = quantizeCamera(c);
+      changed();
+    },
+  });
+  panel.configure({ controls: opts.controls ?? 'full', share: opts.onShare !== undefined });
+
+  /** Starts from `s` (the link's state); the default scene if it cannot be drawn. */
+  function start(s: S3State, frameCamera: boolean): void {
+    player.pause();
+    state = structuredClone(s);
+    view.setCamera(state.camera);
+    if (!load(frameCamera)) {
+      notices.show('This scene cannot be drawn (see the message above); showing the default scene instead.', 'error', 0);
+      state = defaultS3State(presets);
+      load(true);
+    }
+    body.setEditing(state.keyframe >= 0);
+    if (state.keyframe >= 0) selectPoint(state.keyframe);
+    const wantPlay = state.play && state.keyframe < 0;
+    if (wantPlay && prefersReducedMotion()) {
+      notices.show('Not playing by itself: your system asks for reduced motion. Press Play to start the body.', 'info', 8000);
+      state.play = false;
+    }
+    setPlaying(state.play && state.keyframe < 0);
+    updateBody();
+  }
+
+  start(state, opts.frameCamera ?? false);
+  changed();
+
+  return {
+    state: () => structuredClone(state),
+    setState(s, frameCamera = false) {
+      start(s, frameCamera);
+    },
+    sampledQuaternions: (set = state.active) => (set < state.sets.length ? Array.from(samplers[set]?.quats ?? []) : []),
+    animation(set = state.active) {
+      const sm = samplers[Math.min(set, state.sets.length - 1)]!;
+      const seconds = LOOP_SECONDS / state.speed;
+      const n = sm.quats.length / 4;
+      return {
+        seconds,
+        times: Array.from({ length: n }, (_, k) => (n > 1 ? (seconds * k) / (n - 1) : 0)),
+        quaternions: Array.from(sm.quats),
+        keyTimes: Array.from(sm.keyTimes, (f) => f * seconds),
+        keyframes: state.points.flatMap((q) => normalizeQuat(q) ?? q),
+      };
+    },
+    keyframeTimes: () => Array.from(active().keyTimes),
+    knots: () => Array.from(active().knots),
+    bodyQuaternion: () => body.orientation(),
+    play: () => setPlaying(true),
+    pause: () => setPlaying(false),
+    get playing() {
+      return player.playing;
+    },
+    scrub(t) {
+      if (player.playing) setPlaying(false);
+      if (state.keyframe >= 0) setKeyframe(-1, false);
+      state.t = quantize(Math.min(1, Math.max(0, t)));
+      panel.showT(state.t);
+      updateBody();
+      changed();
+    },
+    setParam: (k, v) => setParam(k, v, true),
+    notify: (m, kind = 'info') => notices.show(m, kind),
+    view,
+    body,
+    samplers,
+    api,
+    presets,
+    root,
+  };
+}
+

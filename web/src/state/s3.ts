@@ -1,0 +1,429 @@
+/**
+ * The S³ state: everything the S³ figure shows, and everything an S³ share link carries.
+ * Numbers are quantized (`quantize`, 1e-6) when they enter the state, so that a link read
+ * back gives exactly the same numbers — and so exactly the same sampled quaternions.
+ *
+ * URL schema (hash part), S³ version 1 — every S³ link starts with `space=s3`:
+ *
+ *   #space=s3&v=1&kind=spline&q=w,x,y,z;w,x,y,z;…&p=λ1,λ2,λ3;…&p1=…&p2=…&p3=…&lab=A;B;C
+ *    &s=1&proj=stereo-neg&rot=wx,wy,wz,xy,xz,yz&samples=256&active=0&seg=0&all=1
+ *    &poly=1&net=0&grid=1&play=1&t=0&speed=1&key=-1&cam=px,py,pz;tx,ty,tz
+ *
+ * - `kind`: `bezier` (Algorithm 1, degree = points − 1), `spline` (G¹ spline through the
+ *   points), `cumulative` (3.4, four points).
+ * - `q`: the points, scalar-first quaternions (normalised by the core on entry).
+ * - `p`, `p1`…`p3`: parameter sets A–D. A set is a list of lists (';' between lists, ','
+ *   within): bezier one list λ1..λn; spline one [λ1, λ2, λ3] per segment; cumulative one [λ, μ].
+ *   `lab`: the sets' labels (';'-separated; omitted when they are the letters A–D).
+ * - `s`: the spline's tangent scale; `proj`: `stereo-neg` | `stereo-pos` | `w0`; `rot`: the 4D
+ *   rotation as angles in degrees in the planes wx, wy, wz, xy, xz, yz (applied in that order).
+ * - `active`: the set being edited (and driving the body); `seg`, `all`: selected spline
+ *   segment and whether segment sliders act on all segments; `poly`, `net`, `grid`: display.
+ * - `play`, `t`, `speed`: the orientation player (t ∈ [0, 1] is the fraction of the domain;
+ *   speed in loops per 6 s); `key`: the keyframe being edited (−1: none); `cam`: the camera.
+ *
+ * Parsing is field by field: a missing or wrong field falls back to its default (a number out
+ * of range is clamped) with a notice; the valid fields are kept. Nothing read from a link is
+ * executed or inserted as HTML.
+ */
+import type { ProjectionId, S3Kind, S3ParamSpec } from '../core/s3api';
+import { quantize, type CameraState } from './schema';
+
+export const S3_VERSION = 1;
+export const S3_MAX_SETS = 4;
+export const S3_SET_NAMES = ['A', 'B', 'C', 'D'] as const;
+export const S3_SAMPLES = { min: 16, max: 4000, default: 256 } as const;
+export const SPEED = { min: 0.05, max: 4, default: 1 } as const;
+export const TANGENT_SCALE = { min: 0, max: 4, default: 1 } as const;
+export const ANGLE = { min: -180, max: 180 } as const;
+export const ROTATION_PLANES = ['wx', 'wy', 'wz', 'xy', 'xz', 'yz'] as const;
+export const KINDS: readonly S3Kind[] = ['bezier', 'spline', 'cumulative'];
+export const PROJECTION_IDS: readonly ProjectionId[] = ['stereo-neg', 'stereo-pos', 'w0'];
+/** Point counts per kind (bezier: degree 1..10; the sampler holds 64 points). */
+export const POINT_COUNTS: Record<S3Kind, { min: number; max: number }> = {
+  bezier: { min: 2, max: 11 },
+  spline: { min: 2, max: 64 },
+  cumulative: { min: 4, max: 4 },
+};
+export const S3_DEFAULT_CAMERA: CameraState = { position: [2.2, 1.6, 3.4], target: [0, 0, 0] };
+const LABEL_RE = /^[\p{L}\p{N} ()\-−–—.,:=+·′'/≤≥]{0,40}$/u;
+const MAX_FIELD = 16384;
+
+export type Quat4 = [number, number, number, number];
+
+/** Whether `text` can be a set label (what links accept: up to 40 letters, digits, spaces and ( ) - − – — . , : = + · ′ ' / ≤ ≥). */
+export const isValidLabel = (text: string): boolean => LABEL_RE.test(text);
+
+export interface S3ParamSet {
+  /** Shown in the legend (e.g. "B (caption)"). */
+  label: string;
+  /** Lists of values: bezier [[λ1..λn]], spline one [λ1, λ2, λ3] per segment, cumulative [[λ, μ]]. */
+  params: number[][];
+}
+
+export interface S3Display {
+  /** The control polygon (great arcs between consecutive points). */
+  polygon: boolean;
+  /** Elevated points Q⁰ of Algorithm 1, or the spline segments' Bézier nets. */
+  net: boolean;
+  /** The reference grid. */
+  grid: boolean;
+}
+
+export interface S3State {
+  kind: S3Kind;
+  points: Quat4[];
+  sets: S3ParamSet[];
+  active: number;
+  tangentScale: number;
+  projection: ProjectionId;
+  /** Degrees in the planes wx, wy, wz, xy, xz, yz. */
+  rotation: number[];
+  samples: number;
+  segmentSel: number;
+  allAtOnce: boolean;
+  display: S3Display;
+  play: boolean;
+  t: number;
+  speed: number;
+  keyframe: number;
+  camera: CameraState;
+}
+
+/** What parsing needs from the core: parameter ranges, and the default scene. */
+export interface S3Env {
+  /** The specs of ONE parameter list of `kind` on `count` points (bezier n, spline 3, cumulative 2). */
+  listSpecs(kind: S3Kind, count: number): S3ParamSpec[];
+  /** The default state (a fresh copy). */
+  defaultState(): S3State;
+}
+
+/** Lists per set and values per list. */
+export function paramShape(kind: S3Kind, count: number): { lists: number; per: number } {
+  if (kind === 'spline') return { lists: Math.max(1, count - 1), per: 3 };
+  if (kind === 'cumulative') return { lists: 1, per: 2 };
+  return { lists: 1, per: Math.max(1, count - 1) };
+}
+
+export const defaultLabel = (i: number): string => S3_SET_NAMES[i] ?? `S${i}`;
+
+/** A set of zeros (all parameters 0: the Shoemake-type special case) for `count` points. */
+export function zeroSet(kind: S3Kind, count: number, label = 'A'): S3ParamSet {
+  const { lists, per } = paramShape(kind, count);
+  return { label, params: Array.from({ length: lists }, () => new Array<number>(per).fill(0)) };
+}
+
+/** Resizes a set to `count` points: kept lists keep their values, new ones copy the last. */
+export function fitS3Set(kind: S3Kind, count: number, set: S3ParamSet): S3ParamSet {
+  const { lists, per } = paramShape(kind, count);
+  return {
+    label: set.label,
+    params: Array.from({ length: lists }, (_, i) => {
+      const src = set.params[i] ?? set.params[set.params.length - 1] ?? [];
+      return Array.from({ length: per }, (_, k) => src[k] ?? 0);
+    }),
+  };
+}
+
+/** The flat parameter list of a set (the facade's order). */
+export const flatSet = (set: S3ParamSet): number[] => set.params.flat();
+
+export const quantizeQuat = (q: ArrayLike<number>): Quat4 => [quantize(q[0]!), quantize(q[1]!), quantize(q[2]!), quantize(q[3]!)];
+
+/** q/‖q‖, quantized; undefined for a zero or non-finite q. */
+export function normalizeQuat(q: ArrayLike<number>): Quat4 | undefined {
+  const n = Math.hypot(q[0]!, q[1]!, q[2]!, q[3]!);
+  if (!(n > 0) || !Number.isFinite(n)) return undefined;
+  return quantizeQuat([q[0]! / n, q[1]! / n, q[2]! / n, q[3]! / n]);
+}
+
+/**
+ * Fallback points for `count` points: a walk of turns by 0.5 rad about changing axes (unit,
+ * consecutive points 0.5 rad apart on S³, never antipodal).
+ */
+export function fallbackPoints(count: number): Quat4[] {
+  const out: Quat4[] = [];
+  for (let i = 0; i < count; i++) {
+    const a = 0.25 * i;
+    const axis = [Math.cos(0.9 * i), Math.sin(0.9 * i), 0.6];
+    const n = Math.hypot(...axis);
+    const s = Math.sin(a) / n;
+    out.push(quantizeQuat([Math.cos(a), s * axis[0]!, s * axis[1]!, s * axis[2]!]));
+  }
+  return out;
+}
+
+const num = (x: number): string => String(quantize(x));
+const list = (v: readonly number[]): string => v.map(num).join(',');
+const lists = (v: readonly (readonly number[])[]): string => v.map(list).join(';');
+const setKey = (i: number): string => (i === 0 ? 'p' : `p${i}`);
+const KNOWN = new Set([
+  'space', 'v', 'kind', 'q', 'p', 'p1', 'p2', 'p3', 'lab', 's', 'proj', 'rot', 'samples', 'active', 'seg', 'all',
+  'poly', 'net', 'grid', 'play', 't', 'speed', 'key', 'cam',
+]);
+
+/** The hash (without '#') for an S³ state. */
+export function s3StateToHash(s: S3State): string {
+  const q = new URLSearchParams();
+  q.set('space', 's3');
+  q.set('v', String(S3_VERSION));
+  q.set('kind', s.kind);
+  q.set('q', lists(s.points));
+  s.sets.forEach((set, i) => q.set(setKey(i), lists(set.params)));
+  if (s.sets.some((set, i) => set.label !== defaultLabel(i))) q.set('lab', s.sets.map((x) => x.label).join(';'));
+  q.set('s', num(s.tangentScale));
+  q.set('proj', s.projection);
+  q.set('rot', list(s.rotation));
+  q.set('samples', String(s.samples));
+  q.set('active', String(s.active));
+  q.set('seg', String(s.segmentSel));
+  q.set('all', s.allAtOnce ? '1' : '0');
+  q.set('poly', s.display.polygon ? '1' : '0');
+  q.set('net', s.display.net ? '1' : '0');
+  q.set('grid', s.display.grid ? '1' : '0');
+  q.set('play', s.play ? '1' : '0');
+  q.set('t', num(s.t));
+  q.set('speed', num(s.speed));
+  q.set('key', String(s.keyframe));
+  q.set('cam', lists([s.camera.position, s.camera.target]));
+  return q.toString().replace(/%2C/g, ',').replace(/%3B/g, ';');
+}
+
+/** True when a hash is an S³ link (`space=s3`). */
+export function isS3Hash(hash: string): boolean {
+  const raw = hash.startsWith('#') ? hash.slice(1) : hash;
+  try {
+    return new URLSearchParams(raw).get('space') === 's3';
+  } catch {
+    return false;
+  }
+}
+
+export interface ParsedS3State {
+  state: S3State;
+  notices: string[];
+}
+
+function parseNumber(text: string): number | undefined {
+  const t = text.trim();
+  if (t === '' || !/^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(t)) return undefined;
+  const x = Number(t);
+  return Number.isFinite(x) ? x : undefined;
+}
+
+function parseInteger(text: string): number | undefined {
+  const x = parseNumber(text);
+  return x !== undefined && Number.isInteger(x) ? x : undefined;
+}
+
+function parseList(text: string, n: number): number[] | undefined {
+  const parts = text.split(',');
+  if (parts.length !== n) return undefined;
+  const v = parts.map(parseNumber);
+  return v.some((x) => x === undefined) ? undefined : v.map((x) => quantize(x!));
+}
+
+/** Shortens user text for a notice (shown as text, never as HTML). */
+function show(text: string): string {
+  return JSON.stringify(text.length > 40 ? `${text.slice(0, 40)}…` : text);
+}
+
+/** Reads an S³ state from a location hash. An empty hash gives the default state. */
+export function hashToS3State(hash: string, env: S3Env): ParsedS3State {
+  const notices: string[] = [];
+  const s = env.defaultState();
+  const raw = hash.startsWith('#') ? hash.slice(1) : hash;
+  if (raw.trim() === '') return { state: s, notices };
+  let q: URLSearchParams;
+  try {
+    q = new URLSearchParams(raw);
+  } catch {
+    return { state: s, notices: ['The link could not be read; showing the default S³ scene.'] };
+  }
+  const get = (k: string): string | undefined => {
+    const value = q.get(k);
+    if (value === null) return undefined;
+    if (value.length > MAX_FIELD) {
+      notices.push(`Field "${k}" is too long (${value.length} characters); it was ignored.`);
+      return undefined;
+    }
+    return value;
+  };
+  const flag = (k: string, fallback: boolean): boolean => {
+    const t = get(k);
+    if (t === undefined) return fallback;
+    if (t === '1' || t === '0') return t === '1';
+    notices.push(`${k} = ${show(t)} should be 0 or 1; using ${fallback ? 1 : 0}.`);
+    return fallback;
+  };
+  const ranged = (k: string, what: string, lo: number, hi: number, fallback: number, integer = false): number => {
+    const t = get(k);
+    if (t === undefined) return fallback;
+    const x = integer ? parseInteger(t) : parseNumber(t);
+    if (x === undefined) {
+      notices.push(`${what} = ${show(t)} is not ${integer ? 'an integer' : 'a number'}; using ${fallback}.`);
+      return fallback;
+    }
+    if (x < lo || x > hi) {
+      const c = quantize(Math.min(hi, Math.max(lo, x)));
+      notices.push(`${what} = ${x} is outside [${lo}, ${hi}]; clamped to ${c}.`);
+      return c;
+    }
+    return quantize(x);
+  };
+
+  if (q.get('space') !== 's3') notices.push('The link does not say space=s3; it was read as an S³ link.');
+  const v = get('v');
+  if (v === undefined) notices.push(`The link has no version; it was read as S³ version ${S3_VERSION}.`);
+  else {
+    const n = parseInteger(v);
+    if (n === undefined || n < 1) notices.push(`Unknown link version ${show(v)}; it was read as S³ version ${S3_VERSION}.`);
+    else if (n > S3_VERSION) notices.push(`The link is from a newer version (v=${n}) of Shape Splines; fields this version understands were kept.`);
+  }
+  for (const k of new Set(q.keys())) {
+    if (!KNOWN.has(k)) notices.push(`Unknown field ${show(k)} in the link was ignored.`);
+  }
+
+  // Kind and points.
+  const kindText = get('kind');
+  let kind = s.kind;
+  if (kindText !== undefined) {
+    if ((KINDS as readonly string[]).includes(kindText)) kind = kindText as S3Kind;
+    else notices.push(`Unknown curve kind ${show(kindText)}; using ${kind}.`);
+  }
+  const counts = POINT_COUNTS[kind];
+  let points = kind === s.kind ? s.points : fallbackPoints(4);
+  const qText = get('q');
+  if (qText !== undefined) {
+    const parts = qText.split(';');
+    if (parts.length < counts.min || parts.length > counts.max) {
+      notices.push(
+        `A ${kind} curve cannot use ${parts.length} points (it takes ${counts.min === counts.max ? counts.min : `${counts.min} to ${counts.max}`}); using the default points.`,
+      );
+    } else {
+      const fallback = fallbackPoints(parts.length);
+      points = parts.map((t, i) => {
+        const p = parseList(t, 4);
+        if (!p) {
+          notices.push(`Point ${i} = ${show(t)} is not four numbers w,x,y,z; using a default point.`);
+          return fallback[i]!;
+        }
+        if (p.every((x) => x === 0)) {
+          notices.push(`Point ${i} is zero and has no direction on S³; using a default point.`);
+          return fallback[i]!;
+        }
+        return p as Quat4;
+      });
+    }
+  }
+  if (points.length < counts.min || points.length > counts.max) points = fallbackPoints(Math.min(counts.max, Math.max(counts.min, points.length)));
+  const changedShape = kind !== s.kind || points.length !== s.points.length;
+  s.kind = kind;
+  s.points = points;
+  const count = points.length;
+
+  // Parameter sets.
+  const specs = env.listSpecs(kind, count);
+  const { lists: nLists, per } = paramShape(kind, count);
+  const readSet = (text: string, name: string): number[][] => {
+    const parts = text.split(';');
+    if (parts.length !== nLists) notices.push(`Expected ${nLists} parameter list${nLists > 1 ? 's' : ''} in set ${name}, got ${parts.length}; the others use neighbouring values.`);
+    const out: number[][] = [];
+    for (let i = 0; i < nLists; i++) {
+      const t = parts[i];
+      if (t === undefined) {
+        out.push([...(out[i - 1] ?? new Array<number>(per).fill(0))]);
+        continue;
+      }
+      const vals = t === '' ? [] : t.split(',');
+      const where = kind === 'spline' ? `segment ${i} of set ${name}` : `set ${name}`;
+      if (vals.length !== per) notices.push(`Expected ${per} values for ${where}, got ${vals.length}; missing ones are 0.`);
+      out.push(
+        specs.map((spec, k) => {
+          const vt = vals[k];
+          if (vt === undefined) return 0;
+          const x = parseNumber(vt);
+          if (x === undefined) {
+            notices.push(`${spec.label} (${where}) = ${show(vt)} is not a number; using 0.`);
+            return 0;
+          }
+          if (x < spec.hardMin || x > spec.hardMax) {
+            const c = Math.min(spec.hardMax, Math.max(spec.hardMin, x));
+            notices.push(`${spec.label} (${where}) = ${x} is outside the allowed range [${spec.hardMin}, ${spec.hardMax}]; clamped to ${c}.`);
+            return quantize(c);
+          }
+          return quantize(x);
+        }),
+      );
+    }
+    return out;
+  };
+  const sets: S3ParamSet[] = [];
+  for (let i = 0; i < S3_MAX_SETS; i++) {
+    const t = get(setKey(i));
+    if (t === undefined) {
+      if (i === 0) {
+        // No parameters in the link: keep the default sets when they fit, else zeros.
+        if (!changedShape && q.get('q') === null) sets.push(...s.sets.map((x) => fitS3Set(kind, count, x)));
+        else sets.push(zeroSet(kind, count));
+      }
+      break;
+    }
+    sets.push({ label: defaultLabel(i), params: readSet(t, defaultLabel(i)) });
+  }
+  const labText = get('lab');
+  if (labText !== undefined) {
+    labText.split(';').forEach((l, i) => {
+      const set = sets[i];
+      if (!set) return;
+      if (LABEL_RE.test(l)) set.label = l;
+      else notices.push(`The label of set ${defaultLabel(i)} (${show(l)}) has characters a label cannot have; using ${defaultLabel(i)}.`);
+    });
+  }
+  s.sets = sets;
+
+  s.tangentScale = ranged('s', 'Tangent scale s', TANGENT_SCALE.min, TANGENT_SCALE.max, s.tangentScale);
+  const proj = get('proj');
+  if (proj !== undefined) {
+    if ((PROJECTION_IDS as readonly string[]).includes(proj)) s.projection = proj as ProjectionId;
+    else notices.push(`Unknown projection ${show(proj)}; using ${s.projection}.`);
+  }
+  const rot = get('rot');
+  if (rot !== undefined) {
+    const parts = rot.split(',');
+    if (parts.length !== 6) notices.push(`rot = ${show(rot)} should be six angles (wx, wy, wz, xy, xz, yz, in degrees); missing ones are 0.`);
+    s.rotation = ROTATION_PLANES.map((plane, i) => {
+      const t = parts[i];
+      if (t === undefined) return 0;
+      const x = parseNumber(t);
+      if (x === undefined) {
+        notices.push(`The rotation angle in the ${plane} plane (${show(t)}) is not a number; using 0.`);
+        return 0;
+      }
+      if (x < ANGLE.min || x > ANGLE.max) {
+        const c = quantize(Math.min(ANGLE.max, Math.max(ANGLE.min, x)));
+        notices.push(`The rotation angle in the ${plane} plane (${x}°) is outside [−180°, 180°]; clamped to ${c}°.`);
+        return c;
+      }
+      return quantize(x);
+    });
+  }
+  s.samples = ranged('samples', 'samples', S3_SAMPLES.min, S3_SAMPLES.max, s.samples, true);
+  s.active = ranged('active', 'active', 0, sets.length - 1, Math.min(s.active, sets.length - 1), true);
+  s.segmentSel = ranged('seg', 'seg', 0, nLists - 1, Math.min(s.segmentSel, nLists - 1), true);
+  s.allAtOnce = flag('all', s.allAtOnce);
+  s.display = { polygon: flag('poly', s.display.polygon), net: flag('net', s.display.net), grid: flag('grid', s.display.grid) };
+  s.play = flag('play', s.play);
+  s.t = ranged('t', 't', 0, 1, s.t);
+  s.speed = ranged('speed', 'speed', SPEED.min, SPEED.max, s.speed);
+  s.keyframe = ranged('key', 'key', -1, count - 1, Math.min(s.keyframe, count - 1), true);
+  const camText = get('cam');
+  if (camText !== undefined) {
+    const parts = camText.split(';').map((t) => parseList(t, 3));
+    const [pos, target] = parts;
+    if (parts.length !== 2 || !pos || !target) notices.push('The camera in the link is not two points; using the default view.');
+    else if (pos.every((x, i) => x === target[i])) notices.push('The camera position equals its target; using the default view.');
+    else s.camera = { position: [pos[0]!, pos[1]!, pos[2]!], target: [target[0]!, target[1]!, target[2]!] };
+  }
+  return { state: s, notices };
+}

@@ -1,0 +1,376 @@
+/**
+ * The S³ panel (lil-gui): curve kind (Algorithm 1 Bézier of degree n with λ1..λn, G¹ spline
+ * with per-segment λ1..λ3 and tangent scale s, cumulative curve with λ, μ), projection and 4D
+ * rotation (angles in the six coordinate planes), display toggles, parameter sets A–D for
+ * overlays, the points (select, type a quaternion, add / insert / delete for splines), the
+ * orientation player (play / pause, scrub t, speed, keyframe to edit with the gizmo), presets,
+ * Share and Reset view. Every controller carries a `data-control` id; `configure` can reduce
+ * the panel to a list of them (teaching page, embed mode).
+ */
+import GUI, { type Controller } from 'lil-gui';
+import { PROJECTIONS, S3_KINDS, type ProjectionId, type S3Kind, type S3ParamSpec } from '../core/s3api';
+import type { S3Preset } from '../presets_s3';
+import { ANGLE, ROTATION_PLANES, S3_MAX_SETS, S3_SAMPLES, SPEED, TANGENT_SCALE, paramShape, type S3Display, type S3State } from '../state/s3';
+
+export interface S3PanelEvents {
+  onKind(kind: S3Kind): void;
+  onDegree(n: number): void;
+  onPreset(id: string): void;
+  onProjection(id: ProjectionId): void;
+  onRotation(plane: number, degrees: number, final: boolean): void;
+  onResetRotation(): void;
+  onDisplay(change: Partial<S3Display>): void;
+  onSamples(n: number, final: boolean): void;
+  /** Parameter k of the active set's current list (bezier: λk+1; spline: of the selected segment, or all; cumulative: λ, μ). */
+  onParam(k: number, value: number, final: boolean): void;
+  onTangentScale(s: number, final: boolean): void;
+  onSegment(i: number): void;
+  onAllAtOnce(all: boolean): void;
+  onActiveSet(i: number): void;
+  onLabel(text: string): void;
+  onAddSet(): void;
+  onRemoveSet(): void;
+  onPointSelect(i: number): void;
+  onPointComponent(component: number, value: number): void;
+  onPointAction(action: 'add' | 'insert' | 'delete'): void;
+  onPlay(): void;
+  onScrub(t: number, final: boolean): void;
+  onSpeed(v: number, final: boolean): void;
+  onKeyframe(i: number): void;
+  onShare(): void;
+  onResetView(): void;
+}
+
+type Model = Record<string, number | string | boolean | (() => void)>;
+
+const fmt = (x: number): string => String(Number(x.toPrecision(6)));
+const COMPONENTS = ['w', 'x', 'y', 'z'] as const;
+
+export class S3Panel {
+  readonly gui: GUI;
+  private readonly model: Model = {};
+  private readonly kindC: Controller;
+  private readonly degreeC: Controller;
+  private readonly presetC: Controller;
+  private readonly projC: Controller;
+  private readonly rotC: Controller[] = [];
+  private readonly displayC: Controller[] = [];
+  private readonly samplesC: Controller;
+  private readonly paramsFolder: GUI;
+  private readonly setsFolder: GUI;
+  private readonly pointsFolder: GUI;
+  private readonly playerFolder: GUI;
+  private readonly tC: Controller;
+  private readonly speedC: Controller;
+  private readonly playC: Controller;
+  private readonly shareC: Controller;
+  private readonly compC: Controller[] = [];
+  private readonly pointActions: Controller[] = [];
+  private sliders: Controller[] = [];
+  private segmentC: Controller | undefined;
+  private allC: Controller | undefined;
+  private sC: Controller | undefined;
+  private activeC: Controller | undefined;
+  private labelC: Controller | undefined;
+  private pointC: Controller | undefined;
+  private keyC: Controller | undefined;
+  private configKey = '';
+  private only: Set<string> | undefined;
+  private pointSel = 0;
+
+  constructor(
+    container: HTMLElement,
+    presets: readonly S3Preset[],
+    private readonly events: S3PanelEvents,
+  ) {
+    this.gui = new GUI({ container, title: 'S³ curve' });
+    this.gui.domElement.style.setProperty('--width', '100%');
+    this.gui.domElement.style.width = '100%';
+    const m = this.model;
+    Object.assign(m, {
+      kind: 'spline',
+      degree: 3,
+      preset: '',
+      proj: 'stereo-neg',
+      samples: S3_SAMPLES.default,
+      grid: true,
+      poly: true,
+      net: false,
+      t: 0,
+      speed: SPEED.default,
+    });
+    const tag = (c: Controller, id: string): Controller => {
+      c.domElement.dataset.control = id;
+      return c;
+    };
+    const kinds = Object.fromEntries(S3_KINDS.map((k) => [`${k.label} (${k.section})`, k.id]));
+    this.kindC = tag(this.gui.add(m, 'kind', kinds).name('Curve').onChange((v: S3Kind) => events.onKind(v)), 'kind');
+    this.degreeC = tag(this.gui.add(m, 'degree', 1, 10, 1).name('Degree n').onFinishChange((v: number) => events.onDegree(v)), 'degree');
+    const presetOptions = Object.fromEntries([['— choose —', ''], ...presets.map((p) => [p.label, p.id])]);
+    this.presetC = tag(
+      this.gui
+        .add(m, 'preset', presetOptions)
+        .name('Preset')
+        .onChange((id: string) => {
+          if (id) events.onPreset(id);
+        }),
+      'preset',
+    );
+
+    this.paramsFolder = this.gui.addFolder('Shape parameters');
+    this.setsFolder = this.gui.addFolder('Parameter sets (overlay)');
+    m.addSet = () => events.onAddSet();
+    m.removeSet = () => events.onRemoveSet();
+    tag(this.setsFolder.add(m, 'addSet').name('Add a set (copy of the active one)'), 'addSet');
+    tag(this.setsFolder.add(m, 'removeSet').name('Remove the active set'), 'removeSet');
+
+    const view = this.gui.addFolder('View');
+    const projections = Object.fromEntries(PROJECTIONS.map((p) => [p.label, p.id]));
+    this.projC = tag(view.add(m, 'proj', projections).name('Projection').onChange((v: ProjectionId) => events.onProjection(v)), 'proj');
+    const rot = view.addFolder('4D rotation (degrees, applied before projecting)');
+    ROTATION_PLANES.forEach((plane, i) => {
+      const k = `rot${i}`;
+      m[k] = 0;
+      const c = rot
+        .add(m, k, ANGLE.min, ANGLE.max, 0.1)
+        .name(`plane ${plane}`)
+        .onChange((v: number) => events.onRotation(i, v, false))
+        .onFinishChange((v: number) => events.onRotation(i, v, true));
+      c.domElement.title = `Rotation of R⁴ in the ${plane} coordinate plane (turns e_${plane[0]} towards e_${plane[1]}), applied in the order wx, wy, wz, xy, xz, yz`;
+      this.rotC.push(tag(c, `rot-${plane}`));
+    });
+    m.resetRot = () => events.onResetRotation();
+    tag(rot.add(m, 'resetRot').name('Reset the rotation'), 'resetRot');
+    this.displayC.push(
+      tag(view.add(m, 'grid').name('Reference grid').onChange((v: boolean) => events.onDisplay({ grid: v })), 'grid'),
+      tag(view.add(m, 'poly').name('Control polygon (great arcs)').onChange((v: boolean) => events.onDisplay({ polygon: v })), 'poly'),
+      tag(view.add(m, 'net').name('Elevated points Q⁰ / segment nets').onChange((v: boolean) => events.onDisplay({ net: v })), 'net'),
+    );
+    this.samplesC = tag(
+      view
+        .add(m, 'samples', S3_SAMPLES.min, S3_SAMPLES.max, 1)
+        .name('Samples')
+        .onChange((v: number) => events.onSamples(v, false))
+        .onFinishChange((v: number) => events.onSamples(v, true)),
+      'samples',
+    );
+
+    this.pointsFolder = this.gui.addFolder('Points');
+    COMPONENTS.forEach((c, i) => {
+      const k = `q${c}`;
+      m[k] = 0;
+      const ctl = this.pointsFolder
+        .add(m, k, -1, 1)
+        .step(0.0001)
+        .name(`${c} (normalised on entry)`)
+        .onFinishChange((v: number) => events.onPointComponent(i, v));
+      this.compC.push(tag(ctl, `q${c}`));
+    });
+    m.addPoint = () => events.onPointAction('add');
+    m.insertPoint = () => events.onPointAction('insert');
+    m.deletePoint = () => events.onPointAction('delete');
+    this.pointActions.push(
+      tag(this.pointsFolder.add(m, 'addPoint').name('Add a data point at the end'), 'addPoint'),
+      tag(this.pointsFolder.add(m, 'insertPoint').name('Insert after the selected point'), 'insertPoint'),
+      tag(this.pointsFolder.add(m, 'deletePoint').name('Delete the selected point'), 'deletePoint'),
+    );
+
+    this.playerFolder = this.gui.addFolder('Orientation (rigid body)');
+    m.play = () => events.onPlay();
+    this.playC = tag(this.playerFolder.add(m, 'play').name('▶ Play'), 'play');
+    this.tC = tag(
+      this.playerFolder
+        .add(m, 't', 0, 1, 0.001)
+        .name('t (fraction of the curve)')
+        .onChange((v: number) => events.onScrub(v, false))
+        .onFinishChange((v: number) => events.onScrub(v, true)),
+      't',
+    );
+    this.speedC = tag(
+      this.playerFolder
+        .add(m, 'speed', SPEED.min, SPEED.max, 0.05)
+        .name('Speed (loops per 6 s)')
+        .onChange((v: number) => events.onSpeed(v, false))
+        .onFinishChange((v: number) => events.onSpeed(v, true)),
+      'speed',
+    );
+
+    m.share = () => events.onShare();
+    m.resetView = () => events.onResetView();
+    this.shareC = tag(this.gui.add(m, 'share').name('Share link'), 'share');
+    tag(this.gui.add(m, 'resetView').name('Reset view'), 'resetView');
+  }
+
+  /** Shows `s`; rebuilds the parameter sliders and selectors when kind, point or set count changed. */
+  sync(s: S3State, specs: readonly S3ParamSpec[], names: readonly string[]): void {
+    const m = this.model;
+    const count = s.points.length;
+    const set = s.sets[s.active]!;
+    Object.assign(m, {
+      kind: s.kind,
+      degree: count - 1,
+      preset: '',
+      proj: s.projection,
+      samples: s.samples,
+      grid: s.display.grid,
+      poly: s.display.polygon,
+      net: s.display.net,
+      t: s.t,
+      speed: s.speed,
+    });
+    s.rotation.forEach((v, i) => (m[`rot${i}`] = v));
+    for (const c of [this.kindC, this.degreeC, this.presetC, this.projC, this.samplesC, this.tC, this.speedC, ...this.rotC, ...this.displayC]) c.updateDisplay();
+    this.degreeC.show(s.kind === 'bezier');
+    const { lists } = paramShape(s.kind, count);
+    const key = `${s.kind}/${count}/${s.sets.length}`;
+    if (key !== this.configKey) {
+      this.configKey = key;
+      for (const c of this.sliders) c.destroy();
+      for (const c of [this.segmentC, this.allC, this.sC, this.activeC, this.labelC, this.pointC, this.keyC]) c?.destroy();
+      this.segmentC = this.allC = this.sC = undefined;
+      if (s.kind === 'spline') {
+        m.segment = s.segmentSel;
+        m.all = s.allAtOnce;
+        this.allC = this.paramsFolder
+          .add(m, 'all')
+          .name('Set all segments at once')
+          .onChange((v: boolean) => this.events.onAllAtOnce(v));
+        this.allC.domElement.dataset.control = 'all';
+        if (lists > 1) {
+          this.segmentC = this.paramsFolder
+            .add(m, 'segment', 0, lists - 1, 1)
+            .name('Segment')
+            .onFinishChange((v: number) => this.events.onSegment(v));
+          this.segmentC.domElement.dataset.control = 'segment';
+        }
+      }
+      this.sliders = specs.map((spec, k) => {
+        const id = `p${k}`;
+        m[id] = 0;
+        const c = this.paramsFolder
+          .add(m, id, spec.hardMin, spec.hardMax, 0.01)
+          .name(`${spec.label}  [${fmt(spec.min)}, ${fmt(spec.max)}]`)
+          .onChange((v: number) => this.events.onParam(k, v, false))
+          .onFinishChange((v: number) => this.events.onParam(k, v, true));
+        c.domElement.dataset.control = s.kind === 'spline' ? `seg-${spec.key}` : spec.key;
+        c.domElement.title = `${spec.label}: non-negative basis (slerp weights in [0, 1]) for ${fmt(spec.min)} ≤ ${spec.label} ≤ ${fmt(spec.max)}; accepted ${fmt(spec.hardMin)} … ${fmt(spec.hardMax)}`;
+        return c;
+      });
+      if (s.kind === 'spline') {
+        m.s = s.tangentScale;
+        this.sC = this.paramsFolder
+          .add(m, 's', TANGENT_SCALE.min, TANGENT_SCALE.max, 0.01)
+          .name('Tangent scale s (1 thesis, ⅓ Catmull-Rom)')
+          .onChange((v: number) => this.events.onTangentScale(v, false))
+          .onFinishChange((v: number) => this.events.onTangentScale(v, true));
+        this.sC.domElement.dataset.control = 's';
+      }
+      const setNames = Object.fromEntries(s.sets.map((x, i) => [`Set ${'ABCD'[i]}: ${x.label}`, i]));
+      m.active = s.active;
+      this.activeC = this.setsFolder.add(m, 'active', setNames).name('Editing').onChange((v: number) => this.events.onActiveSet(Number(v)));
+      this.activeC.domElement.dataset.control = 'active';
+      m.label = set.label;
+      this.labelC = this.setsFolder
+        .add(m, 'label')
+        .name('Label of the active set')
+        .onFinishChange((v: string) => this.events.onLabel(v));
+      this.labelC.domElement.dataset.control = 'label';
+      const pointNames = Object.fromEntries(names.map((n, i) => [n, i]));
+      m.point = Math.min(this.pointSel, count - 1);
+      this.pointC = this.pointsFolder.add(m, 'point', pointNames).name('Selected point').onChange((v: number) => this.events.onPointSelect(Number(v)));
+      this.pointC.domElement.dataset.control = 'point';
+      // Keep the selector first in its folder.
+      this.pointsFolder.$children.prepend(this.pointC.domElement);
+      const keyNames = Object.fromEntries([['none (follow q(t))', -1], ...names.map((n, i) => [`${n} (turn it with the gizmo)`, i])]);
+      m.key = s.keyframe;
+      this.keyC = this.playerFolder.add(m, 'key', keyNames).name('Edit keyframe').onChange((v: number) => this.events.onKeyframe(Number(v)));
+      this.keyC.domElement.dataset.control = 'key';
+    }
+    m.segment = s.segmentSel;
+    m.all = s.allAtOnce;
+    m.active = s.active;
+    m.label = set.label;
+    m.key = s.keyframe;
+    if (s.kind === 'spline') m.s = s.tangentScale;
+    for (const c of [this.segmentC, this.allC, this.sC, this.activeC, this.labelC, this.keyC]) c?.updateDisplay();
+    this.segmentC?.show(!s.allAtOnce);
+    const list = s.kind === 'spline' ? set.params[s.segmentSel] : set.params[0];
+    this.sliders.forEach((c, k) => {
+      m[`p${k}`] = list?.[k] ?? 0;
+      c.updateDisplay();
+      const spec = specs[k];
+      const v = list?.[k] ?? 0;
+      c.domElement.classList.toggle('beyond-range', !!spec && (v < spec.min || v > spec.max));
+    });
+    this.paramsFolder.title(
+      s.kind === 'spline' ? (s.allAtOnce ? 'Shape parameters (all segments)' : `Shape parameters of segment ${s.segmentSel}`) : 'Shape parameters',
+    );
+    this.setsFolder.controllers.find((c) => c.domElement.dataset.control === 'addSet')?.enable(s.sets.length < S3_MAX_SETS);
+    this.setsFolder.controllers.find((c) => c.domElement.dataset.control === 'removeSet')?.enable(s.sets.length > 1);
+    for (const c of this.pointActions) c.show(s.kind === 'spline');
+    this.showPoint(s, Math.min(this.pointSel, count - 1));
+    this.applyFilter();
+  }
+
+  /** Shows point i's quaternion in the number fields. */
+  showPoint(s: S3State, i: number): void {
+    this.pointSel = i;
+    const q = s.points[i];
+    if (!q) return;
+    this.model.point = i;
+    this.pointC?.updateDisplay();
+    COMPONENTS.forEach((c, k) => {
+      this.model[`q${c}`] = q[k]!;
+      this.compC[k]!.updateDisplay();
+    });
+  }
+
+  get selectedPoint(): number {
+    return this.pointSel;
+  }
+
+  /** Updates the scrub slider (the figure calls this a few times a second while playing). */
+  showT(t: number): void {
+    this.model.t = t;
+    this.tC.updateDisplay();
+  }
+
+  setPlaying(playing: boolean): void {
+    this.playC.name(playing ? '❚❚ Pause' : '▶ Play');
+  }
+
+  /**
+   * Restricts the panel: 'full', or only the controllers whose data-control id is listed
+   * (folders left empty are hidden); `share` shows or hides the Share button.
+   */
+  configure(opts: { controls: 'full' | readonly string[]; share: boolean }): void {
+    this.only = opts.controls === 'full' ? undefined : new Set(opts.controls);
+    this.shareC.show(opts.share);
+    this.applyFilter();
+  }
+
+  private applyFilter(): void {
+    const only = this.only;
+    if (!only) return;
+    const walk = (gui: GUI): boolean => {
+      let any = false;
+      for (const c of gui.controllers) {
+        const id = c.domElement.dataset.control ?? '';
+        const keep = only.has(id) || only.has(id.replace(/^seg-/, ''));
+        if (!keep) c.show(false);
+        else if (c === this.degreeC) c.show(this.model.kind === 'bezier');
+        else if (this.pointActions.includes(c)) c.show(this.model.kind === 'spline');
+        else if (c === this.segmentC) c.show(!this.model.all);
+        else c.show(true);
+        if (keep) any = true;
+      }
+      for (const f of gui.folders) {
+        const keep = walk(f);
+        f.show(keep);
+        any ||= keep;
+      }
+      return any;
+    };
+    walk(this.gui);
+  }
+}
