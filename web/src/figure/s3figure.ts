@@ -13,6 +13,8 @@ import { isCurveError } from '../core/api';
 import { PROBE, S3CurveSampler } from '../core/s3sampler';
 import { buildS3Presets, defaultS3State, withS3Preset, type S3Preset } from '../presets_s3';
 import { BodyView, LOOP_SECONDS, Player, prefersReducedMotion } from '../scene/body';
+import { download } from '../export/download';
+import { orientationGlb, quaternionCsv } from '../export/gltf';
 import { S3View } from '../scene/s3view';
 import { quantize, type CameraState } from '../state/schema';
 import {
@@ -727,6 +729,17 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     onShare() {
       opts.onShare?.();
     },
+    onExport(kind) {
+      const anim = handle.animation();
+      if (kind === 'csv') {
+        download('shape-splines-quaternions.csv', quaternionCsv(anim, samplerFor(state.active).omega), 'text/csv');
+        return;
+      }
+      orientationGlb(body.body, anim).then(
+        (bytes) => download('shape-splines-orientation.glb', new Blob([bytes], { type: 'model/gltf-binary' })),
+        (e: unknown) => notices.show(`The glTF export failed: ${e instanceof Error ? e.message : String(e)}`, 'error'),
+      );
+    },
     onResetView() {
       view.setCamera(S3_DEFAULT_CAMERA);
       view.frame(samplerFor(0).control);
@@ -761,7 +774,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
   start(state, opts.frameCamera ?? false);
   changed();
 
-  return {
+  const handle: S3Figure = {
     state: () => structuredClone(state),
     setState(s, frameCamera = false) {
       start(s, frameCamera);
@@ -804,5 +817,6 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     presets,
     root,
   };
+  return handle;
 }
 

@@ -39,6 +39,7 @@ export interface S3PanelEvents {
   onKeyframe(i: number): void;
   onShare(): void;
   onResetView(): void;
+  onExport(kind: 'glb' | 'csv'): void;
 }
 
 type Model = Record<string, number | string | boolean | (() => void)>;
@@ -195,6 +196,12 @@ export class S3Panel {
       'speed',
     );
 
+    const io = this.gui.addFolder('Export');
+    m.exportGlb = () => events.onExport('glb');
+    m.exportCsv = () => events.onExport('csv');
+    tag(io.add(m, 'exportGlb').name('Body with its animation (glTF .glb)'), 'export-glb');
+    tag(io.add(m, 'exportCsv').name('Sampled quaternions and |ω| (CSV)'), 'export-csv');
+    io.close();
     m.share = () => events.onShare();
     m.resetView = () => events.onResetView();
     this.shareC = tag(this.gui.add(m, 'share').name('Share link'), 'share');
