@@ -5,7 +5,7 @@
  */
 import { readFileSync } from 'node:fs';
 import type { Browser, Page } from 'playwright-core';
-import { QuaternionKeyframeTrack } from 'three';
+import { QuaternionKeyframeTrack, QuaternionLinearInterpolant } from 'three';
 import { GLTFLoader, type GLTF } from 'three/addons/loaders/GLTFLoader.js';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { launch, serveDist, type Served } from './harness';
@@ -57,7 +57,7 @@ describe('S³ exports', () => {
       expect(track.values[4 * k + 3]).toBeCloseTo(w!, 6);
     }
     // At the keyframe times the track passes through the keyframes (as orientations: ±q).
-    const interp = track.createInterpolant();
+    const interp = new QuaternionLinearInterpolant(track.times, track.values, 4, new Float32Array(4));
     expect(anim.keyTimes.length).toBeGreaterThan(2);
     anim.keyTimes.forEach((t, i) => {
       const v = interp.evaluate(Math.min(t, anim.seconds));
