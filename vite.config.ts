@@ -1,11 +1,39 @@
 /// <reference types="vitest/config" />
 import { fileURLToPath } from 'node:url';
-import { defineConfig } from 'vite';
+import { defineConfig, type Plugin } from 'vite';
 
 const here = fileURLToPath(new URL('.', import.meta.url));
 
+/**
+ * The Content-Security-Policy of every built page: scripts only from the site itself (no
+ * inline script; wasm compilation allowed), nothing loaded from elsewhere, no plugins, no
+ * forms, no <base> tricks. Styles allow inline because lil-gui and KaTeX set styles at run
+ * time. The dev server (npm start) runs without it: vite's client injects inline scripts.
+ */
+export const CSP = [
+  "default-src 'self'",
+  "script-src 'self' 'wasm-unsafe-eval'",
+  "style-src 'self' 'unsafe-inline'",
+  "img-src 'self' data: blob:",
+  "font-src 'self' data:", // lil-gui's icon font is a data: URI in its stylesheet
+  "connect-src 'self'",
+  "worker-src 'self'",
+  "object-src 'none'",
+  "base-uri 'self'",
+  "form-action 'none'",
+].join('; ');
+
+function contentSecurityPolicy(): Plugin {
+  return {
+    name: 'shape-splines-csp',
+    apply: 'build',
+    transformIndexHtml: (html) => html.replace('<head>', `<head>\n    <meta http-equiv="Content-Security-Policy" content="${CSP}" />`),
+  };
+}
+
 export default defineConfig({
   root: 'web',
+  plugins: [contentSecurityPolicy()],
   // Relative base: the built site works from any static host under any sub-path.
   base: './',
   build: {
@@ -19,6 +47,7 @@ export default defineConfig({
       input: {
         main: fileURLToPath(new URL('web/index.html', import.meta.url)),
         embed: fileURLToPath(new URL('web/embed.html', import.meta.url)),
+        teach: fileURLToPath(new URL('web/teach.html', import.meta.url)),
       },
     },
   },

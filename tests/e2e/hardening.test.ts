@@ -26,6 +26,26 @@ afterAll(async () => {
 const HOSTILE = ['<img src=x onerror="window.__pwned=1">', '<script>window.__pwned=1</script>', '"><svg onload=window.__pwned=1>', 'javascript:window.__pwned=1', 'NaN', '1e999', '', ';;', ',,,'];
 
 describe('hardening', () => {
+  it('every page carries the strict Content-Security-Policy and nothing violates it', async () => {
+    for (const path of ['', 'embed.html', 'teach.html', '#space=s3&v=1']) {
+      const { page, errors } = await openPage(browser, `${served.url}${path}`);
+      const csp = await page.evaluate(() => document.querySelector('meta[http-equiv="Content-Security-Policy"]')?.getAttribute('content') ?? '');
+      expect(csp, path).toContain("script-src 'self' 'wasm-unsafe-eval'");
+      expect(csp).not.toMatch(/script-src[^;]*unsafe-inline/);
+      // An inline script is refused (the policy is live, not decorative).
+      const ran = await page.evaluate(() => {
+        const s = document.createElement('script');
+        s.textContent = 'window.__inline = 1';
+        document.body.appendChild(s);
+        return (window as unknown as { __inline?: number }).__inline === 1;
+      });
+      expect(ran).toBe(false);
+      await page.waitForTimeout(300);
+      expect(errors.filter((e) => !e.includes("script-src 'self' 'wasm-unsafe-eval'") && !e.includes('inline')), path).toEqual([]);
+      await page.context().close();
+    }
+  });
+
   it('200 mutated links in the browser: no exception, no HTML from the URL, notices shown', async () => {
     const { page, errors } = await openPage(browser, served.url);
     const r = rng(99);

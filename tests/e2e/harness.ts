@@ -100,6 +100,12 @@ export async function openPage(browser: Browser, url: string, viewport = { width
     if (m.type() === 'error') errors.push(`console: ${m.text()}`);
   });
   page.on('pageerror', (e) => errors.push(`pageerror: ${e.message}`));
+  // Content-Security-Policy violations are errors too (they are also logged to the console).
+  await page.addInitScript(() => {
+    document.addEventListener('securitypolicyviolation', (e) => {
+      console.error(`CSP violation: ${e.violatedDirective} ${e.blockedURI}`);
+    });
+  });
   const origin = new URL(url).origin;
   page.on('request', (r) => {
     const u = new URL(r.url());

@@ -1,19 +1,76 @@
-/** Entry of the app page. */
+/**
+ * Entry of the app page. The hash chooses the space: `space=s3` mounts the S³ app (curves of
+ * unit quaternions), anything else the R³ app. The header's tabs switch between them, each
+ * remembering its last link for the session; a hash that changes the space reloads the page
+ * into the other app.
+ */
 import type { R3Figure } from './figure/r3figure';
+import type { S3Figure } from './figure/s3figure';
+import { stripHashLang } from './i18n';
 import { mountApp } from './pages/app';
+import { unpackHash } from './state/link';
+import { isS3Hash } from './state/s3';
+import './s3.css';
 
 declare global {
   interface Window {
-    /** Automation hook for the end-to-end tests and for scripting the app from the console. */
+    /** Automation hook for the end-to-end tests and for scripting the R³ app from the console. */
     shapeSplines?: R3Figure;
+    /** The same for the S³ app (set when the page shows `#space=s3`). */
+    shapeSplinesS3?: S3Figure;
     shapeSplinesError?: string;
   }
 }
 
+type Space = 'r3' | 's3';
+const spaceOf = (hash: string): Space => (isS3Hash(unpackHash(stripHashLang(hash)).hash) ? 's3' : 'r3');
+const DEFAULT_HASH: Record<Space, string> = { r3: '', s3: '#space=s3&v=1' };
+const remember = (space: Space, hash: string): void => {
+  try {
+    sessionStorage.setItem(`shape-splines-hash-${space}`, hash);
+  } catch {
+    // Storage may be unavailable (private mode): the tabs then open the default scenes.
+  }
+};
+const recall = (space: Space): string => {
+  try {
+    return sessionStorage.getItem(`shape-splines-hash-${space}`) ?? DEFAULT_HASH[space];
+  } catch {
+    return DEFAULT_HASH[space];
+  }
+};
+
+const space = spaceOf(location.hash);
+document.body.dataset.space = space;
+
+// Registered before the app's own listener, so that a link into the other space does not
+// reach it: the page reloads into the other app instead.
+window.addEventListener('hashchange', (e) => {
+  if (spaceOf(location.hash) === space) return;
+  e.stopImmediatePropagation();
+  location.reload();
+});
+
+for (const tab of document.querySelectorAll<HTMLAnchorElement>('[data-space-tab]')) {
+  const target = tab.dataset.spaceTab as Space;
+  if (target === space) tab.setAttribute('aria-current', 'page');
+  tab.addEventListener('click', (e) => {
+    e.preventDefault();
+    if (target === space) return;
+    remember(space, location.hash);
+    const hash = recall(target);
+    history.replaceState(null, '', hash === '' ? location.pathname + location.search : hash);
+    location.reload();
+  });
+}
+
 const root = document.getElementById('app')!;
-mountApp(root).then(
-  (app) => {
-    window.shapeSplines = app;
+const started: Promise<unknown> =
+  space === 's3'
+    ? import('./pages/s3app').then((m) => m.mountS3App(root)).then((app) => (window.shapeSplinesS3 = app))
+    : mountApp(root).then((app) => (window.shapeSplines = app));
+started.then(
+  () => {
     document.body.dataset.ready = 'true';
   },
   (e: unknown) => {

@@ -31,6 +31,7 @@ import { sampledCsv } from '../export/csv';
 import { download } from '../export/download';
 import { MAX_IMPORT_BYTES, jsonToState, stateToJson } from '../export/json';
 import { SET_COLORS, seriesColor } from '../ui/palette';
+import { familyName, familySummary, presetLabel, t } from '../i18n';
 
 const PLOT_SAMPLES = 256;
 const URL_DEBOUNCE_MS = 250;
@@ -65,6 +66,12 @@ export interface R3Figure {
   sampledPoints(set?: number): number[];
   /** Shows a message in the figure's message area. */
   notify(message: string, kind?: 'error' | 'info' | 'warning'): void;
+  /**
+   * Sets one parameter of the active set as a slider would (for scripting, tests and the
+   * benchmark): recomputes every curve, comb and plot at once; refused values are reverted
+   * with a message.
+   */
+  setParam(scope: Scope, index: number, value: number): void;
   view: R3View;
   samplers: CurveSampler[];
   registry: Registry;
@@ -101,10 +108,10 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
   main.className = 'layout';
   const viewport = document.createElement('section');
   viewport.className = 'viewport';
-  viewport.setAttribute('aria-label', '3D view');
+  viewport.setAttribute('aria-label', t('figure.view'));
   const side = document.createElement('aside');
   side.className = 'side';
-  side.setAttribute('aria-label', 'Controls and plots');
+  side.setAttribute('aria-label', t('figure.side'));
   const panelHost = document.createElement('div');
   panelHost.className = 'panel';
   const plots = document.createElement('div');
@@ -118,7 +125,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
   const notices = new Notices(messages);
   const legend = document.createElement('ol');
   legend.className = 'set-legend';
-  legend.setAttribute('aria-label', 'Parameter sets');
+  legend.setAttribute('aria-label', t('figure.setsLegend'));
   viewport.appendChild(legend);
 
   let state = structuredClone(opts.initial);
@@ -213,7 +220,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     onClosed(closed) {
       const f = family();
       if (!registry.validPointCount(f, state.degree, state.points.length, closed)) {
-        notices.show(`${f.name} cannot ${closed ? 'close' : 'open'} a polygon of ${state.points.length} points.`, 'error');
+        notices.show(t(closed ? 'figure.cannotClose' : 'figure.cannotOpen', { name: familyName(f), n: state.points.length }), 'error');
         panel.sync(state);
         return;
       }
@@ -245,7 +252,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
       state.active = state.sets.length - 1;
       load(false);
       changed();
-      notices.show(`Added parameter set ${SET_NAMES[state.active]} (a copy of the one you were editing).`, 'info');
+      notices.show(t('figure.addedSet', { name: SET_NAMES[state.active]! }), 'info');
     },
     onRemoveSet() {
       if (state.sets.length <= 1) return;
@@ -270,7 +277,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
       const p = PRESETS.find((x) => x.id === id);
       if (!p) return;
       applyPreset(p.state);
-      notices.show(`Preset: ${p.label}`, 'info');
+      notices.show(t('figure.preset', { label: presetLabel(p) }), 'info');
     },
     onShare() {
       opts.onShare?.();
@@ -302,7 +309,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
   function editPoints(action: 'add' | 'insert' | 'delete'): void {
     const f = family();
     if (f.topology.kind !== 'spline') {
-      notices.show(`${f.name} has exactly ${state.degree + 1} control points: change the degree instead.`, 'error');
+      notices.show(t('figure.exactPoints', { name: familyName(f), n: state.degree + 1 }), 'error');
       return;
     }
     const step = f.topology.step;
@@ -310,7 +317,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     const at = selectedPoint >= 0 && selectedPoint < pts.length ? selectedPoint : pts.length - 1;
     if (action === 'delete') {
       if (selectedPoint < 0) {
-        notices.show('Select a control point first (click it), then delete it.', 'error');
+        notices.show(t('figure.selectFirst'), 'error');
         return;
       }
       pts.splice(Math.min(at, pts.length - step), step);
@@ -331,7 +338,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
       pts.splice(i + 1, 0, ...fresh);
     }
     if (!registry.validPointCount(f, state.degree, pts.length, state.closed)) {
-      notices.show(`${f.name} cannot use ${pts.length} control points${state.closed ? ' (closed)' : ''}.`, 'error');
+      notices.show(t(state.closed ? 'figure.cannotUseClosed' : 'figure.cannotUse', { name: familyName(f), n: pts.length }), 'error');
       return;
     }
     state.points = pts;
@@ -352,9 +359,9 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     changed();
   }
 
-  const basisPlot = new LinePlot(plots, 'Basis functions of the selected segment over t from 0 to 1, and their sum');
-  const curvaturePlot = new LinePlot(plots, 'Curvature of each parameter set’s curve');
-  const torsionPlot = new LinePlot(plots, 'Torsion of each parameter set’s curve');
+  const basisPlot = new LinePlot(plots, t('figure.basisPlot'));
+  const curvaturePlot = new LinePlot(plots, t('figure.curvaturePlot'));
+  const torsionPlot = new LinePlot(plots, t('figure.torsionPlot'));
   let basisSeries: PlotSeries[] = [];
   let curvatureSeries: PlotSeries[] = [];
   let torsionSeries: PlotSeries[] = [];
@@ -400,16 +407,16 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
       offset: 0,
       count: 0,
       color: SET_COLORS[i]!,
-      label: state.sets.length > 1 ? `κ, set ${SET_NAMES[i]}` : 'κ',
+      label: state.sets.length > 1 ? t('figure.kappaSet', { name: SET_NAMES[i]! }) : 'κ',
     }));
     torsionSeries = state.sets.map((_, i) => ({
       data: new Float32Array(0),
       offset: 0,
       count: 0,
       color: SET_COLORS[i]!,
-      label: state.sets.length > 1 ? `τ, set ${SET_NAMES[i]}` : 'τ',
+      label: state.sets.length > 1 ? t('figure.tauSet', { name: SET_NAMES[i]! }) : 'τ',
     }));
-    opts.onSummary?.(`${f.name} — thesis §${f.section}. ${f.summary}`);
+    opts.onSummary?.(t('app.summary', { name: familyName(f), section: f.section, summary: familySummary(f) }));
     view.setControlPoints(state.points);
     panel.sync(state);
     if (frameCamera) {
@@ -427,7 +434,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
       try {
         samplerFor(i).update(state.samples, PLOT_SAMPLES, state.segmentSel, comb);
       } catch (e) {
-        notices.show(state.sets.length > 1 ? `Set ${SET_NAMES[i]}: ${message(e)}` : message(e), 'error');
+        notices.show(state.sets.length > 1 ? t('figure.setMessage', { name: SET_NAMES[i]!, message: message(e) }) : message(e), 'error');
         return false;
       }
     }
@@ -441,7 +448,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
 
     const basis = active.basis;
     for (const s of basisSeries) s.data = basis;
-    const title = family().topology.kind === 'spline' ? `Basis of segment ${state.segmentSel}, set ${SET_NAMES[state.active]}` : 'Basis functions bᵢ(t) and Σ bᵢ';
+    const title = family().topology.kind === 'spline' ? t('figure.basisTitleSegment', { n: state.segmentSel, name: SET_NAMES[state.active]! }) : t('figure.basisTitle');
     basisPlot.draw(basisSeries, { title, refs: [0, 1], include: [0, 1] });
     const overArc = state.display.plotX === 's';
     curvatureSeries.forEach((s, i) => {
@@ -451,8 +458,8 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
       s.x = overArc ? sm.arclen : undefined;
     });
     curvaturePlot.draw(curvatureSeries, {
-      title: `Curvature κ   max ${active.maxCurvature.toPrecision(3)}`,
-      xLabel: overArc ? 'arc length s' : 't',
+      title: t('figure.curvatureTitle', { max: active.maxCurvature.toPrecision(3) }),
+      xLabel: overArc ? t('figure.arcLength') : 't',
     });
     torsionSeries.forEach((s, i) => {
       const sm = samplers[i]!;
@@ -460,17 +467,15 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
       s.count = sm.curvature.length;
       s.x = overArc ? sm.arclen : undefined;
     });
-    torsionPlot.draw(torsionSeries, { title: 'Torsion τ', xLabel: overArc ? 'arc length s' : 't' });
+    torsionPlot.draw(torsionSeries, { title: t('figure.torsionTitle'), xLabel: overArc ? t('figure.arcLength') : 't' });
     view.setJoints(jointMarkers(active.joints));
 
     const warnings: string[] = [];
     state.sets.forEach((_, i) => {
-      for (const w of samplers[i]!.warnings) warnings.push(state.sets.length > 1 ? `Set ${SET_NAMES[i]}: ${w}` : w);
+      for (const w of samplers[i]!.warnings) warnings.push(state.sets.length > 1 ? t('figure.setMessage', { name: SET_NAMES[i]!, message: w }) : w);
     });
     if (active.undefinedCurvature > 0) {
-      warnings.push(
-        `The curve is degenerate at ${active.undefinedCurvature} samples (r′ = 0, e.g. coincident control points): curvature is undefined there and shown as 0.`,
-      );
+      warnings.push(t('figure.degenerate', { n: active.undefinedCurvature }));
     }
     notices.setWarnings(warnings);
     drawLegend();
@@ -481,19 +486,24 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
   /** Joint badges from the active set's joint analysis (see CurveSampler.joints). */
   function jointMarkers(j: Float64Array): { position: Vec3; badge: string; level: number; detail: string }[] {
     const out: { position: Vec3; badge: string; level: number; detail: string }[] = [];
-    const e = (x: number): string => (x < 0 ? 'undefined' : x.toExponential(1));
+    const e = (x: number): string => (x < 0 ? t('figure.undefined') : x.toExponential(1));
     for (let k = 0; k + 11 <= j.length; k += 11) {
       const c = j[k + 8]!;
       const g = j[k + 9]!;
-      const badge = g < 0 ? 'broken' : c >= 1 ? `C${c} G${g}` : `G${g}`;
+      const badge = g < 0 ? t('figure.jointBroken') : c >= 1 ? `C${c} G${g}` : `G${g}`;
       out.push({
         position: [j[k]!, j[k + 1]!, j[k + 2]!],
         badge,
         level: g,
-        detail:
-          `Joint of segments ${j[k + 10]} → ${j[k + 10]! + 1}: position gap ${e(j[k + 3]!)} (relative), ` +
-          `tangent angle ${e(j[k + 4]!)} rad, curvature-vector jump ${e(j[k + 7]!)} (relative), ` +
-          `|ΔS′| ${e(j[k + 5]!)}, |ΔS″| ${e(j[k + 6]!)} (relative, global parameter). Tolerance 1e-9.`,
+        detail: t('figure.jointDetail', {
+          a: j[k + 10]!,
+          b: j[k + 10]! + 1,
+          gap: e(j[k + 3]!),
+          angle: e(j[k + 4]!),
+          kappa: e(j[k + 7]!),
+          d1: e(j[k + 5]!),
+          d2: e(j[k + 6]!),
+        }),
       });
     }
     return out;
@@ -570,7 +580,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
   fileInput.type = 'file';
   fileInput.accept = '.json,application/json';
   fileInput.hidden = true;
-  fileInput.setAttribute('aria-label', 'Open a Shape Splines state file');
+  fileInput.setAttribute('aria-label', t('figure.openFile'));
   root.appendChild(fileInput);
   fileInput.addEventListener('change', () => {
     const file = fileInput.files?.[0];
@@ -589,20 +599,20 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
 
   async function importFile(file: File): Promise<void> {
     if (file.size > MAX_IMPORT_BYTES) {
-      notices.show(`${file.name} is too large (${file.size} bytes; at most ${MAX_IMPORT_BYTES}); nothing was changed.`, 'error');
+      notices.show(t('figure.tooLarge', { file: file.name, size: file.size, max: MAX_IMPORT_BYTES }), 'error');
       return;
     }
     const result = jsonToState(await file.text(), registry);
     if (!result.ok) {
-      notices.show(`${file.name}: ${result.error}`, 'error');
+      notices.show(t('figure.fileMessage', { file: file.name, message: result.error }), 'error');
       return;
     }
-    for (const n of result.parsed.notices) notices.show(`${file.name}: ${n}`, 'warning', 0);
+    for (const n of result.parsed.notices) notices.show(t('figure.fileMessage', { file: file.name, message: n }), 'warning', 0);
     state = result.parsed.state;
     view.setCamera(state.camera);
     load(false);
     changed();
-    notices.show(`Opened ${file.name}.`, 'info');
+    notices.show(t('figure.opened', { file: file.name }), 'info');
   }
 
   function exportAs(kind: 'json' | 'open' | 'csv' | 'png' | 'svg' | 'embed'): void {
@@ -612,7 +622,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     else if (kind === 'png') {
       // Render and read back in the same task (the drawing buffer is not preserved).
       view.renderNow();
-      view.renderer.domElement.toBlob((b) => (b ? download('shape-splines-view.png', b) : notices.show('The view could not be captured.', 'error')), 'image/png');
+      view.renderer.domElement.toBlob((b) => (b ? download('shape-splines-view.png', b) : notices.show(t('figure.noCapture'), 'error')), 'image/png');
     } else if (kind === 'svg') {
       const svgs = [basisPlot, curvaturePlot, torsionPlot].map((p) => plotToSvg(p));
       const doc = `<svg xmlns="http://www.w3.org/2000/svg" width="480" height="${240 * svgs.length}">\n${svgs.map((x, i) => x.replace('<svg ', `<svg y="${240 * i}" `)).join('\n')}\n</svg>\n`;
@@ -637,6 +647,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     },
     sampledPoints: (set = 0) => Array.from(samplers[set]?.points ?? []),
     notify: (m, kind = 'info') => notices.show(m, kind),
+    setParam: (scope, index, value) => setParam(scope, index, value, false),
     view,
     samplers,
     registry,

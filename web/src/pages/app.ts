@@ -9,6 +9,7 @@ import type { ViewState } from '../state/schema';
 import { packHash, unpackHash } from '../state/link';
 import { hashToState, stateToHash } from '../state/url';
 import { openEmbedDialog } from '../ui/embedDialog';
+import { stripHashLang, t } from '../i18n';
 
 const URL_DEBOUNCE_MS = 250;
 
@@ -16,15 +17,18 @@ export async function mountApp(root: HTMLElement): Promise<R3Figure> {
   const { registry } = await loadShapeSplines();
   const host = root.querySelector<HTMLElement>('#figure')!;
   const summary = root.querySelector<HTMLElement>('#summary')!;
+  // The language (chosen by `?lang=`; the header's links and switch: i18n/nav.ts).
+  document.title = t('app.title');
   const read = (hash: string): ReturnType<typeof hashToState> => {
-    const unpacked = unpackHash(hash);
+    // A `lang` field in the hash selects the language; it is not part of the state.
+    const unpacked = unpackHash(stripHashLang(hash));
     const p = hashToState(unpacked.hash, registry);
     if (unpacked.notice) p.notices.unshift(unpacked.notice);
     return p;
   };
   const parsed = read(location.hash);
   // A link without a camera gets a view fitted to its polygon and to this screen's aspect.
-  const linkHasCamera = new URLSearchParams(unpackHash(location.hash).hash).has('cam');
+  const linkHasCamera = new URLSearchParams(unpackHash(stripHashLang(location.hash)).hash).has('cam');
 
   let latest: ViewState = parsed.state;
   let timer = 0;
@@ -59,8 +63,8 @@ export async function mountApp(root: HTMLElement): Promise<R3Figure> {
     onShare() {
       writeUrl();
       const link = location.href;
-      const done = (): void => figure.notify('Link copied to the clipboard.');
-      const manual = (): void => figure.notify(`Copy this link: ${link}`);
+      const done = (): void => figure.notify(t('app.linkCopied'));
+      const manual = (): void => figure.notify(t('app.copyThisLink', { link }));
       if (navigator.clipboard?.writeText) navigator.clipboard.writeText(link).then(done, manual);
       else manual();
     },

@@ -10,6 +10,7 @@ import GUI, { type Controller } from 'lil-gui';
 import type { ParamSpec, Registry, Scope } from '../families';
 import { PRESETS } from '../presets';
 import { COMB_SCALE, MAX_SETS, SAMPLES, SET_NAMES, type ViewState } from '../state/schema';
+import { familyName, presetLabel, t } from '../i18n';
 
 export interface PanelEvents {
   onFamily(id: string): void;
@@ -34,7 +35,7 @@ export interface PanelEvents {
 type Model = Record<string, number | string | boolean | (() => void)>;
 
 function label(spec: ParamSpec): string {
-  const stated = spec.stated ? `; thesis: [${spec.stated[0]}, ${spec.stated[1]}]` : '';
+  const stated = spec.stated ? `; ${t('panel.thesisRange')}: [${spec.stated[0]}, ${spec.stated[1]}]` : '';
   return `${spec.label}  [${fmt(spec.min)}, ${fmt(spec.max)}]${stated}`;
 }
 
@@ -65,12 +66,12 @@ export class Panel {
     private readonly registry: Registry,
     private readonly events: PanelEvents,
   ) {
-    this.gui = new GUI({ container, title: 'Curve' });
+    this.gui = new GUI({ container, title: t('panel.title') });
     // Fill the side panel instead of lil-gui's fixed default width.
     this.gui.domElement.style.setProperty('--width', '100%');
     this.gui.domElement.style.width = '100%';
     const m = this.model;
-    const familyOptions = Object.fromEntries(registry.families.map((f) => [`${f.name} (${f.section})`, f.id]));
+    const familyOptions = Object.fromEntries(registry.families.map((f) => [`${familyName(f)} (${f.section})`, f.id]));
     Object.assign(m, {
       family: registry.families[0]!.id,
       degree: registry.families[0]!.defaultDegree,
@@ -83,59 +84,59 @@ export class Panel {
       net: false,
       plotX: 't',
     });
-    this.familyController = this.gui.add(m, 'family', familyOptions).name('Family').onChange((v: string) => events.onFamily(v));
-    this.degreeController = this.gui.add(m, 'degree', 1, 10, 1).name('Degree n').onFinishChange((v: number) => events.onDegree(v));
-    this.closedController = this.gui.add(m, 'closed').name('Closed polygon').onChange((v: boolean) => events.onClosed(v));
+    this.familyController = this.gui.add(m, 'family', familyOptions).name(t('panel.family')).onChange((v: string) => events.onFamily(v));
+    this.degreeController = this.gui.add(m, 'degree', 1, 10, 1).name(t('panel.degree')).onFinishChange((v: number) => events.onDegree(v));
+    this.closedController = this.gui.add(m, 'closed').name(t('panel.closed')).onChange((v: boolean) => events.onClosed(v));
     this.samplesController = this.gui
       .add(m, 'samples', SAMPLES.min, SAMPLES.max, 1)
-      .name('Samples per segment')
+      .name(t('panel.samples'))
       .onChange((v: number) => events.onSamples(v, false))
       .onFinishChange((v: number) => events.onSamples(v, true));
-    this.globalFolder = this.gui.addFolder('Shape parameters');
-    this.segmentFolder = this.gui.addFolder('Segment parameters');
-    this.jointFolder = this.gui.addFolder('Joint parameters');
-    this.allController = this.gui.add(m, 'all').name('Set all segments / joints at once').onChange((v: boolean) => events.onAllAtOnce(v));
-    this.setsFolder = this.gui.addFolder('Parameter sets (overlay)');
+    this.globalFolder = this.gui.addFolder(t('panel.shapeParams'));
+    this.segmentFolder = this.gui.addFolder(t('panel.segmentParams'));
+    this.jointFolder = this.gui.addFolder(t('panel.jointParams'));
+    this.allController = this.gui.add(m, 'all').name(t('panel.allAtOnce')).onChange((v: boolean) => events.onAllAtOnce(v));
+    this.setsFolder = this.gui.addFolder(t('panel.sets'));
     m.addSet = () => events.onAddSet();
     m.removeSet = () => events.onRemoveSet();
-    this.setsFolder.add(m, 'addSet').name('Add a set (copy of the active one)');
-    this.setsFolder.add(m, 'removeSet').name('Remove the active set');
-    const display = this.gui.addFolder('Display');
+    this.setsFolder.add(m, 'addSet').name(t('panel.addSet'));
+    this.setsFolder.add(m, 'removeSet').name(t('panel.removeSet'));
+    const display = this.gui.addFolder(t('panel.display'));
     this.displayControllers.push(
-      display.add(m, 'comb').name('Curvature comb').onChange((v: boolean) => events.onDisplay({ comb: v }, true)),
+      display.add(m, 'comb').name(t('panel.comb')).onChange((v: boolean) => events.onDisplay({ comb: v }, true)),
       display
         .add(m, 'combScale', COMB_SCALE.min, COMB_SCALE.max, 0.01)
-        .name('Comb scale')
+        .name(t('panel.combScale'))
         .onChange((v: number) => events.onDisplay({ combScale: v }, false))
         .onFinishChange((v: number) => events.onDisplay({ combScale: v }, true)),
-      display.add(m, 'net').name('Segment control nets').onChange((v: boolean) => events.onDisplay({ net: v }, true)),
+      display.add(m, 'net').name(t('panel.net')).onChange((v: boolean) => events.onDisplay({ net: v }, true)),
       display
-        .add(m, 'plotX', { 'parameter t': 't', 'arc length s': 's' })
-        .name('Plot κ, τ over')
+        .add(m, 'plotX', { [t('panel.overT')]: 't', [t('panel.overS')]: 's' })
+        .name(t('panel.plotOver'))
         .onChange((v: 't' | 's') => events.onDisplay({ plotX: v }, true)),
     );
-    this.pointsFolder = this.gui.addFolder('Control points');
+    this.pointsFolder = this.gui.addFolder(t('panel.points'));
     m.addPoint = () => events.onPointAction('add');
     m.insertPoint = () => events.onPointAction('insert');
     m.deletePoint = () => events.onPointAction('delete');
-    this.pointsFolder.add(m, 'addPoint').name('Add at the end (A)');
-    this.pointsFolder.add(m, 'insertPoint').name('Insert after the selected (Insert)');
-    this.pointsFolder.add(m, 'deletePoint').name('Delete the selected (Delete)');
-    const presetOptions = Object.fromEntries([['— choose —', ''], ...PRESETS.map((p) => [p.label, p.id])]);
+    this.pointsFolder.add(m, 'addPoint').name(t('panel.addPoint'));
+    this.pointsFolder.add(m, 'insertPoint').name(t('panel.insertPoint'));
+    this.pointsFolder.add(m, 'deletePoint').name(t('panel.deletePoint'));
+    const presetOptions = Object.fromEntries([[t('panel.choose'), ''], ...PRESETS.map((p) => [presetLabel(p), p.id])]);
     const preset = this.gui
       .add(m, 'preset', presetOptions)
-      .name('Preset')
+      .name(t('panel.preset'))
       .onChange((id: string) => {
         if (id) events.onPreset(id);
       });
-    const io = this.gui.addFolder('Export / import');
+    const io = this.gui.addFolder(t('panel.io'));
     const actions: [string, string, Parameters<PanelEvents['onExport']>[0]][] = [
-      ['saveJson', 'Save the state (JSON)', 'json'],
-      ['openJson', 'Open a state (JSON)… or drop a file', 'open'],
-      ['csv', 'Sampled points (CSV)', 'csv'],
-      ['png', 'The view (PNG)', 'png'],
-      ['svg', 'The plots (SVG)', 'svg'],
-      ['embed', 'Embed this figure…', 'embed'],
+      ['saveJson', t('panel.saveJson'), 'json'],
+      ['openJson', t('panel.openJson'), 'open'],
+      ['csv', t('panel.csv'), 'csv'],
+      ['png', t('panel.png'), 'png'],
+      ['svg', t('panel.svg'), 'svg'],
+      ['embed', t('panel.embed'), 'embed'],
     ];
     for (const [key, name, kind] of actions) {
       m[key] = () => events.onExport(kind);
@@ -146,10 +147,10 @@ export class Panel {
     m.share = () => events.onShare();
     m.resetPoints = () => events.onResetPoints();
     m.resetView = () => events.onResetView();
-    this.shareController = this.gui.add(m, 'share').name('Share link');
+    this.shareController = this.gui.add(m, 'share').name(t('panel.share'));
     this.shareController.domElement.dataset.control = 'share';
-    this.gui.add(m, 'resetPoints').name('Reset control points');
-    this.gui.add(m, 'resetView').name('Reset view');
+    this.gui.add(m, 'resetPoints').name(t('panel.resetPoints'));
+    this.gui.add(m, 'resetView').name(t('panel.resetView'));
     const tag = (c: Controller, id: string): void => {
       c.domElement.dataset.control = id;
     };
@@ -172,7 +173,7 @@ export class Panel {
         .onChange((v: number) => this.events.onParam(scope, i, v, false))
         .onFinishChange((v: number) => this.events.onParam(scope, i, v, true));
       c.domElement.dataset.control = scope === 'global' ? spec.key : `${scope}-${spec.key}`;
-      c.domElement.title = `${spec.label}: non-negative basis for ${fmt(spec.min)} ≤ ${spec.label} ≤ ${fmt(spec.max)}; allowed ${fmt(spec.hardMin)} … ${fmt(spec.hardMax)}`;
+      c.domElement.title = t('panel.sliderTitle', { label: spec.label, min: fmt(spec.min), max: fmt(spec.max), hardMin: fmt(spec.hardMin), hardMax: fmt(spec.hardMax) });
       return c;
     });
   }
@@ -210,7 +211,7 @@ export class Panel {
       if (segSpecs.length && set.segment.length > 1) {
         this.segmentSel = this.segmentFolder
           .add(m, 'segmentSel', 0, set.segment.length - 1, 1)
-          .name('Segment')
+          .name(t('panel.segment'))
           .onFinishChange((v: number) => this.events.onSelect('segment', v));
         this.segmentSel.domElement.dataset.control = 'segmentSel';
       }
@@ -218,22 +219,22 @@ export class Panel {
       if (jointSpecs.length && set.joint.length > 1) {
         this.jointSel = this.jointFolder
           .add(m, 'jointSel', 0, set.joint.length - 1, 1)
-          .name('Joint')
+          .name(t('panel.joint'))
           .onFinishChange((v: number) => this.events.onSelect('joint', v));
         this.jointSel.domElement.dataset.control = 'jointSel';
       }
       this.sliders.joint = this.sliders_(this.jointFolder, 'joint', jointSpecs);
-      const names = Object.fromEntries(s.sets.map((_, i) => [`Set ${SET_NAMES[i]}`, i]));
+      const names = Object.fromEntries(s.sets.map((_, i) => [t('panel.setName', { name: SET_NAMES[i]! }), i]));
       m.active = s.active;
-      this.activeController = this.setsFolder.add(m, 'active', names).name('Editing').onChange((v: number) => this.events.onActiveSet(Number(v)));
+      this.activeController = this.setsFolder.add(m, 'active', names).name(t('panel.editing')).onChange((v: number) => this.events.onActiveSet(Number(v)));
       this.activeController.domElement.dataset.control = 'active';
     }
     this.globalFolder.show(this.sliders.global.length > 0);
     this.segmentFolder.show(segSpecs.length > 0 && set.segment.length > 0);
     this.jointFolder.show(jointSpecs.length > 0 && set.joint.length > 0);
     this.allController.show(segSpecs.length + jointSpecs.length > 0 && set.segment.length + set.joint.length > 1);
-    this.segmentFolder.title(s.allAtOnce ? 'Segment parameters (all segments)' : `Segment ${s.segmentSel} parameters`);
-    this.jointFolder.title(s.allAtOnce ? 'Joint parameters (all joints)' : `Joint ${s.jointSel} parameters`);
+    this.segmentFolder.title(s.allAtOnce ? t('panel.segmentParamsAll') : t('panel.segmentParamsOne', { n: s.segmentSel }));
+    this.jointFolder.title(s.allAtOnce ? t('panel.jointParamsAll') : t('panel.jointParamsOne', { n: s.jointSel }));
     this.segmentSel?.show(!s.allAtOnce);
     this.jointSel?.show(!s.allAtOnce);
     m.segmentSel = s.segmentSel;
@@ -291,7 +292,7 @@ export class Panel {
       return any;
     };
     walk(this.gui);
-    this.gui.title('Parameters');
+    this.gui.title(t('panel.titleFiltered'));
   }
 
   /** Marks the global sliders whose values are outside the non-negativity range. */

@@ -1,0 +1,120 @@
+/**
+ * Languages: English (the default) and Chinese (中文). The language is chosen by the URL only —
+ * `?lang=zh` in the query string, or `lang=zh` as an `&`-separated field of the hash — and the
+ * page's language switch navigates to the same page with `?lang=…` set (the hash, i.e. the
+ * state or the section, is kept). Nothing is stored or sent anywhere.
+ *
+ * Strings live in per-language tables with the same keys (the compiler checks it: the zh
+ * tables are typed `Record<key of the en table, string>`, and tests/unit/i18n.test.ts checks it
+ * again at run time). `t(key, vars)` looks a key up in the UI table and fills `{name}`
+ * placeholders; `translator(tables)` makes such a lookup for another table pair (the teaching
+ * page's prose).
+ */
+import { UI_EN } from './ui.en';
+import { UI_ZH } from './ui.zh';
+import { FAMILY_ZH, PRESET_ZH } from './names.zh';
+
+export type Lang = 'en' | 'zh';
+export const LANGS: readonly Lang[] = ['en', 'zh'];
+/** The value of `<html lang>` per language. */
+export const HTML_LANG: Record<Lang, string> = { en: 'en', zh: 'zh-CN' };
+
+export type UiKey = keyof typeof UI_EN;
+export type Vars = Record<string, string | number>;
+
+/** Reads a language code ('zh', 'zh-CN', 'en', …); undefined for anything else. */
+export function parseLang(code: string | null | undefined): Lang | undefined {
+  const c = (code ?? '').trim().toLowerCase();
+  if (c === 'zh' || c.startsWith('zh-') || c === 'cn') return 'zh';
+  if (c === 'en' || c.startsWith('en-')) return 'en';
+  return undefined;
+}
+
+/** The `lang` field of a hash ('#a=1&lang=zh'), if any. */
+export function hashLang(hash: string): Lang | undefined {
+  const raw = hash.startsWith('#') ? hash.slice(1) : hash;
+  for (const part of raw.split('&')) {
+    const eq = part.indexOf('=');
+    if (eq > 0 && part.slice(0, eq) === 'lang') return parseLang(decodeURIComponent(part.slice(eq + 1)));
+  }
+  return undefined;
+}
+
+/** The hash without its `lang` field (the rest unchanged). */
+export function stripHashLang(hash: string): string {
+  const sharp = hash.startsWith('#');
+  const raw = sharp ? hash.slice(1) : hash;
+  if (!/(^|&)lang=/.test(raw)) return hash;
+  const kept = raw.split('&').filter((p) => !p.startsWith('lang='));
+  return `${sharp ? '#' : ''}${kept.join('&')}`;
+}
+
+/** The language a URL selects: `?lang=` first, then the hash's `lang=`, else English. */
+export function langOf(url: { search: string; hash: string }): Lang {
+  return parseLang(new URLSearchParams(url.search).get('lang')) ?? hashLang(url.hash) ?? 'en';
+}
+
+let current: Lang = typeof location === 'undefined' ? 'en' : langOf(location);
+
+/** The page's language. */
+export function lang(): Lang {
+  return current;
+}
+
+/** Sets the language (tests, and pages that re-render in place). */
+export function setLang(l: Lang): void {
+  current = l;
+}
+
+/** Fills `{name}` placeholders. */
+export function format(text: string, vars?: Vars): string {
+  if (!vars) return text;
+  return text.replace(/\{(\w+)\}/g, (m, k: string) => (k in vars ? String(vars[k]) : m));
+}
+
+export type Tables<K extends string> = { en: Record<K, string>; zh: Record<K, string> };
+
+/** A lookup over a pair of tables, in the current language. */
+export function translator<K extends string>(tables: Tables<K>): (key: K, vars?: Vars) => string {
+  return (key, vars) => format(tables[current][key] ?? tables.en[key] ?? key, vars);
+}
+
+export const UI: Tables<UiKey> = { en: UI_EN, zh: UI_ZH };
+
+/** The app's UI strings in the current language. */
+export const t = translator(UI);
+
+/** A family's display name and one-line summary (English: the registry's own text). */
+export function familyName(f: { id: string; name: string }): string {
+  return (current === 'zh' && FAMILY_ZH[f.id]?.name) || f.name;
+}
+export function familySummary(f: { id: string; summary: string }): string {
+  return (current === 'zh' && FAMILY_ZH[f.id]?.summary) || f.summary;
+}
+/** A preset's label (English: the label in presets.ts). */
+export function presetLabel(p: { id: string; label: string }): string {
+  return (current === 'zh' && PRESET_ZH[p.id]) || p.label;
+}
+
+/**
+ * A URL (relative to the current page, or absolute) with the language set: `lang` in the
+ * query for Chinese, removed for English (the default); a `lang` field in the hash is removed.
+ */
+export function withLang(href: string, l: Lang, base = typeof location === 'undefined' ? 'http://localhost/' : location.href): string {
+  const u = new URL(href, base);
+  if (l === 'en') u.searchParams.delete('lang');
+  else u.searchParams.set('lang', l);
+  u.hash = stripHashLang(u.hash);
+  return u.href;
+}
+
+/** A relative link to another page of the site in the current language ('./teach.html', …). */
+export function pageLink(page: string, hash = ''): string {
+  const q = current === 'en' ? '' : `?lang=${current}`;
+  return `${page}${q}${hash ? `#${hash.replace(/^#/, '')}` : ''}`;
+}
+
+/** Applies the language to the document: `<html lang>`. */
+export function applyDocumentLang(): void {
+  document.documentElement.lang = HTML_LANG[current];
+}

@@ -1,0 +1,26 @@
+/** Entry of the teaching page (teach.html). */
+import './style.css';
+import 'katex/dist/katex.min.css';
+import './teach.css';
+import { mountTeach, type TeachPage } from './pages/teach';
+
+declare global {
+  interface Window {
+    /** Automation hook for the end-to-end tests: the page's language and figures. */
+    shapeSplinesTeach?: TeachPage;
+  }
+}
+
+const root = document.getElementById('teach')!;
+try {
+  window.shapeSplinesTeach = mountTeach(root);
+  document.body.dataset.ready = 'true';
+} catch (e) {
+  const box = document.createElement('div');
+  box.className = 'fatal';
+  box.setAttribute('role', 'alert');
+  box.textContent = `The teaching page could not start: ${e instanceof Error ? e.message : String(e)}.`;
+  root.prepend(box);
+  document.body.dataset.ready = 'error';
+  throw e;
+}

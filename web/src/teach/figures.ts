@@ -1,0 +1,243 @@
+/**
+ * The teaching page's figures: the app's own viewer components (`mountR3Figure`,
+ * `mountS3Figure`) mounted with a section's preset states and a reduced set of controls,
+ * when they scroll into view. Each figure has buttons for its states (when it has several)
+ * and an "open in the app" link carrying its exact current state.
+ */
+import { loadShapeSplines } from '../core/api';
+import type { R3Figure } from '../figure/r3figure';
+import type { S3Figure } from '../figure/s3figure';
+import { lang, pageLink } from '../i18n';
+import { tt } from '../i18n/teach';
+import { packHash } from '../state/link';
+import { defaultStateFor, withPreset, type ViewState } from '../state/schema';
+import type { S3State } from '../state/s3';
+import { stateToHash } from '../state/url';
+import { rich } from './render';
+import type { FigureSpec, R3Choice, R3FigureSpec, S3Choice, S3FigureSpec } from './types';
+
+/** What the page (and its tests) can ask of a mounted figure. */
+export interface TeachFigure {
+  id: string;
+  space: 'r3' | 's3';
+  /** 'pending' until it scrolls into view, then 'ready' or 'error'. */
+  status: 'pending' | 'mounting' | 'ready' | 'error';
+  /** The id of the choice shown. */
+  choice: string;
+  /** Sampled points of parameter set `set` (R³: xyz; S³: the quaternions wxyz), f64. */
+  sampled(set: number): number[];
+  /** Number of parameter sets shown. */
+  sets(): number;
+  /** The "open in the app" href (relative to the page). */
+  link(): string;
+  /** Shows another of the figure's states. */
+  choose(id: string): void;
+  /** The component itself. */
+  component?: R3Figure | S3Figure;
+}
+
+/** The app link for a readable state hash, in the page's language. */
+export const appLink = (hash: string): string => pageLink('./index.html', packHash(hash));
+
+/** The R³ state of a choice. */
+export async function r3ChoiceState(choice: R3Choice): Promise<ViewState> {
+  const { registry } = await loadShapeSplines();
+  const f = registry.familyOrDefault(choice.preset.family);
+  const s = withPreset(registry, defaultStateFor(registry, f, choice.preset.degree), choice.preset);
+  return { ...s, ...choice.tweak };
+}
+
+/** The S³ state of a choice (player paused: the page does not animate on its own). */
+async function s3ChoiceState(choice: S3Choice): Promise<S3State> {
+  const [{ loadS3 }, { baseS3State, buildS3Presets, withS3Preset }] = await Promise.all([import('../core/s3api'), import('../presets_s3')]);
+  const api = await loadS3();
+  const p = buildS3Presets(api.examples).find((x) => x.id === choice.preset);
+  if (!p) throw new Error(`unknown S³ preset ${choice.preset}`);
+  const s = withS3Preset(baseS3State(), p.state);
+  return { ...s, projection: choice.projection ?? s.projection, play: false };
+}
+
+let figureCount = 0;
+
+/** Builds a figure block; the component is mounted when the block nears the viewport. */
+export function figureBlock(spec: FigureSpec, registry: TeachFigure[]): HTMLElement {
+  const n = ++figureCount;
+  const el = document.createElement('figure');
+  el.className = 'teach-figure';
+  el.id = spec.id;
+  el.dataset.space = spec.space;
+  el.dataset.state = 'pending';
+
+  const handle: TeachFigure = {
+    id: spec.id,
+    space: spec.space,
+    status: 'pending',
+    choice: spec.choices[0]!.id,
+    sampled: () => [],
+    sets: () => 0,
+    link: () => link.getAttribute('href') ?? '',
+    choose: () => undefined,
+  };
+  registry.push(handle);
+
+  const buttons: HTMLButtonElement[] = [];
+  if (spec.choices.length > 1) {
+    const bar = document.createElement('div');
+    bar.className = 'figure-choices';
+    bar.setAttribute('role', 'group');
+    const label = document.createElement('span');
+    label.className = 'figure-choices-label';
+    label.textContent = tt('page.show');
+    bar.setAttribute('aria-label', tt('page.show'));
+    bar.append(label);
+    for (const c of spec.choices) {
+      const b = document.createElement('button');
+      b.type = 'button';
+      b.dataset.choice = c.id;
+      b.textContent = tt(c.label);
+      b.setAttribute('aria-pressed', String(c.id === handle.choice));
+      b.disabled = true;
+      b.addEventListener('click', () => handle.choose(c.id));
+      buttons.push(b);
+      bar.append(b);
+    }
+    el.append(bar);
+  }
+  const host = document.createElement('div');
+  host.className = `figure-host figure-host-${spec.space}`;
+  const placeholder = document.createElement('p');
+  placeholder.className = 'figure-placeholder';
+  placeholder.textContent = tt('page.loading');
+  host.append(placeholder);
+  el.append(host);
+
+  const caption = document.createElement('figcaption');
+  const num = document.createElement('strong');
+  num.className = 'figure-number';
+  num.textContent = `${tt('page.figure', { n })}. `;
+  caption.append(num);
+  rich(caption, tt(spec.caption));
+  caption.append(' ');
+  const link = document.createElement('a');
+  link.className = 'teach-open';
+  link.textContent = tt('page.openInApp');
+  link.target = '_blank';
+  link.rel = 'noopener';
+  link.hreflang = lang();
+  caption.append(link);
+  el.append(caption);
+
+  const setStatus = (s: TeachFigure['status']): void => {
+    handle.status = s;
+    el.dataset.state = s;
+  };
+  const markChoice = (id: string): void => {
+    handle.choice = id;
+    el.dataset.choice = id;
+    for (const b of buttons) b.setAttribute('aria-pressed', String(b.dataset.choice === id));
+  };
+  markChoice(handle.choice);
+
+  const mount = async (): Promise<void> => {
+    if (handle.status !== 'pending') return;
+    setStatus('mounting');
+    try {
+      if (spec.space === 'r3') await mountR3(spec, host, handle, link, markChoice);
+      else await mountS3(spec, host, handle, link, markChoice);
+      placeholder.remove();
+      for (const b of buttons) b.disabled = false;
+      setStatus('ready');
+    } catch (e) {
+      placeholder.textContent = tt('page.figureError', { message: e instanceof Error ? e.message : String(e) });
+      placeholder.classList.add('figure-error');
+      setStatus('error');
+      console.error(`teaching figure ${spec.id}:`, e);
+    }
+  };
+
+  if (typeof IntersectionObserver === 'undefined') queueMicrotask(() => void mount());
+  else {
+    const io = new IntersectionObserver(
+      (entries) => {
+        if (entries.some((x) => x.isIntersecting)) {
+          io.disconnect();
+          void mount();
+        }
+      },
+      { rootMargin: '200px 0px' },
+    );
+    io.observe(host);
+  }
+  return el;
+}
+
+async function mountR3(
+  spec: R3FigureSpec,
+  host: HTMLElement,
+  handle: TeachFigure,
+  link: HTMLAnchorElement,
+  markChoice: (id: string) => void,
+): Promise<void> {
+  const { mountR3Figure } = await import('../figure/r3figure');
+  const setLink = (s: ViewState): void => {
+    link.href = appLink(stateToHash(s));
+  };
+  const initial = await r3ChoiceState(spec.choices[0]!);
+  const figure = await mountR3Figure(host, {
+    initial,
+    controls: spec.controls,
+    plots: spec.plots,
+    frameCamera: true,
+    onChange: (s) => setLink(s),
+  });
+  figure.root.classList.add('teaching');
+  setLink(figure.state());
+  handle.component = figure;
+  handle.sampled = (set) => figure.sampledPoints(set);
+  handle.sets = () => figure.state().sets.length;
+  handle.choose = (id) => {
+    const c = spec.choices.find((x) => x.id === id);
+    if (!c) return;
+    void r3ChoiceState(c).then((s) => {
+      figure.setState(s, true);
+      setLink(figure.state());
+      markChoice(id);
+    });
+  };
+}
+
+async function mountS3(
+  spec: S3FigureSpec,
+  host: HTMLElement,
+  handle: TeachFigure,
+  link: HTMLAnchorElement,
+  markChoice: (id: string) => void,
+): Promise<void> {
+  const [{ mountS3Figure }, { s3StateToHash }] = await Promise.all([import('../figure/s3figure'), import('../state/s3')]);
+  const setLink = (s: S3State): void => {
+    link.href = appLink(s3StateToHash(s));
+  };
+  const initial = await s3ChoiceState(spec.choices[0]!);
+  const figure = await mountS3Figure(host, {
+    initial,
+    controls: spec.controls,
+    plots: spec.plots,
+    body: spec.body,
+    frameCamera: true,
+    onChange: (s) => setLink(s),
+  });
+  figure.root.classList.add('teaching');
+  setLink(figure.state());
+  handle.component = figure;
+  handle.sampled = (set) => figure.sampledQuaternions(set);
+  handle.sets = () => figure.state().sets.length;
+  handle.choose = (id) => {
+    const c = spec.choices.find((x) => x.id === id);
+    if (!c) return;
+    void s3ChoiceState(c).then((s) => {
+      figure.setState(s, true);
+      setLink(figure.state());
+      markChoice(id);
+    });
+  };
+}
