@@ -40,12 +40,18 @@ if [ "$(wasm-pack --version 2>/dev/null || true)" != "wasm-pack $WASM_PACK_VERSI
   cargo install wasm-pack --version "$WASM_PACK_VERSION" --force
 fi
 
-# 4. For the tests: Debian's chromium (playwright-core drives it; it downloads no browser).
-if [ "${1:-}" = "--test" ] && [ ! -x /usr/bin/chromium ]; then
-  step "apt-get install chromium"
-  SUDO=""; [ "$(id -u)" = 0 ] || SUDO="sudo"
-  $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq chromium
+# 4. For the tests: Debian's chromium (playwright-core drives it; it downloads no browser),
+#    and a CJK font so that the Chinese teaching page's screenshots show characters.
+if [ "${1:-}" = "--test" ]; then
+  missing=""
+  [ -x /usr/bin/chromium ] || missing="chromium"
+  fc-list 2>/dev/null | grep -qi "wenquanyi\|wqy\|noto sans cjk" || missing="$missing fonts-wqy-microhei"
+  if [ -n "$missing" ]; then
+    step "apt-get install$missing"
+    SUDO=""; [ "$(id -u)" = 0 ] || SUDO="sudo"
+    $SUDO apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq $missing
+  fi
 fi
 
 # 5. The wasm package (only when its sources are newer than the last build).
