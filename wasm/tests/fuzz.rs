@@ -247,3 +247,133 @@ fn the_sampler_survives_hostile_inputs_and_keeps_its_buffers_finite() {
         "the fuzzer must reach valid updates: {updated}"
     );
 }
+
+/// Unit quaternions (flat wxyz) from the hostile mix: random, identical, antipodal pairs,
+/// non-unit, zero, huge, or with NaN / ±∞ entries.
+fn quats(r: &mut Rng, n: usize) -> Vec<f64> {
+    let mut v: Vec<f64> = (0..4 * n).map(|_| r.unit() - 0.5).collect();
+    match r.below(8) {
+        0 if n >= 2 => {
+            // identical consecutive points
+            let (a, b) = v.split_at_mut(4);
+            b[..4].copy_from_slice(a);
+        }
+        1 if n >= 2 => {
+            // an antipodal pair
+            for k in 0..4 {
+                v[4 + k] = -v[k];
+            }
+        }
+        2 => v.iter_mut().for_each(|x| *x *= 1e150),
+        3 => v.iter_mut().for_each(|x| *x *= 1e-300),
+        4 => {
+            let i = r.below(v.len().max(1));
+            if let Some(x) = v.get_mut(i) {
+                *x = r.value();
+            }
+        }
+        5 => v.iter_mut().for_each(|x| *x = 0.0),
+        _ => {}
+    }
+    v
+}
+
+#[wasm_bindgen_test]
+fn the_s3_facade_never_panics_and_its_outputs_are_finite_and_unit() {
+    use shape_splines::js::sphere::{
+        s3_angular_velocity, s3_end_tangents, s3_evaluate, s3_g1_residuals, s3_project,
+        s3_slerp_orientations, s3_slerp_points, s3_unproject,
+    };
+    let mut r = Rng(0xA076_1D64_78BD_642F);
+    let (mut ok, mut err) = (0usize, 0usize);
+    let kinds = ["bezier", "spline", "cumulative", "nope"];
+    let projections = ["stereo-neg", "stereo-pos", "w0", "bad"];
+    for _ in 0..cases() / 10 {
+        let kind = kinds[r.below(kinds.len())];
+        let n = if r.below(4) == 0 {
+            r.below(70)
+        } else {
+            [2, 3, 4, 5, 6][r.below(5)]
+        };
+        let pts = quats(&mut r, n);
+        let nparams = match kind {
+            "spline" => 3 * n.saturating_sub(1),
+            "cumulative" => 2,
+            _ => n.saturating_sub(1),
+        };
+        let mild = r.below(2) == 0;
+        let params: Vec<f64> = (0..if r.below(6) == 0 { r.below(8) } else { nparams })
+            .map(|_| {
+                if mild {
+                    2.0 * (r.unit() - 0.5)
+                } else {
+                    r.value()
+                }
+            })
+            .collect();
+        let s = if r.below(4) == 0 { r.value() } else { 1.0 };
+        let ts: Vec<f64> = (0..r.below(6))
+            .map(|_| {
+                if r.below(12) == 0 {
+                    r.value()
+                } else {
+                    r.unit()
+                }
+            })
+            .collect();
+        let unit = |v: &[f64]| {
+            v.chunks_exact(4).all(|q| {
+                ((q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]).sqrt() - 1.0).abs() < 1e-12
+            })
+        };
+        match s3_evaluate(kind, &pts, &params, s, &ts, 0) {
+            Ok(v) => {
+                assert!(
+                    finite(&v) && unit(&v),
+                    "{kind}: {pts:?} {params:?} {ts:?} → {v:?}"
+                );
+                ok += 1;
+            }
+            Err(e) => {
+                assert!(is_typed_error(&e));
+                err += 1;
+            }
+        }
+        for res in [
+            s3_evaluate(kind, &pts, &params, s, &ts, r.below(4) as u32),
+            s3_angular_velocity(kind, &pts, &params, s, &ts),
+            s3_end_tangents(kind, &pts, &params, s),
+        ] {
+            match res {
+                Ok(v) => assert!(finite(&v), "{kind}: non-finite derivative"),
+                Err(e) => assert!(is_typed_error(&e)),
+            }
+        }
+        if let Ok(v) = s3_g1_residuals(&pts, &params, s) {
+            assert!(v.iter().all(|x| x.is_finite()));
+        }
+        let (a, b) = (quats(&mut r, 1), quats(&mut r, 1));
+        for res in [
+            s3_slerp_points(&a, &b, &ts),
+            s3_slerp_orientations(&a, &b, &ts),
+        ] {
+            match res {
+                Ok(v) => assert!(finite(&v) && unit(&v), "slerp {a:?} {b:?} {ts:?} → {v:?}"),
+                Err(e) => assert!(is_typed_error(&e)),
+            }
+        }
+        let proj = projections[r.below(projections.len())];
+        let rot = quats(&mut r, 2);
+        if let Ok(v) = s3_project(proj, &rot, &pts) {
+            assert!(finite(&v), "projection {proj}: non-finite");
+        }
+        let p3: Vec<f64> = (0..3 * n).map(|_| r.value()).collect();
+        if let Ok(v) = s3_unproject(proj, &rot, &p3) {
+            assert!(finite(&v), "unprojection {proj}: non-finite");
+        }
+    }
+    assert!(
+        ok > 500 && err > 500,
+        "the fuzzer must reach both outcomes: ok {ok}, err {err}"
+    );
+}

@@ -1404,11 +1404,24 @@ impl S3Sampler {
 // Stateless functions
 // ---------------------------------------------------------------------------------------
 
+/// Largest |t| accepted: beyond [0, 1] the curves extrapolate along their great circles (and
+/// the spline clamps), but for huge t the cumulative curve's polynomial exponents overflow to
+/// NaN (found by the fuzz suite) — and such extrapolation means nothing anyway.
+const MAX_ABS_T: f64 = 1e3;
+
 fn check_ts(ts: &[f64]) -> Result<(), CurveError> {
-    match ts.iter().position(|t| !t.is_finite()) {
-        Some(index) => Err(CurveError::NotFinite {
+    if let Some(index) = ts.iter().position(|t| !t.is_finite()) {
+        return Err(CurveError::NotFinite {
             what: "parameter values t",
             index,
+        });
+    }
+    match ts.iter().find(|t| t.abs() > MAX_ABS_T) {
+        Some(t) => Err(CurveError::ParamOutOfRange {
+            param: "t".into(),
+            value: *t,
+            min: -MAX_ABS_T,
+            max: MAX_ABS_T,
         }),
         None => Ok(()),
     }
