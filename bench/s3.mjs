@@ -83,14 +83,17 @@ export function runS3({ mod }) {
   const three = algorithm1Three(N, new Float64Array(4 * N));
   const wasm = mod.s3Evaluate('bezier', flat, params, 1, ts, 0);
   const err = (a) => a.reduce((m, v, i) => Math.max(m, Math.abs(v - ref[i])), 0);
+  const fast = mod.s3SampleBezier(flat, params, N);
   const tw = time(() => mod.s3Evaluate('bezier', flat, params, 1, ts, 0), { minMs: 800 }) / N;
+  const tf = time(() => mod.s3SampleBezier(flat, params, N), { minMs: 800 }) / N;
   const tj = time(() => algorithm1Js(N, new Float64Array(4 * N)), { minMs: 800 }) / N;
   const tt = time(() => algorithm1Three(N, new Float64Array(4 * N)), { minMs: 800 }) / N;
-  table('(a) S³ Algorithm-1 sampling, 10⁵ points (ns per point)', ['implementation', 'ns / point', 'vs wasm', 'max |Δ| vs plain-JS f64'], [
-    ['wasm (s3Evaluate)', fmt(tw), '1', fmt(err(wasm), 2)],
-    ['plain JS f64', fmt(tj), fmt(tj / tw), '0'],
-    ['three.js slerpQuaternions', fmt(tt), fmt(tt / tw), fmt(err(three), 2)],
+  table('(a) S³ Algorithm-1 sampling, 10⁵ points (ns per point)', ['implementation', 'ns / point', 'three.js / this', 'max |Δ| vs plain-JS f64'], [
+    ['wasm fast path (s3SampleBezier)', fmt(tf), fmt(tt / tf), fmt(err(fast), 2)],
+    ['wasm general path (s3Evaluate at given t)', fmt(tw), fmt(tt / tw), fmt(err(wasm), 2)],
+    ['plain JS f64', fmt(tj), fmt(tt / tj), '0'],
+    ['three.js slerpQuaternions', fmt(tt), '1', fmt(err(three), 2)],
   ]);
-  console.log(`  target ≥ 5× three.js (${fmt(tt / 5)} ns/point) at ≤ 1e-12: ${verdict(tt / tw >= 5 && err(wasm) <= 1e-12)} (measured ${fmt(tt / tw)}×, error ${fmt(err(wasm), 2)})`);
-  return { wasm: tw, js: tj, three: tt, err: err(wasm) };
+  console.log(`  target ≥ 5× three.js (${fmt(tt / 5)} ns/point) at ≤ 1e-12: ${verdict(tt / tf >= 5 && err(fast) <= 1e-12)} (measured ${fmt(tt / tf)}×, error ${fmt(err(fast), 2)})`);
+  return { wasm: tw, fast: tf, js: tj, three: tt, err: err(fast) };
 }

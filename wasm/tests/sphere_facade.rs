@@ -220,3 +220,22 @@ fn sampler_outputs() {
     s.set_projection("w0").unwrap();
     assert!(s.hidden_radius(0) >= 0.0);
 }
+
+#[wasm_bindgen_test]
+fn the_fast_bezier_sampler_matches_s3_evaluate() {
+    use shape_splines::js::sphere::{s3_evaluate, s3_sample_bezier};
+    let pts = [
+        12.0, 3.0, 1.0, 0.0, 4.0, 2.0, 4.0, 0.0, -1.0, 1.0, 1.0, 0.0, -2.0, 5.0, 1.0, 0.0,
+    ];
+    let params = [-2.8, -2.6, -2.6];
+    let n = 257u32;
+    let ts: Vec<f64> = (0..n).map(|i| i as f64 / (n - 1) as f64).collect();
+    let a = s3_sample_bezier(&pts, &params, n).unwrap();
+    let b = s3_evaluate("bezier", &pts, &params, 1.0, &ts, 0).unwrap();
+    assert_eq!(a.len(), b.len());
+    for (x, y) in a.iter().zip(&b) {
+        assert!((x - y).abs() < 1e-13, "{x} vs {y}");
+    }
+    assert!(s3_sample_bezier(&pts, &params, 1).is_err());
+    assert!(s3_sample_bezier(&pts[..4], &params, 8).is_err());
+}

@@ -1545,6 +1545,29 @@ pub fn s3_evaluate(
     run().map_err(to_js)
 }
 
+/// The Algorithm-1 curve (kind `bezier`) at `samples` uniform t ∈ [0, 1] — the fast path
+/// ([`SphereBezier::sample_uniform`]: first level hoisted, one `sin_cos` per slerp), wxyz per
+/// sample. Same values as `s3Evaluate` to 1e-13.
+#[wasm_bindgen(js_name = s3SampleBezier)]
+pub fn s3_sample_bezier(points: &[f64], params: &[f64], samples: u32) -> Result<Vec<f64>, JsValue> {
+    let run = || -> Result<Vec<f64>, CurveError> {
+        if !(2..=1_000_000).contains(&samples) {
+            return Err(CurveError::CountOutOfRange {
+                what: "samples",
+                value: samples as i64,
+                min: 2,
+                max: 1_000_000,
+            });
+        }
+        let pts = unit_points_from_wxyz(points, "control points")?;
+        let c = SphereBezier::new(&pts, params)?;
+        let mut out = Vec::with_capacity(4 * samples as usize);
+        c.sample_uniform(samples as usize, &mut out);
+        Ok(out)
+    };
+    run().map_err(to_js)
+}
+
 /// The angular velocity ω(t) = q(t)⁻¹q′(t) (pure: its xyz) at each t: 3 values per t.
 #[wasm_bindgen(js_name = s3AngularVelocity)]
 pub fn s3_angular_velocity(

@@ -44,7 +44,7 @@
 //! assert!((c.point(1.0).unwrap() - from_wxyz(p[3])).length() < 1e-15);
 //! ```
 
-use glam::DQuat;
+use glam::{DQuat, DVec4};
 
 use super::quat::{conj, log_unit, mul, normalize_all, pure};
 use super::slerp::{check_parameter, GreatArc};
@@ -241,6 +241,70 @@ impl SphereBezier {
 
 const DE_CASTELJAU: &str = "intermediate de Casteljau points of Algorithm 1";
 
+/// One slerp of unit 4-vectors on the sampling fast path: θ by atan2 (accurate at both ends),
+/// sin((1−t)θ)/sin θ = cos tθ − cos θ · sin tθ / sin θ, so one `sin_cos` per slerp; below
+/// θ = 1e-9 the normalised chord (error O(θ²) ≈ 1e-18).
+#[inline]
+fn slerp_fast(a: DVec4, b: DVec4, t: f64) -> DVec4 {
+    let d = a.dot(b);
+    let chord = b - a;
+    let s = (chord.length() * (a + b).length()) * 0.5; // sin θ, without cancellation
+    if s < 1e-9 {
+        return (a + chord * t).normalize_or(a);
+    }
+    let theta = s.atan2(d);
+    let (st, ct) = (t * theta).sin_cos();
+    let kb = st / s;
+    a * (ct - d * kb) + b * kb
+}
+
+impl SphereBezier {
+    /// The fast sampling path: q(t_i) at t_i = i/(count − 1) for i < count, wxyz per sample,
+    /// into `out` (cleared first). The first de Casteljau level's arcs are constants of the
+    /// curve (their angles and sines are hoisted); the later levels use [`slerp_fast`]. Agrees
+    /// with [`SphereBezier::point`] to 1e-13 (tested); unit to 1e-15.
+    pub fn sample_uniform(&self, count: usize, out: &mut Vec<f64>) {
+        out.clear();
+        let q = &self.elevated;
+        let m = q.len();
+        let v = |p: DQuat| DVec4::new(p.w, p.x, p.y, p.z);
+        // First level: arcs between the fixed elevated points.
+        let mut fixed = [(DVec4::ZERO, DVec4::ZERO, 0.0, 0.0, 0.0); MAX_ELEVATED];
+        for j in 0..m - 1 {
+            let (a, b) = (v(q[j]), v(q[j + 1]));
+            let s = ((b - a).length() * (a + b).length()) * 0.5;
+            fixed[j] = (a, b, a.dot(b), s, s.atan2(a.dot(b)));
+        }
+        let step = if count > 1 {
+            1.0 / (count - 1) as f64
+        } else {
+            0.0
+        };
+        let mut p = [DVec4::ZERO; MAX_ELEVATED];
+        for i in 0..count {
+            let t = i as f64 * step;
+            for j in 0..m - 1 {
+                let (a, b, d, s, theta) = fixed[j];
+                p[j] = if s < 1e-9 {
+                    (a + (b - a) * t).normalize_or(a)
+                } else {
+                    let (st, ct) = (t * theta).sin_cos();
+                    let kb = st / s;
+                    a * (ct - d * kb) + b * kb
+                };
+            }
+            let mut len = m - 1;
+            while len > 1 {
+                for j in 0..len - 1 {
+                    p[j] = slerp_fast(p[j], p[j + 1], t);
+                }
+                len -= 1;
+            }
+            out.extend_from_slice(&p[0].to_array());
+        }
+    }
+}
+
 impl SphereCurve for SphereBezier {
     fn domain(&self) -> (f64, f64) {
         (0.0, 1.0)
@@ -259,6 +323,48 @@ impl SphereCurve for SphereBezier {
 #[allow(clippy::needless_range_loop)]
 pub(crate) mod tests {
     use super::*;
+
+    #[test]
+    fn the_fast_sampling_path_matches_point_and_stays_unit() {
+        let mut seed = 0x1234_5678_9abc_def0_u64;
+        let mut rnd = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for n in 1..=6 {
+            for _ in 0..40 {
+                // Nearby points (small angles), spread points, and a repeated point.
+                let spread = [1e-7, 0.3, 1.0][(rnd() + 0.5) as usize % 3];
+                let base = DQuat::from_xyzw(rnd(), rnd(), rnd(), 1.0).normalize();
+                let pts: Vec<DQuat> = (0..=n)
+                    .map(|_| {
+                        (base + DQuat::from_xyzw(rnd(), rnd(), rnd(), rnd()) * spread).normalize()
+                    })
+                    .collect();
+                let lam: Vec<f64> = (0..n).map(|_| 2.0 * rnd()).collect();
+                let Ok(c) = SphereBezier::new(&pts, &lam) else {
+                    continue;
+                };
+                let mut out = Vec::new();
+                c.sample_uniform(33, &mut out);
+                assert_eq!(out.len(), 4 * 33);
+                for i in 0..33 {
+                    let q = c.point(i as f64 / 32.0).unwrap();
+                    let f = &out[4 * i..4 * i + 4];
+                    let e = (f[0] - q.w)
+                        .abs()
+                        .max((f[1] - q.x).abs())
+                        .max((f[2] - q.y).abs())
+                        .max((f[3] - q.z).abs());
+                    assert!(e < 1e-13, "n={n} spread={spread} i={i}: {e}");
+                    let norm = (f[0] * f[0] + f[1] * f[1] + f[2] * f[2] + f[3] * f[3]).sqrt();
+                    assert!((norm - 1.0).abs() < 1e-14);
+                }
+            }
+        }
+    }
     use crate::sphere::examples::*;
     use crate::sphere::quat::{from_wxyz, pow_unit, try_normalize};
     use crate::sphere::slerp::angle_between;
