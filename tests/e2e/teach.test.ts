@@ -187,6 +187,7 @@ describe('teaching page', () => {
     const en = await openPage(browser, `${served.url}index.html`);
     expect(await en.page.locator('[data-control="family"] .lil-name').innerText()).toBe('Family');
     expect(await en.page.locator('.site-nav a.nav-link').innerText()).toBe('Teaching page');
+    expect(await en.page.locator('[data-space-tab="s3"]').innerText()).toBe('S³ curves');
     expect(await en.page.locator('.site-nav a.nav-link').getAttribute('href')).toBe('./teach.html');
     await en.page.context().close();
     const zh = await openPage(browser, `${served.url}index.html#v=2&family=gamma&lang=zh`);
@@ -215,6 +216,15 @@ describe('teaching page', () => {
     expect(await s3.page.locator('.site-nav a.nav-link').getAttribute('href')).toBe('./teach.html?lang=zh');
     expect(await s3.page.locator('.lang-switch a[aria-current="true"]').innerText()).toBe('中文');
     expect(await s3.page.evaluate(() => window.shapeSplinesS3!.state().kind)).toBeTruthy();
+    // The S³ panel, plot and tabs speak Chinese too (the data-control ids are unchanged).
+    const s3Titles = await s3.page.locator('.lil-title').allTextContents();
+    expect(s3Titles).toContain('视图');
+    expect(s3Titles).toContain('姿态（刚体）');
+    expect(s3Titles.some((x) => x.startsWith('形状参数'))).toBe(true);
+    expect(await s3.page.locator('[data-control="proj"] .lil-name').innerText()).toBe('投影');
+    expect(await s3.page.locator('[data-control="play"] .lil-name').innerText()).toMatch(/^(▶ 播放|❚❚ 暂停)$/);
+    expect(await s3.page.locator('[data-space-tab="s3"]').innerText()).toBe('S³ 曲线');
+    expect(await s3.page.locator('#summary').innerText()).toContain('论文 §');
     expect(s3.errors).toEqual([]);
     await s3.page.context().close();
   }, 180_000);

@@ -6,7 +6,7 @@
  */
 import type { R3Figure } from './figure/r3figure';
 import type { S3Figure } from './figure/s3figure';
-import { stripHashLang } from './i18n';
+import { stripHashLang, t } from './i18n';
 import { mountApp } from './pages/app';
 import { unpackHash } from './state/link';
 import { isS3Hash } from './state/s3';
@@ -51,8 +51,11 @@ window.addEventListener('hashchange', (e) => {
   location.reload();
 });
 
+const tabs = document.querySelector<HTMLElement>('.space-tabs');
+tabs?.setAttribute('aria-label', t('tabs.label'));
 for (const tab of document.querySelectorAll<HTMLAnchorElement>('[data-space-tab]')) {
   const target = tab.dataset.spaceTab as Space;
+  tab.textContent = t(target === 's3' ? 'tabs.s3' : 'tabs.r3');
   if (target === space) tab.setAttribute('aria-current', 'page');
   tab.addEventListener('click', (e) => {
     e.preventDefault();
@@ -79,7 +82,7 @@ started.then(
     const box = document.createElement('div');
     box.className = 'fatal';
     box.setAttribute('role', 'alert');
-    box.textContent = `Shape Splines could not start: ${msg}. WebGL2 and WebAssembly are required.`;
+    box.textContent = t('app.fatal', { msg });
     root.prepend(box);
     document.body.dataset.ready = 'error';
   },

@@ -10,6 +10,7 @@
 import '../s3.css';
 import { loadS3, type S3Api, type S3ParamSpec, S3_KINDS } from '../core/s3api';
 import { isCurveError } from '../core/api';
+import { t, type UiKey } from '../i18n';
 import { PROBE, S3CurveSampler } from '../core/s3sampler';
 import { buildS3Presets, defaultS3State, withS3Preset, type S3Preset } from '../presets_s3';
 import { BodyView, LOOP_SECONDS, Player, prefersReducedMotion } from '../scene/body';
@@ -34,7 +35,7 @@ import {
 import { Notices } from '../ui/notices';
 import { LinePlot, type PlotSeries } from '../ui/plot';
 import { SET_COLORS } from '../ui/palette';
-import { S3Panel } from '../ui/s3panel';
+import { S3Panel, kindLabel } from '../ui/s3panel';
 
 /** Drawn segments at most this long, points within this radius of the origin. */
 export const S3_CLIP_RADIUS = 12;
@@ -97,11 +98,10 @@ export interface S3FigureOptions {
   onSummary?(text: string): void;
 }
 
-const SUMMARIES: Record<S3State['kind'], string> = {
-  bezier:
-    'Algorithm 1: slerp the control polygon with the generalized Bernstein degree-elevation weights, then the slerp de Casteljau algorithm — a shape-parameter Bézier curve on S³.',
-  spline: 'G¹ interpolation of unit quaternions by shape-parameter cubic segments (Catmull-Rom-type inner points, chord-length knots), G¹ at every joint for any per-segment λ.',
-  cumulative: 'q0 · Π exp(ω_i B̃_i(t)) with the cumulative λμ-B basis: end tangents (3+λ) q0 ln(q0⁻¹q1) and (3+μ) q3 ln(q2⁻¹q3).',
+const SUMMARIES: Record<S3State['kind'], UiKey> = {
+  bezier: 's3.summary.bezier',
+  spline: 's3.summary.spline',
+  cumulative: 's3.summary.cumulative',
 };
 
 const quantizeCamera = (c: CameraState): CameraState => ({
@@ -114,7 +114,7 @@ function message(e: unknown): string {
   return e instanceof Error ? e.message : String(e);
 }
 
-const e1 = (x: number): string => (x < 0 ? 'undefined' : x === 0 ? '0' : x.toExponential(1));
+const e1 = (x: number): string => (x < 0 ? t('figure.undefined') : x === 0 ? '0' : x.toExponential(1));
 const f3 = (x: number): string => (Math.abs(x) < 5e-4 ? '0.000' : x.toFixed(3));
 const dot4 = (a: readonly number[], b: readonly number[]): number => a[0]! * b[0]! + a[1]! * b[1]! + a[2]! * b[2]! + a[3]! * b[3]!;
 
@@ -130,15 +130,15 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
   views.className = 's3-views';
   const viewport = document.createElement('section');
   viewport.className = 'viewport s3-viewport';
-  viewport.setAttribute('aria-label', 'S³ view');
+  viewport.setAttribute('aria-label', t('s3.figure.view'));
   const bodyport = document.createElement('section');
   bodyport.className = 'viewport body-viewport';
-  bodyport.setAttribute('aria-label', 'Orientation view');
+  bodyport.setAttribute('aria-label', t('s3.figure.bodyView'));
   bodyport.hidden = opts.body === false;
   views.append(viewport, bodyport);
   const side = document.createElement('aside');
   side.className = 'side';
-  side.setAttribute('aria-label', 'Controls and plots');
+  side.setAttribute('aria-label', t('figure.side'));
   const panelHost = document.createElement('div');
   panelHost.className = 'panel';
   const analysis = document.createElement('div');
@@ -155,7 +155,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
   const notices = new Notices(messages);
   const legend = document.createElement('ol');
   legend.className = 'set-legend';
-  legend.setAttribute('aria-label', 'Parameter sets');
+  legend.setAttribute('aria-label', t('figure.setsLegend'));
   viewport.appendChild(legend);
   const readout = document.createElement('div');
   readout.className = 'body-readout';
@@ -273,7 +273,9 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       notices.show(message(e), 'error');
       return false;
     }
-    opts.onSummary?.(`${S3_KINDS.find((k) => k.id === state.kind)!.label} — thesis §${S3_KINDS.find((k) => k.id === state.kind)!.section}. ${SUMMARIES[state.kind]}`);
+    opts.onSummary?.(
+      t('app.summary', { name: kindLabel(state.kind), section: S3_KINDS.find((k) => k.id === state.kind)!.section, summary: t(SUMMARIES[state.kind]) }),
+    );
     panel.sync(state, listSpecs(), names());
     omegaSeries = state.sets.map((set, i) => ({
       data: new Float32Array(0),
@@ -291,7 +293,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     return ok;
   }
 
-  const omegaPlot = new LinePlot(plots, 'Angular speed |ω(t)| of each parameter set’s curve over t from 0 to 1');
+  const omegaPlot = new LinePlot(plots, t('s3.figure.omegaPlot'));
   omegaPlot.canvas.parentElement!.hidden = opts.plots !== undefined && !opts.plots.includes('omega');
   let omegaSeries: PlotSeries[] = [];
 
@@ -301,7 +303,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       try {
         samplerFor(i).update(state.samples);
       } catch (e) {
-        notices.show(state.sets.length > 1 ? `Set ${S3_SET_NAMES[i]}: ${message(e)}` : message(e), 'error');
+        notices.show(state.sets.length > 1 ? t('figure.setMessage', { name: S3_SET_NAMES[i]!, message: message(e) }) : message(e), 'error');
         return false;
       }
     }
@@ -317,18 +319,18 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       s.data = sm.omega;
       s.count = sm.omega.length;
     });
-    omegaPlot.draw(omegaSeries, { title: `|ω(t)| = |q⁻¹q′|   max ${a.maxOmega.toPrecision(3)} (the body turns at 2|ω|)` });
+    omegaPlot.draw(omegaSeries, { title: t('s3.figure.omegaTitle', { max: a.maxOmega.toPrecision(3) }) });
     const warnings: string[] = [];
     state.sets.forEach((_, i) => {
-      for (const w of samplers[i]!.warnings) warnings.push(state.sets.length > 1 ? `Set ${S3_SET_NAMES[i]}: ${w}` : w);
+      for (const w of samplers[i]!.warnings) warnings.push(state.sets.length > 1 ? t('figure.setMessage', { name: S3_SET_NAMES[i]!, message: w }) : w);
     });
     if (state.kind === 'spline' && Array.from(a.g1).some((r) => r < 0)) {
-      warnings.push('A joint tangent vanishes (λ1 or λ3 = −3, or s = 0): G¹ is undefined there.');
+      warnings.push(t('s3.figure.jointVanishes'));
     }
     if (state.kind === 'cumulative' && state.projection === 'w0') {
-      warnings.push('The w = 0 view drops z; the cumulative curve leaves the z = 0 sphere, so this view of it is not exact.');
+      warnings.push(t('s3.figure.w0Cumulative'));
     }
-    if (a.runs > 1) warnings.push(`The curve passes near the pole of the projection: it is drawn in ${a.runs} pieces, never across infinity.`);
+    if (a.runs > 1) warnings.push(t('s3.figure.pole', { n: a.runs }));
     notices.setWarnings(warnings);
     drawLegend();
     drawAnalysis();
@@ -350,7 +352,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       if (!body.isEditing || !gizmoDragging) body.setOrientation(...q);
       const c = samplerFor(0).control;
       view.setMarker(c[4 * k]!, c[4 * k + 1]!, c[4 * k + 2]!, c[4 * k + 3]! > 0);
-      editHint.textContent = `Editing keyframe ${names()[k]}: turn the body with the rings; the curve follows.`;
+      editHint.textContent = t('s3.figure.editingKeyframe', { name: names()[k]! });
     } else {
       body.setOrientation(probe[PROBE.w]!, probe[PROBE.x]!, probe[PROBE.y]!, probe[PROBE.z]!);
       view.setMarker(probe[PROBE.px]!, probe[PROBE.py]!, probe[PROBE.pz]!, probe[PROBE.visible]! > 0);
@@ -378,9 +380,9 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       const set = state.sets[i]!;
       const letter = S3_SET_NAMES[i]!;
       const uniform = set.params.every((l) => l.every((v, k) => v === set.params[0]![k]));
-      const values = `${state.kind === 'cumulative' ? '(λ, μ)' : 'λ'} = ${uniform ? fmtList(set.params[0]!) : 'per segment'}`;
+      const values = `${state.kind === 'cumulative' ? '(λ, μ)' : 'λ'} = ${uniform ? fmtList(set.params[0]!) : t('s3.figure.perSegment')}`;
       const head = set.label === letter ? letter : set.label.startsWith(letter) ? set.label : `${letter}: ${set.label}`;
-      return set.label.includes('=') || set.label.includes('per segment') ? head : `${head}: ${values}`;
+      return set.label.includes('=') || set.label.includes('per segment') || set.label.includes(t('s3.figure.perSegment')) ? head : `${head}: ${values}`;
     };
     const lines = state.sets.length > 1 ? state.sets.map((_, i) => describe(i)) : [];
     const text = `${lines.join('\n')}|${state.active}`;
@@ -401,13 +403,13 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
   function drawAnalysis(): void {
     const a = active();
     const rows: [string, string][] = [];
-    rows.push(['max |‖q‖ − 1|', `${a.normError.toExponential(1)} over ${state.samples} samples (set ${S3_SET_NAMES[state.active]})`]);
+    rows.push([t('s3.figure.normError'), t('s3.figure.normErrorValue', { err: a.normError.toExponential(1), n: state.samples, name: S3_SET_NAMES[state.active]! })]);
     if (state.kind === 'spline') {
       const g = Array.from(a.g1);
-      rows.push(['G¹ residual per joint (rad)', g.length ? g.map(e1).join(', ') : 'no interior joints']);
-      rows.push(['Knots (chord length)', Array.from(a.knots, (k) => k.toFixed(3)).join(', ')]);
+      rows.push([t('s3.figure.g1Residual'), g.length ? g.map(e1).join(', ') : t('s3.figure.noJoints')]);
+      rows.push([t('s3.figure.knots'), Array.from(a.knots, (k) => k.toFixed(3)).join(', ')]);
     }
-    rows.push(['Drawn', a.runs > 1 ? `${a.runs} pieces (split at the projection pole / clip radius ${S3_CLIP_RADIUS})` : 'one piece']);
+    rows.push([t('s3.figure.drawn'), a.runs > 1 ? t('s3.figure.pieces', { n: a.runs, r: S3_CLIP_RADIUS }) : t('s3.figure.onePiece')]);
     analysis.replaceChildren(
       ...rows.map(([k, v]) => {
         const p = document.createElement('p');
@@ -508,7 +510,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
   /** Changes the spline's data points (add / insert / delete), keeping the per-segment lists aligned. */
   function editPoints(action: 'add' | 'insert' | 'delete'): void {
     if (state.kind !== 'spline') {
-      notices.show('Only the spline takes any number of points; change the degree of the Bézier curve instead.', 'error');
+      notices.show(t('s3.figure.onlySpline'), 'error');
       return;
     }
     const pts = state.points.map((q) => [...q] as Quat4);
@@ -517,7 +519,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     const sel = Math.min(panel.selectedPoint, m);
     if (action === 'delete') {
       if (pts.length <= POINT_COUNTS.spline.min) {
-        notices.show('A spline needs at least two data points.', 'error');
+        notices.show(t('s3.figure.minPoints'), 'error');
         return;
       }
       pts.splice(sel, 1);
@@ -525,7 +527,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       for (const s of sets) s.params.splice(Math.min(sel, s.params.length - 1), 1);
     } else {
       if (pts.length >= POINT_COUNTS.spline.max) {
-        notices.show(`A spline takes at most ${POINT_COUNTS.spline.max} data points here.`, 'error');
+        notices.show(t('s3.figure.maxPoints', { n: POINT_COUNTS.spline.max }), 'error');
         return;
       }
       const i = action === 'add' || sel === m ? m : sel;
@@ -663,7 +665,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     onLabel(text) {
       const set = state.sets[state.active]!;
       if (!isValidLabel(text)) {
-        notices.show('A label can have up to 40 letters, digits, spaces and ( ) - − – — . , : = + · ′ \' / ≤ ≥ — not this one.', 'error');
+        notices.show(t('s3.figure.badLabel'), 'error');
       } else set.label = text;
       panel.sync(state, listSpecs(), names());
       drawLegend();
@@ -677,7 +679,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       state.active = state.sets.length - 1;
       load(false);
       changed();
-      notices.show(`Added parameter set ${S3_SET_NAMES[state.active]} (a copy of the one you were editing).`, 'info');
+      notices.show(t('figure.addedSet', { name: S3_SET_NAMES[state.active]! }), 'info');
     },
     onRemoveSet() {
       if (state.sets.length <= 1) return;
@@ -696,7 +698,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       q[c] = value;
       const n = normalizeQuat(q);
       if (!n) {
-        notices.show('That quaternion is zero and has no direction on S³; the point was kept.', 'error');
+        notices.show(t('s3.figure.zeroQuat'), 'error');
       } else {
         setPointEverywhere(i, n);
         if (!recompute()) {
@@ -737,7 +739,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       }
       orientationGlb(body.body, anim).then(
         (bytes) => download('shape-splines-orientation.glb', new Blob([bytes], { type: 'model/gltf-binary' })),
-        (e: unknown) => notices.show(`The glTF export failed: ${e instanceof Error ? e.message : String(e)}`, 'error'),
+        (e: unknown) => notices.show(t('s3.figure.glbFailed', { message: e instanceof Error ? e.message : String(e) }), 'error'),
       );
     },
     onResetView() {
@@ -756,7 +758,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     state = structuredClone(s);
     view.setCamera(state.camera);
     if (!load(frameCamera)) {
-      notices.show('This scene cannot be drawn (see the message above); showing the default scene instead.', 'error', 0);
+      notices.show(t('s3.figure.fallback'), 'error', 0);
       state = defaultS3State(presets);
       load(true);
     }
@@ -764,7 +766,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     if (state.keyframe >= 0) selectPoint(state.keyframe);
     const wantPlay = state.play && state.keyframe < 0;
     if (wantPlay && prefersReducedMotion()) {
-      notices.show('Not playing by itself: your system asks for reduced motion. Press Play to start the body.', 'info', 8000);
+      notices.show(t('s3.figure.reducedMotion'), 'info', 8000);
       state.play = false;
     }
     setPlaying(state.play && state.keyframe < 0);

@@ -5,7 +5,7 @@
  */
 import { loadS3 } from '../core/s3api';
 import { mountS3Figure, type S3Figure } from '../figure/s3figure';
-import { stripHashLang } from '../i18n';
+import { stripHashLang, t } from '../i18n';
 import { s3Env } from '../presets_s3';
 import { packHash, unpackHash } from '../state/link';
 import { hashToS3State, isS3Hash, s3StateToHash, type S3State } from '../state/s3';
@@ -17,7 +17,7 @@ export async function mountS3App(root: HTMLElement): Promise<S3Figure> {
   const env = s3Env(api);
   const host = root.querySelector<HTMLElement>('#figure')!;
   const summary = root.querySelector<HTMLElement>('#summary');
-  document.title = 'Shape Splines — curves on S³ (unit quaternions)';
+  document.title = t('s3.title');
   const read = (hash: string): ReturnType<typeof hashToS3State> => {
     // A `lang` field in the hash selects the language; it is not part of the state.
     const unpacked = unpackHash(stripHashLang(hash));
@@ -53,8 +53,8 @@ export async function mountS3App(root: HTMLElement): Promise<S3Figure> {
     onShare() {
       writeUrl();
       const link = location.href;
-      const done = (): void => figure.notify('Link copied to the clipboard.');
-      const manual = (): void => figure.notify(`Copy this link: ${link}`);
+      const done = (): void => figure.notify(t('app.linkCopied'));
+      const manual = (): void => figure.notify(t('app.copyThisLink', { link }));
       if (navigator.clipboard?.writeText) navigator.clipboard.writeText(link).then(done, manual);
       else manual();
     },

@@ -9,6 +9,7 @@
  */
 import GUI, { type Controller } from 'lil-gui';
 import { PROJECTIONS, S3_KINDS, type ProjectionId, type S3Kind, type S3ParamSpec } from '../core/s3api';
+import { t, type UiKey } from '../i18n';
 import type { S3Preset } from '../presets_s3';
 import { ANGLE, ROTATION_PLANES, S3_MAX_SETS, S3_SAMPLES, SPEED, TANGENT_SCALE, paramShape, type S3Display, type S3State } from '../state/s3';
 
@@ -46,6 +47,10 @@ type Model = Record<string, number | string | boolean | (() => void)>;
 
 const fmt = (x: number): string => String(Number(x.toPrecision(6)));
 const COMPONENTS = ['w', 'x', 'y', 'z'] as const;
+const KIND_KEYS: Record<S3Kind, UiKey> = { bezier: 's3.kind.bezier', spline: 's3.kind.spline', cumulative: 's3.kind.cumulative' };
+const PROJECTION_KEYS: Record<ProjectionId, UiKey> = { 'stereo-neg': 's3.proj.stereoNeg', 'stereo-pos': 's3.proj.stereoPos', w0: 's3.proj.w0' };
+/** A curve kind's display name in the current language. */
+export const kindLabel = (kind: S3Kind): string => t(KIND_KEYS[kind]);
 
 export class S3Panel {
   readonly gui: GUI;
@@ -84,7 +89,7 @@ export class S3Panel {
     presets: readonly S3Preset[],
     private readonly events: S3PanelEvents,
   ) {
-    this.gui = new GUI({ container, title: 'S³ curve' });
+    this.gui = new GUI({ container, title: t('s3.panel.title') });
     this.gui.domElement.style.setProperty('--width', '100%');
     this.gui.domElement.style.width = '100%';
     const m = this.model;
@@ -104,66 +109,66 @@ export class S3Panel {
       c.domElement.dataset.control = id;
       return c;
     };
-    const kinds = Object.fromEntries(S3_KINDS.map((k) => [`${k.label} (${k.section})`, k.id]));
-    this.kindC = tag(this.gui.add(m, 'kind', kinds).name('Curve').onChange((v: S3Kind) => events.onKind(v)), 'kind');
-    this.degreeC = tag(this.gui.add(m, 'degree', 1, 10, 1).name('Degree n').onFinishChange((v: number) => events.onDegree(v)), 'degree');
-    const presetOptions = Object.fromEntries([['— choose —', ''], ...presets.map((p) => [p.label, p.id])]);
+    const kinds = Object.fromEntries(S3_KINDS.map((k) => [t('s3.kind.option', { label: kindLabel(k.id), section: k.section }), k.id]));
+    this.kindC = tag(this.gui.add(m, 'kind', kinds).name(t('s3.panel.kind')).onChange((v: S3Kind) => events.onKind(v)), 'kind');
+    this.degreeC = tag(this.gui.add(m, 'degree', 1, 10, 1).name(t('panel.degree')).onFinishChange((v: number) => events.onDegree(v)), 'degree');
+    const presetOptions = Object.fromEntries([[t('panel.choose'), ''], ...presets.map((p) => [p.label, p.id])]);
     this.presetC = tag(
       this.gui
         .add(m, 'preset', presetOptions)
-        .name('Preset')
+        .name(t('panel.preset'))
         .onChange((id: string) => {
           if (id) events.onPreset(id);
         }),
       'preset',
     );
 
-    this.paramsFolder = this.gui.addFolder('Shape parameters');
-    this.setsFolder = this.gui.addFolder('Parameter sets (overlay)');
+    this.paramsFolder = this.gui.addFolder(t('panel.shapeParams'));
+    this.setsFolder = this.gui.addFolder(t('panel.sets'));
     m.addSet = () => events.onAddSet();
     m.removeSet = () => events.onRemoveSet();
-    tag(this.setsFolder.add(m, 'addSet').name('Add a set (copy of the active one)'), 'addSet');
-    tag(this.setsFolder.add(m, 'removeSet').name('Remove the active set'), 'removeSet');
+    tag(this.setsFolder.add(m, 'addSet').name(t('panel.addSet')), 'addSet');
+    tag(this.setsFolder.add(m, 'removeSet').name(t('panel.removeSet')), 'removeSet');
 
-    const view = this.gui.addFolder('View');
-    const projections = Object.fromEntries(PROJECTIONS.map((p) => [p.label, p.id]));
-    this.projC = tag(view.add(m, 'proj', projections).name('Projection').onChange((v: ProjectionId) => events.onProjection(v)), 'proj');
-    const rot = view.addFolder('4D rotation (degrees, applied before projecting)');
+    const view = this.gui.addFolder(t('s3.panel.view'));
+    const projections = Object.fromEntries(PROJECTIONS.map((p) => [t(PROJECTION_KEYS[p.id]), p.id]));
+    this.projC = tag(view.add(m, 'proj', projections).name(t('s3.panel.projection')).onChange((v: ProjectionId) => events.onProjection(v)), 'proj');
+    const rot = view.addFolder(t('s3.panel.rotation'));
     ROTATION_PLANES.forEach((plane, i) => {
       const k = `rot${i}`;
       m[k] = 0;
       const c = rot
         .add(m, k, ANGLE.min, ANGLE.max, 0.1)
-        .name(`plane ${plane}`)
+        .name(t('s3.panel.plane', { plane }))
         .onChange((v: number) => events.onRotation(i, v, false))
         .onFinishChange((v: number) => events.onRotation(i, v, true));
-      c.domElement.title = `Rotation of R⁴ in the ${plane} coordinate plane (turns e_${plane[0]} towards e_${plane[1]}), applied in the order wx, wy, wz, xy, xz, yz`;
+      c.domElement.title = t('s3.panel.planeTitle', { plane, a: plane[0]!, b: plane[1]! });
       this.rotC.push(tag(c, `rot-${plane}`));
     });
     m.resetRot = () => events.onResetRotation();
-    tag(rot.add(m, 'resetRot').name('Reset the rotation'), 'resetRot');
+    tag(rot.add(m, 'resetRot').name(t('s3.panel.resetRot')), 'resetRot');
     this.displayC.push(
-      tag(view.add(m, 'grid').name('Reference grid').onChange((v: boolean) => events.onDisplay({ grid: v })), 'grid'),
-      tag(view.add(m, 'poly').name('Control polygon (great arcs)').onChange((v: boolean) => events.onDisplay({ polygon: v })), 'poly'),
-      tag(view.add(m, 'net').name('Elevated points Q⁰ / segment nets').onChange((v: boolean) => events.onDisplay({ net: v })), 'net'),
+      tag(view.add(m, 'grid').name(t('s3.panel.grid')).onChange((v: boolean) => events.onDisplay({ grid: v })), 'grid'),
+      tag(view.add(m, 'poly').name(t('s3.panel.poly')).onChange((v: boolean) => events.onDisplay({ polygon: v })), 'poly'),
+      tag(view.add(m, 'net').name(t('s3.panel.net')).onChange((v: boolean) => events.onDisplay({ net: v })), 'net'),
     );
     this.samplesC = tag(
       view
         .add(m, 'samples', S3_SAMPLES.min, S3_SAMPLES.max, 1)
-        .name('Samples')
+        .name(t('s3.panel.samples'))
         .onChange((v: number) => events.onSamples(v, false))
         .onFinishChange((v: number) => events.onSamples(v, true)),
       'samples',
     );
 
-    this.pointsFolder = this.gui.addFolder('Points');
+    this.pointsFolder = this.gui.addFolder(t('s3.panel.points'));
     COMPONENTS.forEach((c, i) => {
       const k = `q${c}`;
       m[k] = 0;
       const ctl = this.pointsFolder
         .add(m, k, -1, 1)
         .step(0.0001)
-        .name(`${c} (normalised on entry)`)
+        .name(t('s3.panel.component', { c }))
         .onFinishChange((v: number) => events.onPointComponent(i, v));
       this.compC.push(tag(ctl, `q${c}`));
     });
@@ -171,18 +176,18 @@ export class S3Panel {
     m.insertPoint = () => events.onPointAction('insert');
     m.deletePoint = () => events.onPointAction('delete');
     this.pointActions.push(
-      tag(this.pointsFolder.add(m, 'addPoint').name('Add a data point at the end'), 'addPoint'),
-      tag(this.pointsFolder.add(m, 'insertPoint').name('Insert after the selected point'), 'insertPoint'),
-      tag(this.pointsFolder.add(m, 'deletePoint').name('Delete the selected point'), 'deletePoint'),
+      tag(this.pointsFolder.add(m, 'addPoint').name(t('s3.panel.addPoint')), 'addPoint'),
+      tag(this.pointsFolder.add(m, 'insertPoint').name(t('s3.panel.insertPoint')), 'insertPoint'),
+      tag(this.pointsFolder.add(m, 'deletePoint').name(t('s3.panel.deletePoint')), 'deletePoint'),
     );
 
-    this.playerFolder = this.gui.addFolder('Orientation (rigid body)');
+    this.playerFolder = this.gui.addFolder(t('s3.panel.player'));
     m.play = () => events.onPlay();
-    this.playC = tag(this.playerFolder.add(m, 'play').name('▶ Play'), 'play');
+    this.playC = tag(this.playerFolder.add(m, 'play').name(t('s3.panel.play')), 'play');
     this.tC = tag(
       this.playerFolder
         .add(m, 't', 0, 1, 0.001)
-        .name('t (fraction of the curve)')
+        .name(t('s3.panel.t'))
         .onChange((v: number) => events.onScrub(v, false))
         .onFinishChange((v: number) => events.onScrub(v, true)),
       't',
@@ -190,22 +195,22 @@ export class S3Panel {
     this.speedC = tag(
       this.playerFolder
         .add(m, 'speed', SPEED.min, SPEED.max, 0.05)
-        .name('Speed (loops per 6 s)')
+        .name(t('s3.panel.speed'))
         .onChange((v: number) => events.onSpeed(v, false))
         .onFinishChange((v: number) => events.onSpeed(v, true)),
       'speed',
     );
 
-    const io = this.gui.addFolder('Export');
+    const io = this.gui.addFolder(t('s3.panel.export'));
     m.exportGlb = () => events.onExport('glb');
     m.exportCsv = () => events.onExport('csv');
-    tag(io.add(m, 'exportGlb').name('Body with its animation (glTF .glb)'), 'export-glb');
-    tag(io.add(m, 'exportCsv').name('Sampled quaternions and |ω| (CSV)'), 'export-csv');
+    tag(io.add(m, 'exportGlb').name(t('s3.panel.exportGlb')), 'export-glb');
+    tag(io.add(m, 'exportCsv').name(t('s3.panel.exportCsv')), 'export-csv');
     io.close();
     m.share = () => events.onShare();
     m.resetView = () => events.onResetView();
-    this.shareC = tag(this.gui.add(m, 'share').name('Share link'), 'share');
-    tag(this.gui.add(m, 'resetView').name('Reset view'), 'resetView');
+    this.shareC = tag(this.gui.add(m, 'share').name(t('panel.share')), 'share');
+    tag(this.gui.add(m, 'resetView').name(t('panel.resetView')), 'resetView');
   }
 
   /** Shows `s`; rebuilds the parameter sliders and selectors when kind, point or set count changed. */
@@ -240,13 +245,13 @@ export class S3Panel {
         m.all = s.allAtOnce;
         this.allC = this.paramsFolder
           .add(m, 'all')
-          .name('Set all segments at once')
+          .name(t('s3.panel.allSegments'))
           .onChange((v: boolean) => this.events.onAllAtOnce(v));
         this.allC.domElement.dataset.control = 'all';
         if (lists > 1) {
           this.segmentC = this.paramsFolder
             .add(m, 'segment', 0, lists - 1, 1)
-            .name('Segment')
+            .name(t('panel.segment'))
             .onFinishChange((v: number) => this.events.onSegment(v));
           this.segmentC.domElement.dataset.control = 'segment';
         }
@@ -260,37 +265,37 @@ export class S3Panel {
           .onChange((v: number) => this.events.onParam(k, v, false))
           .onFinishChange((v: number) => this.events.onParam(k, v, true));
         c.domElement.dataset.control = s.kind === 'spline' ? `seg-${spec.key}` : spec.key;
-        c.domElement.title = `${spec.label}: non-negative basis (slerp weights in [0, 1]) for ${fmt(spec.min)} ≤ ${spec.label} ≤ ${fmt(spec.max)}; accepted ${fmt(spec.hardMin)} … ${fmt(spec.hardMax)}`;
+        c.domElement.title = t('s3.panel.sliderTitle', { label: spec.label, min: fmt(spec.min), max: fmt(spec.max), hardMin: fmt(spec.hardMin), hardMax: fmt(spec.hardMax) });
         return c;
       });
       if (s.kind === 'spline') {
         m.s = s.tangentScale;
         this.sC = this.paramsFolder
           .add(m, 's', TANGENT_SCALE.min, TANGENT_SCALE.max, 0.01)
-          .name('Tangent scale s (1 thesis, ⅓ Catmull-Rom)')
+          .name(t('s3.panel.tangentScale'))
           .onChange((v: number) => this.events.onTangentScale(v, false))
           .onFinishChange((v: number) => this.events.onTangentScale(v, true));
         this.sC.domElement.dataset.control = 's';
       }
-      const setNames = Object.fromEntries(s.sets.map((x, i) => [`Set ${'ABCD'[i]}: ${x.label}`, i]));
+      const setNames = Object.fromEntries(s.sets.map((x, i) => [t('s3.panel.setOption', { letter: 'ABCD'[i]!, label: x.label }), i]));
       m.active = s.active;
-      this.activeC = this.setsFolder.add(m, 'active', setNames).name('Editing').onChange((v: number) => this.events.onActiveSet(Number(v)));
+      this.activeC = this.setsFolder.add(m, 'active', setNames).name(t('panel.editing')).onChange((v: number) => this.events.onActiveSet(Number(v)));
       this.activeC.domElement.dataset.control = 'active';
       m.label = set.label;
       this.labelC = this.setsFolder
         .add(m, 'label')
-        .name('Label of the active set')
+        .name(t('s3.panel.label'))
         .onFinishChange((v: string) => this.events.onLabel(v));
       this.labelC.domElement.dataset.control = 'label';
       const pointNames = Object.fromEntries(names.map((n, i) => [n, i]));
       m.point = Math.min(this.pointSel, count - 1);
-      this.pointC = this.pointsFolder.add(m, 'point', pointNames).name('Selected point').onChange((v: number) => this.events.onPointSelect(Number(v)));
+      this.pointC = this.pointsFolder.add(m, 'point', pointNames).name(t('s3.panel.point')).onChange((v: number) => this.events.onPointSelect(Number(v)));
       this.pointC.domElement.dataset.control = 'point';
       // Keep the selector first in its folder.
       this.pointsFolder.$children.prepend(this.pointC.domElement);
-      const keyNames = Object.fromEntries([['none (follow q(t))', -1], ...names.map((n, i) => [`${n} (turn it with the gizmo)`, i])]);
+      const keyNames = Object.fromEntries([[t('s3.panel.keyNone'), -1], ...names.map((n, i) => [t('s3.panel.keyPoint', { name: n }), i])]);
       m.key = s.keyframe;
-      this.keyC = this.playerFolder.add(m, 'key', keyNames).name('Edit keyframe').onChange((v: number) => this.events.onKeyframe(Number(v)));
+      this.keyC = this.playerFolder.add(m, 'key', keyNames).name(t('s3.panel.keyframe')).onChange((v: number) => this.events.onKeyframe(Number(v)));
       this.keyC.domElement.dataset.control = 'key';
     }
     m.segment = s.segmentSel;
@@ -310,7 +315,7 @@ export class S3Panel {
       c.domElement.classList.toggle('beyond-range', !!spec && (v < spec.min || v > spec.max));
     });
     this.paramsFolder.title(
-      s.kind === 'spline' ? (s.allAtOnce ? 'Shape parameters (all segments)' : `Shape parameters of segment ${s.segmentSel}`) : 'Shape parameters',
+      s.kind === 'spline' ? (s.allAtOnce ? t('s3.panel.paramsAll') : t('s3.panel.paramsSegment', { n: s.segmentSel })) : t('panel.shapeParams'),
     );
     this.setsFolder.controllers.find((c) => c.domElement.dataset.control === 'addSet')?.enable(s.sets.length < S3_MAX_SETS);
     this.setsFolder.controllers.find((c) => c.domElement.dataset.control === 'removeSet')?.enable(s.sets.length > 1);
@@ -343,7 +348,7 @@ export class S3Panel {
   }
 
   setPlaying(playing: boolean): void {
-    this.playC.name(playing ? '❚❚ Pause' : '▶ Play');
+    this.playC.name(t(playing ? 's3.panel.pause' : 's3.panel.play'));
   }
 
   /**
