@@ -26,6 +26,7 @@
  * of range is clamped) with a notice; the valid fields are kept. Nothing read from a link is
  * executed or inserted as HTML.
  */
+import { parseInteger, parseNumber, show } from './fields';
 import type { ProjectionId, S3Kind, S3ParamSpec } from '../core/s3api';
 import { quantize, type CameraState } from './schema';
 
@@ -204,18 +205,6 @@ export interface ParsedS3State {
   notices: string[];
 }
 
-function parseNumber(text: string): number | undefined {
-  const t = text.trim();
-  if (t === '' || !/^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(t)) return undefined;
-  const x = Number(t);
-  return Number.isFinite(x) ? x : undefined;
-}
-
-function parseInteger(text: string): number | undefined {
-  const x = parseNumber(text);
-  return x !== undefined && Number.isInteger(x) ? x : undefined;
-}
-
 function parseList(text: string, n: number): number[] | undefined {
   const parts = text.split(',');
   if (parts.length !== n) return undefined;
@@ -224,10 +213,6 @@ function parseList(text: string, n: number): number[] | undefined {
 }
 
 /** Shortens user text for a notice (shown as text, never as HTML). */
-function show(text: string): string {
-  return JSON.stringify(text.length > 40 ? `${text.slice(0, 40)}…` : text);
-}
-
 /** Reads an S³ state from a location hash. An empty hash gives the default state. */
 export function hashToS3State(hash: string, env: S3Env): ParsedS3State {
   const notices: string[] = [];

@@ -12,6 +12,7 @@
  * number out of range is clamped) with a notice saying what was wrong; the valid fields are
  * kept. Nothing read from a URL is executed or inserted as HTML.
  */
+import { parseInteger, parseNumber, show } from './fields';
 import type { Vec3 } from '../core/api';
 import type { FamilySpec, ParamSpec, Registry, Scope } from '../families';
 import {
@@ -71,30 +72,12 @@ export interface ParsedState {
   notices: string[];
 }
 
-/** Parses a finite number; undefined otherwise. */
-function parseNumber(text: string): number | undefined {
-  const t = text.trim();
-  if (t === '' || !/^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$/.test(t)) return undefined;
-  const x = Number(t);
-  return Number.isFinite(x) ? x : undefined;
-}
-
-function parseInteger(text: string): number | undefined {
-  const x = parseNumber(text);
-  return x !== undefined && Number.isInteger(x) ? x : undefined;
-}
-
 function parseVec3(text: string): Vec3 | undefined {
   const parts = text.split(',');
   if (parts.length !== 3) return undefined;
   const v = parts.map(parseNumber);
   if (v.some((x) => x === undefined)) return undefined;
   return [quantize(v[0]!), quantize(v[1]!), quantize(v[2]!)];
-}
-
-/** Shortens user text for a notice (notices are shown as text, never as HTML). */
-function show(text: string): string {
-  return JSON.stringify(text.length > 40 ? `${text.slice(0, 40)}…` : text);
 }
 
 /** Migrates older link versions to the current field names, oldest first. */
