@@ -6,12 +6,11 @@
 import { loadShapeSplines } from '../core/api';
 import { mountR3Figure, type R3Figure } from '../figure/r3figure';
 import type { ViewState } from '../state/schema';
-import { packHash, unpackHash } from '../state/link';
+import { packHash } from '../state/link';
 import { hashToState, stateToHash } from '../state/url';
 import { openEmbedDialog } from '../ui/embedDialog';
-import { stripHashLang, t } from '../i18n';
-
-const URL_DEBOUNCE_MS = 250;
+import { t } from '../i18n';
+import { UrlSync } from './urlSync';
 
 export async function mountApp(root: HTMLElement): Promise<R3Figure> {
   const { registry } = await loadShapeSplines();
@@ -19,36 +18,17 @@ export async function mountApp(root: HTMLElement): Promise<R3Figure> {
   const summary = root.querySelector<HTMLElement>('#summary')!;
   // The language (chosen by `?lang=`; the header's links and switch: i18n/nav.ts).
   document.title = t('app.title');
-  const read = (hash: string): ReturnType<typeof hashToState> => {
-    // A `lang` field in the hash selects the language; it is not part of the state.
-    const unpacked = unpackHash(stripHashLang(hash));
-    const p = hashToState(unpacked.hash, registry);
-    if (unpacked.notice) p.notices.unshift(unpacked.notice);
-    return p;
-  };
-  const parsed = read(location.hash);
+  const url = new UrlSync<ViewState>((readable) => hashToState(readable, registry), stateToHash);
+  const parsed = url.read(location.hash);
   // A link without a camera gets a view fitted to its polygon and to this screen's aspect.
-  const linkHasCamera = new URLSearchParams(unpackHash(stripHashLang(location.hash)).hash).has('cam');
-
-  let latest: ViewState = parsed.state;
-  let timer = 0;
-  const writeUrl = (): void => {
-    clearTimeout(timer);
-    timer = 0;
-    const hash = `#${packHash(stateToHash(latest))}`;
-    if (location.hash !== hash) history.replaceState(null, '', hash);
-  };
+  const linkHasCamera = url.hasCamera(location.hash);
 
   const figure = await mountR3Figure(host, {
     initial: parsed.state,
     notices: parsed.notices,
     frameCamera: !linkHasCamera,
     onSummary: (text) => (summary.textContent = text),
-    onChange(s, final) {
-      latest = s;
-      clearTimeout(timer);
-      if (final) timer = window.setTimeout(writeUrl, URL_DEBOUNCE_MS);
-    },
+    onChange: (s, final) => url.changed(s, final),
     onEmbed() {
       const s = figure.state();
       const f = registry.familyOrDefault(s.family);
@@ -60,22 +40,15 @@ export async function mountApp(root: HTMLElement): Promise<R3Figure> {
         plots: [],
       });
     },
-    onShare() {
-      writeUrl();
-      const link = location.href;
-      const done = (): void => figure.notify(t('app.linkCopied'));
-      const manual = (): void => figure.notify(t('app.copyThisLink', { link }));
-      if (navigator.clipboard?.writeText) navigator.clipboard.writeText(link).then(done, manual);
-      else manual();
-    },
+    onShare: () => url.share((m) => figure.notify(m)),
   });
-  latest = figure.state();
-  writeUrl();
+  url.changed(figure.state(), false);
+  url.write();
 
   // A hash edited by hand (or a pasted link) is read like a fresh load.
   window.addEventListener('hashchange', () => {
-    if (location.hash === `#${packHash(stateToHash(latest))}`) return;
-    const p = read(location.hash);
+    if (url.isCurrent()) return;
+    const p = url.read(location.hash);
     for (const n of p.notices) figure.notify(n, 'warning');
     figure.setState(p.state);
   });

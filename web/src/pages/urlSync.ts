@@ -1,0 +1,79 @@
+/**
+ * The URL side of a page (the R³ app and the S³ app share it): reading a link (language field
+ * removed, compressed payloads inflated, field-by-field notices), writing the state back
+ * (debounced `history.replaceState`), and the Share action. Each page supplies its own
+ * parser and encoder.
+ */
+import { stripHashLang, t } from '../i18n';
+import { packHash, unpackHash } from '../state/link';
+
+export const URL_DEBOUNCE_MS = 250;
+
+export interface Parsed<S> {
+  state: S;
+  notices: string[];
+}
+
+export class UrlSync<S> {
+  private latest: S | undefined;
+  private timer = 0;
+
+  constructor(
+    private readonly parse: (readable: string) => Parsed<S>,
+    private readonly encode: (s: S) => string,
+  ) {}
+
+  /** The readable hash of a link (`lang` removed, a compressed payload inflated). */
+  readable(hash: string): string {
+    return unpackHash(stripHashLang(hash)).hash;
+  }
+
+  /** Parses a link; a damaged compressed payload adds its notice first. */
+  read(hash: string): Parsed<S> {
+    const unpacked = unpackHash(stripHashLang(hash));
+    const p = this.parse(unpacked.hash);
+    if (unpacked.notice) p.notices.unshift(unpacked.notice);
+    return p;
+  }
+
+  /** Whether the link sets the camera (otherwise the figure fits its own view). */
+  hasCamera(hash: string): boolean {
+    return new URLSearchParams(this.readable(hash)).has('cam');
+  }
+
+  /** The hash (with '#') for a state. */
+  hashOf(s: S): string {
+    return `#${packHash(this.encode(s))}`;
+  }
+
+  /** Whether the location already shows the latest state. */
+  isCurrent(): boolean {
+    return this.latest !== undefined && location.hash === this.hashOf(this.latest);
+  }
+
+  /** Records a state; a final change is written after the debounce. */
+  changed(s: S, final: boolean): void {
+    this.latest = s;
+    clearTimeout(this.timer);
+    if (final) this.timer = window.setTimeout(() => this.write(), URL_DEBOUNCE_MS);
+  }
+
+  /** Writes the latest state now. */
+  write(): void {
+    clearTimeout(this.timer);
+    this.timer = 0;
+    if (this.latest === undefined) return;
+    const hash = this.hashOf(this.latest);
+    if (location.hash !== hash) history.replaceState(null, '', hash);
+  }
+
+  /** Writes the URL and copies it, or shows it for copying by hand. */
+  share(notify: (message: string) => void): void {
+    this.write();
+    const link = location.href;
+    const done = (): void => notify(t('app.linkCopied'));
+    const manual = (): void => notify(t('app.copyThisLink', { link }));
+    if (navigator.clipboard?.writeText) navigator.clipboard.writeText(link).then(done, manual);
+    else manual();
+  }
+}
