@@ -74,7 +74,19 @@ function algorithm1Three(n, out) {
   return out;
 }
 
-export function runS3({ mod }) {
+/** The zero-copy path: inputs and output in wasm memory, read through views. */
+function zeroCopy(mod, memory, n) {
+  const s = new mod.S3UniformSampler();
+  new Float64Array(memory.buffer, s.pointsPtr(), 16).set(P.flat());
+  new Float64Array(memory.buffer, s.paramsPtr(), 3).set(LAMBDA);
+  const run = () => {
+    const len = s.sample(3, n);
+    return new Float64Array(memory.buffer, s.outPtr(), len);
+  };
+  return run;
+}
+
+export function runS3({ mod, memory }) {
   const N = 100_000;
   const ts = Float64Array.from({ length: N }, (_, i) => i / (N - 1));
   const flat = Float64Array.from(P.flat());
@@ -84,16 +96,20 @@ export function runS3({ mod }) {
   const wasm = mod.s3Evaluate('bezier', flat, params, 1, ts, 0);
   const err = (a) => a.reduce((m, v, i) => Math.max(m, Math.abs(v - ref[i])), 0);
   const fast = mod.s3SampleBezier(flat, params, N);
+  const zc = zeroCopy(mod, memory, N);
+  const zcOut = Float64Array.from(zc());
   const tw = time(() => mod.s3Evaluate('bezier', flat, params, 1, ts, 0), { minMs: 800 }) / N;
   const tf = time(() => mod.s3SampleBezier(flat, params, N), { minMs: 800 }) / N;
+  const tz = time(zc, { minMs: 800 }) / N;
   const tj = time(() => algorithm1Js(N, new Float64Array(4 * N)), { minMs: 800 }) / N;
   const tt = time(() => algorithm1Three(N, new Float64Array(4 * N)), { minMs: 800 }) / N;
   table('(a) S³ Algorithm-1 sampling, 10⁵ points (ns per point)', ['implementation', 'ns / point', 'three.js / this', 'max |Δ| vs plain-JS f64'], [
-    ['wasm fast path (s3SampleBezier)', fmt(tf), fmt(tt / tf), fmt(err(fast), 2)],
+    ['wasm, zero copy (S3UniformSampler)', fmt(tz), fmt(tt / tz), fmt(err(zcOut), 2)],
+    ['wasm fast path (s3SampleBezier, copied)', fmt(tf), fmt(tt / tf), fmt(err(fast), 2)],
     ['wasm general path (s3Evaluate at given t)', fmt(tw), fmt(tt / tw), fmt(err(wasm), 2)],
     ['plain JS f64', fmt(tj), fmt(tt / tj), '0'],
     ['three.js slerpQuaternions', fmt(tt), '1', fmt(err(three), 2)],
   ]);
-  console.log(`  target ≥ 5× three.js (${fmt(tt / 5)} ns/point) at ≤ 1e-12: ${verdict(tt / tf >= 5 && err(fast) <= 1e-12)} (measured ${fmt(tt / tf)}×, error ${fmt(err(fast), 2)})`);
-  return { wasm: tw, fast: tf, js: tj, three: tt, err: err(fast) };
+  console.log(`  target ≥ 5× three.js (${fmt(tt / 5)} ns/point) at ≤ 1e-12: ${verdict(tt / tz >= 5 && err(zcOut) <= 1e-12)} (measured ${fmt(tt / tz)}×, error ${fmt(err(zcOut), 2)})`);
+  return { wasm: tw, fast: tf, zeroCopy: tz, js: tj, three: tt, err: err(zcOut) };
 }

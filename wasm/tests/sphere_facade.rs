@@ -239,3 +239,48 @@ fn the_fast_bezier_sampler_matches_s3_evaluate() {
     assert!(s3_sample_bezier(&pts, &params, 1).is_err());
     assert!(s3_sample_bezier(&pts[..4], &params, 8).is_err());
 }
+
+/// The SIMD lanes of the fast path (blocks of 32 groups of 8 parameters, then a scalar tail)
+/// against the exact path, for every degree and for spread, clustered and repeated points.
+#[wasm_bindgen_test]
+fn the_simd_fast_path_matches_the_exact_path_for_every_degree() {
+    use shape_splines::js::sphere::{s3_evaluate, s3_sample_bezier};
+    let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+    let mut rnd = || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    for n in 1..=10usize {
+        for spread in [1e-9, 1e-3, 0.4, 1.2] {
+            let base = [1.0, rnd(), rnd(), rnd()];
+            let mut pts: Vec<f64> = (0..=n)
+                .flat_map(|_| (0..4).map(|c| base[c] + spread * rnd()).collect::<Vec<_>>())
+                .collect();
+            if n >= 2 {
+                // A repeated control point: an arc of length zero.
+                let p1: Vec<f64> = pts[4..8].to_vec();
+                pts[8..12].copy_from_slice(&p1);
+            }
+            let params: Vec<f64> = (0..n).map(|_| 0.5 * rnd()).collect();
+            let samples = 1000 + n as u32; // not a multiple of the 8 lanes
+            let ts: Vec<f64> = (0..samples)
+                .map(|i| i as f64 / (samples - 1) as f64)
+                .collect();
+            let Ok(b) = s3_evaluate("bezier", &pts, &params, 1.0, &ts, 0) else {
+                continue;
+            };
+            let a = s3_sample_bezier(&pts, &params, samples).unwrap();
+            for (i, (x, y)) in a.chunks(4).zip(b.chunks(4)).enumerate() {
+                let e = x
+                    .iter()
+                    .zip(y)
+                    .map(|(u, v)| (u - v).abs())
+                    .fold(0.0, f64::max);
+                assert!(e < 1e-13, "n={n} spread={spread} sample {i}: {e:e}");
+                assert!((norm(x) - 1.0).abs() < 1e-14);
+            }
+        }
+    }
+}

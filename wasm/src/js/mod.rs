@@ -10,5 +10,6 @@ pub mod api;
 pub mod error;
 pub mod sampler;
 pub mod sphere;
+pub mod uniform;
 
 pub use sampler::Sampler;

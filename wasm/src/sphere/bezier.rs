@@ -44,9 +44,11 @@
 //! assert!((c.point(1.0).unwrap() - from_wxyz(p[3])).length() < 1e-15);
 //! ```
 
-use glam::{DQuat, DVec4};
+use glam::DQuat;
 
-use super::quat::{conj, log_unit, mul, normalize_all, pure};
+use super::fast_slerp::{self, FixedArc};
+use super::lanes::{Lanes, Wide};
+use super::quat::{conj, log_unit, mul, normalize_all, pure, to_wxyz};
 use super::slerp::{check_parameter, GreatArc};
 use super::SphereCurve;
 use crate::basis::gen_bernstein::{range, sign, MAX_DEGREE as BASIS_MAX_DEGREE};
@@ -241,69 +243,117 @@ impl SphereBezier {
 
 const DE_CASTELJAU: &str = "intermediate de Casteljau points of Algorithm 1";
 
-/// One slerp of unit 4-vectors on the sampling fast path: θ by atan2 (accurate at both ends),
-/// sin((1−t)θ)/sin θ = cos tθ − cos θ · sin tθ / sin θ, so one `sin_cos` per slerp; below
-/// θ = 1e-9 the normalised chord (error O(θ²) ≈ 1e-18).
-#[inline]
-fn slerp_fast(a: DVec4, b: DVec4, t: f64) -> DVec4 {
-    let d = a.dot(b);
-    let chord = b - a;
-    let s = (chord.length() * (a + b).length()) * 0.5; // sin θ, without cancellation
-    if s < 1e-9 {
-        return (a + chord * t).normalize_or(a);
-    }
-    let theta = s.atan2(d);
-    let (st, ct) = (t * theta).sin_cos();
-    let kb = st / s;
-    a * (ct - d * kb) + b * kb
-}
-
 impl SphereBezier {
     /// The fast sampling path: q(t_i) at t_i = i/(count − 1) for i < count, wxyz per sample,
     /// into `out` (cleared first). The first de Casteljau level's arcs are constants of the
-    /// curve (their angles and sines are hoisted); the later levels use [`slerp_fast`]. Agrees
-    /// with [`SphereBezier::point`] to 1e-13 (tested); unit to 1e-15.
-    pub fn sample_uniform(&self, count: usize, out: &mut Vec<f64>) {
+    /// curve ([`FixedArc`]: angles and sines hoisted); the later levels use the chord-angle
+    /// [`fast_slerp::slerp`]; sines, cosines and angles come from the polynomial kernels of
+    /// [`super::fast_trig`], two parameters per step in `simd128` lanes when the crate is built
+    /// with it ([`Wide`]), one at a time otherwise (same operations, same results). Agrees
+    /// with [`SphereBezier::point`] to 1e-13 and is unit to 1e-14 (tested).
+    ///
+    /// Where two points of a de Casteljau level come within [`super::ANTIPODAL_TOLERANCE`]
+    /// of antipodal at some sample (extreme parameters only), every sample is recomputed by
+    /// [`SphereBezier::point`], whose [`CurveError::Antipodal`] is returned if it fails too.
+    pub fn sample_uniform(&self, count: usize, out: &mut Vec<f64>) -> Result<(), CurveError> {
         out.clear();
-        let q = &self.elevated;
-        let m = q.len();
-        let v = |p: DQuat| DVec4::new(p.w, p.x, p.y, p.z);
-        // First level: arcs between the fixed elevated points.
-        let mut fixed = [(DVec4::ZERO, DVec4::ZERO, 0.0, 0.0, 0.0); MAX_ELEVATED];
-        for j in 0..m - 1 {
-            let (a, b) = (v(q[j]), v(q[j + 1]));
-            let s = ((b - a).length() * (a + b).length()) * 0.5;
-            fixed[j] = (a, b, a.dot(b), s, s.atan2(a.dot(b)));
-        }
+        out.resize(4 * count, 0.0);
+        self.sample_uniform_into(out)
+    }
+
+    /// [`SphereBezier::sample_uniform`] into `out`: `out.len() / 4` samples, wxyz each (the
+    /// zero-copy facade writes straight into a buffer in wasm memory this way).
+    pub fn sample_uniform_into(&self, out: &mut [f64]) -> Result<(), CurveError> {
+        let count = out.len() / 4;
         let step = if count > 1 {
             1.0 / (count - 1) as f64
         } else {
             0.0
         };
-        let mut p = [DVec4::ZERO; MAX_ELEVATED];
-        for i in 0..count {
-            let t = i as f64 * step;
-            for j in 0..m - 1 {
-                let (a, b, d, s, theta) = fixed[j];
-                p[j] = if s < 1e-9 {
-                    (a + (b - a) * t).normalize_or(a)
-                } else {
-                    let (st, ct) = (t * theta).sin_cos();
-                    let kb = st / s;
-                    a * (ct - d * kb) + b * kb
-                };
+        let wide = count / Wide::LANES * Wide::LANES;
+        let mut bad = self.sample_lanes::<Wide>(0..wide, step, out)?;
+        bad |= self.sample_lanes::<f64>(wide..count, step, out)?;
+        if bad {
+            // Near-antipodal levels (extreme parameters only): the exact path decides.
+            for (i, o) in out.chunks_exact_mut(4).enumerate() {
+                o.copy_from_slice(&to_wxyz(self.point(i as f64 * step)?));
             }
-            let mut len = m - 1;
-            while len > 1 {
-                for j in 0..len - 1 {
-                    p[j] = slerp_fast(p[j], p[j + 1], t);
-                }
-                len -= 1;
-            }
-            out.extend_from_slice(&p[0].to_array());
         }
+        Ok(())
+    }
+
+    /// Samples `range` (a multiple of `L::LANES` long) into `out`; whether a lane met
+    /// near-antipodal points. Level by level over blocks of [`BLOCK`] lane groups: each
+    /// inner loop runs one kernel over independent parameters (the processor overlaps its
+    /// iterations) with a working set that fits the registers; interleaving the whole
+    /// recursion for several parameters instead spills (measured in V8: ≈ 35% slower).
+    #[inline(always)]
+    fn sample_lanes<L: Lanes>(
+        &self,
+        range: core::ops::Range<usize>,
+        step: f64,
+        out: &mut [f64],
+    ) -> Result<bool, CurveError> {
+        let q = &self.elevated;
+        let m = q.len() - 1;
+        let mut arcs = [None; MAX_ELEVATED - 1];
+        for (j, a) in arcs.iter_mut().enumerate().take(m) {
+            *a = Some(FixedArc::<L>::new(to_wxyz(q[j]), to_wxyz(q[j + 1])).ok_or(
+                CurveError::Antipodal {
+                    what: "elevated control points Q⁰ of Algorithm 1",
+                    first: j,
+                    second: j + 1,
+                },
+            )?);
+        }
+        let k = fast_slerp::constants::<L>();
+        let dt = L::LANES as f64 * step;
+        let maps: [[L; 4]; MAX_ELEVATED - 1] =
+            core::array::from_fn(|j| arcs[j].map_or([L::splat(0.0); 4], |a| a.advance_by(dt)));
+        let mut bad = L::none();
+        let zero = [L::splat(0.0); 4];
+        let mut level = [[zero; BLOCK]; MAX_ELEVATED - 1];
+        let mut ts = [L::splat(0.0); BLOCK];
+        for start in range.clone().step_by(L::LANES * BLOCK) {
+            let groups = ((range.end - start) / L::LANES).min(BLOCK);
+            for (g, t) in ts.iter_mut().enumerate().take(groups) {
+                *t = L::from_fn(|l| (start + g * L::LANES + l) as f64 * step);
+            }
+            // The first level: fixed arcs at uniform steps, so each point's phase turns by a
+            // fixed rotation per lane group, evaluated exactly once per block (drift ≤
+            // BLOCK·4ε ≈ 3e-14).
+            for ((row, arc), map) in level.iter_mut().zip(arcs.iter().flatten()).zip(&maps) {
+                let (mut g, mut f) = arc.phase(ts[0], &k);
+                for p in row.iter_mut().take(groups) {
+                    *p = arc.at((g, f));
+                    (g, f) = (map[0] * g + map[1] * f, map[2] * g + map[3] * f);
+                }
+            }
+            for len in (1..m).rev() {
+                for j in 0..len {
+                    let (head, tail) = level.split_at_mut(j + 1);
+                    let (a, b) = (&mut head[j], &tail[0]);
+                    for g in 0..groups {
+                        a[g] = fast_slerp::slerp(&a[g], &b[g], ts[g], &mut bad, &k);
+                    }
+                }
+            }
+            for (g, p) in level[0].iter().enumerate().take(groups) {
+                for l in 0..L::LANES {
+                    let i = start + g * L::LANES + l;
+                    let o = &mut out[4 * i..4 * i + 4];
+                    for c in 0..4 {
+                        o[c] = p[c].lane(l);
+                    }
+                }
+            }
+        }
+        Ok(L::any(bad))
     }
 }
+
+/// Lane groups per block of [`SphereBezier::sample_uniform`].
+const BLOCK: usize = 32;
 
 impl SphereCurve for SphereBezier {
     fn domain(&self) -> (f64, f64) {
@@ -348,10 +398,13 @@ pub(crate) mod tests {
                     continue;
                 };
                 let mut out = Vec::new();
-                c.sample_uniform(33, &mut out);
-                assert_eq!(out.len(), 4 * 33);
-                for i in 0..33 {
-                    let q = c.point(i as f64 / 32.0).unwrap();
+                // Several blocks of the level-by-level loop (the first level's phases are
+                // advanced by rotations within a block: their drift is checked here).
+                let count = 1 + 16 * 97;
+                c.sample_uniform(count, &mut out).unwrap();
+                assert_eq!(out.len(), 4 * count);
+                for i in (0..count).step_by(13).chain([count - 1]) {
+                    let q = c.point(i as f64 / (count - 1) as f64).unwrap();
                     let f = &out[4 * i..4 * i + 4];
                     let e = (f[0] - q.w)
                         .abs()

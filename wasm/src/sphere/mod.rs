@@ -28,6 +28,9 @@
 pub mod bezier;
 pub mod cumulative;
 pub mod examples;
+pub mod fast_slerp;
+pub mod fast_trig;
+pub mod lanes;
 pub mod projection;
 pub mod quat;
 pub mod slerp;

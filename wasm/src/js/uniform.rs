@@ -1,0 +1,145 @@
+//! [`S3UniformSampler`]: Algorithm 1 sampled at uniform t straight into wasm memory — the
+//! zero-copy form of `s3SampleBezier` (issue 6). JS writes the control points and λ through
+//! `Float64Array` views of [`S3UniformSampler::points_ptr`] and
+//! [`S3UniformSampler::params_ptr`], calls [`S3UniformSampler::sample`], and reads the wxyz
+//! samples through a view of [`S3UniformSampler::out_ptr`]. The output buffer is reused: it
+//! grows (and its pointer may change, as may every view when wasm memory grows) only when a
+//! call asks for more samples than any before.
+
+use wasm_bindgen::prelude::*;
+
+use super::error::to_js;
+use crate::basis::gen_bernstein::MAX_DEGREE;
+use crate::error::CurveError;
+use crate::sphere::bezier::SphereBezier;
+use crate::sphere::quat::unit_points_from_wxyz;
+
+/// Largest sample count of [`S3UniformSampler::sample`].
+pub const MAX_UNIFORM_SAMPLES: u32 = 1_000_000;
+
+/// Samples a spherical Bézier curve of Algorithm 1 into a reused buffer in wasm memory.
+#[wasm_bindgen]
+pub struct S3UniformSampler {
+    points: Vec<f64>,
+    params: Vec<f64>,
+    out: Vec<f64>,
+}
+
+impl Default for S3UniformSampler {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl S3UniformSampler {
+    pub(crate) fn sample_inner(&mut self, degree: u32, samples: u32) -> Result<usize, CurveError> {
+        let n = degree as usize;
+        if !(1..=MAX_DEGREE).contains(&n) {
+            return Err(CurveError::CountOutOfRange {
+                what: "degree",
+                value: degree as i64,
+                min: 1,
+                max: MAX_DEGREE,
+            });
+        }
+        if !(2..=MAX_UNIFORM_SAMPLES).contains(&samples) {
+            return Err(CurveError::CountOutOfRange {
+                what: "samples",
+                value: samples as i64,
+                min: 2,
+                max: MAX_UNIFORM_SAMPLES as usize,
+            });
+        }
+        let pts = unit_points_from_wxyz(&self.points[..4 * (n + 1)], "control points")?;
+        let curve = SphereBezier::new(&pts, &self.params[..n])?;
+        let len = 4 * samples as usize;
+        if self.out.len() < len {
+            self.out.resize(len, 0.0);
+        }
+        curve.sample_uniform_into(&mut self.out[..len])?;
+        Ok(len)
+    }
+}
+
+#[wasm_bindgen]
+impl S3UniformSampler {
+    /// A sampler with identity control points and λ = 0.
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> S3UniformSampler {
+        let mut points = vec![0.0; 4 * (MAX_DEGREE + 1)];
+        for c in points.chunks_exact_mut(4) {
+            c[0] = 1.0;
+        }
+        S3UniformSampler {
+            points,
+            params: vec![0.0; MAX_DEGREE],
+            out: Vec::new(),
+        }
+    }
+
+    /// Pointer to the control points: 4·11 f64, wxyz per point (normalised when read).
+    #[wasm_bindgen(js_name = pointsPtr)]
+    pub fn points_ptr(&self) -> *const f64 {
+        self.points.as_ptr()
+    }
+
+    /// Pointer to λ1..λ10 (10 f64).
+    #[wasm_bindgen(js_name = paramsPtr)]
+    pub fn params_ptr(&self) -> *const f64 {
+        self.params.as_ptr()
+    }
+
+    /// Samples the degree-`degree` curve (the first degree + 1 points, the first `degree`
+    /// parameters) at t_i = i/(samples − 1) into the output buffer; returns the number of f64
+    /// written (4 per sample). Errors: degree outside 1..=10, samples outside 2..=10⁶, the
+    /// curve's own (zero or non-finite points, λ out of range, antipodal neighbours). The
+    /// values agree with `s3Evaluate` to 1e-13.
+    pub fn sample(&mut self, degree: u32, samples: u32) -> Result<usize, JsValue> {
+        self.sample_inner(degree, samples).map_err(to_js)
+    }
+
+    /// Pointer to the output (wxyz per sample), valid until the next call of `sample`.
+    #[wasm_bindgen(js_name = outPtr)]
+    pub fn out_ptr(&self) -> *const f64 {
+        self.out.as_ptr()
+    }
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::*;
+    use crate::sphere::examples::{EXAMPLE1_A, EXAMPLE1_POINTS};
+
+    #[test]
+    fn samples_into_the_reused_buffer_and_reports_bad_input() {
+        let mut s = S3UniformSampler::new();
+        let pts = EXAMPLE1_POINTS;
+        for (i, p) in pts.iter().enumerate() {
+            s.points[4 * i..4 * i + 4].copy_from_slice(p);
+        }
+        s.params[..3].copy_from_slice(&EXAMPLE1_A.lambdas);
+        assert_eq!(s.sample_inner(3, 1000).unwrap(), 4000);
+        let ptr = s.out.as_ptr();
+        assert_eq!(s.sample_inner(3, 500).unwrap(), 2000);
+        assert_eq!(s.out.as_ptr(), ptr, "a smaller request reuses the buffer");
+        let c = SphereBezier::new(
+            &unit_points_from_wxyz(&s.points[..16], "p").unwrap(),
+            &s.params[..3],
+        )
+        .unwrap();
+        for i in [0, 1, 250, 499] {
+            let q = c.point(i as f64 / 499.0).unwrap();
+            let o = &s.out[4 * i..4 * i + 4];
+            let e =
+                (o[0] - q.w).abs() + (o[1] - q.x).abs() + (o[2] - q.y).abs() + (o[3] - q.z).abs();
+            assert!(e < 1e-13, "sample {i}: {e}");
+        }
+        assert!(s.sample_inner(0, 10).is_err());
+        assert!(s.sample_inner(3, 1).is_err());
+        s.params[0] = f64::NAN;
+        assert!(s.sample_inner(3, 10).is_err());
+        s.params[0] = 0.0;
+        s.points[4..8].copy_from_slice(&[0.0; 4]);
+        assert!(s.sample_inner(3, 10).is_err());
+    }
+}
