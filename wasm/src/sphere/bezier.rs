@@ -353,7 +353,7 @@ impl SphereBezier {
 }
 
 /// Lane groups per block of [`SphereBezier::sample_uniform`].
-const BLOCK: usize = 32;
+const BLOCK: usize = 16;
 
 impl SphereCurve for SphereBezier {
     fn domain(&self) -> (f64, f64) {

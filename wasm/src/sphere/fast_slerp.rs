@@ -15,7 +15,8 @@
 //! undefined and the lane is reported (the exact path's [`crate::error::CurveError::Antipodal`]).
 
 use super::fast_trig::{
-    atan_reduced, chord_angle, sin_cos, Consts, K_ONE, K_QUARTER, K_TAN_PI_8, K_USER,
+    atan_reduced, chord_angle, sin_cos_double, Consts, K_MIN_POSITIVE, K_ONE, K_QUARTER,
+    K_TAN_PI_8, K_USER,
 };
 use super::lanes::Lanes;
 use super::ANTIPODAL_TOLERANCE;
@@ -45,7 +46,8 @@ pub type Q4<L> = [L; 4];
 pub struct FixedArc<L> {
     a: Q4<L>,
     u: Q4<L>,
-    theta: L,
+    /// θ/2.
+    half_theta: L,
     chord: bool,
 }
 
@@ -74,7 +76,7 @@ impl<L: Lanes> FixedArc<L> {
         Some(FixedArc {
             a: a.map(L::splat),
             u: u.map(L::splat),
-            theta: L::splat(chord_angle(s, c, &k)),
+            half_theta: L::splat(0.5 * chord_angle(s, c, &k)),
             chord,
         })
     }
@@ -91,7 +93,7 @@ impl<L: Lanes> FixedArc<L> {
         if self.chord {
             (t, k.k(K_ONE))
         } else {
-            sin_cos(t * self.theta, k)
+            sin_cos_double(t * self.half_theta, k)
         }
     }
 
@@ -107,7 +109,7 @@ impl<L: Lanes> FixedArc<L> {
         let m = if self.chord {
             [1.0, dt, 0.0, 1.0]
         } else {
-            let (s, c) = (dt * self.theta.lane(0)).sin_cos();
+            let (s, c) = (2.0 * dt * self.half_theta.lane(0)).sin_cos();
             [c, s, -s, c]
         };
         m.map(L::splat)
@@ -136,14 +138,14 @@ pub fn slerp<L: Lanes>(
     let chord = dm.lt(k.k(K_SMALL_CHORD_SQ));
     *antipodal = L::or(*antipodal, dp.lt(k.k(K_ANTIPODAL_SQ)));
     let one = k.k(K_ONE);
-    let sigma = L::select(chord, one, (dm * dp).sqrt());
+    let sigma = (dm * dp).sqrt().max(k.k(K_MIN_POSITIVE));
     let (lo, hi) = (dm.min(dp), dm.max(dp));
     let reduce = (hi * k.k(K_TAN_PI_8)).lt(sigma);
     let num = L::select(reduce, lo - hi, sigma);
     let den = L::select(reduce, (lo + hi) + (sigma + sigma), hi);
     let rho = one / (den * sigma);
     let half = atan_reduced(num * sigma * rho, reduce, dp.lt(dm), k);
-    let (st, ct) = sin_cos(t * (half + half), k);
+    let (st, ct) = sin_cos_double(t * half, k);
     let kb = L::select(chord, t, (st + st) * den * rho);
     let ka = L::select(chord, one - t, ct - (dp - dm) * k.k(K_QUARTER) * kb);
     core::array::from_fn(|i| a[i] * ka + b[i] * kb)

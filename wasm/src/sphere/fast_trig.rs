@@ -1,7 +1,7 @@
 //! Fast sine, cosine and great-circle angle for the slerp kernels, written once over
 //! [`Lanes`] (one value, or two per wasm `simd128` register), branch-free.
 //!
-//! - [`sin_cos`] for x ∈ [0, π] (slerp's tθ): y = x/2 − π/4 ∈ [−π/4, π/4], fdlibm's
+//! - [`sin_cos_double`] for 2h ∈ [0, π] (slerp's tθ): y = h − π/4 ∈ [−π/4, π/4], fdlibm's
 //!   kernels (`k_sin.c`, `k_cos.c`) sin y = y + y³(S1 + y²S2 + … + y¹⁰S6),
 //!   cos y = 1 − y²/2 + y⁴(C1 + y²C2 + … + y¹⁰C6), then the double angle (no quadrant logic).
 //! - [`chord_angle`]: the angle θ ∈ [0, π] between unit vectors a, b from the chord lengths
@@ -58,7 +58,8 @@ const K_AT: usize = 12; // aT0..aT10
 pub const K_TAN_PI_8: usize = 23;
 const K_PI_4: usize = 24;
 const K_PI_2: usize = 25;
-const K_MIN_POSITIVE: usize = 26;
+/// Index of the smallest normal f64 in [`Consts`].
+pub const K_MIN_POSITIVE: usize = 26;
 /// Index of 0 in [`Consts`].
 pub const K_ZERO: usize = 27;
 /// Index of 1 in [`Consts`].
@@ -106,16 +107,16 @@ impl<L: Lanes> Consts<L> {
     }
 }
 
-/// (sin x, cos x) for x ∈ [0, π] — the arguments tθ of slerp, t ∈ [0, 1], θ ∈ [0, π] —
-/// by the double angle of y = x/2 − π/4 ∈ [−π/4, π/4], where fdlibm's kernels give
-/// s = sin y, c = cos y: sin x = cos 2y = (c − s)(c + s), cos x = −sin 2y = −2cs. No
-/// quadrant logic; absolute error ≤ 4.5e-16 (2 ulp of 1) against libm on [0, π] (and on a margin of 10⁻³
-/// either side, tested). Not relative: sin x near 0 is accurate to 1e-16 absolutely, which is
-/// what the slerp combinations need.
+/// (sin 2h, cos 2h) for h ∈ [0, π/2] — the arguments tθ = 2·(tθ/2) of slerp, t ∈ [0, 1],
+/// θ ∈ [0, π] — by the double angle of y = h − π/4 ∈ [−π/4, π/4], where fdlibm's kernels
+/// give s = sin y, c = cos y: sin 2h = cos 2y = (c − s)(c + s), cos 2h = −sin 2y = −2cs. No
+/// quadrant logic; absolute error ≤ 4.5e-16 (2 ulp of 1) against libm for 2h on [0, π] (and
+/// on a margin of 10⁻³ either side, tested). Not relative: sin 2h near 0 is accurate to 1e-16
+/// absolutely, which is what the slerp combinations need.
 #[inline(always)]
-pub fn sin_cos<L: Lanes>(x: L, k: &Consts<L>) -> (L, L) {
+pub fn sin_cos_double<L: Lanes>(h: L, k: &Consts<L>) -> (L, L) {
     let c = |i| k.k(i);
-    let y = x * c(K_HALF) - c(K_PI_4);
+    let y = h - c(K_PI_4);
     let z = y * y;
     let s = |i| c(K_S + i);
     let sy = y + (y * z) * (s(0) + z * (s(1) + z * (s(2) + z * (s(3) + z * (s(4) + z * s(5))))));
@@ -166,7 +167,7 @@ mod tests {
     }
 
     #[test]
-    fn sin_cos_matches_libm_on_zero_to_pi_absolutely() {
+    fn sin_cos_double_matches_libm_on_zero_to_pi_absolutely() {
         let k = Consts::new([0.0; 2]);
         let mut worst = 0.0_f64;
         let pi = core::f64::consts::PI;
@@ -181,7 +182,7 @@ mod tests {
             pi.next_up(),
         ];
         for x in grid(-1e-3, pi + 1e-3, 400_000).chain(special) {
-            let (s, c) = sin_cos(x, &k);
+            let (s, c) = sin_cos_double(0.5 * x, &k);
             let (ls, lc) = x.sin_cos();
             worst = worst.max((s - ls).abs()).max((c - lc).abs());
         }
