@@ -80,7 +80,7 @@ export async function runBrowser() {
     await page.goto(url);
     await page.waitForFunction(() => document.body.dataset.ready === 'true');
     const scenes = [
-      ['default scene (1 curve)', null],
+      ['R³ default scene (1 curve)', null],
       ['fig. 2-6 overlay, comb on (3 curves)', 'Fig. 2-6: λ = 0, 1, 3 (μ = 0), planar'],
       ['Beta-spline, closed (2 sets, comb, nets)', 'Beta-spline, closed: β1, β2 and μ = −1'],
     ];
@@ -111,6 +111,30 @@ export async function runBrowser() {
       });
       out.push([name, fmt(pct(res.times, 0.5)), fmt(pct(res.times, 0.95)), fmt(pct(res.withRender, 0.5)), verdict(pct(res.times, 0.5) <= 1 && pct(res.times, 0.95) <= 3)]);
     }
+    // The S³ app's default scene: λ1 of the default set through the figure's setParam (every
+    // curve, polygon, net, quaternion buffer, |ω| plot and body recomputed).
+    const s3 = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+    await s3.goto(`${url}#space=s3&v=1&play=0`);
+    await s3.waitForFunction(() => document.body.dataset.ready === 'true' && window.shapeSplinesS3 !== undefined, null, { timeout: 30_000 });
+    const r3s = await s3.evaluate(() => {
+      const f = window.shapeSplinesS3;
+      const times = [];
+      const withRender = [];
+      for (let i = 0; i < 500; i++) {
+        const t0 = performance.now();
+        f.setParam(0, 0.5 * Math.sin(i / 10));
+        times.push(performance.now() - t0);
+      }
+      for (let i = 0; i < 100; i++) {
+        const t0 = performance.now();
+        f.setParam(0, 0.5 * Math.cos(i / 10));
+        f.view.renderNow();
+        withRender.push(performance.now() - t0);
+      }
+      return { times, withRender };
+    });
+    out.splice(1, 0, ['S³ default scene (Algorithm 1, body, |ω| plot)', fmt(pct(r3s.times, 0.5)), fmt(pct(r3s.times, 0.95)), fmt(pct(r3s.withRender, 0.5)), verdict(pct(r3s.times, 0.5) <= 1 && pct(r3s.times, 0.95) <= 3)]);
+    await s3.close();
     table('(c) full update for one parameter change, headless Chromium (ms)', ['scene', 'median', 'p95', 'median incl. SwiftShader render', 'target median ≤ 1, p95 ≤ 3'], out);
   } finally {
     await browser.close();

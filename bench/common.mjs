@@ -41,3 +41,36 @@ export function table(title, header, rows) {
 }
 
 export const verdict = (ok) => (ok ? 'met' : 'NOT met');
+
+/**
+ * Least-squares fit of T = a + b·n to [n, T] pairs, weighted by 1/T (relative residuals):
+ * { a, b, worst } with `worst` the largest |T − (a + b·n)| / T.
+ */
+export function affineFit(xs) {
+  let sw = 0, sn = 0, sT = 0, snn = 0, snT = 0;
+  for (const [n, T] of xs) {
+    const w = 1 / (T * T);
+    sw += w; sn += w * n; sT += w * T; snn += w * n * n; snT += w * n * T;
+  }
+  const b = (sw * snT - sn * sT) / (sw * snn - sn * sn);
+  const a = (sT - b * sn) / sw;
+  const worst = Math.max(...xs.map(([n, T]) => Math.abs(T - (a + b * n)) / T));
+  return { a, b, worst };
+}
+
+/**
+ * Prints the scaling measurements (rows of [label, [[n, T ns], …]]) with their affine fits,
+ * and the verdict "linear within 20 %": every measured T within 20 % of a + b·n.
+ */
+export function scalingTable(title, series) {
+  const fits = series.map(([label, xs]) => ({ label, xs, ...affineFit(xs) }));
+  const sizes = fits[0].xs.map(([n]) => n);
+  const header = ['n', ...fits.map((f) => `${f.label}: T (µs)`), ...fits.map((f) => `${f.label}: T / n (ns)`)];
+  table(title, header, sizes.map((n, i) => [n, ...fits.map((f) => fmt(f.xs[i][1] / 1000)), ...fits.map((f) => fmt(f.xs[i][1] / n))]));
+  for (const f of fits) {
+    console.log(`  ${f.label}: a = ${fmt(f.a / 1000)} µs fixed + b = ${fmt(f.b)} ns per unit; largest deviation from the fit ${fmt(100 * f.worst, 2)} %`);
+  }
+  const ok = fits.every((f) => f.worst <= 0.2);
+  console.log(`  linear within 20 % (T = a + b·n, n = ${sizes[0]}…${sizes[sizes.length - 1]}): ${verdict(ok)}`);
+  return fits.map(({ label, a, b, worst }) => ({ label, a, b, worst }));
+}

@@ -4,7 +4,7 @@
  * λμ-B curve is the cubic Bézier curve); and (e) scaling against samples and segments.
  */
 import { CubicBezierCurve3, Vector3 } from 'three';
-import { fmt, table, time, verdict } from './common.mjs';
+import { fmt, scalingTable, table, time, verdict } from './common.mjs';
 
 const P = [
   [-3, -1, 0.2],
@@ -69,31 +69,25 @@ export function runR3({ mod, memory }) {
     ['λ = 1, μ = −2', fmt(r1.wasm), fmt(r1.js), '—', fmt(r1.js / r1.wasm), '—', fmt(r1.err, 2), verdict(r1.js / r1.wasm >= 2)],
   ]);
 
-  // (e) scaling: samples of one curve, and segments of a spline (Xu–Wang cubic, 16 samples each).
-  const rows = [];
-  const perSample = [];
-  for (const n of [10, 100, 1000, 10_000]) {
+  // (e) scaling: total cost T(n) of one call against samples of one curve, and against
+  // segments of a spline (Xu–Wang cubic, 16 samples each), fitted by T = a + b·n.
+  const SIZES = [10, 32, 100, 316, 1000, 3162, 10_000];
+  const perSample = SIZES.map((n) => {
     const s = wasmSampler(mod, memory, 'lambda_mu', P, [1, -2]);
     const t = time(() => s.samplePoints(n), { batch: Math.max(1, Math.floor(20_000 / n)) });
-    perSample.push([n, t / n]);
     s.free();
-  }
-  const perSegment = [];
-  for (const k of [10, 100, 1000, 10_000]) {
+    return [n, t];
+  });
+  const perSegment = SIZES.map((k) => {
     const pts = Array.from({ length: k + 3 }, (_, i) => [i * 0.5, Math.sin(i), Math.cos(i * 0.3)]);
     const s = wasmSampler(mod, memory, 'xu_wang_cubic', pts, [], Array.from({ length: k }, () => 1));
     const t = time(() => s.samplePoints(16), { batch: Math.max(1, Math.floor(2000 / k)) });
-    perSegment.push([k, t / k]);
     s.free();
-  }
-  const spread = (xs) => {
-    const v = xs.filter(([n]) => n >= 100).map(([, c]) => c);
-    return Math.max(...v) / Math.min(...v) - 1;
-  };
-  for (let i = 0; i < 4; i++) rows.push([perSample[i][0], fmt(perSample[i][1]), perSegment[i][0], fmt(perSegment[i][1])]);
-  table('(e) R³ scaling (wasm): cost per unit', ['samples', 'ns / sample', 'segments', 'ns / segment (16 samples)'], rows);
-  const ls = spread(perSample);
-  const lg = spread(perSegment);
-  console.log(`  linearity (per-unit spread over sizes ≥ 100): samples ${fmt(100 * ls, 2)} %, segments ${fmt(100 * lg, 2)} % — target ≤ 20 %: ${verdict(ls <= 0.2 && lg <= 0.2)}`);
-  return { b: results, e: { perSample, perSegment, spreadSamples: ls, spreadSegments: lg } };
+    return [k, t];
+  });
+  const fits = scalingTable('(e) R³ scaling (wasm): total time of one call, fitted by T = a + b·n', [
+    ['samples of one λμ-B curve', perSample],
+    ['segments of a Xu–Wang spline (16 samples each)', perSegment],
+  ]);
+  return { b: results, e: fits };
 }

@@ -5,7 +5,7 @@
  * and a plain-JS f64 port with a careful slerp; accuracy against the plain-JS reference.
  */
 import { Quaternion } from 'three';
-import { fmt, table, time, verdict } from './common.mjs';
+import { fmt, scalingTable, table, time, verdict } from './common.mjs';
 
 // Example 1 control points (w, x, y, z), normalised, and set A.
 const RAW = [[12, 3, 1, 0], [4, 2, 4, 0], [-1, 1, 1, 0], [-2, 5, 1, 0]];
@@ -111,5 +111,30 @@ export function runS3({ mod, memory }) {
     ['three.js slerpQuaternions', fmt(tt), '1', fmt(err(three), 2)],
   ]);
   console.log(`  target ≥ 5× three.js (${fmt(tt / 5)} ns/point) at ≤ 1e-12: ${verdict(tt / tz >= 5 && err(zcOut) <= 1e-12)} (measured ${fmt(tt / tz)}×, error ${fmt(err(zcOut), 2)})`);
-  return { wasm: tw, fast: tf, zeroCopy: tz, js: tj, three: tt, err: err(zcOut) };
+
+  // (e) on S³: the zero-copy sampler against samples, and the G¹ spline (s3Evaluate at 16
+  // parameters per segment) against keyframes.
+  const SIZES = [10, 32, 100, 316, 1000, 3162, 10_000];
+  const perSample = SIZES.map((n) => {
+    const run = zeroCopy(mod, memory, n);
+    return [n, time(run, { batch: Math.max(1, Math.floor(20_000 / n)) })];
+  });
+  const KEYS = [10, 32, 100, 316, 1000, 2048, 4095]; // at most 4096 data points
+  const perKey = KEYS.map((k) => {
+    const keys = Float64Array.from({ length: 4 * (k + 1) }, (_, i) => {
+      const j = Math.floor(i / 4);
+      const a = 0.4 * j;
+      return [Math.cos(a), Math.sin(a) * 0.6, Math.sin(a) * 0.8 * Math.cos(0.3 * j), 0.1 * Math.sin(0.7 * j)][i % 4];
+    });
+    const params = new Float64Array(3 * k);
+    const knots = mod.s3Knots(keys, params, 1);
+    const end = knots[knots.length - 1];
+    const ts = Float64Array.from({ length: 16 * k }, (_, i) => (end * i) / (16 * k - 1));
+    return [k, time(() => mod.s3Evaluate('spline', keys, params, 1, ts, 0), { batch: Math.max(1, Math.floor(2000 / k)) })];
+  });
+  const scaling = [
+    ...scalingTable('(e) S³ scaling (wasm): samples of the zero-copy Algorithm-1 sampler, T = a + b·n', [['samples', perSample]]),
+    ...scalingTable('(e) S³ scaling (wasm): segments of a G¹ spline (s3Evaluate, 16 t per segment), T = a + b·n', [['segments', perKey]]),
+  ];
+  return { wasm: tw, fast: tf, zeroCopy: tz, js: tj, three: tt, err: err(zcOut), scaling };
 }

@@ -284,3 +284,26 @@ fn the_simd_fast_path_matches_the_exact_path_for_every_degree() {
         }
     }
 }
+
+/// A long spline's chord-length domain passes 10³: its whole domain stays evaluable.
+#[wasm_bindgen_test]
+fn a_long_spline_is_evaluable_over_its_whole_domain() {
+    use shape_splines::js::sphere::{s3_evaluate, s3_knots};
+    let k = 1200;
+    let keys: Vec<f64> = (0..=k)
+        .flat_map(|j| {
+            let a = 0.9 * j as f64;
+            [a.cos(), 0.6 * a.sin(), 0.8 * a.sin(), 0.0]
+        })
+        .collect();
+    let params = vec![0.0; 3 * k];
+    let knots = s3_knots(&keys, &params, 1.0).unwrap();
+    let end = *knots.last().unwrap();
+    assert!(end > 1e3, "domain end {end}");
+    let q = s3_evaluate("spline", &keys, &params, 1.0, &[end], 0).unwrap();
+    let last = &keys[4 * k..];
+    for c in 0..4 {
+        assert!((q[c] - last[c]).abs() < 1e-12);
+    }
+    assert!(s3_evaluate("spline", &keys, &params, 1.0, &[3.0 * end], 0).is_err());
+}

@@ -1409,19 +1409,26 @@ impl S3Sampler {
 /// NaN (found by the fuzz suite) — and such extrapolation means nothing anyway.
 const MAX_ABS_T: f64 = 1e3;
 
-fn check_ts(ts: &[f64]) -> Result<(), CurveError> {
+/// The bound on |t| for a curve: 10³, or twice the end of its domain where that is larger
+/// (a spline's chord-length domain grows with its keyframes: ≈ 10⁴ for 4096 of them).
+fn t_bound(c: &S3Curve) -> f64 {
+    let (a, b) = c.domain();
+    MAX_ABS_T.max(2.0 * a.abs().max(b.abs()))
+}
+
+fn check_ts(ts: &[f64], bound: f64) -> Result<(), CurveError> {
     if let Some(index) = ts.iter().position(|t| !t.is_finite()) {
         return Err(CurveError::NotFinite {
             what: "parameter values t",
             index,
         });
     }
-    match ts.iter().find(|t| t.abs() > MAX_ABS_T) {
+    match ts.iter().find(|t| t.abs() > bound) {
         Some(t) => Err(CurveError::ParamOutOfRange {
             param: "t".into(),
             value: *t,
-            min: -MAX_ABS_T,
-            max: MAX_ABS_T,
+            min: -bound,
+            max: bound,
         }),
         None => Ok(()),
     }
@@ -1530,7 +1537,7 @@ pub fn s3_evaluate(
                 max: 2,
             });
         }
-        check_ts(ts)?;
+        check_ts(ts, t_bound(&c))?;
         let mut out = Vec::with_capacity(4 * ts.len());
         for &t in ts {
             let q = match order {
@@ -1579,7 +1586,7 @@ pub fn s3_angular_velocity(
 ) -> Result<Vec<f64>, JsValue> {
     let run = || -> Result<Vec<f64>, CurveError> {
         let c = curve_from_flat(kind, points, params, tangent_scale)?;
-        check_ts(ts)?;
+        check_ts(ts, t_bound(&c))?;
         let mut out = Vec::with_capacity(3 * ts.len());
         for &t in ts {
             let w = c.angular_velocity(t)?;
@@ -1647,7 +1654,7 @@ fn slerp_many(
 ) -> Result<Vec<f64>, CurveError> {
     let a = quat_arg(a, "slerp end points", 0)?;
     let b = quat_arg(b, "slerp end points", 1)?;
-    check_ts(ts)?;
+    check_ts(ts, MAX_ABS_T)?;
     let mut out = Vec::with_capacity(4 * ts.len());
     for &t in ts {
         push4(&mut out, f(a, b, t)?);

@@ -314,10 +314,12 @@ impl SphereBezier {
         let zero = [L::splat(0.0); 4];
         let mut level = [[zero; BLOCK]; MAX_ELEVATED - 1];
         let mut ts = [L::splat(0.0); BLOCK];
+        let offsets = L::from_fn(|l| l as f64);
         for start in range.clone().step_by(L::LANES * BLOCK) {
             let groups = ((range.end - start) / L::LANES).min(BLOCK);
+            // t = (start + g·LANES + l)·step: the index is exact in f64, as in `point`.
             for (g, t) in ts.iter_mut().enumerate().take(groups) {
-                *t = L::from_fn(|l| (start + g * L::LANES + l) as f64 * step);
+                *t = (L::splat((start + g * L::LANES) as f64) + offsets) * L::splat(step);
             }
             // The first level: fixed arcs at uniform steps, so each point's phase turns by a
             // fixed rotation per lane group, evaluated exactly once per block (drift ≤
