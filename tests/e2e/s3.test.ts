@@ -118,7 +118,10 @@ function checkLines(page: Page) {
     });
     check('grid', fig.samplers[0]!.grid, fig.samplers[0]!.maxChord, fig.samplers[0]!.clipRadius);
     // The GPU side: the interleaved instance buffers of the Line2 objects.
+    // Hidden lines are not uploaded; they may still refer to a view that wasm memory growth
+    // detached (it is replaced when they are shown again).
     for (const o of fig.view.objects()) {
+      if (!o.visible) continue;
       const g = (o as unknown as { geometry?: { attributes?: Record<string, { data?: { array: ArrayLike<number> } }> } }).geometry;
       const arr = g?.attributes?.instanceStart?.data?.array;
       if (arr && !Array.from(arr).every(Number.isFinite)) problems.push(`GPU buffer of ${o.name || o.type}: non-finite`);
@@ -304,6 +307,79 @@ describe('S³ app', () => {
     const r2 = await checkLines(page);
     expect(r2.problems).toEqual([]);
     expect(r2.runs).toBe(1);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('antipodal keyframes typed in: the curve is marked undefined, the rest stays, nothing NaN reaches the GPU, and it comes back', async () => {
+    // The w = 0 view, where ±1 both have an image (stereographic views send one to infinity).
+    const { page, errors } = await openPage(browser, s3url('&proj=w0&play=0'));
+    const before = await state(page);
+    expect(before.kind).toBe('spline');
+    // With the point fields, q1 = (1/√2, 0, 0, 1/√2) with w = −1 and then z = 0 becomes
+    // (−1, 0, 0, 0) = −q0.
+    expect(before.points[0]).toEqual([1, 0, 0, 0]);
+    await page.locator('[data-control="point"] select').selectOption({ label: 'q1' });
+    await setNumber(page, 'qw', -1);
+    await setNumber(page, 'qz', 0);
+    const broken = await state(page);
+    expect(broken.points[1]).toEqual([-1, 0, 0, 0]);
+    // The state is kept (and in the URL); the other points are untouched.
+    expect(broken.points.filter((_, i) => i !== 1)).toEqual(before.points.filter((_, i) => i !== 1));
+    // …and shared: a fresh page from the link shows the same points, the same way.
+    await page.waitForTimeout(600);
+    const link = await hash(page);
+    const shown = await page.evaluate(() => {
+      const fig = window.shapeSplinesS3!;
+      const objs = fig.view.objects();
+      return {
+        warnings: document.querySelector('.warnings')?.textContent ?? '',
+        flagged: Array.from(document.querySelectorAll('.point-label.flagged'), (e) => e.textContent),
+        curvesVisible: objs.slice(0, 4).filter((o) => o.visible).length,
+        gridVisible: objs[6]!.visible,
+        handles: objs.filter((o) => o.name.startsWith('q') && o.visible).length,
+        quats: fig.sampledQuaternions().length,
+        readout: document.querySelector('.body-readout')?.textContent ?? '',
+        errorNotices: document.querySelectorAll('.notice.error, .notice-error').length,
+      };
+    });
+    expect(shown.warnings).toMatch(/undefined/);
+    expect(shown.warnings).toMatch(/antipodal/i);
+    expect(shown.flagged.sort()).toEqual(['q0', 'q1']);
+    expect(shown.curvesVisible).toBe(0);
+    expect(shown.gridVisible).toBe(true);
+    expect(shown.handles).toBe(6);
+    expect(shown.quats).toBe(0);
+    expect(shown.readout).toContain('undefined');
+    expect(shown.errorNotices).toBe(0);
+    const lines = await checkLines(page);
+    expect(lines.problems).toEqual([]);
+    const png = await shot(page);
+    expect(distinctColours(png)).toBeGreaterThan(8); // grid, points and labels are still drawn
+    await page.locator('.s3-viewport').screenshot({ path: join(SHOTS, 's3-antipodal.png') });
+    const fresh = await openPage(browser, `${served.url}${link}`);
+    expect((await state(fresh.page)).points).toEqual(broken.points);
+    expect(await fresh.page.locator('.warnings').innerText()).toMatch(/undefined/);
+    expect(fresh.errors).toEqual([]);
+    await fresh.page.context().close();
+    // Moving q1 away brings the curve back, G¹ as before.
+    await setNumber(page, 'qx', 0.5);
+    const back = await page.evaluate(() => {
+      const fig = window.shapeSplinesS3!;
+      return {
+        warnings: document.querySelector('.warnings')?.textContent ?? '',
+        flagged: document.querySelectorAll('.point-label.flagged').length,
+        curvesVisible: fig.view.objects().slice(0, 4).filter((o) => o.visible).length,
+        quats: fig.sampledQuaternions().length,
+        g1: Array.from(fig.samplers[0]!.g1),
+      };
+    });
+    expect(back.warnings).not.toMatch(/undefined/);
+    expect(back.flagged).toBe(0);
+    expect(back.curvesVisible).toBe(before.sets.length);
+    expect(back.quats).toBe(4 * before.samples);
+    expect(Math.max(...back.g1)).toBeLessThan(1e-9);
+    expect((await checkLines(page)).problems).toEqual([]);
     expect(errors).toEqual([]);
     await page.context().close();
   });

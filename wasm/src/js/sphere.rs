@@ -492,14 +492,20 @@ impl<C: SphereCurve + ?Sized> Walk<'_, C> {
     fn view(&mut self, t: f64) -> Result<Pt, CurveError> {
         self.evaluations += 1;
         self.stats.evaluations += 1;
-        let q = self.projector.rotation.apply(self.curve.point(t)?);
+        let q = self.curve.point(t)?;
+        Ok(self.view_of(t, q))
+    }
+
+    /// The point q = q(t), already evaluated, as shown.
+    fn view_of(&self, t: f64, q: DQuat) -> Pt {
+        let q = self.projector.rotation.apply(q);
         let r = self.projector.options.clip_radius;
         let p = self
             .projector
             .projection
             .project(q)
             .filter(|p| p.is_finite() && p.length() <= r);
-        Ok(Pt { t, q, p })
+        Pt { t, q, p }
     }
 
     fn emit(&mut self, p: DVec3) {
@@ -557,6 +563,21 @@ pub fn sample_line<C: SphereCurve + ?Sized>(
     out: &mut Vec<f32>,
     stats: &mut LineStats,
 ) -> Result<(), CurveError> {
+    sample_line_seeded(curve, intervals, None, projector, out, stats)
+}
+
+/// [`sample_line`], given the curve's points at the uniform parameters already (`seeds`: wxyz
+/// of q(t_k), t_k = t0 + (t1 − t0)·k/intervals for k = 0..=intervals, as the sampler's
+/// quaternion output holds them): only the refinement evaluates the curve. Seeds of the wrong
+/// length are ignored.
+pub fn sample_line_seeded<C: SphereCurve + ?Sized>(
+    curve: &C,
+    intervals: usize,
+    seeds: Option<&[f64]>,
+    projector: &Projector,
+    out: &mut Vec<f32>,
+    stats: &mut LineStats,
+) -> Result<(), CurveError> {
     let (t0, t1) = curve.domain();
     let n = intervals.max(1);
     let mut w = Walk {
@@ -568,7 +589,15 @@ pub fn sample_line<C: SphereCurve + ?Sized>(
         run_open: false,
         stats,
     };
-    let mut prev = w.view(t0)?;
+    let seeds = seeds.filter(|s| s.len() == 4 * (n + 1));
+    let at = |w: &mut Walk<'_, C>, k: usize, t: f64| match seeds {
+        Some(s) => Ok(w.view_of(
+            t,
+            from_wxyz([s[4 * k], s[4 * k + 1], s[4 * k + 2], s[4 * k + 3]]),
+        )),
+        None => w.view(t),
+    };
+    let mut prev = at(&mut w, 0, t0)?;
     w.last = prev.p;
     for k in 1..=n {
         let t = if k == n {
@@ -576,7 +605,7 @@ pub fn sample_line<C: SphereCurve + ?Sized>(
         } else {
             t0 + (t1 - t0) * (k as f64 / n as f64)
         };
-        let next = w.view(t)?;
+        let next = at(&mut w, k, t)?;
         w.refine(&prev, &next, 0)?;
         prev = next;
     }
@@ -653,6 +682,9 @@ pub struct S3Sampler {
     curve: Option<S3Curve>,
     line: Vec<f32>,
     polygon: Vec<f32>,
+    /// The points and projector `polygon` was drawn for (it depends on nothing else: a change
+    /// of shape parameters leaves it as it is).
+    polygon_of: (Vec<DQuat>, Option<Projector>),
     net: Vec<f32>,
     grid: Vec<f32>,
     control: Vec<f32>,
@@ -834,25 +866,31 @@ impl S3Sampler {
         // The projected curve.
         self.line.clear();
         self.stats = LineStats::default();
-        sample_line(
+        sample_line_seeded(
             curve,
             samples - 1,
+            Some(&self.quats),
             &self.projector,
             &mut self.line,
             &mut self.stats,
         )?;
         // Control polygon (great arcs between consecutive input points) and nets.
         let mut scratch_stats = LineStats::default();
-        self.polygon.clear();
-        for (i, w) in self.scratch.windows(2).enumerate() {
-            let arc = Arc(GreatArc::new_unit(w[0], w[1], self.kind.what(), i)?);
-            sample_line(
-                &arc,
-                ARC_SAMPLES,
-                &self.projector,
-                &mut self.polygon,
-                &mut scratch_stats,
-            )?;
+        if self.polygon_of.1 != Some(self.projector) || self.polygon_of.0 != self.scratch {
+            self.polygon_of.1 = None;
+            self.polygon.clear();
+            for (i, w) in self.scratch.windows(2).enumerate() {
+                let arc = Arc(GreatArc::new_unit(w[0], w[1], self.kind.what(), i)?);
+                sample_line(
+                    &arc,
+                    ARC_SAMPLES,
+                    &self.projector,
+                    &mut self.polygon,
+                    &mut scratch_stats,
+                )?;
+            }
+            self.polygon_of.0.clone_from(&self.scratch);
+            self.polygon_of.1 = Some(self.projector);
         }
         self.net.clear();
         let mut net_arc =
@@ -1044,6 +1082,7 @@ impl S3Sampler {
             curve: None,
             line: Vec::new(),
             polygon: Vec::new(),
+            polygon_of: (Vec::with_capacity(MAX_S3_POINTS), None),
             net: Vec::new(),
             grid: Vec::new(),
             control: Vec::new(),
@@ -2177,5 +2216,53 @@ mod tests {
         assert!(c.second_derivative(0.3).is_ok());
         let bz = S3Curve::build(Kind::Bezier, &pts, &[0.0; 3], 1.0, &mut Vec::new()).unwrap();
         assert!(bz.second_derivative(0.3).is_err());
+    }
+
+    #[test]
+    fn seeded_lines_equal_evaluated_lines_and_the_polygon_follows_only_points_and_view() {
+        let mut s = example3_sampler();
+        s.rebuild().unwrap();
+        s.sample(256).unwrap();
+        // The line from the uniform quaternions equals the line that evaluates them itself.
+        let mut unseeded = Vec::new();
+        let mut stats = LineStats::default();
+        sample_line(
+            s.curve.as_ref().unwrap(),
+            255,
+            &s.projector,
+            &mut unseeded,
+            &mut stats,
+        )
+        .unwrap();
+        assert_eq!(unseeded.len(), s.line.len());
+        let gap = unseeded
+            .iter()
+            .zip(&s.line)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0f32, f32::max);
+        assert!(gap < 1e-6, "{gap}");
+        assert_eq!(stats.evaluations, s.stats.evaluations + 256);
+        // A parameter change redraws the curve, not the polygon.
+        let (polygon, line) = (s.polygon.clone(), s.line.clone());
+        s.params_in[0] += 0.5;
+        s.rebuild().unwrap();
+        s.sample(256).unwrap();
+        assert!(s.polygon == polygon);
+        assert!(s.line != line);
+        // A moved point, another projection or rotation redraws the polygon.
+        s.points_in[4] = 0.9;
+        s.rebuild().unwrap();
+        s.sample(256).unwrap();
+        assert!(s.polygon != polygon);
+        let moved = s.polygon.clone();
+        s.set_projection_inner(Projection::DropFourth);
+        s.rebuild().unwrap();
+        s.sample(256).unwrap();
+        assert!(s.polygon != moved);
+        let dropped = s.polygon.clone();
+        s.set_rotation_inner(Rotation4::plane(0, 3, 0.4).unwrap());
+        s.rebuild().unwrap();
+        s.sample(256).unwrap();
+        assert!(s.polygon != dropped);
     }
 }

@@ -28,6 +28,9 @@ export class S3CurveSampler {
   private readonly keyTimesOut = f64View();
   private readonly g1Out = f64View();
   private messages: string[] = [];
+  /** Whether an input changed since the last successful update (see `update`). */
+  private dirty = true;
+  private sampledAt = -1;
   readonly maxPoints: number;
   readonly maxParams: number;
 
@@ -38,6 +41,7 @@ export class S3CurveSampler {
 
   /** Chooses kind and number of points; returns the number of shape parameters (throws a CurveError). */
   configure(kind: S3Kind, points: number): number {
+    this.dirty = true;
     return this.s.configure(kind, points);
   }
 
@@ -54,10 +58,12 @@ export class S3CurveSampler {
 
   /** Writes point i (wxyz) into wasm memory. */
   setPoint(i: number, q: Quat): void {
+    this.dirty = true;
     this.pointsView().set(q, 4 * i);
   }
 
   setPoints(points: readonly Quat[]): void {
+    this.dirty = true;
     const v = this.pointsView();
     points.slice(0, this.maxPoints).forEach((q, i) => v.set(q, 4 * i));
   }
@@ -70,23 +76,28 @@ export class S3CurveSampler {
 
   /** Writes the flat shape parameters (bezier λ1..λn; spline λ1..λ3 per segment; λ, μ). */
   setParams(flat: readonly number[]): void {
+    this.dirty = true;
     this.paramsIn.get(this.s.paramsPtr(), this.maxParams).set(flat.slice(0, this.maxParams));
   }
 
   setTangentScale(s: number): void {
+    this.dirty = true;
     this.s.setTangentScale(s);
   }
 
   setProjection(id: ProjectionId): void {
+    this.dirty = true;
     this.s.setProjection(id);
   }
 
   /** Angles in radians in the planes wx, wy, wz, xy, xz, yz (applied in that order). */
   setRotationAngles(a: readonly number[]): void {
+    this.dirty = true;
     this.s.setRotationAngles(a[0] ?? 0, a[1] ?? 0, a[2] ?? 0, a[3] ?? 0, a[4] ?? 0, a[5] ?? 0);
   }
 
   setClip(clipRadius: number, maxChord: number): void {
+    this.dirty = true;
     this.s.setClip(clipRadius, maxChord);
   }
 
@@ -97,10 +108,18 @@ export class S3CurveSampler {
     return this.s.maxChord();
   }
 
-  /** Validates, builds and samples. Throws a CurveError (keeping the previous outputs) on bad input. */
+  /**
+   * Validates, builds and samples. Throws a CurveError (keeping the previous outputs) on bad
+   * input. Incremental: when no input changed since the last successful update at the same
+   * number of samples, the outputs are still current and nothing is recomputed (a slider of
+   * one parameter set leaves the other sets' samplers alone).
+   */
   update(samples: number): void {
+    if (!this.dirty && samples === this.sampledAt) return;
     this.s.update(samples);
     this.messages = this.s.warningCount() > 0 ? this.s.warnings() : [];
+    this.dirty = false;
+    this.sampledAt = samples;
   }
 
   /** Messages for the parameters outside their non-negativity box (last update). */
@@ -110,6 +129,7 @@ export class S3CurveSampler {
 
   /** Moves point i to the point of S³ shown at (x, y, z) (see `movePoint` in the facade). */
   movePoint(i: number, x: number, y: number, z: number): boolean {
+    this.dirty = true;
     return this.s.movePoint(i, x, y, z);
   }
 

@@ -6,9 +6,15 @@
  * `mountR3Figure`). Data flows one way: UI event → state → wasm samplers (one per parameter
  * set) → typed-array views → three.js buffers, body, plot; every state change is reported
  * through `onChange` (the app writes it to the URL).
+ *
+ * Invalid input (a parameter out of range, a zero quaternion) is refused with a message. Valid
+ * points on which a curve is undefined — two of them antipodal, so that the great circle
+ * through them is not determined — are kept: that curve is not drawn, a warning says why, the
+ * points concerned are marked, everything else stays drawn, and the curve comes back as soon
+ * as the points move apart.
  */
 import '../s3.css';
-import { loadS3, type S3Api, type S3ParamSpec, S3_KINDS } from '../core/s3api';
+import { loadS3, type PlaneAngles, type S3Api, type S3ParamSpec, S3_KINDS } from '../core/s3api';
 import { isCurveError } from '../core/api';
 import { t, type UiKey } from '../i18n';
 import { PROBE, S3CurveSampler } from '../core/s3sampler';
@@ -22,6 +28,7 @@ import {
   POINT_COUNTS,
   S3_DEFAULT_CAMERA,
   S3_MAX_SETS,
+  S3_SAMPLES,
   S3_SET_NAMES,
   fallbackPoints,
   fitS3Set,
@@ -114,9 +121,13 @@ function message(e: unknown): string {
   return e instanceof Error ? e.message : String(e);
 }
 
+/** Whether a sampler refused valid input because the curve is undefined on it (two points antipodal). */
+const isUndefinedCurve = (e: unknown): boolean => isCurveError(e) && e.code === 'antipodal';
+
 const e1 = (x: number): string => (x < 0 ? t('figure.undefined') : x === 0 ? '0' : x.toExponential(1));
 const f3 = (x: number): string => (Math.abs(x) < 5e-4 ? '0.000' : x.toFixed(3));
 const dot4 = (a: readonly number[], b: readonly number[]): number => a[0]! * b[0]! + a[1]! * b[1]! + a[2]! * b[2]! + a[3]! * b[3]!;
+const NONE: readonly number[] = [];
 
 /** Builds the figure's DOM inside `host` and returns its handle. */
 export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): Promise<S3Figure> {
@@ -177,6 +188,12 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     return s;
   };
   const active = (): S3CurveSampler => samplerFor(state.active);
+  /** Per parameter set: why its curve is undefined for the current points ('' when it is drawn). */
+  const undefinedWhy: string[] = [];
+  const defined = (i: number): boolean => !undefinedWhy[i];
+  /** The projected points as drawn (x, y, z, visible per point). */
+  let shownControl: Float32Array<ArrayBufferLike> = new Float32Array(0);
+  let gridOnly: S3CurveSampler | undefined;
   const names = (): string[] => state.points.map((_, i) => (state.kind === 'spline' ? `q${i}` : `P${i}`));
   const listSpecs = (): S3ParamSpec[] => api.params(state.kind, state.kind === 'spline' ? 2 : state.points.length);
   const rotated = (): boolean => state.rotation.some((a) => a !== 0);
@@ -286,7 +303,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     }));
     const ok = recompute();
     if (frameCamera) {
-      view.frame(samplerFor(0).control, true);
+      view.frame(shownControl, true);
       const c = view.cameraState();
       state.camera = quantizeCamera(c);
     }
@@ -297,40 +314,62 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
   omegaPlot.canvas.parentElement!.hidden = opts.plots !== undefined && !opts.plots.includes('omega');
   let omegaSeries: PlotSeries[] = [];
 
-  /** Samples every set and redraws; false (with the error shown) when an input is invalid. */
+  /**
+   * Samples every set and redraws; false (with the error shown) when an input is invalid. A set
+   * whose curve is undefined on valid points is not an error: it is not drawn, and says why.
+   */
   function recompute(moveBody = true): boolean {
     for (let i = 0; i < state.sets.length; i++) {
       try {
         samplerFor(i).update(state.samples);
+        undefinedWhy[i] = '';
       } catch (e) {
+        if (isUndefinedCurve(e)) {
+          undefinedWhy[i] = message(e);
+          continue;
+        }
         notices.show(state.sets.length > 1 ? t('figure.setMessage', { name: S3_SET_NAMES[i]!, message: message(e) }) : message(e), 'error');
         return false;
       }
     }
+    undefinedWhy.length = state.sets.length;
     const a = active();
-    for (let i = 0; i < S3_MAX_SETS; i++) view.setCurve(i, i < state.sets.length ? samplers[i]!.line : null, i === state.active);
-    view.setPolygon(state.display.polygon ? a.polygon : null);
-    view.setNet(state.display.net ? a.net : null);
-    view.setGrid(state.display.grid ? samplerFor(0).grid : null);
-    view.setControlPoints(samplerFor(0).control, names());
+    const ok = defined(state.active);
+    // Points, polygon and grid are the same in every set's sampler: any set with a curve has them.
+    const drawn = state.sets.findIndex((_, i) => defined(i));
+    const shape = drawn >= 0 ? samplers[drawn]! : undefined;
+    shownControl = shape ? shape.control : projectedPoints();
+    for (let i = 0; i < S3_MAX_SETS; i++) view.setCurve(i, i < state.sets.length && defined(i) ? samplers[i]!.line : null, i === state.active);
+    view.setPolygon(state.display.polygon && shape ? shape.polygon : null);
+    view.setNet(state.display.net && ok ? a.net : null);
+    view.setGrid(state.display.grid ? (shape ? shape.grid : bareGrid()) : null);
+    view.setControlPoints(shownControl, names());
+    const why = undefinedWhy.filter((w) => w);
+    view.flagPoints(why.length > 0 ? antipodalPoints() : NONE);
     view.setProjection(state.projection, rotated());
     omegaSeries.forEach((s, i) => {
       const sm = samplers[i]!;
       s.data = sm.omega;
-      s.count = sm.omega.length;
+      s.count = defined(i) ? sm.omega.length : 0;
     });
-    omegaPlot.draw(omegaSeries, { title: t('s3.figure.omegaTitle', { max: a.maxOmega.toPrecision(3) }) });
+    omegaPlot.draw(omegaSeries, { title: t('s3.figure.omegaTitle', { max: ok ? a.maxOmega.toPrecision(3) : t('figure.undefined') }) });
     const warnings: string[] = [];
+    if (why.length === state.sets.length && why.every((w) => w === why[0])) warnings.push(t('s3.figure.undefinedCurve', { message: why[0]! }));
+    else {
+      undefinedWhy.forEach((w, i) => {
+        if (w) warnings.push(t('figure.setMessage', { name: S3_SET_NAMES[i]!, message: t('s3.figure.undefinedCurve', { message: w }) }));
+      });
+    }
     state.sets.forEach((_, i) => {
       for (const w of samplers[i]!.warnings) warnings.push(state.sets.length > 1 ? t('figure.setMessage', { name: S3_SET_NAMES[i]!, message: w }) : w);
     });
-    if (state.kind === 'spline' && Array.from(a.g1).some((r) => r < 0)) {
+    if (ok && state.kind === 'spline' && Array.from(a.g1).some((r) => r < 0)) {
       warnings.push(t('s3.figure.jointVanishes'));
     }
     if (state.kind === 'cumulative' && state.projection === 'w0') {
       warnings.push(t('s3.figure.w0Cumulative'));
     }
-    if (a.runs > 1) warnings.push(t('s3.figure.pole', { n: a.runs }));
+    if (ok && a.runs > 1) warnings.push(t('s3.figure.pole', { n: a.runs }));
     notices.setWarnings(warnings);
     drawLegend();
     drawAnalysis();
@@ -342,28 +381,73 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     return true;
   }
 
-  /** Body, marker and readout from the keyframe being edited, or from q(t). */
+  /** The points projected as a sampler shows them (x, y, z, visible), when no set has a curve to sample. */
+  function projectedPoints(): Float32Array {
+    const out = new Float32Array(4 * state.points.length);
+    const rotation = api.rotation(radians() as unknown as PlaneAngles);
+    state.points.forEach((q, i) => {
+      try {
+        const p = api.project([q], state.projection, rotation);
+        if (Math.hypot(p[0]!, p[1]!, p[2]!) <= S3_CLIP_RADIUS) out.set([p[0]!, p[1]!, p[2]!, 1], 4 * i);
+      } catch {
+        // At the pole of the projection: not shown (as the samplers do).
+      }
+    });
+    return out;
+  }
+
+  /** The reference grid when no set has a curve: from a sampler of a fixed curve that is always defined. */
+  function bareGrid(): Float32Array {
+    if (!gridOnly) {
+      gridOnly = new S3CurveSampler();
+      gridOnly.setClip(S3_CLIP_RADIUS, S3_MAX_CHORD);
+      gridOnly.setPoints(fallbackPoints(4));
+    }
+    gridOnly.setProjection(state.projection);
+    gridOnly.setRotationAngles(radians());
+    gridOnly.update(S3_SAMPLES.min);
+    return gridOnly.grid;
+  }
+
+  /** Points antipodal to a neighbour (where a curve through them is undefined). */
+  function antipodalPoints(): number[] {
+    const out = new Set<number>();
+    for (let i = 0; i + 1 < state.points.length; i++) {
+      const p = state.points[i]!;
+      const q = state.points[i + 1]!;
+      if (dot4(p, q) < -(1 - 1e-12) * Math.hypot(...p) * Math.hypot(...q)) out.add(i).add(i + 1);
+    }
+    return [...out];
+  }
+
+  /**
+   * Body, marker and readout from the keyframe being edited, or from q(t). Where the active
+   * set's curve is undefined there is no q(t): the body stays, the marker is hidden.
+   */
   function updateBody(): void {
-    const probe = active().probe(state.t);
-    if (!probe) return;
+    const probe = defined(state.active) ? active().probe(state.t) : undefined;
     const k = state.keyframe;
     if (k >= 0 && k < state.points.length) {
       const q = state.points[k]!;
       if (!body.isEditing || !gizmoDragging) body.setOrientation(...q);
-      const c = samplerFor(0).control;
-      view.setMarker(c[4 * k]!, c[4 * k + 1]!, c[4 * k + 2]!, c[4 * k + 3]! > 0);
+      const c = shownControl;
+      view.setMarker(c[4 * k] ?? 0, c[4 * k + 1] ?? 0, c[4 * k + 2] ?? 0, (c[4 * k + 3] ?? 0) > 0);
       editHint.textContent = t('s3.figure.editingKeyframe', { name: names()[k]! });
-    } else {
+    } else if (probe) {
       body.setOrientation(probe[PROBE.w]!, probe[PROBE.x]!, probe[PROBE.y]!, probe[PROBE.z]!);
       view.setMarker(probe[PROBE.px]!, probe[PROBE.py]!, probe[PROBE.pz]!, probe[PROBE.visible]! > 0);
+      editHint.textContent = '';
+    } else {
+      view.setMarker(0, 0, 0, false);
       editHint.textContent = '';
     }
     const now = performance.now();
     if (!player.playing || now - lastReadout > READOUT_MS) {
       lastReadout = now;
-      readout.textContent =
-        `t = ${state.t.toFixed(3)}   q(t) = (${f3(probe[PROBE.w]!)}, ${f3(probe[PROBE.x]!)}, ${f3(probe[PROBE.y]!)}, ${f3(probe[PROBE.z]!)})` +
-        `   |ω| = ${probe[PROBE.omega]!.toPrecision(3)}`;
+      readout.textContent = probe
+        ? `t = ${state.t.toFixed(3)}   q(t) = (${f3(probe[PROBE.w]!)}, ${f3(probe[PROBE.x]!)}, ${f3(probe[PROBE.y]!)}, ${f3(probe[PROBE.z]!)})` +
+          `   |ω| = ${probe[PROBE.omega]!.toPrecision(3)}`
+        : `t = ${state.t.toFixed(3)}   q(t) ${t('figure.undefined')}`;
     }
     if (player.playing) {
       view.renderNow();
@@ -403,13 +487,16 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
   function drawAnalysis(): void {
     const a = active();
     const rows: [string, string][] = [];
-    rows.push([t('s3.figure.normError'), t('s3.figure.normErrorValue', { err: a.normError.toExponential(1), n: state.samples, name: S3_SET_NAMES[state.active]! })]);
-    if (state.kind === 'spline') {
-      const g = Array.from(a.g1);
-      rows.push([t('s3.figure.g1Residual'), g.length ? g.map(e1).join(', ') : t('s3.figure.noJoints')]);
-      rows.push([t('s3.figure.knots'), Array.from(a.knots, (k) => k.toFixed(3)).join(', ')]);
+    if (!defined(state.active)) rows.push([t('s3.figure.drawn'), t('s3.figure.notDrawn')]);
+    else {
+      rows.push([t('s3.figure.normError'), t('s3.figure.normErrorValue', { err: a.normError.toExponential(1), n: state.samples, name: S3_SET_NAMES[state.active]! })]);
+      if (state.kind === 'spline') {
+        const g = Array.from(a.g1);
+        rows.push([t('s3.figure.g1Residual'), g.length ? g.map(e1).join(', ') : t('s3.figure.noJoints')]);
+        rows.push([t('s3.figure.knots'), Array.from(a.knots, (k) => k.toFixed(3)).join(', ')]);
+      }
+      rows.push([t('s3.figure.drawn'), a.runs > 1 ? t('s3.figure.pieces', { n: a.runs, r: S3_CLIP_RADIUS }) : t('s3.figure.onePiece')]);
     }
-    rows.push([t('s3.figure.drawn'), a.runs > 1 ? t('s3.figure.pieces', { n: a.runs, r: S3_CLIP_RADIUS }) : t('s3.figure.onePiece')]);
     analysis.replaceChildren(
       ...rows.map(([k, v]) => {
         const p = document.createElement('p');
@@ -445,8 +532,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     state.keyframe = i;
     if (i >= 0) {
       if (player.playing) setPlaying(false);
-      const times = active().keyTimes;
-      state.t = quantize(times[i] ?? 0);
+      if (defined(state.active)) state.t = quantize(active().keyTimes[i] ?? 0);
       panel.showT(state.t);
       selectPoint(i);
     }
@@ -503,7 +589,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       active().setParams(flatSet(before));
       recompute();
       panel.sync(state, listSpecs(), names());
-    } else panel.sync(state, listSpecs(), names());
+    } else panel.syncParams(state, listSpecs());
     if (final) changed();
   }
 
@@ -732,6 +818,10 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       opts.onShare?.();
     },
     onExport(kind) {
+      if (!defined(state.active)) {
+        notices.show(t('s3.figure.undefinedCurve', { message: undefinedWhy[state.active]! }), 'error');
+        return;
+      }
       const anim = handle.animation();
       if (kind === 'csv') {
         download('shape-splines-quaternions.csv', quaternionCsv(anim, samplerFor(state.active).omega), 'text/csv');
@@ -744,7 +834,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     },
     onResetView() {
       view.setCamera(S3_DEFAULT_CAMERA);
-      view.frame(samplerFor(0).control);
+      view.frame(shownControl);
       const c = view.cameraState();
       state.camera = quantizeCamera(c);
       changed();
@@ -781,21 +871,23 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     setState(s, frameCamera = false) {
       start(s, frameCamera);
     },
-    sampledQuaternions: (set = state.active) => (set < state.sets.length ? Array.from(samplers[set]?.quats ?? []) : []),
+    sampledQuaternions: (set = state.active) => (set < state.sets.length && defined(set) ? Array.from(samplers[set]?.quats ?? []) : []),
     animation(set = state.active) {
-      const sm = samplers[Math.min(set, state.sets.length - 1)]!;
+      const i = Math.min(set, state.sets.length - 1);
+      const sm = samplers[i]!;
       const seconds = LOOP_SECONDS / state.speed;
-      const n = sm.quats.length / 4;
+      // An undefined curve has no track (its sampler still holds the last curve's).
+      const n = defined(i) ? sm.quats.length / 4 : 0;
       return {
         seconds,
         times: Array.from({ length: n }, (_, k) => (n > 1 ? (seconds * k) / (n - 1) : 0)),
-        quaternions: Array.from(sm.quats),
-        keyTimes: Array.from(sm.keyTimes, (f) => f * seconds),
+        quaternions: n > 0 ? Array.from(sm.quats) : [],
+        keyTimes: n > 0 ? Array.from(sm.keyTimes, (f) => f * seconds) : [],
         keyframes: state.points.flatMap((q) => normalizeQuat(q) ?? q),
       };
     },
-    keyframeTimes: () => Array.from(active().keyTimes),
-    knots: () => Array.from(active().knots),
+    keyframeTimes: () => (defined(state.active) ? Array.from(active().keyTimes) : []),
+    knots: () => (defined(state.active) ? Array.from(active().knots) : []),
     bodyQuaternion: () => body.orientation(),
     play: () => setPlaying(true),
     pause: () => setPlaying(false),

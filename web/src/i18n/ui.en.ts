@@ -174,6 +174,8 @@ export const UI_EN = {
   's3.figure.drawn': 'Drawn',
   's3.figure.pieces': '{n} pieces (split at the projection pole / clip radius {r})',
   's3.figure.onePiece': 'one piece',
+  's3.figure.notDrawn': 'nothing: the curve is undefined for these points (see the warning)',
+  's3.figure.undefinedCurve': 'The curve is undefined and not drawn: {message}. Move the points apart to draw it again.',
   's3.figure.onlySpline': 'Only the spline takes any number of points; change the degree of the Bézier curve instead.',
   's3.figure.minPoints': 'A spline needs at least two data points.',
   's3.figure.maxPoints': 'A spline takes at most {n} data points here.',

@@ -165,6 +165,8 @@ export const UI_ZH: Record<keyof typeof UI_EN, string> = {
   's3.figure.drawn': '绘制',
   's3.figure.pieces': '{n} 段（在投影极点 / 裁剪半径 {r} 处断开）',
   's3.figure.onePiece': '一段',
+  's3.figure.notDrawn': '无：对这些点曲线无定义（见警告）',
+  's3.figure.undefinedCurve': '曲线无定义，未绘制：{message}。将这些点移开即可重新绘制。',
   's3.figure.onlySpline': '只有样条可取任意个数的点；Bézier 曲线请改变其次数。',
   's3.figure.minPoints': '样条至少需要两个数据点。',
   's3.figure.maxPoints': '此处样条最多取 {n} 个数据点。',

@@ -46,6 +46,8 @@ export interface S3ViewEvents {
 
 export const GRID_COLOR = '#b6bfcc';
 const HANDLE_RADIUS = 0.045;
+/** Emissive colour of a flagged point (where a curve is undefined). */
+const FLAG_COLOR = 0xb91c1c;
 
 /** What the three axes of R³ show, per projection. */
 const AXIS_NAMES: Record<ProjectionId, [string, string, string]> = {
@@ -77,6 +79,7 @@ export class S3View {
   private readonly hit = new Vector3();
   private pendingFrame = 0;
   private selected = -1;
+  private flagged: readonly number[] = [];
 
   constructor(
     private readonly container: HTMLElement,
@@ -245,10 +248,19 @@ export class S3View {
   select(i: number): void {
     this.selected = i;
     this.handles.forEach((h, k) => {
+      const flagged = this.flagged.includes(k);
       h.scale.setScalar(k === i ? HANDLE_RADIUS * 1.6 : HANDLE_RADIUS);
-      (h.material as MeshStandardMaterial).emissive.set(k === i ? 0x444444 : 0x000000);
+      (h.material as MeshStandardMaterial).emissive.set(flagged ? FLAG_COLOR : k === i ? 0x444444 : 0x000000);
+      (h.children[0] as CSS2DObject).element.classList.toggle('flagged', flagged);
     });
     this.requestRender();
+  }
+
+  /** Marks the points where a curve is undefined (e.g. antipodal neighbours): red, with a red label. */
+  flagPoints(indices: readonly number[]): void {
+    if (indices.length === 0 && this.flagged.length === 0) return;
+    this.flagged = indices;
+    this.select(this.selected);
   }
 
   private show(line: WasmLine, data: Float32Array | null): void {

@@ -48,7 +48,23 @@ export class LinePlot {
     const ctx = this.canvas.getContext('2d');
     if (!ctx) throw new Error('2D canvas is not available');
     this.ctx = ctx;
+    // The canvas's CSS size, kept by a ResizeObserver: reading clientWidth in `draw` would
+    // force a synchronous layout after every DOM change of an update (measured: 40 % of an S³
+    // slider update). A size change redraws the last plot.
+    if (typeof ResizeObserver !== 'undefined') {
+      new ResizeObserver((entries) => {
+        const r = entries[entries.length - 1]!.contentRect;
+        if (r.width === this.cssWidth && r.height === this.cssHeight) return;
+        this.cssWidth = r.width;
+        this.cssHeight = r.height;
+        if (this.lastDrawn) this.draw(this.lastDrawn.series, this.lastDrawn.opts);
+      }).observe(this.canvas);
+    }
   }
+
+  /** CSS size of the canvas (px); negative until the ResizeObserver first reports. */
+  private cssWidth = -1;
+  private cssHeight = -1;
 
   /** The last drawn series and options (for the SVG export). */
   lastDrawn: { series: readonly PlotSeries[]; opts: PlotOptions } | undefined;
@@ -57,8 +73,8 @@ export class LinePlot {
     this.lastDrawn = { series, opts };
     const { canvas, ctx } = this;
     const dpr = window.devicePixelRatio || 1;
-    const w = Math.max(1, Math.round(canvas.clientWidth * dpr));
-    const h = Math.max(1, Math.round(canvas.clientHeight * dpr));
+    const w = Math.max(1, Math.round((this.cssWidth >= 0 ? this.cssWidth : canvas.clientWidth) * dpr));
+    const h = Math.max(1, Math.round((this.cssHeight >= 0 ? this.cssHeight : canvas.clientHeight) * dpr));
     if (canvas.width !== w || canvas.height !== h) {
       canvas.width = w;
       canvas.height = h;

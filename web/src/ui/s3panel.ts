@@ -306,14 +306,7 @@ export class S3Panel {
     if (s.kind === 'spline') m.s = s.tangentScale;
     for (const c of [this.segmentC, this.allC, this.sC, this.activeC, this.labelC, this.keyC]) c?.updateDisplay();
     this.segmentC?.show(!s.allAtOnce);
-    const list = s.kind === 'spline' ? set.params[s.segmentSel] : set.params[0];
-    this.sliders.forEach((c, k) => {
-      m[`p${k}`] = list?.[k] ?? 0;
-      c.updateDisplay();
-      const spec = specs[k];
-      const v = list?.[k] ?? 0;
-      c.domElement.classList.toggle('beyond-range', !!spec && (v < spec.min || v > spec.max));
-    });
+    this.syncParams(s, specs);
     this.paramsFolder.title(
       s.kind === 'spline' ? (s.allAtOnce ? t('s3.panel.paramsAll') : t('s3.panel.paramsSegment', { n: s.segmentSel })) : t('panel.shapeParams'),
     );
@@ -322,6 +315,22 @@ export class S3Panel {
     for (const c of this.pointActions) c.show(s.kind === 'spline');
     this.showPoint(s, Math.min(this.pointSel, count - 1));
     this.applyFilter();
+  }
+
+  /**
+   * Shows the shape parameters of the active set (and whether each is beyond its
+   * non-negativity range) in the sliders: all a parameter change needs (`sync` does the rest).
+   */
+  syncParams(s: S3State, specs: readonly S3ParamSpec[]): void {
+    const set = s.sets[s.active]!;
+    const list = s.kind === 'spline' ? set.params[s.segmentSel] : set.params[0];
+    this.sliders.forEach((c, k) => {
+      const v = list?.[k] ?? 0;
+      this.model[`p${k}`] = v;
+      c.updateDisplay();
+      const spec = specs[k];
+      c.domElement.classList.toggle('beyond-range', !!spec && (v < spec.min || v > spec.max));
+    });
   }
 
   /** Shows point i's quaternion in the number fields. */
