@@ -127,6 +127,60 @@ describe('teaching page', () => {
     }, 180_000);
   }
 
+  it('a figure that fails — WebGL refused at its start, or an error in one of its actions — leaves the page and the other figures working', async () => {
+    const { page, errors } = await openPage(browser, `${served.url}teach.html`);
+    // A browser that refuses one more WebGL context (its limit reached) while the flag is set.
+    await page.evaluate(() => {
+      const w = window as unknown as { __refuseWebGL?: boolean };
+      const original = HTMLCanvasElement.prototype.getContext;
+      HTMLCanvasElement.prototype.getContext = function (this: HTMLCanvasElement, type: string, ...rest: unknown[]) {
+        if (w.__refuseWebGL && type.startsWith('webgl')) return null;
+        return (original as (this: HTMLCanvasElement, ...a: unknown[]) => RenderingContext | null).call(this, type, ...rest);
+      } as typeof original;
+    });
+    await mountFigure(page, 'fig-1-1');
+    await mountFigure(page, 'fig-1-2');
+    expect(await page.locator('#fig-2-1').getAttribute('data-state')).toBe('pending');
+    await page.evaluate(() => ((window as unknown as { __refuseWebGL?: boolean }).__refuseWebGL = true));
+    await page.locator('#fig-2-1').scrollIntoViewIfNeeded();
+    await page.waitForFunction(() => document.getElementById('fig-2-1')!.dataset.state === 'error', null, { timeout: 30_000 });
+    await page.evaluate(() => ((window as unknown as { __refuseWebGL?: boolean }).__refuseWebGL = false));
+    const failed = await page.locator('#fig-2-1 .figure-error').innerText();
+    expect(failed).toMatch(/could not start/);
+    expect(failed).toMatch(/WebGL/);
+    // An action of figure 1-2 throws: the page says so, in a message that can be dismissed.
+    await page.evaluate(() => {
+      const v = window.shapeSplinesTeach!.figures.find((f) => f.id === 'fig-1-2')!.component!.view as unknown as { renderNow(): void };
+      v.renderNow = () => {
+        throw new Error('forced failure in figure 1-2');
+      };
+    });
+    await page.locator('#fig-1-2 .figure-choices button[data-choice="liu_tan_quartic"]').click();
+    const message = page.locator('.page-messages .notice-error');
+    await message.first().waitFor({ timeout: 5000 });
+    expect(await message.first().innerText()).toContain('forced failure in figure 1-2');
+    // Every other figure still starts, draws and responds.
+    for (const id of FIGURES.filter((f) => f !== 'fig-2-1' && f !== 'fig-1-2')) {
+      await mountFigure(page, id);
+      expect(await drawn(page, id), id).toBe('ok');
+    }
+    await page.locator('#fig-1-1').scrollIntoViewIfNeeded();
+    const input = page.locator('#fig-1-1 [data-control="lambda"] input');
+    await input.fill('-2');
+    await input.press('Enter');
+    await page.waitForFunction(() => document.querySelector('#fig-1-1 a.teach-open')!.getAttribute('href')!.includes('g=-2,0'));
+    expect(await drawn(page, 'fig-1-1')).toBe('ok');
+    // The page is not blank, and the message goes when dismissed.
+    expect((await page.locator('#teach-main').innerText()).length).toBeGreaterThan(2000);
+    await page.screenshot({ path: join(SHOTS, 'teach-figure-error.png') });
+    await message.first().locator('.notice-close').click();
+    expect(await page.locator('.page-messages .notice-error').count()).toBe(0);
+    // The only errors are the two forced ones (and the console lines reporting them).
+    expect(errors.filter((e) => !/forced failure in figure 1-2|WebGL|fig-2-1/.test(e))).toEqual([]);
+    expect(errors.length).toBeGreaterThan(0);
+    await page.context().close();
+  }, 180_000);
+
   it('a figure’s buttons switch its state, and its sliders edit it', async () => {
     const { page, errors } = await openPage(browser, `${served.url}teach.html`);
     await mountFigure(page, 'fig-1-2');

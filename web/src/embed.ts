@@ -1,6 +1,7 @@
 /** Entry of the embed page. */
 import { mountEmbed } from './pages/embed';
 import type { R3Figure } from './figure/r3figure';
+import { catchUncaught } from './ui/pageErrors';
 
 declare global {
   interface Window {
@@ -8,6 +9,7 @@ declare global {
   }
 }
 
+catchUncaught();
 const root = document.getElementById('app')!;
 mountEmbed(root).then(
   (figure) => {

@@ -11,6 +11,7 @@ import { mountApp } from './pages/app';
 import { unpackHash } from './state/link';
 import { isS3Hash } from './state/s3';
 import './s3.css';
+import { catchUncaught } from './ui/pageErrors';
 
 declare global {
   interface Window {
@@ -67,6 +68,7 @@ for (const tab of document.querySelectorAll<HTMLAnchorElement>('[data-space-tab]
   });
 }
 
+catchUncaught();
 const root = document.getElementById('app')!;
 const started: Promise<unknown> =
   space === 's3'

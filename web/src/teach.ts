@@ -3,6 +3,7 @@ import './style.css';
 import 'katex/dist/katex.min.css';
 import './teach.css';
 import { mountTeach, type TeachPage } from './pages/teach';
+import { catchUncaught } from './ui/pageErrors';
 
 declare global {
   interface Window {
@@ -11,6 +12,7 @@ declare global {
   }
 }
 
+catchUncaught();
 const root = document.getElementById('teach')!;
 try {
   window.shapeSplinesTeach = mountTeach(root);

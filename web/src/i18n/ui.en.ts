@@ -103,6 +103,10 @@ export const UI_EN = {
   'tabs.label': 'Curve space',
   'tabs.r3': 'R³ curves',
   'tabs.s3': 'S³ curves',
+  'page.messages': 'Messages',
+  'page.uncaught': 'Something went wrong: {message}. That action stopped; the rest of the page keeps working.',
+  'page.uncaughtRepeated': 'Something went wrong again ({n} times): {message}.',
+  'page.unknownError': 'an unknown error',
   'app.fatal': 'Shape Splines could not start: {msg}. WebGL2 and WebAssembly are required.',
 
   // S³ app and panel

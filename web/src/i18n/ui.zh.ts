@@ -96,6 +96,10 @@ export const UI_ZH: Record<keyof typeof UI_EN, string> = {
   'tabs.label': '曲线空间',
   'tabs.r3': 'R³ 曲线',
   'tabs.s3': 'S³ 曲线',
+  'page.messages': '消息',
+  'page.uncaught': '出错了：{message}。该操作已停止，页面其余部分仍可使用。',
+  'page.uncaughtRepeated': '再次出错（共 {n} 次）：{message}。',
+  'page.unknownError': '未知错误',
   'app.fatal': 'Shape Splines 无法启动：{msg}。需要 WebGL2 与 WebAssembly。',
 
   's3.title': 'Shape Splines — S³ 上的曲线（单位四元数）',
