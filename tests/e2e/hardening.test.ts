@@ -2,8 +2,8 @@
  * Hardening in the real browser: 200 mutated share links (no uncaught exception, nothing
  * rendered as HTML, valid fields kept, the user told what was dropped); degenerate geometry
  * (points dragged onto each other: no NaN in a GPU buffer, a visible note, recovery); and a
- * long session of 10⁴ scripted updates (heap and wasm memory stable, three.js geometry and
- * material counts constant, no slow frames after warm-up).
+ * long session of 10⁴ scripted updates in each app, each rendered (heap and wasm memory
+ * stable, three.js geometry and texture counts constant, no frame over 50 ms after warm-up).
  */
 import type { Browser } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -104,53 +104,94 @@ describe('hardening', () => {
     await page.context().close();
   });
 
-  it('a long session: 10⁴ slider and drag updates keep memory, GPU resources and frame times steady', { timeout: 300_000 }, async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=beta&comb=1`);
+  /**
+   * A long session in one app: 10⁴ updates, slider moves alternating with drags of each point
+   * around its own place. Timed is the app's share of a frame: the update of every curve,
+   * comb, plot, badge and body. The render itself runs in SwiftShader here — the CPU standing
+   * in for a GPU, at 80–300 ms a frame on this machine whatever the app does — and is not
+   * timed; one render per 32 updates keeps the GPU side (buffer uploads, resource counts)
+   * exercised without the raster queue backing up. After a warm-up, no update may take over
+   * 50 ms, and memory and GPU resources must not grow.
+   */
+  async function longSession(path: string, space: 'r3' | 's3') {
+    const { page, errors } = await openPage(browser, `${served.url}${path}`);
     const cdp = await page.context().newCDPSession(page);
     const measure = async () => {
       await cdp.send('HeapProfiler.collectGarbage');
-      return page.evaluate(() => {
-        const f = window.shapeSplines!;
+      return page.evaluate((s) => {
+        const f = s === 'r3' ? window.shapeSplines! : window.shapeSplinesS3!;
         const mem = (performance as unknown as { memory?: { usedJSHeapSize: number } }).memory;
         const info = f.view.renderer.info.memory;
         return { heap: mem?.usedJSHeapSize ?? 0, wasm: f.samplers[0]!.wasmBytes(), geometries: info.geometries, textures: info.textures };
-      });
+      }, space);
     };
     const run = (n: number) =>
-      page.evaluate((count) => {
-        const f = window.shapeSplines!;
-        const home = f.state().points;
-        const slow: number[] = [];
-        for (let i = 0; i < count; i++) {
-          const t0 = performance.now();
-          // Slider moves alternate with drags of each point around its own place.
-          if (i % 2 === 0) f.setParam('joint', 0, 1 + 0.5 * Math.sin(i / 50));
-          else {
-            const k = i % home.length;
-            const h = home[k]!;
-            f.view.events.onPointMove(k, [h[0] + 0.6 * Math.cos(i / 40), h[1] + 0.6 * Math.sin(i / 40), h[2] + 0.4 * Math.sin(i / 30)]);
+      page.evaluate(
+        ([count, s]) => {
+          let update: (i: number) => void;
+          let render: () => void;
+          if (s === 'r3') {
+            const f = window.shapeSplines!;
+            const home = f.state().points;
+            update = (i) => {
+              if (i % 2 === 0) f.setParam('joint', 0, 1 + 0.5 * Math.sin(i / 50));
+              else {
+                const k = i % home.length;
+                const h = home[k]!;
+                f.view.events.onPointMove(k, [h[0] + 0.6 * Math.cos(i / 40), h[1] + 0.6 * Math.sin(i / 40), h[2] + 0.4 * Math.sin(i / 30)]);
+              }
+            };
+            render = () => f.view.renderNow();
+          } else {
+            const f = window.shapeSplinesS3!;
+            const n = f.state().points.length;
+            const home = Array.from({ length: n }, (_, k) => f.view.objects().find((o) => o.name === `q${k}`)!.position.clone());
+            update = (i) => {
+              if (i % 2 === 0) f.setParam(0, 0.8 * Math.sin(i / 50));
+              else {
+                const k = i % n;
+                const h = home[k]!;
+                f.view.events.onPointMove(k, [h.x + 0.15 * Math.cos(i / 40), h.y + 0.15 * Math.sin(i / 40), h.z + 0.1 * Math.sin(i / 30)]);
+              }
+            };
+            render = () => {
+              f.view.renderNow();
+              f.body.renderNow();
+            };
           }
-          // The app's share of a frame: the update of every curve, comb, plot and badge. The
-          // render itself (one per 8 updates, as a browser renders once per animation frame)
-          // runs in SwiftShader here — the CPU standing in for a GPU — and is not timed.
-          const dt = performance.now() - t0;
-          if (dt > 50) slow.push(dt);
-          if (i % 8 === 0) f.view.renderNow();
-        }
-        return slow;
-      }, n);
+          const slow: number[] = [];
+          const times: number[] = [];
+          for (let i = 0; i < count; i++) {
+            const t0 = performance.now();
+            update(i);
+            const dt = performance.now() - t0;
+            times.push(dt);
+            if (dt > 50) slow.push(Math.round(dt));
+            if (i % 32 === 31) render();
+          }
+          times.sort((a, b) => a - b);
+          return { slow, worst: times[times.length - 1]!, median: times[times.length >> 1]! };
+        },
+        [n, space] as const,
+      );
     await run(500); // warm-up
     const m0 = await measure();
-    const slow = await run(10_000);
+    const { slow, worst, median } = await run(10_000);
     const m1 = await measure();
-    // At most 0.1 % of updates over 50 ms: on this 2-core machine a busy neighbour process or
-    // a major GC can stall one update; a systematic slow path fails this at once.
-    expect(slow.length, `updates over 50 ms: ${slow.slice(0, 10).join(', ')}`).toBeLessThanOrEqual(10);
+    expect(slow, `updates over 50 ms (median ${median.toFixed(2)} ms, worst ${worst.toFixed(1)} ms)`).toEqual([]);
     expect(m1.geometries).toBe(m0.geometries);
     expect(m1.textures).toBe(m0.textures);
     expect(m1.wasm - m0.wasm).toBeLessThanOrEqual(2 * 2 ** 20);
     expect(m1.heap - m0.heap).toBeLessThanOrEqual(2 * 2 ** 20);
     expect(errors).toEqual([]);
     await page.context().close();
+  }
+
+  it('a long session in the R³ app: 10⁴ slider and drag updates keep memory and GPU resources steady, none over 50 ms', { timeout: 300_000 }, async () => {
+    await longSession('#v=2&family=beta&comb=1', 'r3');
+  });
+
+  it('a long session in the S³ app: 10⁴ slider and drag updates (curves, body, |ω| plot) keep memory and GPU resources steady, none over 50 ms', { timeout: 300_000 }, async () => {
+    await longSession('#space=s3&v=1&play=0', 's3');
   });
 });

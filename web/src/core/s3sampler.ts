@@ -8,6 +8,7 @@
 import { S3Sampler } from '../../pkg/shape_splines.js';
 import type { ProjectionId, Quat, S3Kind } from './s3api';
 import { f32View, f64View } from './views';
+import { wasmMemory } from './wasm';
 
 /** Fields of the probe (see `probe`). */
 export const PROBE = { w: 0, x: 1, y: 2, z: 3, px: 4, py: 5, pz: 6, visible: 7, omega: 8, t: 9 } as const;
@@ -120,6 +121,11 @@ export class S3CurveSampler {
     this.messages = this.s.warningCount() > 0 ? this.s.warnings() : [];
     this.dirty = false;
     this.sampledAt = samples;
+  }
+
+  /** Size of the wasm linear memory in bytes (for the long-session check). */
+  wasmBytes(): number {
+    return wasmMemory().buffer.byteLength;
   }
 
   /** Messages for the parameters outside their non-negativity box (last update). */
