@@ -5,6 +5,7 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { isCurveError } from '../../web/src/core/api';
 import { loadS3, type Quat, type S3Api, type S3CurveSpec } from '../../web/src/core/s3api';
 import { PROBE, S3CurveSampler } from '../../web/src/core/s3sampler';
+import { S3UniformSampling } from '../../web/src/core/s3uniform';
 import { wasmMemory } from '../../web/src/core/wasm';
 import { buildS3Presets } from '../../web/src/presets_s3';
 
@@ -401,5 +402,77 @@ describe('S3Sampler through views', () => {
     expect(s.quats).toBe(quatsView);
     expect(s.omega).toBe(omegaView);
     expect(s.normError).toBeLessThan(1e-12);
+  });
+
+  it('an unchanged sampler does not resample; any input change does', () => {
+    const ex = s3.examples.example3;
+    const s = new S3CurveSampler();
+    s.configure('spline', 6);
+    s.setPoints(ex.points.map(unit));
+    s.setParams(ex.sets[1]!.segments.flat());
+    s.update(128);
+    const before = Array.from(s.quats);
+    // A write behind the wrapper's back is not seen: proof that nothing was recomputed.
+    const q = s.quats;
+    q[4] = 42;
+    s.update(128);
+    expect(s.quats[4]).toBe(42);
+    s.setParams(ex.sets[1]!.segments.flat());
+    s.update(128);
+    expect(Array.from(s.quats)).toEqual(before);
+    for (const change of [() => s.setPoint(1, unit([0.6, 0.6, 0.5, 0.1])), () => s.setProjection('w0'), () => s.setTangentScale(0.5), () => s.setRotationAngles([0.1, 0, 0, 0, 0, 0])]) {
+      s.quats[4] = 42;
+      change();
+      s.update(128);
+      expect(s.quats[4]).not.toBe(42);
+    }
+    // Another sample count resamples too.
+    s.quats[4] = 42;
+    s.update(129);
+    expect(s.quats.length).toBe(4 * 129);
+    expect(s.quats[4]).not.toBe(42);
+  });
+});
+
+describe('uniform sampling of Algorithm 1 (the fast path)', () => {
+  it('sampleUniform and the zero-copy S3UniformSampling equal evaluate at t_k = k/(N − 1) to 1e-13, for every degree', () => {
+    const r = rng(7);
+    for (let n = 1; n <= 10; n++) {
+      const points = Array.from({ length: n + 1 }, (_, i) => unit([1 + 0.3 * i, r() - 0.5, r() - 0.5, 0.5 * (r() - 0.5)]));
+      const lambdas = Array.from({ length: n }, () => -0.5 + r());
+      const c = { kind: 'bezier', points, lambdas } as const;
+      const N = 257;
+      const ts = Array.from({ length: N }, (_, k) => k / (N - 1));
+      const exact = s3.evaluate(c, ts);
+      const copied = s3.sampleUniform(c, N);
+      const u = new S3UniformSampling();
+      u.setCurve(points, lambdas);
+      const view = u.sample(N);
+      let worst = 0;
+      for (let i = 0; i < exact.length; i++) worst = Math.max(worst, Math.abs(copied[i]! - exact[i]!), Math.abs(view[i]! - exact[i]!));
+      expect(worst, `degree ${n}`).toBeLessThan(1e-13);
+      for (let k = 0; k < N; k++) expect(Math.abs(norm(view.subarray(4 * k, 4 * k + 4)) - 1)).toBeLessThan(1e-12);
+    }
+  });
+
+  it('S3UniformSampling reuses its buffer and view, and refuses bad input with a typed error', () => {
+    const ex = s3.examples.example1;
+    const u = new S3UniformSampling();
+    u.setCurve(ex.points.map(unit), ex.sets[0]!.lambdas);
+    const first = u.sample(4096);
+    const bytes = wasmMemory().buffer.byteLength;
+    for (let k = 0; k < 20; k++) expect(u.sample(4096)).toBe(first);
+    expect(wasmMemory().buffer.byteLength).toBe(bytes);
+    u.setCurve(ex.points.map(unit), [99, 0, 0]);
+    let err: unknown;
+    try {
+      u.sample(16);
+    } catch (e) {
+      err = e;
+    }
+    expect(isCurveError(err) && err.code).toBe('param-out-of-range');
+    u.setCurve([[1, 0, 0, 0], [-1, 0, 0, 0]], [0]);
+    expect(() => u.sample(16)).toThrow(/antipodal/);
+    expect(() => u.setCurve([[1, 0, 0, 0]], [])).toThrow(RangeError);
   });
 });

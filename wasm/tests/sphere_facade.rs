@@ -238,6 +238,11 @@ fn the_fast_bezier_sampler_matches_s3_evaluate() {
     }
     assert!(s3_sample_bezier(&pts, &params, 1).is_err());
     assert!(s3_sample_bezier(&pts[..4], &params, 8).is_err());
+    // λ beyond its hard range is refused here as by s3Evaluate.
+    let mut far = params;
+    far[0] = 99.0;
+    assert!(s3_sample_bezier(&pts, &far, 8).is_err());
+    assert!(s3_evaluate("bezier", &pts, &far, 1.0, &[0.5], 0).is_err());
 }
 
 /// The SIMD lanes of the fast path (blocks of 32 groups of 8 parameters, then a scalar tail)

@@ -1606,6 +1606,7 @@ pub fn s3_sample_bezier(points: &[f64], params: &[f64], samples: u32) -> Result<
             });
         }
         let pts = unit_points_from_wxyz(points, "control points")?;
+        check_params(Kind::Bezier, pts.len(), params)?;
         let c = SphereBezier::new(&pts, params)?;
         let mut out = Vec::with_capacity(4 * samples as usize);
         c.sample_uniform(samples as usize, &mut out)?;

@@ -9,6 +9,7 @@
 use wasm_bindgen::prelude::*;
 
 use super::error::to_js;
+use super::sphere::{check_params, Kind};
 use crate::basis::gen_bernstein::MAX_DEGREE;
 use crate::error::CurveError;
 use crate::sphere::bezier::SphereBezier;
@@ -51,6 +52,7 @@ impl S3UniformSampler {
             });
         }
         let pts = unit_points_from_wxyz(&self.points[..4 * (n + 1)], "control points")?;
+        check_params(Kind::Bezier, n + 1, &self.params[..n])?;
         let curve = SphereBezier::new(&pts, &self.params[..n])?;
         let len = 4 * samples as usize;
         if self.out.len() < len {
@@ -138,6 +140,10 @@ mod tests {
         assert!(s.sample_inner(3, 1).is_err());
         s.params[0] = f64::NAN;
         assert!(s.sample_inner(3, 10).is_err());
+        // Beyond the hard range: refused as by every other entry point.
+        s.params[0] = 99.0;
+        let e = s.sample_inner(3, 10).unwrap_err();
+        assert_eq!(e.code(), "param-out-of-range", "{e}");
         s.params[0] = 0.0;
         s.points[4..8].copy_from_slice(&[0.0; 4]);
         assert!(s.sample_inner(3, 10).is_err());

@@ -75,6 +75,13 @@ export interface S3Examples {
 }
 
 export interface S3Api {
+  /**
+   * The Algorithm-1 curve at `samples` uniform t_k = k/(samples − 1): the fast path (first
+   * de Casteljau level hoisted, polynomial sin/cos over SIMD lanes), equal to `evaluate` at the
+   * same t to 1e-13. wxyz per sample, copied out; `S3UniformSampling`
+   * (web/src/core/s3uniform.ts) is the same without the copy.
+   */
+  sampleUniform(curve: Extract<S3CurveSpec, { kind: 'bezier' }>, samples: number): Float64Array;
   /** q(t) at each t (wxyz per t). Spline: t is the chord-length parameter u ∈ [0, t_m] (see `knots`). */
   evaluate(curve: S3CurveSpec, t: ArrayLike<number>): Float64Array;
   /** dq/dt (order 1) or d²q/dt² (order 2, cumulative curve only) at each t, wxyz per t. */
@@ -153,6 +160,7 @@ export async function loadS3(wasmBytes?: BufferSource): Promise<S3Api> {
   const examples = cachedExamples;
   const args = (c: S3CurveSpec): [string, Float64Array, Float64Array, number] => [c.kind, flatQuats(c.points), flatParams(c), tangentScale(c)];
   return {
+    sampleUniform: (c, n) => core.s3SampleBezier(flatQuats(c.points), flatParams(c), n),
     evaluate: (c, t) => core.s3Evaluate(...args(c), f64(t), 0),
     derivative: (c, t, order) => core.s3Evaluate(...args(c), f64(t), order),
     angularVelocity: (c, t) => core.s3AngularVelocity(...args(c), f64(t)),
