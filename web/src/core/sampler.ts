@@ -29,6 +29,9 @@ export class CurveSampler {
   private readonly basisOut = f32View();
   private plotSamples = 2;
   private messages: string[] = [];
+  /** Whether an input changed since the last successful update, and that update's arguments. */
+  private dirty = true;
+  private readonly lastArgs = [NaN, NaN, NaN, NaN];
   /** Current input capacity in points (grows with setTopology). */
   get maxPoints(): number {
     return this.s.maxPoints();
@@ -36,11 +39,13 @@ export class CurveSampler {
 
   /** Chooses family and degree (throws a CurveError for an unknown family or degree). */
   setFamily(family: string, degree: number): void {
+    this.dirty = true;
     this.s.setFamily(family, degree);
   }
 
   /** Sets the polygon's point count and closure; returns the number of segments. */
   setTopology(points: number, closed: boolean): number {
+    this.dirty = true;
     return this.s.setTopology(points, closed);
   }
 
@@ -59,6 +64,7 @@ export class CurveSampler {
 
   /** Writes control point i into wasm memory. */
   setPoint(i: number, p: Vec3): void {
+    this.dirty = true;
     this.controlIn.get(this.s.controlPtr(), 3 * this.maxPoints).set(p, 3 * i);
   }
 
@@ -67,15 +73,18 @@ export class CurveSampler {
   }
 
   setParams(params: readonly number[]): void {
+    this.dirty = true;
     this.globalIn.get(this.s.paramsPtr(), MAX_GLOBAL).set(params.slice(0, MAX_GLOBAL));
   }
 
   setParam(i: number, value: number): void {
+    this.dirty = true;
     this.globalIn.get(this.s.paramsPtr(), MAX_GLOBAL)[i] = value;
   }
 
   /** Writes per-segment values: `values[i]` is segment i's parameter list. */
   setSegmentParams(values: readonly (readonly number[])[]): void {
+    this.dirty = true;
     const k = this.s.segmentParamCount();
     const view = this.segmentIn.get(this.s.segmentParamsPtr(), this.s.scopedCapacity());
     values.forEach((v, i) => view.set(v.slice(0, k), i * k));
@@ -83,6 +92,7 @@ export class CurveSampler {
 
   /** Writes per-joint values: `values[j]` is joint j's parameter list. */
   setJointParams(values: readonly (readonly number[])[]): void {
+    this.dirty = true;
     const k = this.s.jointParamCount();
     const view = this.jointIn.get(this.s.jointParamsPtr(), this.s.scopedCapacity());
     values.forEach((v, j) => view.set(v.slice(0, k), j * k));
@@ -90,6 +100,7 @@ export class CurveSampler {
 
   /** Samples only the points (f64 xyz, `samples` per segment): the lean scripting path. */
   samplePoints(samples: number): Float64Array {
+    this.dirty = true;
     this.s.samplePoints(samples);
     return this.points;
   }
@@ -104,12 +115,24 @@ export class CurveSampler {
     return wasmMemory().buffer.byteLength;
   }
 
-  /** Validates and samples. Throws a CurveError and keeps the previous outputs on bad input. */
+  /**
+   * Validates and samples. Throws a CurveError and keeps the previous outputs on bad input.
+   * Incremental: when no input changed since the last successful update with the same
+   * arguments, the outputs are current and nothing is recomputed (moving a slider of one
+   * parameter set leaves the other sets' samplers alone).
+   */
   update(samples: number, plotSamples: number, basisSegment = 0, combScale = 0): void {
+    const a = this.lastArgs;
+    if (!this.dirty && a[0] === samples && a[1] === plotSamples && a[2] === basisSegment && a[3] === combScale) return;
     this.s.update(samples, plotSamples, basisSegment, combScale);
     this.plotSamples = plotSamples;
     // Messages are fetched (allocating) only while some parameter is beyond its range.
     this.messages = this.s.warningCount() > 0 ? this.s.warnings() : [];
+    this.dirty = false;
+    a[0] = samples;
+    a[1] = plotSamples;
+    a[2] = basisSegment;
+    a[3] = combScale;
   }
 
   /** Messages for the parameters outside their non-negativity range (last update). */

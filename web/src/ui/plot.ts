@@ -2,6 +2,8 @@
  * Small line plots on a 2D canvas: the basis functions over t ∈ [0, 1] with their sum, and
  * the curvature κ(t). Reads the wasm output views directly; draws into a reused canvas.
  */
+import { m4 } from './decimate';
+
 export interface PlotSeries {
   /** Values: `count` samples starting at `offset` in `data`. */
   data: ArrayLike<number>;
@@ -143,11 +145,21 @@ export class LinePlot {
       ctx.lineWidth = s.width ?? 1.6;
       ctx.setLineDash(s.dashed ? [5, 4] : []);
       ctx.beginPath();
-      for (let j = 0; j < s.count; j++) {
-        const x = X(s.x ? s.x[s.offset + j]! * xScale : j / (s.count - 1));
-        const y = Y(s.data[s.offset + j]!);
-        if (j === 0) ctx.moveTo(x, y);
-        else ctx.lineTo(x, y);
+      const xs = s.x;
+      const at = (j: number): number => X(xs ? xs[s.offset + j]! * xScale : j / (s.count - 1));
+      const val = (j: number): number => Y(s.data[s.offset + j]!);
+      let started = false;
+      const to = (x: number, y: number): void => {
+        if (started) ctx.lineTo(x, y);
+        else ctx.moveTo(x, y);
+        started = true;
+      };
+      if (s.count > 4 * (cw - left - right) * dpr) {
+        // More points than pixels (a spline's thousands of samples): draw the M4 envelope,
+        // the same pixels with at most four points per device-pixel column.
+        m4(s.count, (j) => at(j) * dpr, val, (x, y) => to(x / dpr, y));
+      } else {
+        for (let j = 0; j < s.count; j++) to(at(j), val(j));
       }
       ctx.stroke();
     }
