@@ -8,7 +8,8 @@ export class Notices {
   private readonly list: HTMLElement;
   private readonly warnings: HTMLElement;
 
-  constructor(root: HTMLElement) {
+  /** `withWarnings: false` for a message area without the persistent warnings (the page's own). */
+  constructor(root: HTMLElement, { withWarnings = true } = {}) {
     this.warnings = document.createElement('div');
     this.warnings.className = 'warnings';
     this.warnings.setAttribute('role', 'status');
@@ -17,7 +18,8 @@ export class Notices {
     this.list.className = 'notices';
     this.list.setAttribute('role', 'log');
     this.list.setAttribute('aria-live', 'polite');
-    root.append(this.warnings, this.list);
+    if (withWarnings) root.append(this.warnings);
+    root.append(this.list);
   }
 
   /** Adds a dismissible notice; info notices fade after `ttl` ms (errors stay). */

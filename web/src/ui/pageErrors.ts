@@ -15,7 +15,7 @@ export function catchUncaught(parent: HTMLElement = document.body): Notices {
   region.setAttribute('role', 'region');
   region.setAttribute('aria-label', t('page.messages'));
   parent.append(region);
-  const notices = new Notices(region);
+  const notices = new Notices(region, { withWarnings: false });
   const seen = new Map<string, number>();
   const report = (reason: unknown): void => {
     const raw = reason instanceof Error ? reason.message : typeof reason === 'string' ? reason : String(reason);
