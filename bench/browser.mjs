@@ -34,14 +34,15 @@ export async function runBrowser() {
   // (d) payload.
   const assets = readdirSync(join(DIST, 'assets'));
   const rows = [];
-  let wasmGz = 0;
+  const wasmGz = {};
   let mainGz = 0;
   const index = readFileSync(join(DIST, 'index.html'), 'utf8');
   for (const f of assets.filter((a) => /\.(wasm|js|css)$/.test(a)).sort()) {
     const bytes = readFileSync(join(DIST, 'assets', f));
     const gz = gzipSync(bytes, { level: 9 }).length;
     rows.push([f, fmt(statSync(join(DIST, 'assets', f)).size / 1024, 4), fmt(gz / 1024, 4)]);
-    if (f.endsWith('.wasm')) wasmGz = gz;
+    const half = f.match(/^shape_splines_(r3|s3)_bg.*\.wasm$/)?.[1];
+    if (half) wasmGz[half] = gz;
   }
   // The main entry: the script index.html loads plus the chunks it imports statically.
   const entry = index.match(/src="\.\/assets\/([^"]+\.js)"/)?.[1];
@@ -55,7 +56,12 @@ export async function runBrowser() {
   };
   walk(entry);
   table('(d) payload (KiB)', ['asset', 'raw', 'gzip'], rows);
-  console.log(`  wasm ${fmt(wasmGz / 1024, 4)} KiB gzip (target ≤ 60): ${verdict(wasmGz <= 60 * 1024)}; main JS entry with its static imports ${fmt(mainGz / 1024, 4)} KiB gzip (target ≤ 200): ${verdict(mainGz <= 200 * 1024)}`);
+  // Each app loads one half of the core (the teaching page both, each with its first figure).
+  for (const [half, app] of [['r3', 'R³ app'], ['s3', 'S³ app']]) {
+    const gz = wasmGz[half] ?? Infinity;
+    console.log(`  wasm of the ${app} (${half}) ${fmt(gz / 1024, 4)} KiB gzip (target ≤ 60): ${verdict(gz <= 60 * 1024)}`);
+  }
+  console.log(`  main JS entry with its static imports ${fmt(mainGz / 1024, 4)} KiB gzip (target ≤ 200): ${verdict(mainGz <= 200 * 1024)}`);
 
   const server = await serve();
   const url = `http://127.0.0.1:${server.address().port}/`;

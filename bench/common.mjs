@@ -4,9 +4,10 @@ import { fileURLToPath } from 'node:url';
 
 export const ROOT = fileURLToPath(new URL('..', import.meta.url));
 
-export async function loadWasm() {
-  const mod = await import('../web/pkg/shape_splines.js');
-  const out = mod.initSync({ module: readFileSync(`${ROOT}web/pkg/shape_splines_bg.wasm`) });
+/** One half of the wasm core (`r3` or `s3`, see scripts/build-wasm.sh), instantiated in Node. */
+export async function loadWasm(half) {
+  const mod = await import(`../web/pkg/${half}/shape_splines_${half}.js`);
+  const out = mod.initSync({ module: readFileSync(`${ROOT}web/pkg/${half}/shape_splines_${half}_bg.wasm`) });
   return { mod, memory: out.memory };
 }
 

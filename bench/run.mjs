@@ -7,10 +7,9 @@ import { loadWasm } from './common.mjs';
 import { runR3 } from './r3.mjs';
 import { runS3 } from './s3.mjs';
 
-const wasm = await loadWasm();
 console.log(`Shape Splines benchmark — ${new Date().toISOString()}`);
 console.log(`machine: ${os.cpus()[0]?.model ?? 'unknown CPU'} × ${os.cpus().length}, ${Math.round(os.totalmem() / 2 ** 30)} GiB, Node ${process.version}, ${os.platform()} ${os.release()}`);
-runS3(wasm);
-runR3(wasm);
+runS3(await loadWasm('s3'));
+runR3(await loadWasm('r3'));
 const { runBrowser } = await import('./browser.mjs');
 await runBrowser();

@@ -8,7 +8,6 @@ import { readFileSync, readdirSync, statSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import katex from 'katex';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { loadS3 } from '../../web/src/core/s3api';
 import type { ShapeSplines } from '../../web/src/core/api';
 import { UI, familyName, format, hashLang, lang, langOf, presetLabel, setLang, stripHashLang, t, withLang } from '../../web/src/i18n';
 import { FAMILY_ZH, PRESET_ZH } from '../../web/src/i18n/names.zh';
@@ -18,7 +17,7 @@ import { buildS3Presets } from '../../web/src/presets_s3';
 import { SECTIONS } from '../../web/src/teach/index';
 import { localizeTex, tokens } from '../../web/src/teach/render';
 import type { Block, FigureSpec } from '../../web/src/teach/types';
-import { loadCore } from './wasm';
+import { loadCore, loadS3Core } from './wasm';
 
 const SRC = resolve(import.meta.dirname, '../../web/src');
 const CJK = /[\u3400-\u9fff]/;
@@ -156,7 +155,7 @@ describe('keys used in the code exist', () => {
   it('the sections are the thesis’s, in order, and every figure state exists', async () => {
     expect(SECTIONS.map((s) => s.number)).toEqual(['1.1', '1.2', '2.1', '2.2', '3.1', '3.2', '3.4']);
     expect(new Set(figures.map((f) => f.id)).size).toBe(figures.length);
-    const s3Presets = buildS3Presets((await loadS3()).examples).map((p) => p.id);
+    const s3Presets = buildS3Presets((await loadS3Core()).examples).map((p) => p.id);
     for (const f of figures) {
       if (f.space === 's3') for (const c of f.choices) expect(s3Presets, `${f.id}/${c.id}`).toContain(c.preset);
       else {

@@ -1,17 +1,16 @@
 /** The S³ JS API and sampler against the mathematics, through the real wasm core in Node. */
-import { readFileSync } from 'node:fs';
-import { resolve } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { isCurveError } from '../../web/src/core/api';
-import { loadS3, type Quat, type S3Api, type S3CurveSpec } from '../../web/src/core/s3api';
+import { isCurveError } from '../../web/src/core/errors';
+import { type Quat, type S3Api, type S3CurveSpec } from '../../web/src/core/s3api';
 import { PROBE, S3CurveSampler } from '../../web/src/core/s3sampler';
 import { S3UniformSampling } from '../../web/src/core/s3uniform';
-import { wasmMemory } from '../../web/src/core/wasm';
+import { s3Wasm } from '../../web/src/core/wasm_s3';
 import { buildS3Presets } from '../../web/src/presets_s3';
+import { loadS3Core } from './wasm';
 
 let s3: S3Api;
 beforeAll(async () => {
-  s3 = await loadS3(readFileSync(resolve(import.meta.dirname, '../../web/pkg/shape_splines_bg.wasm')));
+  s3 = await loadS3Core();
 });
 
 type Q = [number, number, number, number];
@@ -394,11 +393,11 @@ describe('S3Sampler through views', () => {
       s.probe((k % 100) / 100);
     };
     for (let k = 0; k < 50; k++) warm(k);
-    const bytes = wasmMemory().buffer.byteLength;
+    const bytes = s3Wasm.linearMemory().buffer.byteLength;
     const quatsView = s.quats;
     const omegaView = s.omega;
     for (let k = 50; k < 350; k++) warm(k);
-    expect(wasmMemory().buffer.byteLength).toBe(bytes);
+    expect(s3Wasm.linearMemory().buffer.byteLength).toBe(bytes);
     expect(s.quats).toBe(quatsView);
     expect(s.omega).toBe(omegaView);
     expect(s.normError).toBeLessThan(1e-12);
@@ -460,9 +459,9 @@ describe('uniform sampling of Algorithm 1 (the fast path)', () => {
     const u = new S3UniformSampling();
     u.setCurve(ex.points.map(unit), ex.sets[0]!.lambdas);
     const first = u.sample(4096);
-    const bytes = wasmMemory().buffer.byteLength;
+    const bytes = s3Wasm.linearMemory().buffer.byteLength;
     for (let k = 0; k < 20; k++) expect(u.sample(4096)).toBe(first);
-    expect(wasmMemory().buffer.byteLength).toBe(bytes);
+    expect(s3Wasm.linearMemory().buffer.byteLength).toBe(bytes);
     u.setCurve(ex.points.map(unit), [99, 0, 0]);
     let err: unknown;
     try {

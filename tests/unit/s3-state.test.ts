@@ -1,6 +1,6 @@
 /** S³ URL state: every field round-trips; bad links give notices and keep their valid fields. */
 import { beforeAll, describe, expect, it } from 'vitest';
-import { loadS3, type S3Api, type S3Kind } from '../../web/src/core/s3api';
+import { type S3Api, type S3Kind } from '../../web/src/core/s3api';
 import { baseS3State, buildS3Presets, s3Env, withS3Preset } from '../../web/src/presets_s3';
 import { quantize } from '../../web/src/state/schema';
 import {
@@ -20,13 +20,12 @@ import {
   type S3Env,
   type S3State,
 } from '../../web/src/state/s3';
-import { readFileSync } from 'node:fs';
-import { resolve } from 'node:path';
+import { loadS3Core } from './wasm';
 
 let api: S3Api;
 let env: S3Env;
 beforeAll(async () => {
-  api = await loadS3(readFileSync(resolve(import.meta.dirname, '../../web/pkg/shape_splines_bg.wasm')));
+  api = await loadS3Core();
   env = s3Env(api);
 });
 

@@ -4,19 +4,18 @@
  * result always round-trips and is a state the wasm core samples without error and without
  * a non-finite value.
  */
-import { readFileSync } from 'node:fs';
-import { resolve } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
-import { loadS3, type S3Api } from '../../web/src/core/s3api';
+import { type S3Api } from '../../web/src/core/s3api';
 import { S3CurveSampler } from '../../web/src/core/s3sampler';
 import { baseS3State, buildS3Presets, s3Env, withS3Preset } from '../../web/src/presets_s3';
 import { flatSet, hashToS3State, s3StateToHash, type S3Env } from '../../web/src/state/s3';
 import { rng } from './rng';
+import { loadS3Core } from './wasm';
 
 let api: S3Api;
 let env: S3Env;
 beforeAll(async () => {
-  api = await loadS3(readFileSync(resolve(import.meta.dirname, '../../web/pkg/shape_splines_bg.wasm')));
+  api = await loadS3Core();
   env = s3Env(api);
 });
 

@@ -3,6 +3,8 @@
 
 use std::fmt;
 
+use crate::text::{rust_num, NumFmt};
+
 /// What went wrong, precisely enough for the UI to say so and keep the rest of the state.
 #[derive(Clone, Debug, PartialEq)]
 pub enum CurveError {
@@ -129,17 +131,18 @@ impl CurveError {
     }
 }
 
-impl fmt::Display for CurveError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl CurveError {
+    /// The message in English, with numbers written by `num` (see [`crate::text`]): it names
+    /// the offending parameter or array, its value and what would be valid.
+    pub fn message(&self, num: NumFmt) -> String {
         match self {
-            CurveError::UnknownFamily { id } => write!(f, "unknown curve family \"{id}\""),
+            CurveError::UnknownFamily { id } => format!("unknown curve family \"{id}\""),
             CurveError::DegreeOutOfRange {
                 family,
                 degree,
                 min,
                 max,
-            } => write!(
-                f,
+            } => format!(
                 "degree n = {degree} is outside the range [{min}, {max}] of family {family}"
             ),
             CurveError::ParamOutOfRange {
@@ -148,67 +151,60 @@ impl fmt::Display for CurveError {
                 min,
                 max,
             } => {
+                let (v, lo, hi) = (num(*value), num(*min), num(*max));
                 if value.is_finite() {
-                    write!(
-                        f,
-                        "{param} = {value} is outside the allowed range [{min}, {max}]"
-                    )
+                    format!("{param} = {v} is outside the allowed range [{lo}, {hi}]")
                 } else {
-                    write!(
-                        f,
-                        "{param} = {value} is not a finite number (allowed range [{min}, {max}])"
-                    )
+                    format!("{param} = {v} is not a finite number (allowed range [{lo}, {hi}])")
                 }
             }
             CurveError::WrongLength {
                 what,
                 expected,
                 given,
-            } => write!(f, "{what}: expected {expected} values, got {given}"),
+            } => format!("{what}: expected {expected} values, got {given}"),
             CurveError::NotFinite { what, index } => {
-                write!(f, "{what}: entry {index} is not a finite number")
+                format!("{what}: entry {index} is not a finite number")
             }
             CurveError::PointCount {
                 family,
                 given,
                 expected,
-            } => write!(
-                f,
-                "{family} cannot use {given} control points: it needs {expected}"
-            ),
-            CurveError::NotSingle { family } => write!(
-                f,
+            } => format!("{family} cannot use {given} control points: it needs {expected}"),
+            CurveError::NotSingle { family } => format!(
                 "{family} is a spline of several segments, not a single curve with one basis"
             ),
             CurveError::NotPositive { param, value } => {
-                write!(f, "{param} = {value} must be a positive number")
+                format!("{param} = {} must be a positive number", num(*value))
             }
-            CurveError::ZeroDenominator { what, value } => write!(
-                f,
-                "{what} = {value} vanishes for these parameters: the construction divides by it"
+            CurveError::ZeroDenominator { what, value } => format!(
+                "{what} = {} vanishes for these parameters: the construction divides by it",
+                num(*value)
             ),
             CurveError::CountOutOfRange {
                 what,
                 value,
                 min,
                 max,
-            } => write!(f, "{what} = {value} is outside the range [{min}, {max}]"),
+            } => format!("{what} = {value} is outside the range [{min}, {max}]"),
             CurveError::ZeroNorm { what, index } => {
-                write!(
-                    f,
-                    "{what}: entry {index} is zero and has no direction on S³"
-                )
+                format!("{what}: entry {index} is zero and has no direction on S³")
             }
             CurveError::Antipodal {
                 what,
                 first,
                 second,
-            } => write!(
-                f,
+            } => format!(
                 "{what}: entries {first} and {second} are antipodal on S³, so the great circle \
                  through them is not determined"
             ),
         }
+    }
+}
+
+impl fmt::Display for CurveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.message(rust_num))
     }
 }
 

@@ -17,6 +17,7 @@
 //! - [`registry`] — the table of curve families and their parameters (names, ranges,
 //!   defaults, thesis sections) from which validation, the UI panel and the URL schema come.
 //! - [`error`] — typed errors; nothing in the core panics on user input.
+//! - [`text`] — how numbers are written into messages and JSON (no float formatting in wasm).
 //! - [`js`] — the thin wasm-bindgen facade: validation, typed errors, typed arrays.
 //!
 //! The pure modules know nothing of JavaScript; only [`js`] imports `wasm_bindgen`.
@@ -30,3 +31,10 @@ pub mod error;
 pub mod js;
 pub mod registry;
 pub mod sphere;
+pub mod text;
+
+/// The global allocator in wasm: Talc instead of dlmalloc, ≈ 3 KiB gzip less code and faster
+/// (docs/PERFORMANCE.md, payload); it grows wasm memory on demand like dlmalloc.
+#[cfg(all(target_arch = "wasm32", not(target_feature = "atomics")))]
+#[global_allocator]
+static ALLOCATOR: talc::wasm::WasmDynamicTalc = talc::wasm::new_wasm_dynamic_allocator();

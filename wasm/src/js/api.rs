@@ -62,7 +62,7 @@ fn push(out: &mut Vec<f64>, p: DVec3) {
 /// The registry of families as JSON (see [`registry::to_json`]).
 #[wasm_bindgen]
 pub fn families() -> String {
-    registry::to_json()
+    registry::to_json(super::num)
 }
 
 /// Points (order 0) or first/second derivatives (order 1, 2) of a family's curve at each t:
@@ -157,7 +157,7 @@ pub fn param_warnings(family: &str, degree: i32, params: &[f64]) -> Result<Vec<S
         let spec = registry::family(family)?;
         let n = spec.check_degree(degree as i64)?;
         spec.validate(n, params)?;
-        Ok(spec.warnings(n, params))
+        Ok(spec.warnings(n, params, super::num))
     };
     run().map_err(to_js)
 }

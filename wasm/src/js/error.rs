@@ -9,10 +9,11 @@ fn set(obj: &js_sys::Error, key: &str, value: JsValue) {
     let _ = js_sys::Reflect::set(obj, &JsValue::from_str(key), &value);
 }
 
-/// A JS `Error` named `CurveError` whose message is the error's display text, with `code`
+/// A JS `Error` named `CurveError` whose message is [`CurveError::message`] (numbers as JS
+/// writes them), with `code`
 /// and — for parameter errors — `param`, `value`, `min`, `max`.
 pub fn to_js(e: CurveError) -> JsValue {
-    let err = js_sys::Error::new(&e.to_string());
+    let err = js_sys::Error::new(&e.message(super::num));
     err.set_name("CurveError");
     set(&err, "code", JsValue::from_str(e.code()));
     match &e {

@@ -6,10 +6,32 @@
 //! [`sampler::Sampler`] is the allocation-free path the viewer uses: inputs and outputs live
 //! in buffers inside wasm memory that JS reads and writes through typed-array views.
 
+#[cfg(feature = "r3")]
 pub mod api;
 pub mod error;
+#[cfg(feature = "r3")]
 pub mod sampler;
+#[cfg(feature = "s3")]
 pub mod sphere;
+#[cfg(feature = "s3")]
 pub mod uniform;
 
+#[cfg(feature = "r3")]
 pub use sampler::Sampler;
+
+/// Writes a number into a message or JSON text: in wasm by JavaScript's
+/// `Number.prototype.toString` (no float formatting code in the module, see
+/// [`crate::text`]); natively — the facade's unit tests — by Rust's `Display`.
+#[cfg(target_arch = "wasm32")]
+pub fn num(v: f64) -> String {
+    js_sys::Number::from(v)
+        .to_string_with_radix(10)
+        .map(String::from)
+        .unwrap_or_default()
+}
+
+/// Writes a number into a message or JSON text (natively: Rust's `Display`).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn num(v: f64) -> String {
+    crate::text::rust_num(v)
+}

@@ -652,7 +652,7 @@ impl Sampler {
 
     /// The messages for the out-of-range parameters (allocates: call when the count is > 0).
     pub fn warnings(&self) -> Vec<String> {
-        self.family.warnings_for(&self.inputs())
+        self.family.warnings_for(&self.inputs(), super::num)
     }
 
     /// Pointer to the sampled points: f64 xyz, segment after segment (`pointsLen` values).

@@ -238,7 +238,12 @@ pub fn warnings(kind: Kind, count: usize, params: &[f64]) -> Vec<String> {
             continue;
         }
         let label = param_label(kind, k);
-        let head = format!("{label} = {v} is outside [{}, {}]", r.min, r.max);
+        let head = format!(
+            "{label} = {} is outside [{}, {}]",
+            super::num(v),
+            super::num(r.min),
+            super::num(r.max)
+        );
         out.push(match kind {
             Kind::Bezier | Kind::Spline => {
                 let (n, i, base) = match kind {
@@ -250,7 +255,7 @@ pub fn warnings(kind: Kind, count: usize, params: &[f64]) -> Vec<String> {
                 format!(
                     "{head}: its slerp weight w{i} = {} leaves [0, 1], so Algorithm 1 \
                      extrapolates along the great circle",
-                    (w * 1e6).round() / 1e6
+                    super::num((w * 1e6).round() / 1e6)
                 )
             }
             Kind::Cumulative => {
@@ -1829,7 +1834,14 @@ fn json_quats(out: &mut String, points: &[[f64; 4]]) {
         if i > 0 {
             out.push(',');
         }
-        out.push_str(&format!("[{},{},{},{}]", p[0], p[1], p[2], p[3]));
+        out.push('[');
+        for (k, x) in p.iter().enumerate() {
+            if k > 0 {
+                out.push(',');
+            }
+            out.push_str(&super::num(*x));
+        }
+        out.push(']');
     }
     out.push(']');
 }
@@ -1840,7 +1852,7 @@ fn json_list(out: &mut String, v: &[f64]) {
         if i > 0 {
             out.push(',');
         }
-        out.push_str(&format!("{x}"));
+        out.push_str(&super::num(*x));
     }
     out.push(']');
 }

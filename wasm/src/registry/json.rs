@@ -3,6 +3,7 @@
 use std::fmt::Write;
 
 use super::{Topology, FAMILIES};
+use crate::text::NumFmt;
 
 fn json_str(out: &mut String, s: &str) {
     out.push('"');
@@ -21,8 +22,9 @@ fn json_str(out: &mut String, s: &str) {
 
 /// The whole registry as JSON: `[{id, name, section, summary, minDegree, maxDegree,
 /// defaultDegree, topology: {kind, window?, step?, closable?, defaultPoints?},
-/// params: {"<n>": [{key, label, scope, min, max, hardMin, hardMax, default, stated?}]}}]`.
-pub fn to_json() -> String {
+/// params: {"<n>": [{key, label, scope, min, max, hardMin, hardMax, default, stated?}]}}]`,
+/// numbers written by `num` ([`crate::text`]: both choices write valid JSON numbers).
+pub fn to_json(num: NumFmt) -> String {
     let mut o = String::from("[");
     for (fi, f) in FAMILIES.iter().enumerate() {
         if fi > 0 {
@@ -73,14 +75,14 @@ pub fn to_json() -> String {
                     o,
                     ",\"scope\":\"{}\",\"min\":{},\"max\":{},\"hardMin\":{},\"hardMax\":{},\"default\":{}",
                     p.scope.name(),
-                    p.min,
-                    p.max,
-                    p.hard_min,
-                    p.hard_max,
-                    p.default
+                    num(p.min),
+                    num(p.max),
+                    num(p.hard_min),
+                    num(p.hard_max),
+                    num(p.default)
                 );
                 if let Some((lo, hi)) = p.stated {
-                    let _ = write!(o, ",\"stated\":[{lo},{hi}]");
+                    let _ = write!(o, ",\"stated\":[{},{}]", num(lo), num(hi));
                 }
                 o.push('}');
             }

@@ -26,6 +26,7 @@ use crate::basis::FamilyBasis;
 use crate::basis::{liu_tan, wu, wu_xia, xu_wang};
 use crate::curve::Piecewise;
 use crate::error::CurveError;
+use crate::text::NumFmt;
 
 /// Which part of a curve a parameter belongs to.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -677,13 +678,14 @@ impl FamilySpec {
         (self.builder)(self, inputs, out)
     }
 
-    /// One message per global parameter outside its non-negativity range (values valid).
-    pub fn warnings(&self, n: usize, values: &[f64]) -> Vec<String> {
+    /// One message per global parameter outside its non-negativity range (values valid),
+    /// numbers written by `num` ([`crate::text`]).
+    pub fn warnings(&self, n: usize, values: &[f64], num: NumFmt) -> Vec<String> {
         self.scoped(n, Scope::Global)
             .iter()
             .zip(values)
             .filter(|(s, v)| **v < s.min || **v > s.max)
-            .map(|(s, v)| warning(&s.label, *v, s))
+            .map(|(s, v)| warning(&s.label, *v, s, num))
             .collect()
     }
 
@@ -693,10 +695,11 @@ impl FamilySpec {
         self.each_param(inputs, |_, _, _| ()).len()
     }
 
-    /// One message per parameter of any scope outside its non-negativity range.
-    pub fn warnings_for(&self, inputs: &Inputs) -> Vec<String> {
+    /// One message per parameter of any scope outside its non-negativity range, numbers
+    /// written by `num` ([`crate::text`]).
+    pub fn warnings_for(&self, inputs: &Inputs, num: NumFmt) -> Vec<String> {
         self.each_param(inputs, |s, v, at| {
-            warning(&format!("{}{at}", s.label), v, s)
+            warning(&format!("{}{at}", s.label), v, s, num)
         })
     }
 
@@ -739,11 +742,13 @@ impl FamilySpec {
     }
 }
 
-fn warning(label: &str, v: f64, s: &ParamSpec) -> String {
+fn warning(label: &str, v: f64, s: &ParamSpec, num: NumFmt) -> String {
     format!(
-        "{label} = {v} is outside [{}, {}], where the basis is non-negative: \
+        "{label} = {} is outside [{}, {}], where the basis is non-negative: \
          the curve may leave the convex hull of its control polygon",
-        s.min, s.max
+        num(v),
+        num(s.min),
+        num(s.max)
     )
 }
 
@@ -803,6 +808,7 @@ pub fn control_points(flat: &[f64], count: usize) -> Result<Vec<DVec3>, CurveErr
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::text::rust_num;
 
     #[test]
     fn lambda_mu_ranges() {
@@ -814,8 +820,8 @@ mod tests {
         );
         // Figure 2-6's λ = 3 is accepted with a warning.
         assert!(f.validate(3, &[3.0, 0.0]).is_ok());
-        assert_eq!(f.warnings(3, &[3.0, 0.0]).len(), 1);
-        assert!(f.warnings(3, &[1.0, -3.0]).is_empty());
+        assert_eq!(f.warnings(3, &[3.0, 0.0], rust_num).len(), 1);
+        assert!(f.warnings(3, &[1.0, -3.0], rust_num).is_empty());
     }
 
     #[test]
@@ -914,7 +920,7 @@ mod tests {
 
     #[test]
     fn json_lists_every_family_and_degree() {
-        let j = to_json();
+        let j = to_json(rust_num);
         assert!(j.starts_with("[{\"id\":\"lambda_mu\""));
         assert!(j.contains("\"10\":[{\"key\":\"lambda1\""));
         let expected: usize = FAMILIES

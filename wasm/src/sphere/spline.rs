@@ -222,7 +222,7 @@ impl SphereSpline {
     pub fn locate(&self, u: f64) -> Result<(usize, f64, f64), CurveError> {
         check_parameter(u, "spline parameter u")?;
         let m = self.segments.len();
-        let u = u.clamp(0.0, self.knots[m]);
+        let u = u.max(0.0).min(self.knots[m]); // not `clamp`: its NaN assert formats floats
         let mut i = self
             .knots
             .partition_point(|&k| k <= u)

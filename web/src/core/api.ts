@@ -13,9 +13,9 @@
  * Every function validates its input in the wasm core and throws a `CurveError` (a JS Error
  * with `code`, and for parameters `param`, `value`, `min`, `max`) instead of returning NaN.
  */
-import * as core from '../../pkg/shape_splines.js';
+import * as core from '../../pkg/r3/shape_splines_r3.js';
 import { Registry } from '../families';
-import { loadWasm } from './wasm';
+import { r3Wasm } from './wasm_r3';
 
 export type Vec3 = readonly [number, number, number];
 
@@ -28,18 +28,7 @@ export interface CurveSpec {
   points: readonly Vec3[] | Float64Array;
 }
 
-/** The error the core throws; `param`/`value`/`min`/`max` are set for range errors. */
-export interface CurveError extends Error {
-  code: string;
-  param?: string;
-  value?: number;
-  min?: number;
-  max?: number;
-}
-
-export function isCurveError(e: unknown): e is CurveError {
-  return e instanceof Error && typeof (e as Partial<CurveError>).code === 'string';
-}
+export { isCurveError, type CurveError } from './errors';
 
 export interface ShapeSplines {
   /** The registry: families, degrees, parameters and their ranges. */
@@ -71,7 +60,7 @@ function f64(a: ArrayLike<number>): Float64Array {
 
 /** Loads the wasm core (once) and returns the API. In Node pass the wasm bytes. */
 export async function loadShapeSplines(wasmBytes?: BufferSource): Promise<ShapeSplines> {
-  await loadWasm(wasmBytes);
+  await r3Wasm.load(wasmBytes);
   const registry = Registry.fromJson(core.families());
   const degreeOf = (c: CurveSpec): number => c.degree ?? registry.family(c.family)?.defaultDegree ?? 3;
   const params = (p: readonly number[]): Float64Array => Float64Array.from(p);

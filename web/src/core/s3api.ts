@@ -15,8 +15,8 @@
  * s3.project(s3.evaluate(c, [0.5]), 'stereo-neg');   // xyz per quaternion
  * ```
  */
-import * as core from '../../pkg/shape_splines.js';
-import { loadWasm } from './wasm';
+import * as core from '../../pkg/s3/shape_splines_s3.js';
+import { s3Wasm } from './wasm_s3';
 
 /** A quaternion [w, x, y, z]. */
 export type Quat = readonly [number, number, number, number];
@@ -155,7 +155,7 @@ let cachedExamples: S3Examples | undefined;
 
 /** Loads the wasm core (once) and returns the S³ API. In Node pass the wasm bytes. */
 export async function loadS3(wasmBytes?: BufferSource): Promise<S3Api> {
-  await loadWasm(wasmBytes);
+  await s3Wasm.load(wasmBytes);
   cachedExamples ??= JSON.parse(core.s3Examples()) as S3Examples;
   const examples = cachedExamples;
   const args = (c: S3CurveSpec): [string, Float64Array, Float64Array, number] => [c.kind, flatQuats(c.points), flatParams(c), tangentScale(c)];

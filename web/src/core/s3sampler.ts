@@ -5,29 +5,29 @@
  * views on wasm memory (see `wasm/src/js/sphere.rs`). Views are cached and re-acquired only
  * when a buffer moved or wasm memory grew; reading an output copies nothing.
  */
-import { S3Sampler } from '../../pkg/shape_splines.js';
+import { S3Sampler } from '../../pkg/s3/shape_splines_s3.js';
 import type { ProjectionId, Quat, S3Kind } from './s3api';
 import { f32View, f64View } from './views';
-import { wasmMemory } from './wasm';
+import { s3Wasm } from './wasm_s3';
 
 /** Fields of the probe (see `probe`). */
 export const PROBE = { w: 0, x: 1, y: 2, z: 3, px: 4, py: 5, pz: 6, visible: 7, omega: 8, t: 9 } as const;
 
 export class S3CurveSampler {
   private readonly s = new S3Sampler();
-  private readonly pointsIn = f64View();
-  private readonly paramsIn = f64View();
-  private readonly probeOut = f64View();
-  private readonly lineOut = f32View();
-  private readonly polygonOut = f32View();
-  private readonly netOut = f32View();
-  private readonly gridOut = f32View();
-  private readonly controlOut = f32View();
-  private readonly quatsOut = f64View();
-  private readonly omegaOut = f32View();
-  private readonly knotsOut = f64View();
-  private readonly keyTimesOut = f64View();
-  private readonly g1Out = f64View();
+  private readonly pointsIn = f64View(s3Wasm);
+  private readonly paramsIn = f64View(s3Wasm);
+  private readonly probeOut = f64View(s3Wasm);
+  private readonly lineOut = f32View(s3Wasm);
+  private readonly polygonOut = f32View(s3Wasm);
+  private readonly netOut = f32View(s3Wasm);
+  private readonly gridOut = f32View(s3Wasm);
+  private readonly controlOut = f32View(s3Wasm);
+  private readonly quatsOut = f64View(s3Wasm);
+  private readonly omegaOut = f32View(s3Wasm);
+  private readonly knotsOut = f64View(s3Wasm);
+  private readonly keyTimesOut = f64View(s3Wasm);
+  private readonly g1Out = f64View(s3Wasm);
   private messages: string[] = [];
   /** Whether an input changed since the last successful update (see `update`). */
   private dirty = true;
@@ -125,7 +125,7 @@ export class S3CurveSampler {
 
   /** Size of the wasm linear memory in bytes (for the long-session check). */
   wasmBytes(): number {
-    return wasmMemory().buffer.byteLength;
+    return s3Wasm.linearMemory().buffer.byteLength;
   }
 
   /** Messages for the parameters outside their non-negativity box (last update). */

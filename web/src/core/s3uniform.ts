@@ -11,8 +11,9 @@
  * const q = u.sample(1024);             // view: wxyz per sample, valid until the next call
  * ```
  */
-import { S3UniformSampler } from '../../pkg/shape_splines.js';
+import { S3UniformSampler } from '../../pkg/s3/shape_splines_s3.js';
 import type { Quat } from './s3api';
+import { s3Wasm } from './wasm_s3';
 import { f64View } from './views';
 
 /** Most control points (degree 10 + 1). */
@@ -20,9 +21,9 @@ export const MAX_UNIFORM_POINTS = 11;
 
 export class S3UniformSampling {
   private readonly s = new S3UniformSampler();
-  private readonly pointsIn = f64View();
-  private readonly paramsIn = f64View();
-  private readonly out = f64View();
+  private readonly pointsIn = f64View(s3Wasm);
+  private readonly paramsIn = f64View(s3Wasm);
+  private readonly out = f64View(s3Wasm);
   private degree = 0;
 
   /** Writes the control points (wxyz, normalised by the core) and λ1..λn; n = points − 1. */

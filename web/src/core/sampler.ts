@@ -4,29 +4,29 @@
  * reading the sampled polyline copy nothing across the boundary and allocate nothing per
  * update.
  */
-import { Sampler } from '../../pkg/shape_splines.js';
+import { Sampler } from '../../pkg/r3/shape_splines_r3.js';
 import { f32View, f64View } from './views';
-import { wasmMemory } from './wasm';
+import { r3Wasm } from './wasm_r3';
 import type { Vec3 } from './api';
 
 const MAX_GLOBAL = 16;
 
 export class CurveSampler {
   private readonly s = new Sampler();
-  private readonly controlIn = f64View();
-  private readonly globalIn = f64View();
-  private readonly segmentIn = f64View();
-  private readonly jointIn = f64View();
-  private readonly pointsOut = f64View();
-  private readonly lineOut = f32View();
-  private readonly polygonOut = f32View();
-  private readonly netOut = f32View();
-  private readonly combOut = f32View();
-  private readonly curvatureOut = f32View();
-  private readonly arclenOut = f32View();
-  private readonly torsionOut = f32View();
-  private readonly jointsOut = f64View();
-  private readonly basisOut = f32View();
+  private readonly controlIn = f64View(r3Wasm);
+  private readonly globalIn = f64View(r3Wasm);
+  private readonly segmentIn = f64View(r3Wasm);
+  private readonly jointIn = f64View(r3Wasm);
+  private readonly pointsOut = f64View(r3Wasm);
+  private readonly lineOut = f32View(r3Wasm);
+  private readonly polygonOut = f32View(r3Wasm);
+  private readonly netOut = f32View(r3Wasm);
+  private readonly combOut = f32View(r3Wasm);
+  private readonly curvatureOut = f32View(r3Wasm);
+  private readonly arclenOut = f32View(r3Wasm);
+  private readonly torsionOut = f32View(r3Wasm);
+  private readonly jointsOut = f64View(r3Wasm);
+  private readonly basisOut = f32View(r3Wasm);
   private plotSamples = 2;
   private messages: string[] = [];
   /** Whether an input changed since the last successful update, and that update's arguments. */
@@ -112,7 +112,7 @@ export class CurveSampler {
 
   /** Size of the wasm linear memory in bytes (for the long-session check). */
   wasmBytes(): number {
-    return wasmMemory().buffer.byteLength;
+    return r3Wasm.linearMemory().buffer.byteLength;
   }
 
   /**

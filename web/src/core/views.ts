@@ -3,7 +3,7 @@
  * length changed or wasm memory grew (which detaches every view on the old buffer). Reading a
  * wasm output through a view copies nothing.
  */
-import { wasmMemory } from './wasm';
+import type { WasmModule } from './wasm';
 
 type ArrayCtor<T> = { new (buffer: ArrayBuffer, byteOffset: number, length: number): T };
 
@@ -12,11 +12,14 @@ export class WasmView<T extends Float32Array | Float64Array> {
   private ptr = -1;
   private len = -1;
 
-  constructor(private readonly ctor: ArrayCtor<T>) {}
+  constructor(
+    private readonly ctor: ArrayCtor<T>,
+    private readonly module: WasmModule,
+  ) {}
 
   /** The view at `ptr` of `len` elements; the same object while nothing changed. */
   get(ptr: number, len: number): T {
-    const buffer = wasmMemory().buffer as ArrayBuffer;
+    const buffer = this.module.linearMemory().buffer as ArrayBuffer;
     if (!this.view || this.view.buffer !== buffer || ptr !== this.ptr || len !== this.len) {
       this.view = new this.ctor(buffer, ptr, len);
       this.ptr = ptr;
@@ -26,5 +29,7 @@ export class WasmView<T extends Float32Array | Float64Array> {
   }
 }
 
-export const f32View = (): WasmView<Float32Array> => new WasmView(Float32Array);
-export const f64View = (): WasmView<Float64Array> => new WasmView(Float64Array);
+/** A cached `Float32Array` view on the memory of `module`. */
+export const f32View = (module: WasmModule): WasmView<Float32Array> => new WasmView(Float32Array, module);
+/** A cached `Float64Array` view on the memory of `module`. */
+export const f64View = (module: WasmModule): WasmView<Float64Array> => new WasmView(Float64Array, module);

@@ -1,22 +1,39 @@
 /**
- * Loading the wasm core. In the browser the module is fetched next to the bundle (vite emits
- * it as an asset; nothing comes from the network beyond the app's own build). In Node (the
- * vitest suites) the caller passes the bytes of `web/pkg/shape_splines_bg.wasm`.
+ * Loading the wasm core. The facade is built in two halves (`wasm/Cargo.toml`, features
+ * `r3` and `s3`): the R³ app loads only `web/pkg/r3`, the S³ app only `web/pkg/s3`, the
+ * teaching page each when its first figure of that kind mounts. In the browser a module is
+ * fetched next to the bundle (vite emits it as an asset; nothing comes from the network
+ * beyond the app's own build). In Node (the vitest suites) the caller passes its bytes.
  */
-import init, { initSync } from '../../pkg/shape_splines.js';
 
-let memory: WebAssembly.Memory | undefined;
+type Init = (options?: { module_or_path?: unknown }) => Promise<{ memory: WebAssembly.Memory }>;
+type InitSync = (options: { module: BufferSource }) => { memory: WebAssembly.Memory };
 
-/** Instantiates the wasm module once (browser: fetches it; Node: pass its bytes). */
-export async function loadWasm(bytes?: BufferSource): Promise<WebAssembly.Memory> {
-  if (memory) return memory;
-  const out = bytes ? initSync({ module: bytes }) : await init();
-  memory = out.memory;
-  return memory;
-}
+/** One half of the core: instantiated once, then its linear memory. */
+export class WasmModule {
+  private memory: WebAssembly.Memory | undefined;
+  private pending: Promise<WebAssembly.Memory> | undefined;
 
-/** The instantiated module's linear memory (throws when `loadWasm` has not run). */
-export function wasmMemory(): WebAssembly.Memory {
-  if (!memory) throw new Error('the wasm core is not loaded: await loadShapeSplines() first');
-  return memory;
+  constructor(
+    private readonly name: string,
+    private readonly init: Init,
+    private readonly initSync: InitSync,
+  ) {}
+
+  /** Instantiates the module once (browser: fetches it; Node: pass its bytes). */
+  load(bytes?: BufferSource): Promise<WebAssembly.Memory> {
+    if (this.memory) return Promise.resolve(this.memory);
+    if (bytes) {
+      this.memory = this.initSync({ module: bytes }).memory;
+      return Promise.resolve(this.memory);
+    }
+    this.pending ??= this.init().then((out) => (this.memory = out.memory));
+    return this.pending;
+  }
+
+  /** The instantiated module's linear memory (throws when `load` has not run). */
+  linearMemory(): WebAssembly.Memory {
+    if (!this.memory) throw new Error(`the ${this.name} wasm core is not loaded: await its loader first`);
+    return this.memory;
+  }
 }

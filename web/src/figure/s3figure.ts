@@ -15,7 +15,7 @@
  */
 import '../s3.css';
 import { loadS3, type PlaneAngles, type S3Api, type S3ParamSpec, S3_KINDS } from '../core/s3api';
-import { isCurveError } from '../core/api';
+import { isCurveError } from '../core/errors';
 import { t, type UiKey } from '../i18n';
 import { PROBE, S3CurveSampler } from '../core/s3sampler';
 import { buildS3Presets, defaultS3State, withS3Preset, type S3Preset } from '../presets_s3';

@@ -1,0 +1,14 @@
+/** The error both halves of the wasm core throw (`wasm/src/js/error.rs`). */
+
+/** The error the core throws; `param`/`value`/`min`/`max` are set for range errors. */
+export interface CurveError extends Error {
+  code: string;
+  param?: string;
+  value?: number;
+  min?: number;
+  max?: number;
+}
+
+export function isCurveError(e: unknown): e is CurveError {
+  return e instanceof Error && typeof (e as Partial<CurveError>).code === 'string';
+}
