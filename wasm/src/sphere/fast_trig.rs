@@ -2,49 +2,61 @@
 //! [`Lanes`] (one value, or two per wasm `simd128` register), branch-free.
 //!
 //! - [`sin_cos_double`] for 2h ∈ [0, π] (slerp's tθ): y = h − π/4 ∈ [−π/4, π/4], fdlibm's
-//!   kernels (`k_sin.c`, `k_cos.c`) sin y = y + y³(S1 + y²S2 + … + y¹⁰S6),
-//!   cos y = 1 − y²/2 + y⁴(C1 + y²C2 + … + y¹⁰C6), then the double angle (no quadrant logic).
+//!   forms (`k_sin.c`, `k_cos.c`) sin y = y + y³(S1 + y²S2 + … + y¹⁰S6),
+//!   cos y = 1 − y²/2 + y⁴(C1 + y²C2 + … + y⁸C5) (one term fewer than fdlibm's, refitted),
+//!   then the double angle (no quadrant logic).
 //! - [`chord_angle`]: the angle θ ∈ [0, π] between unit vectors a, b from the chord lengths
 //!   S = |b − a| and C = |b + a|: θ = 2·atan2(S, C) (tan(θ/2) = S/C), which is well
 //!   conditioned at both ends (unlike acos of the dot product near 0 and π). atan2 for
 //!   S, C ≥ 0: with m = min, M = max, atan(m/M) ∈ [0, π/4]; above tan(π/8) it is
 //!   π/4 + atan((m − M)/(m + M)), so the polynomial only sees |w| ≤ tan(π/8) < 7/16, where
-//!   fdlibm's `s_atan.c` kernel atan w = w − w·(w²(aT0 + w²aT1 + … + w²⁰aT10)) holds; and
-//!   atan2(S, C) = π/2 − atan(m/M) when S > C. Error ≤ 4.5e-16 (one ulp of π) against
-//!   libm's 2·atan2 (tested).
+//!   the form of fdlibm's `s_atan.c` kernel atan w = w − w·(w²(aT0 + w²aT1 + … + w¹⁶aT8))
+//!   (two terms fewer than fdlibm's, refitted) holds; and atan2(S, C) = π/2 − atan(m/M) when
+//!   S > C. Error ≤ 4e-15 against libm's 2·atan2 (tested; 3.1e-15 measured).
+//!
+//! The shorter polynomials trade accuracy the sampling path does not need (its budget is
+//! 1e-12 against the exact slerp; it stays at ≈ 5e-15) for speed: 63 → 60 ns per point of
+//! Algorithm 1 (docs/PERFORMANCE.md).
 //!
 //! These replace libm's `sin_cos`/`atan2` (≈ 20–30 ns each compiled to wasm, one value at a
 //! time) on the S³ sampling path (issue 6), where 10 slerps per point each need one of each.
 
 use super::lanes::Lanes;
 
-// fdlibm's coefficients by their bit patterns (the hex words of k_sin.c, k_cos.c, s_atan.c).
-const S1: f64 = f64::from_bits(0xBFC5555555555549); // -1.66666666666666324348e-01
-const S2: f64 = f64::from_bits(0x3F8111111110F8A6); // 8.33333333332248946124e-03
-const S3: f64 = f64::from_bits(0xBF2A01A019C161D5); // -1.98412698298579493134e-04
-const S4: f64 = f64::from_bits(0x3EC71DE357B1FE7D); // 2.75573137070700676789e-06
-const S5: f64 = f64::from_bits(0xBE5AE5E68A2B9CEB); // -2.50507602534068634195e-08
-const S6: f64 = f64::from_bits(0x3DE5D93A5ACFD57C); // 1.58969099521155010221e-10
-
-const C1: f64 = f64::from_bits(0x3FA555555555554C); // 4.16666666666666019037e-02
-const C2: f64 = f64::from_bits(0xBF56C16C16C15177); // -1.38888888888741095749e-03
-const C3: f64 = f64::from_bits(0x3EFA01A019CB1590); // 2.48015872894767294178e-05
-const C4: f64 = f64::from_bits(0xBE927E4F809C52AD); // -2.75573143513906633035e-07
-const C5: f64 = f64::from_bits(0x3E21EE9EBDB4B1C4); // 2.08757232129817482790e-09
-const C6: f64 = f64::from_bits(0xBDA8FAE9BE8838D4); // -1.13596475577881948265e-11
-
-const AT: [f64; 11] = [
-    f64::from_bits(0x3FD555555555550D), // 3.33333333333329318027e-01
-    f64::from_bits(0xBFC999999998EBC4), // -1.99999999998764832476e-01
-    f64::from_bits(0x3FC24924920083FF), // 1.42857142725034663711e-01
-    f64::from_bits(0xBFBC71C6FE231671), // -1.11111104054623557880e-01
-    f64::from_bits(0x3FB745CDC54C206E), // 9.09088713343650656196e-02
-    f64::from_bits(0xBFB3B0F2AF749A6D), // -7.69187620504482999495e-02
-    f64::from_bits(0x3FB10D66A0D03D51), // 6.66107313738753120669e-02
-    f64::from_bits(0xBFADDE2D52DEFD9A), // -5.83357013379057348645e-02
-    f64::from_bits(0x3FA97B4B24760DEB), // 4.97687799461593236017e-02
-    f64::from_bits(0xBFA2B4442C6A6C2F), // -3.65315727442169155270e-02
-    f64::from_bits(0x3F90AD3AE322DA11), // 1.62858201153657823623e-02
+// Coefficients. cos and atan: near-minimax fits (Chebyshev, in 40-digit arithmetic with
+// mpmath's `chebyfit`) of fdlibm's forms with fewer terms than fdlibm's (which reach 1e-17):
+// the error budget of the sampling path is 1e-12 and every term costs two operations per
+// slerp (issue 6). Absolute errors of the forms: cos y 7.6e-16 on |y| ≤ π/4, atan w 1.7e-15
+// on |w| ≤ tan(π/8) (the tests below measure the kernels against libm).
+/// sin y = y + y·z·(S1 + z·S2 + … + z⁵·S6), z = y²: fdlibm's `k_sin.c` coefficients (by their
+/// bit patterns), kept at full accuracy — sin carries the largest share of the error.
+const S: [f64; 6] = [
+    f64::from_bits(0xBFC5555555555549), // -1.66666666666666324348e-01
+    f64::from_bits(0x3F8111111110F8A6), // 8.33333333332248946124e-03
+    f64::from_bits(0xBF2A01A019C161D5), // -1.98412698298579493134e-04
+    f64::from_bits(0x3EC71DE357B1FE7D), // 2.75573137070700676789e-06
+    f64::from_bits(0xBE5AE5E68A2B9CEB), // -2.50507602534068634195e-08
+    f64::from_bits(0x3DE5D93A5ACFD57C), // 1.58969099521155010221e-10
+];
+/// cos y = 1 − z/2 + z²·(C1 + z·C2 + … + z⁴·C5).
+const C: [f64; 5] = [
+    0.04166666666666468,
+    -0.0013888888887277342,
+    2.4801585210990515e-05,
+    -2.7556369695573007e-07,
+    2.0700600483433117e-09,
+];
+/// atan w = w − w·z·(aT0 + z·aT1 + … + z⁸·aT8), z = w².
+const AT: [f64; 9] = [
+    0.3333333333333093,
+    -0.19999999997724888,
+    0.14285713930378566,
+    -0.11111089649211055,
+    0.09090255952690657,
+    -0.07681045202742948,
+    0.0655090730756309,
+    -0.05168834935919362,
+    0.02723288406057488,
 ];
 
 /// tan(π/8) = √2 − 1: above it atan is reduced about π/4.
@@ -52,23 +64,23 @@ const TAN_PI_8: f64 = core::f64::consts::SQRT_2 - 1.0;
 
 // Indices into [`Consts`].
 const K_S: usize = 0; // S1..S6
-const K_C: usize = 6; // C1..C6
-const K_AT: usize = 12; // aT0..aT10
+const K_C: usize = K_S + S.len(); // C1..C5
+const K_AT: usize = K_C + C.len(); // aT0..aT8
 /// Index of tan(π/8) in [`Consts`].
-pub const K_TAN_PI_8: usize = 23;
-const K_PI_4: usize = 24;
-const K_PI_2: usize = 25;
+pub const K_TAN_PI_8: usize = K_AT + AT.len();
+const K_PI_4: usize = K_TAN_PI_8 + 1;
+const K_PI_2: usize = K_TAN_PI_8 + 2;
 /// Index of the smallest normal f64 in [`Consts`].
-pub const K_MIN_POSITIVE: usize = 26;
+pub const K_MIN_POSITIVE: usize = K_TAN_PI_8 + 3;
 /// Index of 0 in [`Consts`].
-pub const K_ZERO: usize = 27;
+pub const K_ZERO: usize = K_TAN_PI_8 + 4;
 /// Index of 1 in [`Consts`].
-pub const K_ONE: usize = 28;
-const K_HALF: usize = 29;
+pub const K_ONE: usize = K_TAN_PI_8 + 5;
+const K_HALF: usize = K_TAN_PI_8 + 6;
 /// Index of 1/4 in [`Consts`].
-pub const K_QUARTER: usize = 30;
+pub const K_QUARTER: usize = K_TAN_PI_8 + 7;
 /// First index free for the callers' own constants.
-pub const K_USER: usize = 31;
+pub const K_USER: usize = K_TAN_PI_8 + 8;
 /// Number of constants.
 const COUNT: usize = K_USER + 2;
 
@@ -86,9 +98,9 @@ impl<L: Lanes> Consts<L> {
     #[inline(always)]
     pub fn new(user: [f64; 2]) -> Self {
         let mut v = [0.0; COUNT];
-        v[K_S..K_S + 6].copy_from_slice(&[S1, S2, S3, S4, S5, S6]);
-        v[K_C..K_C + 6].copy_from_slice(&[C1, C2, C3, C4, C5, C6]);
-        v[K_AT..K_AT + 11].copy_from_slice(&AT);
+        v[K_S..K_C].copy_from_slice(&S);
+        v[K_C..K_AT].copy_from_slice(&C);
+        v[K_AT..K_TAN_PI_8].copy_from_slice(&AT);
         v[K_TAN_PI_8] = TAN_PI_8;
         v[K_PI_4] = core::f64::consts::FRAC_PI_4;
         v[K_PI_2] = core::f64::consts::FRAC_PI_2;
@@ -110,7 +122,7 @@ impl<L: Lanes> Consts<L> {
 /// (sin 2h, cos 2h) for h ∈ [0, π/2] — the arguments tθ = 2·(tθ/2) of slerp, t ∈ [0, 1],
 /// θ ∈ [0, π] — by the double angle of y = h − π/4 ∈ [−π/4, π/4], where fdlibm's kernels
 /// give s = sin y, c = cos y: sin 2h = cos 2y = (c − s)(c + s), cos 2h = −sin 2y = −2cs. No
-/// quadrant logic; absolute error ≤ 4.5e-16 (2 ulp of 1) against libm for 2h on [0, π] (and
+/// quadrant logic; absolute error ≤ 2e-15 against libm for 2h on [0, π] (and
 /// on a margin of 10⁻³ either side, tested). Not relative: sin 2h near 0 is accurate to 1e-16
 /// absolutely, which is what the slerp combinations need.
 #[inline(always)]
@@ -122,19 +134,19 @@ pub fn sin_cos_double<L: Lanes>(h: L, k: &Consts<L>) -> (L, L) {
     let sy = y + (y * z) * (s(0) + z * (s(1) + z * (s(2) + z * (s(3) + z * (s(4) + z * s(5))))));
     let p = |i| c(K_C + i);
     let cy = (c(K_ONE) - c(K_HALF) * z)
-        + (z * z) * (p(0) + z * (p(1) + z * (p(2) + z * (p(3) + z * (p(4) + z * p(5))))));
+        + (z * z) * (p(0) + z * (p(1) + z * (p(2) + z * (p(3) + z * p(4)))));
     let twice = cy + cy;
     ((cy - sy) * (cy + sy), -(twice * sy))
 }
 
-/// atan w for |w| ≤ 7/16 (fdlibm's kernel, odd and even terms in two chains).
+/// atan w for |w| ≤ tan(π/8) (fdlibm's form, even and odd powers of z in two chains).
 #[inline(always)]
 fn atan_kernel<L: Lanes>(w: L, k: &Consts<L>) -> L {
     let a = |i| k.k(K_AT + i);
     let z = w * w;
     let zz = z * z;
-    let s1 = z * (a(0) + zz * (a(2) + zz * (a(4) + zz * (a(6) + zz * (a(8) + zz * a(10))))));
-    let s2 = zz * (a(1) + zz * (a(3) + zz * (a(5) + zz * (a(7) + zz * a(9)))));
+    let s1 = z * (a(0) + zz * (a(2) + zz * (a(4) + zz * (a(6) + zz * a(8)))));
+    let s2 = zz * (a(1) + zz * (a(3) + zz * (a(5) + zz * a(7))));
     w - w * (s1 + s2)
 }
 
@@ -186,11 +198,11 @@ mod tests {
             let (ls, lc) = x.sin_cos();
             worst = worst.max((s - ls).abs()).max((c - lc).abs());
         }
-        assert!(worst <= 4.5e-16, "worst |Δ| = {worst:e}");
+        assert!(worst <= 2e-15, "worst |Δ| = {worst:e}");
     }
 
     #[test]
-    fn chord_angle_matches_two_atan2_to_one_ulp_of_pi() {
+    fn chord_angle_matches_two_atan2_to_4e_15() {
         let k = Consts::new([0.0; 2]);
         let mut worst = 0.0_f64;
         // Chord lengths of unit vectors: s = 2 sin(θ/2), c = 2 cos(θ/2), θ ∈ [0, π].
@@ -212,7 +224,7 @@ mod tests {
                 worst = worst.max((chord_angle(s, c, &k) - 2.0 * s.atan2(c)).abs());
             }
         }
-        assert!(worst <= 4.5e-16, "worst |Δ| = {worst:e}");
+        assert!(worst <= 4e-15, "worst |Δ| = {worst:e}");
         assert_eq!(chord_angle(0.0, 0.0, &k), 0.0);
         assert_eq!(chord_angle(0.0, 2.0, &k), 0.0);
         assert_eq!(chord_angle(2.0, 0.0, &k), core::f64::consts::PI);
