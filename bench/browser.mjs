@@ -14,7 +14,7 @@ import { ROOT, fmt, table, verdict } from './common.mjs';
 const DIST = join(ROOT, 'dist');
 const TYPES = { '.html': 'text/html', '.js': 'text/javascript', '.css': 'text/css', '.wasm': 'application/wasm', '.svg': 'image/svg+xml' };
 
-function serve() {
+export function serve() {
   const server = createServer((req, res) => {
     const path = new URL(req.url, 'http://x').pathname;
     const file = join(DIST, path === '/' ? 'index.html' : path);
@@ -110,6 +110,7 @@ export async function runBrowser() {
         for (let i = 0; i < 100; i++) {
           const t0 = performance.now();
           f.setParam(scope, 0, 0.5 * Math.cos(i / 10));
+          f.flush();
           f.view.renderNow();
           withRender.push(performance.now() - t0);
         }
@@ -134,7 +135,8 @@ export async function runBrowser() {
       for (let i = 0; i < 100; i++) {
         const t0 = performance.now();
         f.setParam(0, 0.5 * Math.cos(i / 10));
-        f.view.renderNow();
+        f.flush();
+          f.view.renderNow();
         withRender.push(performance.now() - t0);
       }
       return { times, withRender };

@@ -26,6 +26,7 @@ import {
 } from '../state/schema';
 import { Notices } from '../ui/notices';
 import { Panel } from '../ui/panel';
+import { FrameTask } from '../ui/frameTask';
 import { LinePlot, plotToSvg, type PlotSeries } from '../ui/plot';
 import { sampledCsv } from '../export/csv';
 import { download } from '../export/download';
@@ -72,6 +73,8 @@ export interface R3Figure {
    * with a message.
    */
   setParam(scope: Scope, index: number, value: number): void;
+  /** Draws now what an update scheduled for the next frame (the plots). */
+  flush(): void;
   view: R3View;
   samplers: CurveSampler[];
   registry: Registry;
@@ -427,25 +430,14 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     recompute();
   }
 
-  /** Samples every set and redraws; false (with the error shown) when an input is invalid. */
-  function recompute(): boolean {
-    const comb = state.display.comb ? state.display.combScale : 0;
-    for (let i = 0; i < state.sets.length; i++) {
-      try {
-        samplerFor(i).update(state.samples, PLOT_SAMPLES, state.segmentSel, comb);
-      } catch (e) {
-        notices.show(state.sets.length > 1 ? t('figure.setMessage', { name: SET_NAMES[i]!, message: message(e) }) : message(e), 'error');
-        return false;
-      }
-    }
-    view.setControlPoints(state.points);
-    for (let i = 0; i < MAX_SETS; i++) view.setCurve(i, i < state.sets.length ? samplers[i]!.line : null);
+  /**
+   * The basis, curvature and torsion plots of the current samples. Drawn once per frame
+   * ([`FrameTask`]): an update computes the plots' data at once, the canvases are painted
+   * with the next frame, however many updates came in between. The samplers' views are read
+   * here, so they are current even if wasm memory grew since the update.
+   */
+  function drawPlots(): void {
     const active = samplers[state.active]!;
-    const primary = samplers[0]!;
-    view.setPolygon(primary.polygon);
-    view.setNet(state.display.net ? active.net : null);
-    view.setComb(state.display.comb ? active.comb : null);
-
     const basis = active.basis;
     for (const s of basisSeries) s.data = basis;
     const title = family().topology.kind === 'spline' ? t('figure.basisTitleSegment', { n: state.segmentSel, name: SET_NAMES[state.active]! }) : t('figure.basisTitle');
@@ -468,6 +460,29 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
       s.x = overArc ? sm.arclen : undefined;
     });
     torsionPlot.draw(torsionSeries, { title: t('figure.torsionTitle'), xLabel: overArc ? t('figure.arcLength') : 't' });
+  }
+  const plotFrame = new FrameTask(drawPlots);
+
+  /** Samples every set and redraws; false (with the error shown) when an input is invalid. */
+  function recompute(): boolean {
+    const comb = state.display.comb ? state.display.combScale : 0;
+    for (let i = 0; i < state.sets.length; i++) {
+      try {
+        samplerFor(i).update(state.samples, PLOT_SAMPLES, state.segmentSel, comb);
+      } catch (e) {
+        notices.show(state.sets.length > 1 ? t('figure.setMessage', { name: SET_NAMES[i]!, message: message(e) }) : message(e), 'error');
+        return false;
+      }
+    }
+    view.setControlPoints(state.points);
+    for (let i = 0; i < MAX_SETS; i++) view.setCurve(i, i < state.sets.length ? samplers[i]!.line : null);
+    const active = samplers[state.active]!;
+    const primary = samplers[0]!;
+    view.setPolygon(primary.polygon);
+    view.setNet(state.display.net ? active.net : null);
+    view.setComb(state.display.comb ? active.comb : null);
+
+    plotFrame.schedule();
     view.setJoints(jointMarkers(active.joints));
 
     const warnings: string[] = [];
@@ -624,6 +639,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
       view.renderNow();
       view.renderer.domElement.toBlob((b) => (b ? download('shape-splines-view.png', b) : notices.show(t('figure.noCapture'), 'error')), 'image/png');
     } else if (kind === 'svg') {
+      plotFrame.flush();
       const svgs = [basisPlot, curvaturePlot, torsionPlot].map((p) => plotToSvg(p));
       const doc = `<svg xmlns="http://www.w3.org/2000/svg" width="480" height="${240 * svgs.length}">\n${svgs.map((x, i) => x.replace('<svg ', `<svg y="${240 * i}" `)).join('\n')}\n</svg>\n`;
       download('shape-splines-plots.svg', doc, 'image/svg+xml');
@@ -648,6 +664,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     sampledPoints: (set = 0) => Array.from(samplers[set]?.points ?? []),
     notify: (m, kind = 'info') => notices.show(m, kind),
     setParam: (scope, index, value) => setParam(scope, index, value, false),
+    flush: () => plotFrame.flush(),
     view,
     samplers,
     registry,

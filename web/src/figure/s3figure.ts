@@ -40,6 +40,7 @@ import {
   type S3State,
 } from '../state/s3';
 import { Notices } from '../ui/notices';
+import { FrameTask } from '../ui/frameTask';
 import { LinePlot, type PlotSeries } from '../ui/plot';
 import { SET_COLORS } from '../ui/palette';
 import { S3Panel, kindLabel } from '../ui/s3panel';
@@ -76,6 +77,8 @@ export interface S3Figure {
   scrub(t: number): void;
   /** Sets parameter k of the active set as its slider would (spline: of the selected segment, or all). */
   setParam(k: number, value: number): void;
+  /** Draws now what an update scheduled for the next frame (the |ω| plot). */
+  flush(): void;
   notify(message: string, kind?: 'error' | 'info' | 'warning'): void;
   view: S3View;
   body: BodyView;
@@ -315,6 +318,22 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
   let omegaSeries: PlotSeries[] = [];
 
   /**
+   * The |ω| plot of the current samples, drawn once per frame ([`FrameTask`]: an update
+   * computes the data, the canvas is painted with the next frame). The samplers' views are
+   * read here, so they are current even if wasm memory grew since the update.
+   */
+  function drawOmega(): void {
+    const ok = defined(state.active);
+    omegaSeries.forEach((s, i) => {
+      const sm = samplers[i]!;
+      s.data = sm.omega;
+      s.count = defined(i) ? sm.omega.length : 0;
+    });
+    omegaPlot.draw(omegaSeries, { title: t('s3.figure.omegaTitle', { max: ok ? active().maxOmega.toPrecision(3) : t('figure.undefined') }) });
+  }
+  const omegaFrame = new FrameTask(drawOmega);
+
+  /**
    * Samples every set and redraws; false (with the error shown) when an input is invalid. A set
    * whose curve is undefined on valid points is not an error: it is not drawn, and says why.
    */
@@ -347,12 +366,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     const why = undefinedWhy.filter((w) => w);
     view.flagPoints(why.length > 0 ? antipodalPoints() : NONE);
     view.setProjection(state.projection, rotated());
-    omegaSeries.forEach((s, i) => {
-      const sm = samplers[i]!;
-      s.data = sm.omega;
-      s.count = defined(i) ? sm.omega.length : 0;
-    });
-    omegaPlot.draw(omegaSeries, { title: t('s3.figure.omegaTitle', { max: ok ? a.maxOmega.toPrecision(3) : t('figure.undefined') }) });
+    omegaFrame.schedule();
     const warnings: string[] = [];
     if (why.length === state.sets.length && why.every((w) => w === why[0])) warnings.push(t('s3.figure.undefinedCurve', { message: why[0]! }));
     else {
@@ -903,6 +917,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       changed();
     },
     setParam: (k, v) => setParam(k, v, true),
+    flush: () => omegaFrame.flush(),
     notify: (m, kind = 'info') => notices.show(m, kind),
     view,
     body,
