@@ -284,7 +284,11 @@ fn the_simd_fast_path_matches_the_exact_path_for_every_degree() {
                     .map(|(u, v)| (u - v).abs())
                     .fold(0.0, f64::max);
                 assert!(e < 1e-13, "n={n} spread={spread} sample {i}: {e:e}");
-                assert!((norm(x) - 1.0).abs() < 1e-14);
+                assert!(
+                    (norm(x) - 1.0).abs() < 1e-14,
+                    "n={n} spread={spread} sample {i}: norm error {:e}",
+                    norm(x) - 1.0
+                );
             }
         }
     }

@@ -2,9 +2,10 @@
 //! [`Lanes`] (one value, or two per wasm `simd128` register), branch-free.
 //!
 //! - [`sin_cos_double`] for 2h ∈ [0, π] (slerp's tθ): y = h − π/4 ∈ [−π/4, π/4], fdlibm's
-//!   forms (`k_sin.c`, `k_cos.c`) sin y = y + y³(S1 + y²S2 + … + y¹⁰S6),
-//!   cos y = 1 − y²/2 + y⁴(C1 + y²C2 + … + y⁸C5) (one term fewer than fdlibm's, refitted),
-//!   then the double angle (no quadrant logic).
+//!   kernels (`k_sin.c`, `k_cos.c`) sin y = y + y³(S1 + y²S2 + … + y¹⁰S6),
+//!   cos y = 1 − y²/2 + y⁴(C1 + y²C2 + … + y¹⁰C6), then the double angle (no quadrant logic).
+//!   (One term fewer in cos is 4 % faster but puts 1e-14 on the norm of degree-8 curves:
+//!   measured, not taken.)
 //! - [`chord_angle`]: the angle θ ∈ [0, π] between unit vectors a, b from the chord lengths
 //!   S = |b − a| and C = |b + a|: θ = 2·atan2(S, C) (tan(θ/2) = S/C), which is well
 //!   conditioned at both ends (unlike acos of the dot product near 0 and π). atan2 for
@@ -14,8 +15,8 @@
 //!   (two terms fewer than fdlibm's, refitted) holds; and atan2(S, C) = π/2 − atan(m/M) when
 //!   S > C. Error ≤ 4e-15 against libm's 2·atan2 (tested; 3.1e-15 measured).
 //!
-//! The shorter polynomials trade accuracy the sampling path does not need (its budget is
-//! 1e-12 against the exact slerp; it stays at ≈ 5e-15) for speed: 63 → 60 ns per point of
+//! The shorter atan polynomial trades accuracy the sampling path does not need (its budget is
+//! 1e-12 against the exact slerp; it stays at ≈ 3e-15) for speed: 63 → 62 ns per point of
 //! Algorithm 1 (docs/PERFORMANCE.md).
 //!
 //! These replace libm's `sin_cos`/`atan2` (≈ 20–30 ns each compiled to wasm, one value at a
@@ -23,13 +24,12 @@
 
 use super::lanes::Lanes;
 
-// Coefficients. cos and atan: near-minimax fits (Chebyshev, in 40-digit arithmetic with
-// mpmath's `chebyfit`) of fdlibm's forms with fewer terms than fdlibm's (which reach 1e-17):
-// the error budget of the sampling path is 1e-12 and every term costs two operations per
-// slerp (issue 6). Absolute errors of the forms: cos y 7.6e-16 on |y| ≤ π/4, atan w 1.7e-15
-// on |w| ≤ tan(π/8) (the tests below measure the kernels against libm).
-/// sin y = y + y·z·(S1 + z·S2 + … + z⁵·S6), z = y²: fdlibm's `k_sin.c` coefficients (by their
-/// bit patterns), kept at full accuracy — sin carries the largest share of the error.
+// Coefficients. sin and cos: fdlibm's, by their bit patterns. atan: a near-minimax fit
+// (Chebyshev, in 40-digit arithmetic with mpmath's `chebyfit`) of fdlibm's form with two
+// terms fewer than fdlibm's (which reaches 1e-17): the error budget of the sampling path is
+// 1e-12 and every term costs two operations per slerp (issue 6). Absolute error of the form:
+// 1.7e-15 on |w| ≤ tan(π/8) (the tests below measure the kernels against libm).
+/// sin y = y + y·z·(S1 + z·S2 + … + z⁵·S6), z = y²: fdlibm's `k_sin.c` coefficients.
 const S: [f64; 6] = [
     f64::from_bits(0xBFC5555555555549), // -1.66666666666666324348e-01
     f64::from_bits(0x3F8111111110F8A6), // 8.33333333332248946124e-03
@@ -38,13 +38,14 @@ const S: [f64; 6] = [
     f64::from_bits(0xBE5AE5E68A2B9CEB), // -2.50507602534068634195e-08
     f64::from_bits(0x3DE5D93A5ACFD57C), // 1.58969099521155010221e-10
 ];
-/// cos y = 1 − z/2 + z²·(C1 + z·C2 + … + z⁴·C5).
-const C: [f64; 5] = [
-    0.04166666666666468,
-    -0.0013888888887277342,
-    2.4801585210990515e-05,
-    -2.7556369695573007e-07,
-    2.0700600483433117e-09,
+/// cos y = 1 − z/2 + z²·(C1 + z·C2 + … + z⁵·C6): fdlibm's `k_cos.c` coefficients.
+const C: [f64; 6] = [
+    f64::from_bits(0x3FA555555555554C), // 4.16666666666666019037e-02
+    f64::from_bits(0xBF56C16C16C15177), // -1.38888888888741095749e-03
+    f64::from_bits(0x3EFA01A019CB1590), // 2.48015872894767294178e-05
+    f64::from_bits(0xBE927E4F809C52AD), // -2.75573143513906633035e-07
+    f64::from_bits(0x3E21EE9EBDB4B1C4), // 2.08757232129817482790e-09
+    f64::from_bits(0xBDA8FAE9BE8838D4), // -1.13596475577881948265e-11
 ];
 /// atan w = w − w·z·(aT0 + z·aT1 + … + z⁸·aT8), z = w².
 const AT: [f64; 9] = [
@@ -122,7 +123,7 @@ impl<L: Lanes> Consts<L> {
 /// (sin 2h, cos 2h) for h ∈ [0, π/2] — the arguments tθ = 2·(tθ/2) of slerp, t ∈ [0, 1],
 /// θ ∈ [0, π] — by the double angle of y = h − π/4 ∈ [−π/4, π/4], where fdlibm's kernels
 /// give s = sin y, c = cos y: sin 2h = cos 2y = (c − s)(c + s), cos 2h = −sin 2y = −2cs. No
-/// quadrant logic; absolute error ≤ 2e-15 against libm for 2h on [0, π] (and
+/// quadrant logic; absolute error ≤ 4.5e-16 (2 ulp of 1) against libm for 2h on [0, π] (and
 /// on a margin of 10⁻³ either side, tested). Not relative: sin 2h near 0 is accurate to 1e-16
 /// absolutely, which is what the slerp combinations need.
 #[inline(always)]
@@ -134,7 +135,7 @@ pub fn sin_cos_double<L: Lanes>(h: L, k: &Consts<L>) -> (L, L) {
     let sy = y + (y * z) * (s(0) + z * (s(1) + z * (s(2) + z * (s(3) + z * (s(4) + z * s(5))))));
     let p = |i| c(K_C + i);
     let cy = (c(K_ONE) - c(K_HALF) * z)
-        + (z * z) * (p(0) + z * (p(1) + z * (p(2) + z * (p(3) + z * p(4)))));
+        + (z * z) * (p(0) + z * (p(1) + z * (p(2) + z * (p(3) + z * (p(4) + z * p(5))))));
     let twice = cy + cy;
     ((cy - sy) * (cy + sy), -(twice * sy))
 }
@@ -198,7 +199,7 @@ mod tests {
             let (ls, lc) = x.sin_cos();
             worst = worst.max((s - ls).abs()).max((c - lc).abs());
         }
-        assert!(worst <= 2e-15, "worst |Δ| = {worst:e}");
+        assert!(worst <= 4.5e-16, "worst |Δ| = {worst:e}");
     }
 
     #[test]
