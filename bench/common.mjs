@@ -12,11 +12,15 @@ export async function loadWasm(half) {
 }
 
 /**
- * Median time of one call of `fn` in nanoseconds: warm up, then repeat batches until
+ * Median time of one call of `fn` in nanoseconds: warm up (≥ 3 calls and `warmMs`), then repeat batches until
  * `minMs` has passed (at least 5 batches), and take the median batch.
  */
-export function time(fn, { minMs = 400, batch = 1 } = {}) {
-  for (let i = 0; i < 3; i++) fn();
+export function time(fn, { minMs = 400, batch = 1, warmMs = 250 } = {}) {
+  // Warm-up by time, not by count: V8 first runs wasm in its baseline compiler (Liftoff) and
+  // optimizes hot functions on a background thread, which on a loaded 2-core machine can
+  // take longer than a few calls (measured: 70 against 61 ns/point for the same sampler).
+  const w0 = performance.now();
+  for (let i = 0; i < 3 || performance.now() - w0 < warmMs; i++) fn();
   const samples = [];
   const start = performance.now();
   while (samples.length < 5 || performance.now() - start < minMs) {
