@@ -33,7 +33,7 @@ pub mod registry;
 pub mod sphere;
 pub mod text;
 
-/// The global allocator in wasm: Talc instead of dlmalloc, ≈ 3 KiB gzip less code and faster
+/// The global allocator in wasm: Talc instead of dlmalloc, 1–2 KiB gzip less code
 /// (docs/PERFORMANCE.md, payload); it grows wasm memory on demand like dlmalloc.
 #[cfg(all(target_arch = "wasm32", not(target_feature = "atomics")))]
 #[global_allocator]
