@@ -1834,14 +1834,7 @@ fn json_quats(out: &mut String, points: &[[f64; 4]]) {
         if i > 0 {
             out.push(',');
         }
-        out.push('[');
-        for (k, x) in p.iter().enumerate() {
-            if k > 0 {
-                out.push(',');
-            }
-            out.push_str(&super::num(*x));
-        }
-        out.push(']');
+        json_list(out, p);
     }
     out.push(']');
 }

@@ -12,3 +12,8 @@ export interface CurveError extends Error {
 export function isCurveError(e: unknown): e is CurveError {
   return e instanceof Error && typeof (e as Partial<CurveError>).code === 'string';
 }
+
+/** The text to show for anything a call threw: a CurveError's message, or the error's own. */
+export function errorMessage(e: unknown): string {
+  return e instanceof Error ? e.message : String(e);
+}

@@ -5,7 +5,8 @@
  * state → wasm samplers (one per parameter set) → typed-array views → three.js buffers and
  * plots; every state change is reported through `onChange` (the app writes it to the URL).
  */
-import { isCurveError, loadShapeSplines, type Vec3 } from '../core/api';
+import { loadShapeSplines, type Vec3 } from '../core/api';
+import { errorMessage } from '../core/errors';
 import { CurveSampler } from '../core/sampler';
 import type { FamilySpec, Registry, Scope } from '../families';
 import { PRESETS, type PresetState } from '../presets';
@@ -40,10 +41,6 @@ const NUDGE = 0.1;
 
 const snap = (x: number): number => quantize(Math.round(x * 1000) / 1000);
 
-function message(e: unknown): string {
-  if (isCurveError(e)) return e.message;
-  return e instanceof Error ? e.message : String(e);
-}
 
 /** Resamples a polygon to `count` points, uniformly along its vertex index (keeps its shape). */
 export function resamplePolygon(points: readonly Vec3[], count: number): Vec3[] {
@@ -388,7 +385,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
         pushSet(i);
       });
     } catch (e) {
-      notices.show(message(e), 'error');
+      notices.show(errorMessage(e), 'error');
       return;
     }
     const f = family();
@@ -470,7 +467,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
       try {
         samplerFor(i).update(state.samples, PLOT_SAMPLES, state.segmentSel, comb);
       } catch (e) {
-        notices.show(state.sets.length > 1 ? t('figure.setMessage', { name: SET_NAMES[i]!, message: message(e) }) : message(e), 'error');
+        notices.show(state.sets.length > 1 ? t('figure.setMessage', { name: SET_NAMES[i]!, message: errorMessage(e) }) : errorMessage(e), 'error');
         return false;
       }
     }

@@ -15,7 +15,7 @@
  */
 import '../s3.css';
 import { loadS3, type PlaneAngles, type S3Api, type S3ParamSpec, S3_KINDS } from '../core/s3api';
-import { isCurveError } from '../core/errors';
+import { errorMessage, isCurveError } from '../core/errors';
 import { t, type UiKey } from '../i18n';
 import { PROBE, S3CurveSampler } from '../core/s3sampler';
 import { buildS3Presets, defaultS3State, withS3Preset, type S3Preset } from '../presets_s3';
@@ -119,10 +119,6 @@ const quantizeCamera = (c: CameraState): CameraState => ({
   target: [quantize(c.target[0]), quantize(c.target[1]), quantize(c.target[2])],
 });
 
-function message(e: unknown): string {
-  if (isCurveError(e)) return e.message;
-  return e instanceof Error ? e.message : String(e);
-}
 
 /** Whether a sampler refused valid input because the curve is undefined on it (two points antipodal). */
 const isUndefinedCurve = (e: unknown): boolean => isCurveError(e) && e.code === 'antipodal';
@@ -290,7 +286,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     try {
       state.sets.forEach((_, i) => pushSet(i));
     } catch (e) {
-      notices.show(message(e), 'error');
+      notices.show(errorMessage(e), 'error');
       return false;
     }
     opts.onSummary?.(
@@ -344,10 +340,10 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
         undefinedWhy[i] = '';
       } catch (e) {
         if (isUndefinedCurve(e)) {
-          undefinedWhy[i] = message(e);
+          undefinedWhy[i] = errorMessage(e);
           continue;
         }
-        notices.show(state.sets.length > 1 ? t('figure.setMessage', { name: S3_SET_NAMES[i]!, message: message(e) }) : message(e), 'error');
+        notices.show(state.sets.length > 1 ? t('figure.setMessage', { name: S3_SET_NAMES[i]!, message: errorMessage(e) }) : errorMessage(e), 'error');
         return false;
       }
     }
@@ -636,7 +632,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
         const q = action === 'insert' && i < m ? api.slerpPoints(pts[i]!, pts[i + 1]!, [0.5]) : api.slerpPoints(pts[m - 1]!, pts[m]!, [1.5]);
         pts.splice(i + 1, 0, normalizeQuat(q)!);
       } catch (e) {
-        notices.show(message(e), 'error');
+        notices.show(errorMessage(e), 'error');
         return;
       }
       // The new segment copies the parameters of the one it splits (or of the last one).
@@ -736,7 +732,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       try {
         state.sets.forEach((_, i) => samplerFor(i).setTangentScale(state.tangentScale));
       } catch (e) {
-        notices.show(message(e), 'error');
+        notices.show(errorMessage(e), 'error');
       }
       if (!recompute()) {
         state.tangentScale = before;

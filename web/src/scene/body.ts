@@ -27,6 +27,7 @@ import {
 } from 'three';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
+import { FrameTask } from '../ui/frameTask';
 
 export interface BodyEvents {
   /** The gizmo turned the body to q = [w, x, y, z] (during the drag). */
@@ -67,7 +68,8 @@ export class BodyView {
   readonly gizmo: TransformControls;
   private readonly orbit: OrbitControls;
   private readonly resizeObserver: ResizeObserver;
-  private pendingFrame = 0;
+  /** The render, once per animation frame however often it is requested. */
+  private readonly renderTask = new FrameTask(() => this.renderNow());
   private editing = false;
 
   constructor(
@@ -150,11 +152,7 @@ export class BodyView {
   }
 
   requestRender(): void {
-    if (this.pendingFrame) return;
-    this.pendingFrame = requestAnimationFrame(() => {
-      this.pendingFrame = 0;
-      this.renderNow();
-    });
+    this.renderTask.schedule();
   }
 
   renderNow(): void {

@@ -25,6 +25,7 @@ import type { Vec3 } from '../core/api';
 import type { CameraState } from '../state/schema';
 import { COMB_COLOR, NET_COLOR, POLYGON_COLOR, SET_COLORS, seriesColor } from '../ui/palette';
 import { WasmLine } from './wasmLine';
+import { FrameTask } from '../ui/frameTask';
 
 export interface R3ViewEvents {
   /** A control point moved (during a drag). */
@@ -54,7 +55,8 @@ export class R3View {
   private readonly handles: Mesh[] = [];
   private readonly handleGeometry = new SphereGeometry(1, 24, 16);
   private readonly resizeObserver: ResizeObserver;
-  private pendingFrame = 0;
+  /** The render, once per animation frame however often it is requested. */
+  private readonly renderTask = new FrameTask(() => this.renderNow());
   private handleRadius = 0.12;
 
   constructor(
@@ -275,11 +277,7 @@ export class R3View {
   }
 
   requestRender(): void {
-    if (this.pendingFrame) return;
-    this.pendingFrame = requestAnimationFrame(() => {
-      this.pendingFrame = 0;
-      this.renderNow();
-    });
+    this.renderTask.schedule();
   }
 
   private firstFrameMarked = false;

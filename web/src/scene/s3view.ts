@@ -30,6 +30,7 @@ import type { ProjectionId } from '../core/s3api';
 import type { CameraState } from '../state/schema';
 import { NET_COLOR, POLYGON_COLOR, SET_COLORS, seriesColor } from '../ui/palette';
 import { WasmLine } from './wasmLine';
+import { FrameTask } from '../ui/frameTask';
 
 export type Vec3 = [number, number, number];
 
@@ -77,7 +78,8 @@ export class S3View {
   private readonly resizeObserver: ResizeObserver;
   private readonly ray = new Vector3();
   private readonly hit = new Vector3();
-  private pendingFrame = 0;
+  /** The render, once per animation frame however often it is requested. */
+  private readonly renderTask = new FrameTask(() => this.renderNow());
   private selected = -1;
   private flagged: readonly number[] = [];
 
@@ -345,11 +347,7 @@ export class S3View {
   }
 
   requestRender(): void {
-    if (this.pendingFrame) return;
-    this.pendingFrame = requestAnimationFrame(() => {
-      this.pendingFrame = 0;
-      this.renderNow();
-    });
+    this.renderTask.schedule();
   }
 
   renderNow(): void {
