@@ -2,6 +2,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { ShapeSplines, Vec3 } from '../../web/src/core/api';
 import { isCurveError } from '../../web/src/core/api';
+import { CurveSampler } from '../../web/src/core/sampler';
 import { loadCore } from './wasm';
 
 let ss: ShapeSplines;
@@ -91,5 +92,40 @@ describe('JS API', () => {
     expect([gb.minDegree, gb.maxDegree]).toEqual([1, 10]);
     expect(ss.registry.params(gb, 3).map((p) => [p.min, p.max])).toEqual([[-3, 1], [-3, 3], [-3, 1]]);
     expect(ss.registry.params(gb, 10).length).toBe(10);
+  });
+});
+
+describe('f32 display path', () => {
+  // What three.js draws is f32 (`Line2` positions): the core computes in f64 and rounds each
+  // coordinate once when it writes a display buffer, so the drawn polyline is within 2⁻²⁴
+  // (6·10⁻⁸) relative of the f64 curve — about 0.06 px on a 10⁶ px-wide view.
+  it('the R³ line is the f64 samples rounded once to f32 (relative error ≤ 2⁻²⁴)', () => {
+    const s = new CurveSampler();
+    s.setFamily('lambda_mu', 3);
+    s.setTopology(4, false);
+    s.setPoints([
+      [0.1, 1e-3, 0],
+      [1.7, 2.3, 0.5],
+      [3.3, 2.9, -0.5],
+      [4.1, 0.01, 1.3],
+    ]);
+    s.setParams([0.7, -1.3]);
+    s.update(200, 64);
+    const p = s.points;
+    const line = s.line;
+    const n = p.length / 3;
+    expect(n).toBe(200);
+    expect(line.length).toBe(6 * (n - 1));
+    let worst = 0;
+    for (let k = 0; k + 1 < n; k++) {
+      for (let c = 0; c < 3; c++) {
+        for (const [at, i] of [[6 * k + c, 3 * k + c], [6 * k + 3 + c, 3 * (k + 1) + c]] as const) {
+          expect(line[at]).toBe(Math.fround(p[i]!));
+          worst = Math.max(worst, Math.abs(line[at]! - p[i]!) / Math.max(Math.abs(p[i]!), 1e-300));
+        }
+      }
+    }
+    expect(worst).toBeGreaterThan(0);
+    expect(worst).toBeLessThanOrEqual(2 ** -24);
   });
 });

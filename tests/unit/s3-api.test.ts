@@ -291,6 +291,36 @@ describe('S³ API', () => {
 });
 
 describe('S3Sampler through views', () => {
+  it('the f32 display buffers are the f64 projections rounded once (relative error ≤ 2⁻²⁴)', () => {
+    const s = new S3CurveSampler();
+    s.configure('bezier', 4);
+    const pts: Quat[] = [[1, 0, 0, 0], [0.8, 0.6, 0, 0], [0.6, 0, 0.8, 0], [0.2, 0.1, 0.3, 0.9]];
+    s.setPoints(pts);
+    s.setParams([0.5, -1, 0.25]);
+    s.setProjection('stereo-neg');
+    s.update(128);
+    const proj = s3.project(pts, 'stereo-neg');
+    const control = s.control;
+    let worst = 0;
+    for (let i = 0; i < pts.length; i++) {
+      expect(control[4 * i + 3]).toBe(1);
+      for (let c = 0; c < 3; c++) {
+        const exact = proj[3 * i + c]!;
+        expect(control[4 * i + c]).toBe(Math.fround(exact));
+        if (exact !== 0) worst = Math.max(worst, Math.abs(control[4 * i + c]! - exact) / Math.abs(exact));
+      }
+    }
+    expect(worst).toBeLessThanOrEqual(2 ** -24);
+    // The curve's line starts and ends at the projections of the first and last samples.
+    const q = s.quats;
+    const ends = s3.project(Float64Array.from([...q.slice(0, 4), ...q.slice(-4)]), 'stereo-neg');
+    const line = s.line;
+    for (let c = 0; c < 3; c++) {
+      expect(line[c]).toBe(Math.fround(ends[c]!));
+      expect(line[line.length - 3 + c]).toBe(Math.fround(ends[3 + c]!));
+    }
+  });
+
   it('a curve through the pole: split, no NaN, no segment longer than the chord, nothing beyond the clip radius', () => {
     const pole = buildS3Presets(s3.examples).find((p) => p.id === 'pole')!;
     const s = new S3CurveSampler();
