@@ -194,7 +194,7 @@ fn the_sampler_survives_hostile_inputs_and_keeps_its_buffers_finite() {
         for (i, c) in pts.chunks_exact(3).enumerate() {
             s.set_point(i as u32, c[0], c[1], c[2]).unwrap();
         }
-        let mut value = |r: &mut Rng| {
+        let value = |r: &mut Rng| {
             if mild {
                 1.0 + 0.5 * (r.unit() - 0.5)
             } else {
