@@ -10,33 +10,92 @@ fn set(obj: &js_sys::Error, key: &str, value: JsValue) {
 }
 
 /// A JS `Error` named `CurveError` whose message is [`CurveError::message`] (numbers as JS
-/// writes them), with `code`
-/// and — for parameter errors — `param`, `value`, `min`, `max`.
+/// writes them), with `code` and the variant's fields, so that the UI can say the same in
+/// another language (`web/src/core/errors.ts`): `param`, `value`, `min`, `max` for range
+/// errors (the degree's too), and `what`, `index`, `expected`, `given`, `family`, `id`,
+/// `first`, `second` where the variant has them.
 pub fn to_js(e: CurveError) -> JsValue {
     let err = js_sys::Error::new(&e.message(super::num));
     err.set_name("CurveError");
     set(&err, "code", JsValue::from_str(e.code()));
+    let str = |k: &str, v: &str| set(&err, k, JsValue::from_str(v));
+    let num = |k: &str, v: f64| set(&err, k, JsValue::from_f64(v));
     match &e {
+        CurveError::UnknownFamily { id } => str("id", id),
+        CurveError::DegreeOutOfRange {
+            family,
+            degree,
+            min,
+            max,
+        } => {
+            str("family", family);
+            str("param", "degree");
+            num("value", *degree as f64);
+            num("min", *min as f64);
+            num("max", *max as f64);
+        }
         CurveError::ParamOutOfRange {
             param,
             value,
             min,
             max,
         } => {
-            set(&err, "param", JsValue::from_str(param));
-            set(&err, "value", JsValue::from_f64(*value));
-            set(&err, "min", JsValue::from_f64(*min));
-            set(&err, "max", JsValue::from_f64(*max));
+            str("param", param);
+            num("value", *value);
+            num("min", *min);
+            num("max", *max);
         }
-        CurveError::DegreeOutOfRange {
-            degree, min, max, ..
+        CurveError::WrongLength {
+            what,
+            expected,
+            given,
         } => {
-            set(&err, "param", JsValue::from_str("degree"));
-            set(&err, "value", JsValue::from_f64(*degree as f64));
-            set(&err, "min", JsValue::from_f64(*min as f64));
-            set(&err, "max", JsValue::from_f64(*max as f64));
+            str("what", what);
+            num("expected", *expected as f64);
+            num("given", *given as f64);
         }
-        _ => {}
+        CurveError::NotFinite { what, index } | CurveError::ZeroNorm { what, index } => {
+            str("what", what);
+            num("index", *index as f64);
+        }
+        CurveError::PointCount {
+            family,
+            given,
+            expected,
+        } => {
+            str("family", family);
+            num("given", *given as f64);
+            str("expected", expected);
+        }
+        CurveError::NotSingle { family } => str("family", family),
+        CurveError::NotPositive { param, value } => {
+            str("param", param);
+            num("value", *value);
+        }
+        CurveError::ZeroDenominator { what, value } => {
+            str("what", what);
+            num("value", *value);
+        }
+        CurveError::CountOutOfRange {
+            what,
+            value,
+            min,
+            max,
+        } => {
+            str("what", what);
+            num("value", *value as f64);
+            num("min", *min as f64);
+            num("max", *max as f64);
+        }
+        CurveError::Antipodal {
+            what,
+            first,
+            second,
+        } => {
+            str("what", what);
+            num("first", *first as f64);
+            num("second", *second as f64);
+        }
     }
     err.into()
 }

@@ -655,6 +655,25 @@ impl Sampler {
         self.family.warnings_for(&self.inputs(), super::num)
     }
 
+    /// The labels of the parameters [`Sampler::warnings`] speaks of (with their segment or
+    /// joint), in the same order, for messages composed in another language.
+    #[wasm_bindgen(js_name = warningLabels)]
+    pub fn warning_labels(&self) -> Vec<String> {
+        self.family
+            .warning_fields(&self.inputs())
+            .into_iter()
+            .map(|w| w.0)
+            .collect()
+    }
+
+    /// Three values per warning, in the order of [`Sampler::warnings`]: the parameter's value
+    /// and its non-negativity range.
+    #[wasm_bindgen(js_name = warningValues)]
+    pub fn warning_values(&self) -> Vec<f64> {
+        let fields = self.family.warning_fields(&self.inputs());
+        fields.iter().flat_map(|w| [w.1, w.2, w.3]).collect()
+    }
+
     /// Pointer to the sampled points: f64 xyz, segment after segment (`pointsLen` values).
     #[wasm_bindgen(js_name = pointsPtr)]
     pub fn points_ptr(&self) -> *const f64 {

@@ -229,43 +229,77 @@ pub fn warning_count(kind: Kind, count: usize, params: &[f64]) -> usize {
         .count()
 }
 
-/// One message per parameter outside its non-negativity box (what happens there).
-pub fn warnings(kind: Kind, count: usize, params: &[f64]) -> Vec<String> {
+/// A (valid) parameter outside its non-negativity box: what the warning says.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ParamWarning {
+    /// The parameter's label ([`param_label`]).
+    pub label: String,
+    /// Its value.
+    pub value: f64,
+    /// The box where the basis is non-negative.
+    pub min: f64,
+    /// Upper end of the box.
+    pub max: f64,
+    /// For Algorithm 1 (Bézier and spline segments): the slerp weight w_i the parameter moves
+    /// out of [0, 1] (its index i and value, rounded to 6 decimals).
+    pub weight: Option<(usize, f64)>,
+}
+
+/// The parameters outside their non-negativity box, with what the warnings say of them.
+pub fn warning_fields(kind: Kind, count: usize, params: &[f64]) -> Vec<ParamWarning> {
     let mut out = Vec::new();
     for (k, &v) in params.iter().enumerate() {
-        let r = param_range(kind, count, k);
         if !outside_box(kind, count, k, v) {
             continue;
         }
-        let label = param_label(kind, k);
-        let head = format!(
-            "{label} = {} is outside [{}, {}]",
-            super::num(v),
-            super::num(r.min),
-            super::num(r.max)
-        );
-        out.push(match kind {
+        let r = param_range(kind, count, k);
+        let weight = match kind {
             Kind::Bezier | Kind::Spline => {
                 let (n, i, base) = match kind {
                     Kind::Bezier => (count - 1, k + 1, 0),
                     _ => (3, k % 3 + 1, k - k % 3),
                 };
-                let lambdas = &params[base..base + n];
-                let w = GenBernstein::new(n, lambdas).weight(i);
-                format!(
-                    "{head}: its slerp weight w{i} = {} leaves [0, 1], so Algorithm 1 \
-                     extrapolates along the great circle",
-                    super::num((w * 1e6).round() / 1e6)
-                )
+                let w = GenBernstein::new(n, &params[base..base + n]).weight(i);
+                Some((i, (w * 1e6).round() / 1e6))
             }
-            Kind::Cumulative => {
-                format!(
-                    "{head}, where the λμ-B basis (and so the cumulative basis) is non-negative"
-                )
-            }
+            Kind::Cumulative => None,
+        };
+        out.push(ParamWarning {
+            label: param_label(kind, k),
+            value: v,
+            min: r.min,
+            max: r.max,
+            weight,
         });
     }
     out
+}
+
+/// One message per parameter outside its non-negativity box (what happens there).
+pub fn warnings(kind: Kind, count: usize, params: &[f64]) -> Vec<String> {
+    let num = super::num;
+    warning_fields(kind, count, params)
+        .into_iter()
+        .map(|w| {
+            let head = format!(
+                "{} = {} is outside [{}, {}]",
+                w.label,
+                num(w.value),
+                num(w.min),
+                num(w.max)
+            );
+            match w.weight {
+                Some((i, wi)) => format!(
+                    "{head}: its slerp weight w{i} = {} leaves [0, 1], so Algorithm 1 \
+                     extrapolates along the great circle",
+                    num(wi)
+                ),
+                None => format!(
+                    "{head}, where the λμ-B basis (and so the cumulative basis) is non-negative"
+                ),
+            }
+        })
+        .collect()
 }
 
 // ---------------------------------------------------------------------------------------
@@ -1315,6 +1349,31 @@ impl S3Sampler {
     /// The messages for those parameters (allocates: call when the count is > 0).
     pub fn warnings(&self) -> Vec<String> {
         warnings(self.kind, self.count, self.param_slice())
+    }
+
+    /// The labels of the parameters [`S3Sampler::warnings`] speaks of, in the same order
+    /// (allocates: call when the count is > 0), for messages composed in another language.
+    #[wasm_bindgen(js_name = warningLabels)]
+    pub fn warning_labels(&self) -> Vec<String> {
+        warning_fields(self.kind, self.count, self.param_slice())
+            .into_iter()
+            .map(|w| w.label)
+            .collect()
+    }
+
+    /// Five values per warning, in the order of [`S3Sampler::warnings`]: value, min, max of
+    /// the non-negativity box, and the index i and value of the slerp weight w_i that leaves
+    /// [0, 1] (NaN, NaN for the cumulative curve).
+    #[wasm_bindgen(js_name = warningValues)]
+    pub fn warning_values(&self) -> Vec<f64> {
+        let mut out = Vec::new();
+        for w in warning_fields(self.kind, self.count, self.param_slice()) {
+            let (i, wi) = w
+                .weight
+                .map_or((f64::NAN, f64::NAN), |(i, x)| (i as f64, x));
+            out.extend_from_slice(&[w.value, w.min, w.max, i, wi]);
+        }
+        out
     }
 
     /// Pointer to the projected curve in segment layout (f32, 6 per segment).

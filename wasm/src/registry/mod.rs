@@ -703,6 +703,15 @@ impl FamilySpec {
         })
     }
 
+    /// What [`FamilySpec::warnings_for`] speaks of, in its order: each parameter's label
+    /// (with its segment or joint), value and non-negativity range — for messages composed in
+    /// another language.
+    pub fn warning_fields(&self, inputs: &Inputs) -> Vec<(String, f64, f64, f64)> {
+        self.each_param(inputs, |s, v, at| {
+            (format!("{}{at}", s.label), v, s.min, s.max)
+        })
+    }
+
     fn each_param<T>(
         &self,
         inputs: &Inputs,

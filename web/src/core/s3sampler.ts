@@ -9,6 +9,7 @@ import { S3Sampler } from '../../pkg/s3/shape_splines_s3.js';
 import type { ProjectionId, Quat, S3Kind } from './s3api';
 import { f32View, f64View } from './views';
 import { s3Wasm } from './wasm_s3';
+import { s3Warnings } from './warnings';
 
 /** Fields of the probe (see `probe`). */
 export const PROBE = { w: 0, x: 1, y: 2, z: 3, px: 4, py: 5, pz: 6, visible: 7, omega: 8, t: 9 } as const;
@@ -118,7 +119,7 @@ export class S3CurveSampler {
   update(samples: number): void {
     if (!this.dirty && samples === this.sampledAt) return;
     this.s.update(samples);
-    this.messages = this.s.warningCount() > 0 ? this.s.warnings() : [];
+    this.messages = s3Warnings(this.s); // fetched (allocating) only while a parameter is beyond its range
     this.dirty = false;
     this.sampledAt = samples;
   }

@@ -839,7 +839,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       }
       orientationGlb(body.body, anim).then(
         (bytes) => download('shape-splines-orientation.glb', new Blob([bytes], { type: 'model/gltf-binary' })),
-        (e: unknown) => notices.show(t('s3.figure.glbFailed', { message: e instanceof Error ? e.message : String(e) }), 'error'),
+        (e: unknown) => notices.show(t('s3.figure.glbFailed', { message: errorMessage(e) }), 'error'),
       );
     },
     onResetView() {

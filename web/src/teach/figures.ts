@@ -5,6 +5,7 @@
  * and an "open in the app" link carrying its exact current state.
  */
 import { loadShapeSplines } from '../core/api';
+import { errorMessage } from '../core/errors';
 import type { R3Figure } from '../figure/r3figure';
 import type { S3Figure } from '../figure/s3figure';
 import { lang, pageLink } from '../i18n';
@@ -148,7 +149,7 @@ export function figureBlock(spec: FigureSpec, registry: TeachFigure[]): HTMLElem
       for (const b of buttons) b.disabled = false;
       setStatus('ready');
     } catch (e) {
-      placeholder.textContent = tt('page.figureError', { message: e instanceof Error ? e.message : String(e) });
+      placeholder.textContent = tt('page.figureError', { message: errorMessage(e) });
       placeholder.classList.add('figure-error');
       setStatus('error');
       console.error(`teaching figure ${spec.id}:`, e);
