@@ -141,7 +141,7 @@ export async function runBrowser() {
       }
       return { times, withRender };
     });
-    out.splice(1, 0, ['S³ default scene (Algorithm 1, body, |ω| plot)', fmt(pct(r3s.times, 0.5)), fmt(pct(r3s.times, 0.95)), fmt(pct(r3s.withRender, 0.5)), verdict(pct(r3s.times, 0.5) <= 1 && pct(r3s.times, 0.95) <= 3)]);
+    out.splice(1, 0, ['S³ default scene (G¹ spline, 2 sets, body, |ω| plot)', fmt(pct(r3s.times, 0.5)), fmt(pct(r3s.times, 0.95)), fmt(pct(r3s.withRender, 0.5)), verdict(pct(r3s.times, 0.5) <= 1 && pct(r3s.times, 0.95) <= 3)]);
     await s3.close();
     table('(c) full update for one parameter change, headless Chromium (ms)', ['scene', 'median', 'p95', 'median incl. SwiftShader render', 'target median ≤ 1, p95 ≤ 3'], out);
   } finally {
