@@ -3,7 +3,8 @@
 //! *Quadrature*: adaptive 8-point Gauss–Legendre (exact for polynomials of degree 15). An
 //! interval [a, b] is accepted when the rule on the two halves agrees with the rule on the
 //! whole to within its share tol·(b − a)/(t1 − t0) of the absolute tolerance
-//! tol = rel_tol · (estimate of L), and the halves' sum is kept. The speed |r′| is analytic
+//! tol = rel_tol · (estimate of L), and the halves' sum is kept — never above depth
+//! [`MIN_DEPTH`], where the test can be fooled. The speed |r′| is analytic
 //! except where r′ = 0 (a cusp: a kink |t − t*|), which the bisection isolates; depth is capped
 //! at [`MAX_DEPTH`] and the work at [`MAX_INTERVALS`] intervals, so every input terminates
 //! quickly. The tolerance never goes below the rounding level of |r′| itself (about
@@ -17,6 +18,13 @@ use crate::curve::Piecewise;
 
 /// Deepest bisection level (intervals of 2⁻⁴⁰ of the range, about 10⁻¹²).
 pub const MAX_DEPTH: u32 = 40;
+/// Shallowest level at which an interval may be accepted: the range is always cut into at
+/// least 2^MIN_DEPTH pieces before the halves-against-whole test is trusted. At depth 0 and 1
+/// that test can be fooled: a λμ-B curve whose speed varies sharply near an end (a complex
+/// zero of |r′|² close to the interval) gave the same 5·10⁻¹⁰ error for an interval and for its
+/// halves, so they agreed to 7·10⁻¹² and the wrong value was kept (relative error 2.4·10⁻¹¹,
+/// found by the additivity property test).
+pub const MIN_DEPTH: u32 = 2;
 /// Most intervals examined by one call (a guard against pathological input only: a smooth
 /// segment needs a handful, a cusp about 2·40).
 pub const MAX_INTERVALS: u32 = 1_000;
@@ -75,7 +83,7 @@ impl<C: ParamCurve3 + ?Sized> Adaptive<'_, C> {
         // A NaN difference is accepted rather than refined forever.
         let diff = (halves - whole).abs();
         if diff.is_nan()
-            || diff <= self.tol_per_unit * (b - a)
+            || (diff <= self.tol_per_unit * (b - a) && depth >= MIN_DEPTH)
             || depth >= MAX_DEPTH
             || self.budget == 0
         {
@@ -318,6 +326,31 @@ mod tests {
             let total = arclength(&c, 0.0, 1.0, 1e-12);
             let parts = arclength(&c, 0.0, t, 1e-12) + arclength(&c, t, 1.0, 1e-12);
             prop_assert!((total - parts).abs() <= 1e-11 * total.max(1e-300));
+        }
+    }
+
+    /// The input on which the halves-against-whole test was fooled at depth 1 (see
+    /// [`MIN_DEPTH`]): the length of [t, 1] was off by 2.4·10⁻¹¹ of the total.
+    #[test]
+    fn accurate_where_an_interval_and_its_halves_agree_by_chance() {
+        let p = [
+            DVec3::new(-9.94574239492236, 8.846961964792664, 1.5878189248133359),
+            DVec3::new(-7.235760032432985, 4.696294060546677, 5.935161454632136),
+            DVec3::new(0.9857337346579742, -1.6315047999710808, -7.5770379506167105),
+            DVec3::new(0.8260039521010076, -3.825589036752601, -9.435908991208084),
+        ];
+        let c = lambda_mu(p, 0.47301022619886335, -0.8048662357691027);
+        let t = 0.3337212016491818;
+        // Reference: 8-point Gauss–Legendre on 20 000 equal pieces.
+        let reference = |a: f64, b: f64| -> f64 {
+            let n = 20_000;
+            let x = |i: usize| a + (b - a) * i as f64 / n as f64;
+            (0..n).map(|i| speed_integral(&c, x(i), x(i + 1))).sum()
+        };
+        let total = reference(0.0, 1.0);
+        for (a, b) in [(0.0, 1.0), (0.0, t), (t, 1.0)] {
+            let e = (arclength(&c, a, b, 1e-12) - reference(a, b)).abs() / total;
+            assert!(e < 1e-13, "[{a}, {b}]: relative error {e:e}");
         }
     }
 
