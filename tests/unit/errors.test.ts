@@ -65,6 +65,9 @@ describe('core errors in the page language', () => {
     expect(zhPhrase('λ (segment 2)')).toBe('λ（第 2 段）');
     expect(zhPhrase('μ (joint 1)')).toBe('μ（第 1 个连接点）');
     expect(zhPhrase('segment 4 λ2')).toBe('第 4 段的 λ2');
+    expect(zhPhrase('segments 0–4 λ2')).toBe('第 0–4 段的 λ2');
+    expect(zhPhrase('λ (segments 1–3)')).toBe('λ（第 1–3 段）');
+    expect(zhPhrase('β1 (joints 0–2)')).toBe('β1（第 0–2 个连接点）');
     expect(zhPhrase('the denominator of g at joint 1')).toBe('g 的分母（第 1 个连接点）');
     expect(zhPhrase('some future phrase')).toBe('some future phrase');
   });

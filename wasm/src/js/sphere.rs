@@ -245,12 +245,14 @@ pub struct ParamWarning {
     pub weight: Option<(usize, f64)>,
 }
 
-/// The parameters outside their non-negativity box, with what the warnings say of them.
+/// The parameters outside their non-negativity box, with what the warnings say of them; for
+/// a spline one entry per run of consecutive segments with the same value and weight
+/// (`segments 0–4 λ2`).
 pub fn warning_fields(kind: Kind, count: usize, params: &[f64]) -> Vec<ParamWarning> {
-    let mut out = Vec::new();
-    for (k, &v) in params.iter().enumerate() {
+    let one = |k: usize| -> Option<ParamWarning> {
+        let v = params[k];
         if !outside_box(kind, count, k, v) {
-            continue;
+            return None;
         }
         let r = param_range(kind, count, k);
         let weight = match kind {
@@ -264,13 +266,39 @@ pub fn warning_fields(kind: Kind, count: usize, params: &[f64]) -> Vec<ParamWarn
             }
             Kind::Cumulative => None,
         };
-        out.push(ParamWarning {
+        Some(ParamWarning {
             label: param_label(kind, k),
             value: v,
             min: r.min,
             max: r.max,
             weight,
-        });
+        })
+    };
+    if kind != Kind::Spline {
+        return (0..params.len()).filter_map(one).collect();
+    }
+    let segments = params.len() / 3;
+    let mut out = Vec::new();
+    for p in 0..3 {
+        let mut j = 0;
+        while j < segments {
+            let Some(mut w) = one(3 * j + p) else {
+                j += 1;
+                continue;
+            };
+            let mut end = j;
+            while end + 1 < segments
+                && one(3 * (end + 1) + p)
+                    .is_some_and(|x| x.value == w.value && x.weight == w.weight)
+            {
+                end += 1;
+            }
+            if end > j {
+                w.label = format!("segments {j}–{end} λ{}", p + 1);
+            }
+            out.push(w);
+            j = end + 1;
+        }
     }
     out
 }
@@ -2329,5 +2357,29 @@ mod tests {
         s.rebuild().unwrap();
         s.sample(256).unwrap();
         assert!(s.polygon != dropped);
+    }
+
+    #[test]
+    fn spline_warnings_name_runs_of_segments_once() {
+        let mut params = [0.0, 5.0, 0.0].repeat(5);
+        let w = warning_fields(Kind::Spline, 6, &params);
+        assert_eq!(w.len(), 1);
+        assert_eq!(w[0].label, "segments 0–4 λ2");
+        assert_eq!(warning_count(Kind::Spline, 6, &params), 5);
+        params[3 * 2 + 1] = 4.0; // segment 2 differs: three runs
+        let labels: Vec<String> = warning_fields(Kind::Spline, 6, &params)
+            .into_iter()
+            .map(|w| w.label)
+            .collect();
+        assert_eq!(
+            labels,
+            ["segments 0–1 λ2", "segment 2 λ2", "segments 3–4 λ2"]
+        );
+        let text = warnings(Kind::Spline, 6, &params);
+        assert!(
+            text[0].starts_with("segments 0–1 λ2 = 5 is outside [-3, 3]: its slerp weight w2"),
+            "{}",
+            text[0]
+        );
     }
 }

@@ -685,62 +685,86 @@ impl FamilySpec {
             .iter()
             .zip(values)
             .filter(|(s, v)| **v < s.min || **v > s.max)
-            .map(|(s, v)| warning(&s.label, *v, s, num))
+            .map(|(s, v)| warning(&s.label, *v, s.min, s.max, num))
             .collect()
     }
 
     /// Number of parameters of every scope outside their non-negativity range (no allocation
     /// beyond the spec list).
     pub fn warning_count(&self, inputs: &Inputs) -> usize {
-        self.each_param(inputs, |_, _, _| ()).len()
-    }
-
-    /// One message per parameter of any scope outside its non-negativity range, numbers
-    /// written by `num` ([`crate::text`]).
-    pub fn warnings_for(&self, inputs: &Inputs, num: NumFmt) -> Vec<String> {
-        self.each_param(inputs, |s, v, at| {
-            warning(&format!("{}{at}", s.label), v, s, num)
-        })
-    }
-
-    /// What [`FamilySpec::warnings_for`] speaks of, in its order: each parameter's label
-    /// (with its segment or joint), value and non-negativity range — for messages composed in
-    /// another language.
-    pub fn warning_fields(&self, inputs: &Inputs) -> Vec<(String, f64, f64, f64)> {
-        self.each_param(inputs, |s, v, at| {
-            (format!("{}{at}", s.label), v, s.min, s.max)
-        })
-    }
-
-    fn each_param<T>(
-        &self,
-        inputs: &Inputs,
-        mut f: impl FnMut(&ParamSpec, f64, String) -> T,
-    ) -> Vec<T> {
         let specs = self.params(inputs.degree);
-        let mut out = Vec::new();
-        for (scope, values) in [
-            (Scope::Global, inputs.global),
-            (Scope::Segment, inputs.segment),
-            (Scope::Joint, inputs.joint),
-        ] {
+        let mut count = 0;
+        for (scope, values) in self.scoped_inputs(inputs) {
             let list: Vec<&ParamSpec> = specs.iter().filter(|p| p.scope == scope).collect();
             if list.is_empty() {
                 continue;
             }
             for (i, v) in values.iter().enumerate() {
                 let s = list[i % list.len()];
-                if *v < s.min || *v > s.max {
-                    let at = match scope {
-                        Scope::Global => String::new(),
-                        Scope::Segment => format!(" (segment {})", i / list.len()),
-                        Scope::Joint => format!(" (joint {})", i / list.len()),
+                count += usize::from(*v < s.min || *v > s.max);
+            }
+        }
+        count
+    }
+
+    /// One message per parameter of any scope outside its non-negativity range — one per run
+    /// of consecutive segments or joints with the same value (`λ (segments 0–4)`) — numbers
+    /// written by `num` ([`crate::text`]).
+    pub fn warnings_for(&self, inputs: &Inputs, num: NumFmt) -> Vec<String> {
+        self.warning_fields(inputs)
+            .into_iter()
+            .map(|(label, v, min, max)| warning(&label, v, min, max, num))
+            .collect()
+    }
+
+    /// What [`FamilySpec::warnings_for`] speaks of, in its order: each parameter's label
+    /// (with its segment or joint, or their run), value and non-negativity range — for
+    /// messages composed in another language.
+    pub fn warning_fields(&self, inputs: &Inputs) -> Vec<(String, f64, f64, f64)> {
+        let specs = self.params(inputs.degree);
+        let mut out = Vec::new();
+        for (scope, values) in self.scoped_inputs(inputs) {
+            let list: Vec<&ParamSpec> = specs.iter().filter(|p| p.scope == scope).collect();
+            if list.is_empty() {
+                continue;
+            }
+            let items = values.len() / list.len();
+            for (p, s) in list.iter().enumerate() {
+                let outside = |j: usize| {
+                    let v = values[j * list.len() + p];
+                    (v < s.min || v > s.max).then_some(v)
+                };
+                let mut j = 0;
+                while j < items {
+                    let Some(v) = outside(j) else {
+                        j += 1;
+                        continue;
                     };
-                    out.push(f(s, *v, at));
+                    let mut end = j;
+                    while end + 1 < items && outside(end + 1) == Some(v) {
+                        end += 1;
+                    }
+                    let at = match (scope, end > j) {
+                        (Scope::Global, _) => String::new(),
+                        (Scope::Segment, false) => format!(" (segment {j})"),
+                        (Scope::Segment, true) => format!(" (segments {j}–{end})"),
+                        (Scope::Joint, false) => format!(" (joint {j})"),
+                        (Scope::Joint, true) => format!(" (joints {j}–{end})"),
+                    };
+                    out.push((format!("{}{at}", s.label), v, s.min, s.max));
+                    j = end + 1;
                 }
             }
         }
         out
+    }
+
+    fn scoped_inputs<'a>(&self, inputs: &Inputs<'a>) -> [(Scope, &'a [f64]); 3] {
+        [
+            (Scope::Global, inputs.global),
+            (Scope::Segment, inputs.segment),
+            (Scope::Joint, inputs.joint),
+        ]
     }
 
     /// The validated basis of a single-curve family for degree `n` and parameter values.
@@ -751,13 +775,13 @@ impl FamilySpec {
     }
 }
 
-fn warning(label: &str, v: f64, s: &ParamSpec, num: NumFmt) -> String {
+fn warning(label: &str, v: f64, min: f64, max: f64, num: NumFmt) -> String {
     format!(
         "{label} = {} is outside [{}, {}], where the basis is non-negative: \
          the curve may leave the convex hull of its control polygon",
         num(v),
-        num(s.min),
-        num(s.max)
+        num(min),
+        num(max)
     )
 }
 
@@ -942,5 +966,35 @@ mod tests {
             .sum();
         assert_eq!(j.matches("\"hardMin\"").count(), expected);
         assert!(j.contains("\"stated\":[-2,1]"));
+    }
+
+    #[test]
+    fn warnings_name_runs_of_segments_with_the_same_value_once() {
+        let f = family("beta").unwrap();
+        let points: Vec<DVec3> = (0..8)
+            .map(|i| DVec3::new(i as f64, (i % 2) as f64, 0.0))
+            .collect();
+        // Segments 0–4: λ, μ; λ = 3 on segments 1–3 (outside [-3, 1]), 0.5 elsewhere; μ = 2 on 4.
+        let segment = [0.5, 0.0, 3.0, 0.0, 3.0, 0.0, 3.0, 0.0, 0.5, 2.0];
+        let joint = [1.0, 0.0].repeat(4);
+        let inputs = Inputs {
+            degree: 3,
+            points: &points,
+            closed: false,
+            global: &[],
+            segment: &segment,
+            joint: &joint,
+        };
+        assert_eq!(f.warning_count(&inputs), 4);
+        let fields = f.warning_fields(&inputs);
+        let labels: Vec<&str> = fields.iter().map(|w| w.0.as_str()).collect();
+        assert_eq!(labels, ["λ (segments 1–3)", "μ (segment 4)"]);
+        let text = f.warnings_for(&inputs, rust_num);
+        assert_eq!(text.len(), 2);
+        assert!(
+            text[0].starts_with("λ (segments 1–3) = 3 is outside [-3, 1]"),
+            "{}",
+            text[0]
+        );
     }
 }

@@ -73,7 +73,8 @@ const WHAT_ZH: Record<string, string> = {
 };
 
 /** A label or phrase of the core in Chinese: the known phrases, and the core's suffixes
- * for joints and segments (`β1 at joint 3`, `segment 2 λ1`, `λ (segment 2)`). */
+ * for joints and segments (`β1 at joint 3`, `segment 2 λ1`, `λ (segment 2)`, and runs of
+ * them: `segments 0–4 λ2`, `λ (segments 0–4)`, `β1 (joints 1–3)`). */
 export function zhPhrase(text: string): string {
   const known = WHAT_ZH[text];
   if (known) return known;
@@ -83,8 +84,14 @@ export function zhPhrase(text: string): string {
   if (m) return `${zhPhrase(m[1]!)}（第 ${m[2]} 段）`;
   m = /^(.+) \(joint (\d+)\)$/.exec(text);
   if (m) return `${zhPhrase(m[1]!)}（第 ${m[2]} 个连接点）`;
+  m = /^(.+) \(segments (\d+)–(\d+)\)$/.exec(text);
+  if (m) return `${zhPhrase(m[1]!)}（第 ${m[2]}–${m[3]} 段）`;
+  m = /^(.+) \(joints (\d+)–(\d+)\)$/.exec(text);
+  if (m) return `${zhPhrase(m[1]!)}（第 ${m[2]}–${m[3]} 个连接点）`;
   m = /^segment (\d+) (.+)$/.exec(text);
   if (m) return `第 ${m[1]} 段的 ${m[2]}`;
+  m = /^segments (\d+)–(\d+) (.+)$/.exec(text);
+  if (m) return `第 ${m[1]}–${m[2]} 段的 ${m[3]}`;
   m = /^the denominator of (.+)$/.exec(text);
   if (m) return `${zhPhrase(m[1]!)} 的分母`;
   m = /^exactly (\d+)$/.exec(text);
