@@ -20,6 +20,13 @@ pub fn to_js(e: CurveError) -> JsValue {
     set(&err, "code", JsValue::from_str(e.code()));
     let str = |k: &str, v: &str| set(&err, k, JsValue::from_str(v));
     let num = |k: &str, v: f64| set(&err, k, JsValue::from_f64(v));
+    // `value`, `min`, `max` of a range error, after `name` = `label`.
+    let range = |name: &str, label: &str, v: f64, lo: f64, hi: f64| {
+        str(name, label);
+        num("value", v);
+        num("min", lo);
+        num("max", hi);
+    };
     match &e {
         CurveError::UnknownFamily { id } => str("id", id),
         CurveError::DegreeOutOfRange {
@@ -29,22 +36,14 @@ pub fn to_js(e: CurveError) -> JsValue {
             max,
         } => {
             str("family", family);
-            str("param", "degree");
-            num("value", *degree as f64);
-            num("min", *min as f64);
-            num("max", *max as f64);
+            range("param", "degree", *degree as f64, *min as f64, *max as f64);
         }
         CurveError::ParamOutOfRange {
             param,
             value,
             min,
             max,
-        } => {
-            str("param", param);
-            num("value", *value);
-            num("min", *min);
-            num("max", *max);
-        }
+        } => range("param", param, *value, *min, *max),
         CurveError::WrongLength {
             what,
             expected,
@@ -81,12 +80,7 @@ pub fn to_js(e: CurveError) -> JsValue {
             value,
             min,
             max,
-        } => {
-            str("what", what);
-            num("value", *value as f64);
-            num("min", *min as f64);
-            num("max", *max as f64);
-        }
+        } => range("what", what, *value as f64, *min as f64, *max as f64),
         CurveError::Antipodal {
             what,
             first,
