@@ -168,6 +168,13 @@ describe('app', () => {
     const now = await sampled(page);
     expect(now.every(Number.isFinite)).toBe(true);
     expect(now.length).toBe(good.length);
+    // Set by script (the figure's setParam): the slider shows the new value; a refused value
+    // leaves the previous one on the slider and in the state.
+    await page.evaluate(() => window.shapeSplines!.setParam('global', 1, -0.75));
+    expect(await page.locator('[data-control="mu"] input').inputValue()).toBe('-0.75');
+    await page.evaluate(() => window.shapeSplines!.setParam('global', 1, 99));
+    expect(await page.locator('[data-control="mu"] input').inputValue()).toBe('-0.75');
+    expect((await page.evaluate(() => window.shapeSplines!.state())).sets[0]!.global[1]).toBe(-0.75);
     expect(errors).toEqual([]);
     await page.context().close();
   });

@@ -660,7 +660,13 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     },
     sampledPoints: (set = 0) => Array.from(samplers[set]?.points ?? []),
     notify: (m, kind = 'info') => notices.show(m, kind),
-    setParam: (scope, index, value) => setParam(scope, index, value, false),
+    setParam(scope, index, value) {
+      setParam(scope, index, value, false);
+      // The slider shows what the set now holds (the value, or the old one if it was refused).
+      const set = activeSet();
+      const list = scope === 'global' ? set.global : scope === 'segment' ? set.segment[state.segmentSel] : set.joint[state.jointSel];
+      if (list?.[index] !== undefined) panel.syncParam(scope, index, list[index]);
+    },
     flush: () => plotFrame.flush(),
     view,
     samplers,

@@ -296,6 +296,12 @@ export class Panel {
   }
 
   /** Marks the global sliders whose values are outside the non-negativity range. */
+  /** Shows `value` on slider `i` of `scope` (a parameter set by script rather than by the slider). */
+  syncParam(scope: Scope, i: number, value: number): void {
+    this.model[`${scope}${i}`] = value;
+    this.sliders[scope][i]?.updateDisplay();
+  }
+
   markWarnings(global: readonly number[], specs: readonly ParamSpec[]): void {
     this.sliders.global.forEach((c, i) => {
       const v = global[i] ?? 0;
