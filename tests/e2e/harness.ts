@@ -10,7 +10,8 @@ import { extname, join, normalize, resolve } from 'node:path';
 import { chromium, type Browser, type ConsoleMessage, type Page } from 'playwright-core';
 
 export const ROOT = resolve(import.meta.dirname, '../..');
-export const DIST = join(ROOT, 'dist');
+/** The built site (`vite build`); SS_DIST overrides it (a second build beside the first). */
+export const DIST = process.env.SS_DIST ? resolve(process.env.SS_DIST) : join(ROOT, 'dist');
 /** The sub-path the site is served under. */
 export const BASE_PATH = '/some/sub/path/';
 
