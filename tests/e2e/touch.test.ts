@@ -21,7 +21,7 @@ afterAll(async () => {
   served?.server.close();
 });
 
-type Camera = { position: number[]; target: number[] };
+type Camera = { position: readonly number[]; target: readonly number[] };
 
 const distance = (c: Camera): number => Math.hypot(...c.position.map((p, i) => p - c.target[i]!));
 
@@ -60,13 +60,13 @@ async function touchPage(url: string): Promise<{ page: Page; errors: string[] }>
 describe('touch', () => {
   it('a pinch zooms the R³ camera in and out, and the state keeps the camera reached', async () => {
     const { page, errors } = await touchPage(served.url);
-    const camera = (): Promise<Camera> => page.evaluate(() => window.shapeSplines!.state().camera as Camera);
+    const camera = (): Promise<Camera> => page.evaluate(() => window.shapeSplines!.state().camera);
     const before = await camera();
     await pinch(page, '.viewport canvas', 60, 260);
     const nearer = await camera();
     expect(distance(nearer)).toBeLessThan(0.8 * distance(before));
     // A pinch zooms (towards the fingers), it does not fly away: the target moves little.
-    expect(distance({ position: nearer.target, target: before.target })).toBeLessThan(0.1 * distance(before));
+    expect(Math.hypot(...nearer.target.map((p, i) => p - before.target[i]!))).toBeLessThan(0.1 * distance(before));
     await pinch(page, '.viewport canvas', 260, 60);
     const farther = await camera();
     expect(distance(farther)).toBeGreaterThan(1.25 * distance(nearer));
@@ -76,7 +76,7 @@ describe('touch', () => {
 
   it('a pinch zooms the S³ projection view', async () => {
     const { page, errors } = await touchPage(`${served.url}#space=s3&v=1`);
-    const camera = (): Promise<Camera> => page.evaluate(() => window.shapeSplinesS3!.state().camera as Camera);
+    const camera = (): Promise<Camera> => page.evaluate(() => window.shapeSplinesS3!.state().camera);
     const before = await camera();
     await pinch(page, '.viewport canvas', 60, 260);
     const nearer = await camera();
