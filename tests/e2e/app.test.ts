@@ -157,17 +157,37 @@ describe('app', () => {
 
   it('keeps the state and shows the error when a typed value is out of range', async () => {
     const { page, errors } = await openPage(browser, served.url);
+    const start = await hash(page);
     await setNumber(page, 'lambda', 0.5);
-    await page.waitForTimeout(100);
+    const h0 = await settledHash(page, start);
+    expect(h0).toContain('g=0.5,0');
     const good = await sampled(page);
-    // lil-gui clamps typed values to the slider's (hard) range; the curve stays valid.
-    await setNumber(page, 'lambda', 1e9);
-    await page.waitForTimeout(100);
-    const state = await page.evaluate(() => window.shapeSplines!.state());
-    expect(state.sets[0]!.global[0]).toBeLessThanOrEqual(5);
-    const now = await sampled(page);
-    expect(now.every(Number.isFinite)).toBe(true);
-    expect(now.length).toBe(good.length);
+    // Typed key by key, as a user would: the value reaches the core unclamped on Enter, the
+    // core refuses it with a message naming λ, the value and the hard range, and nothing changes.
+    const input = page.locator('[data-control="lambda"] input');
+    const type = async (text: string): Promise<void> => {
+      await input.click({ clickCount: 3 });
+      await input.pressSequentially(text);
+      await input.press('Enter');
+      await page.waitForTimeout(100);
+    };
+    await type('1e9');
+    expect(await page.locator('.messages').innerText()).toContain('λ = 1000000000 is outside the allowed range [-7, 5]');
+    expect((await page.evaluate(() => window.shapeSplines!.state())).sets[0]!.global).toEqual([0.5, 0]);
+    expect(await input.inputValue()).toBe('0.5');
+    expect(await sampled(page)).toEqual(good);
+    // Non-finite entries are refused the same way.
+    await type('-Infinity');
+    expect(await page.locator('.messages').innerText()).toContain('λ = -Infinity is not a finite number (allowed range [-7, 5])');
+    await type('abc');
+    expect(await page.locator('.messages').innerText()).toContain('λ = NaN is not a finite number (allowed range [-7, 5])');
+    expect((await page.evaluate(() => window.shapeSplines!.state())).sets[0]!.global).toEqual([0.5, 0]);
+    expect(await sampled(page)).toEqual(good);
+    expect(await hash(page)).toBe(h0);
+    // A typed value between the two ranges is accepted (with the amber warning).
+    await type('3');
+    expect((await page.evaluate(() => window.shapeSplines!.state())).sets[0]!.global).toEqual([3, 0]);
+    expect(await page.locator('[data-control="lambda"]').getAttribute('class')).toContain('beyond-range');
     // Set by script (the figure's setParam): the slider shows the new value; a refused value
     // leaves the previous one on the slider and in the state.
     await page.evaluate(() => window.shapeSplines!.setParam('global', 1, -0.75));
@@ -177,6 +197,79 @@ describe('app', () => {
     expect((await page.evaluate(() => window.shapeSplines!.state())).sets[0]!.global[1]).toBe(-0.75);
     expect(errors).toEqual([]);
     await page.context().close();
+  });
+
+  it('the S³ tab refuses a typed λ beyond the hard range the same way', async () => {
+    const { page, errors } = await openPage(browser, `${served.url}#space=s3&v=1&play=0`);
+    const s3state = () => page.evaluate(() => window.shapeSplinesS3!.state());
+    const before = await s3state();
+    const q0 = await page.evaluate(() => window.shapeSplinesS3!.sampledQuaternions(0));
+    const input = page.locator('[data-control="seg-lambda1"] input');
+    const shown = await input.inputValue();
+    await input.click({ clickCount: 3 });
+    await input.pressSequentially('1e9');
+    await input.press('Enter');
+    await page.waitForTimeout(150);
+    expect(await page.locator('.messages').innerText()).toMatch(/λ1.* = 1000000000 is outside the allowed range \[-11, 9\]/);
+    const after = await s3state();
+    expect(after.sets.map((x) => x.params)).toEqual(before.sets.map((x) => x.params));
+    expect(await page.evaluate(() => window.shapeSplinesS3!.sampledQuaternions(0))).toEqual(q0);
+    expect(await input.inputValue()).toBe(shown);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('dragging the λ slider with the mouse redraws the curve and the basis plot during the drag; the URL follows on release', async () => {
+    const { page, errors } = await openPage(browser, served.url);
+    const h0 = await hash(page);
+    const before = await sampled(page);
+    const basisImage = (): Promise<string> => page.evaluate(() => document.querySelector<HTMLCanvasElement>('.plots canvas')!.toDataURL());
+    const basis0 = await basisImage();
+    const box = (await page.locator('[data-control="lambda"] .lil-slider').boundingBox())!;
+    const y = box.y + box.height / 2;
+    // λ = 0 sits at 7/12 of the slider's hard range [-7, 5].
+    await page.mouse.move(box.x + (box.width * 7) / 12, y);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width * 0.7, y, { steps: 6 });
+    await page.waitForTimeout(150);
+    // Still pressed: the curve and the basis plot already show the new λ; the URL does not yet.
+    const lambda = (await page.evaluate(() => window.shapeSplines!.state())).sets[0]!.global[0]!;
+    expect(lambda).toBeGreaterThan(1);
+    expect(lambda).toBeLessThan(2);
+    const during = await sampled(page);
+    expect(during).not.toEqual(before);
+    expect(during.every(Number.isFinite)).toBe(true);
+    expect(await basisImage()).not.toBe(basis0);
+    expect(await hash(page)).toBe(h0);
+    await page.mouse.up();
+    const h1 = await settledHash(page, h0);
+    expect(h1).toContain(`g=${lambda},0`);
+    expect(await sampled(page)).toEqual(during);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('Share copies the link to the clipboard, and the link opens the same curve', async () => {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1, permissions: ['clipboard-read', 'clipboard-write'] });
+    const page = await context.newPage();
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    await page.goto(`${served.url}#v=2&family=lambda_mu&n=3&pts=-3,-1,0;-1,2,1;2,2.4,0;3,-1,0&g=0.25,-1.5`);
+    await page.waitForFunction(() => document.body.dataset.ready === 'true');
+    await setNumber(page, 'mu', -0.5);
+    await page.locator('[data-control="share"] button').click();
+    await page.waitForFunction(() => document.querySelector('.messages')!.textContent!.includes('copied'), null, { timeout: 5000 });
+    const link = await page.evaluate(() => location.href);
+    const copied = await page.evaluate(() => navigator.clipboard.readText());
+    expect(copied).toBe(link);
+    expect(copied).toContain('g=0.25,-0.5');
+    const points = await sampled(page);
+    const fresh = await openPage(browser, copied);
+    expect(await sampled(fresh.page)).toEqual(points);
+    expect(fresh.errors).toEqual([]);
+    expect(errors).toEqual([]);
+    await fresh.page.context().close();
+    await context.close();
   });
 
   it('switches to the generalized Bernstein family and a preset with a warning; no NaN reaches a GPU buffer', async () => {

@@ -2,6 +2,7 @@
  * The R³ half in the browser: every family renders, polygons are edited by pointer and
  * keyboard, per-joint parameters, joint badges, overlays of parameter sets and the comb.
  */
+import { readFileSync } from 'node:fs';
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { launch, openPage, serveDist, type Served } from './harness';
@@ -34,6 +35,22 @@ async function colourPixels(page: Page, hex: string): Promise<number> {
     if (Math.abs(img.data[i]! - r0) < 40 && Math.abs(img.data[i + 1]! - g0) < 40 && Math.abs(img.data[i + 2]! - b0) < 40) n++;
   }
   return n;
+}
+
+/** Types a value into a lil-gui number field (by data-control id) and commits it. */
+async function setNumber(page: Page, key: string, value: number): Promise<void> {
+  const input = page.locator(`[data-control="${key}"] input`);
+  await input.fill(String(value));
+  await input.press('Enter');
+  await page.waitForTimeout(100);
+}
+
+/** The text of the plots' SVG export. */
+async function plotsSvg(page: Page): Promise<string> {
+  const folder = page.locator('.lil-gui .lil-title', { hasText: 'Export / import' });
+  if (!(await page.locator('[data-control="export-svg"]').isVisible())) await folder.click();
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.locator('[data-control="export-svg"] button').click()]);
+  return readFileSync((await dl.path())!, 'utf8');
 }
 
 async function preset(page: Page, label: string): Promise<void> {
@@ -127,6 +144,88 @@ describe('R³ families and analysis', () => {
     await page.context().close();
   });
 
+  it('clicking a joint badge selects that joint for editing; the legend tells sets apart by their joint values', async () => {
+    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=beta`);
+    await page.getByText('Add a set (copy of the active one)').click();
+    await page.waitForTimeout(150);
+    let s = await state(page);
+    expect(s.sets.length).toBe(2);
+    expect(s.active).toBe(1);
+    expect(s.allAtOnce).toBe(true);
+    const legendBefore = await page.locator('.set-legend').innerText();
+    expect(legendBefore).toBe('A: λ = 0, μ = 0, β1 = 1, β2 = 0\nB: λ = 0, μ = 0, β1 = 1, β2 = 0');
+    // Set B's joint 1 gets its own β1 first, so the sliders show something to tell joints apart.
+    await page.locator('.joint-badge').nth(1).click();
+    await page.waitForTimeout(150);
+    s = await state(page);
+    expect(s.jointSel).toBe(1);
+    expect(s.allAtOnce).toBe(false);
+    expect(await page.locator('.joint-badge').nth(1).getAttribute('class')).toContain('open');
+    expect(await page.locator('[data-control="jointSel"] input').inputValue()).toBe('1');
+    await setNumber(page, 'joint-beta1', 2.5);
+    // Another badge: the sliders show that joint's values (not the one just edited).
+    await page.locator('.joint-badge').nth(2).click();
+    await page.waitForTimeout(150);
+    expect((await state(page)).jointSel).toBe(2);
+    expect(await page.locator('[data-control="joint-beta1"] input').inputValue()).toBe('1');
+    await page.locator('.joint-badge').nth(1).click();
+    await page.waitForTimeout(150);
+    expect(await page.locator('[data-control="joint-beta1"] input').inputValue()).toBe('2.5');
+    await setNumber(page, 'joint-beta2', 3);
+    s = await state(page);
+    expect(s.sets[1]!.joint).toEqual([[1, 0], [2.5, 3], [1, 0]]);
+    expect(s.sets[0]!.joint).toEqual([[1, 0], [1, 0], [1, 0]]);
+    expect(s.sets[1]!.segment).toEqual(s.sets[0]!.segment);
+    expect(await page.locator('.set-legend').innerText()).toBe('A: λ = 0, μ = 0, β1 = 1, β2 = 0\nB: λ = 0, μ = 0, β1 = (1, 2.5, 1), β2 = (0, 3, 0)');
+    // The closed preset: per-joint lists in the legend, and the closing joint reads N−1 → 0.
+    await preset(page, 'Beta-spline, closed: β1, β2 and μ = −1');
+    expect(await page.locator('.set-legend').innerText()).toBe(
+      'A: λ = (0, 1, 0, -1, 0, 0), μ = (0, -1, 0, 0.5, 0, 0), β1 = (1, 1.5, 1, 0.6, 1, 1), β2 = (0, 2, 8, 0, 0, 0)\nB: λ = 0, μ = 0, β1 = 1, β2 = 0',
+    );
+    const titles = await page.locator('.joint-badge').evaluateAll((els) => els.map((e) => e.getAttribute('title') ?? ''));
+    expect(titles.length).toBe(6);
+    expect(titles[0]).toContain('Joint of segments 0 → 1');
+    expect(titles[5]).toContain('Joint of segments 5 → 0');
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('per-segment sliders beyond the non-negativity range turn amber, for the segment they show', async () => {
+    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=beta`);
+    await page.locator('[data-control="all"] input').uncheck();
+    await page.locator('[data-control="segmentSel"] input').fill('1');
+    await page.locator('[data-control="segmentSel"] input').press('Enter');
+    const lambda = page.locator('[data-control="segment-lambda"]');
+    expect(await lambda.getAttribute('class')).not.toContain('beyond-range');
+    await setNumber(page, 'segment-lambda', 2);
+    expect((await state(page)).sets[0]!.segment.map((l) => l[0])).toEqual([0, 2, 0, 0]);
+    expect(await lambda.getAttribute('class')).toContain('beyond-range');
+    expect(await page.locator('[data-control="segment-mu"]').getAttribute('class')).not.toContain('beyond-range');
+    expect(await page.locator('.warnings').innerText()).toContain('λ (segment 1) = 2 is outside [-3, 1]');
+    // Segment 0 is within range: its sliders are not marked.
+    await page.locator('[data-control="segmentSel"] input').fill('0');
+    await page.locator('[data-control="segmentSel"] input').press('Enter');
+    await page.waitForTimeout(100);
+    expect(await lambda.getAttribute('class')).not.toContain('beyond-range');
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('labels the plots\' x axis t for a single segment, u for a spline and s for arc length', async () => {
+    const { page, errors } = await openPage(browser, served.url);
+    const xLabels = (svg: string): string[] => [...svg.matchAll(/<text x="[\d.]+" y="\d+">([^<]*)<\/text>\n<polyline/g)].map((m) => m[1]!);
+    expect(xLabels(await plotsSvg(page))).toEqual(['t', 't', 't']);
+    await page.goto(`${served.url}#v=2&family=gamma`);
+    await page.waitForFunction(() => document.body.dataset.ready === 'true');
+    // The basis plot stays over the segment's own t; κ and τ run over the global u.
+    expect(xLabels(await plotsSvg(page))).toEqual(['t', 'global parameter u', 'global parameter u']);
+    await page.locator('[data-control="plotX"] select').selectOption({ label: 'arc length s' });
+    await page.waitForTimeout(150);
+    expect(xLabels(await plotsSvg(page))).toEqual(['t', 'arc length s', 'arc length s']);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
   it('overlays the parameter sets of figure 2-6 in distinct colours with a legend, and draws the comb', async () => {
     const { page, errors } = await openPage(browser, served.url);
     await preset(page, 'Fig. 2-6: λ = 0, 1, 3 (μ = 0), planar');
@@ -165,10 +264,12 @@ describe('R³ families and analysis', () => {
     await page.context().close();
   });
 
-  it('reads a version-1 link', async () => {
+  it('reads a version-1 link, saying (as information, not an error) that it was upgraded', async () => {
     const { page, errors } = await openPage(browser, `${served.url}#v=1&family=lambda_mu&n=3&p=0.5,-1&pts=-3,0,0;-1,2,0;1,2,0;3,0,0&samples=100`);
     const s = await state(page);
     expect(s.sets[0]!.global).toEqual([0.5, -1]);
+    expect(await page.locator('.notice-info').allInnerTexts()).toContainEqual(expect.stringContaining('This link uses schema version 1; it was upgraded to version 2.'));
+    expect(await page.locator('.notice-warning, .notice-error').count()).toBe(0);
     expect(page.url()).toContain('v=2');
     expect(page.url()).toContain('g=0.5,-1');
     expect(errors).toEqual([]);

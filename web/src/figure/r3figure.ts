@@ -11,6 +11,7 @@ import { CurveSampler } from '../core/sampler';
 import type { FamilySpec, Registry, Scope } from '../families';
 import { PRESETS, type PresetState } from '../presets';
 import { R3View } from '../scene/r3view';
+import { globalParameter } from './globalParameter';
 import {
   DEFAULT_CAMERA,
   MAX_SETS,
@@ -26,6 +27,7 @@ import {
   type ViewState,
 } from '../state/schema';
 import { Notices } from '../ui/notices';
+import { noticeText, type LinkNotice } from '../state/notice';
 import { Panel } from '../ui/panel';
 import { FrameTask } from '../ui/frameTask';
 import { LinePlot, plotToSvg, type PlotSeries } from '../ui/plot';
@@ -80,8 +82,8 @@ export interface R3Figure {
 
 export interface R3FigureOptions {
   initial: ViewState;
-  /** Messages to show at once (e.g. what was wrong with a link). */
-  notices?: readonly string[];
+  /** What was wrong with the link (or how an older one was read), shown at once in the page's language. */
+  notices?: readonly LinkNotice[];
   /** 'full' panel, or only the listed controls (data-control ids, e.g. ['lambda', 'mu']). */
   controls?: 'full' | readonly string[];
   /** Which plots to show (default all). */
@@ -129,7 +131,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
   viewport.appendChild(legend);
 
   let state = structuredClone(opts.initial);
-  for (const n of opts.notices ?? []) notices.show(n, 'warning', 0);
+  for (const n of opts.notices ?? []) notices.show(noticeText(n), n.kind, n.kind === 'info' ? 9000 : 0);
   let selectedPoint = -1;
 
   const samplers: CurveSampler[] = [];
@@ -158,6 +160,15 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     },
     onCameraCommit(c) {
       state.camera = { position: quantize3(c.position), target: quantize3(c.target) };
+      changed();
+    },
+    onJointSelect(i) {
+      // A badge picks its joint for editing, when the family has per-joint parameters.
+      if (registry.scoped(family(), state.degree, 'joint').length === 0 || i >= activeSet().joint.length) return;
+      state.jointSel = i;
+      state.allAtOnce = false;
+      panel.sync(state);
+      recompute();
       changed();
     },
   });
@@ -439,24 +450,46 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     for (const s of basisSeries) s.data = basis;
     const title = family().topology.kind === 'spline' ? t('figure.basisTitleSegment', { n: state.segmentSel, name: SET_NAMES[state.active]! }) : t('figure.basisTitle');
     basisPlot.draw(basisSeries, { title, refs: [0, 1], include: [0, 1] });
+    // The x axis: arc length s, or the curve's parameter — t of a single segment, the
+    // global parameter u (over [0, Σ Δ_j]) of a spline.
     const overArc = state.display.plotX === 's';
+    const spline = family().topology.kind === 'spline';
+    const xOf = (i: number): ArrayLike<number> | undefined => (overArc ? samplers[i]!.arclen : spline ? samplesU(i) : undefined);
+    const xLabel = overArc ? t('figure.arcLength') : spline ? t('figure.globalU') : 't';
     curvatureSeries.forEach((s, i) => {
       const sm = samplers[i]!;
       s.data = sm.curvature;
       s.count = sm.curvature.length;
-      s.x = overArc ? sm.arclen : undefined;
+      s.x = xOf(i);
     });
     curvaturePlot.draw(curvatureSeries, {
       title: t('figure.curvatureTitle', { max: active.maxCurvature.toPrecision(3) }),
-      xLabel: overArc ? t('figure.arcLength') : 't',
+      xLabel,
     });
     torsionSeries.forEach((s, i) => {
       const sm = samplers[i]!;
       s.data = sm.torsion;
       s.count = sm.curvature.length;
-      s.x = overArc ? sm.arclen : undefined;
+      s.x = xOf(i);
     });
-    torsionPlot.draw(torsionSeries, { title: t('figure.torsionTitle'), xLabel: overArc ? t('figure.arcLength') : 't' });
+    torsionPlot.draw(torsionSeries, { title: t('figure.torsionTitle'), xLabel });
+  }
+
+  /** Per set: the global parameter u of its samples, and what it was computed from. */
+  const uCache: { key: string; u: Float32Array }[] = [];
+  /** The global parameter u at every sample of set `i`'s spline (see `globalParameter`). */
+  function samplesU(i: number): Float32Array {
+    const sm = samplers[i]!;
+    const segs = Math.max(1, sm.segmentCount);
+    const per = Math.floor(sm.curvature.length / segs);
+    const d = registry.scoped(family(), state.degree, 'segment').findIndex((p) => p.key === 'delta');
+    const spans = Array.from({ length: segs }, (_, j) => (d >= 0 ? state.sets[i]!.segment[j]?.[d] : undefined) ?? 1);
+    const key = `${per}/${spans.join(',')}`;
+    const cached = uCache[i];
+    if (cached?.key === key) return cached.u;
+    const u = globalParameter(per, spans, cached?.u);
+    uCache[i] = { key, u };
+    return u;
   }
   const plotFrame = new FrameTask(drawPlots);
 
@@ -491,7 +524,12 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     }
     notices.setWarnings(warnings);
     drawLegend();
-    panel.markWarnings(activeSet().global, registry.scoped(family(), state.degree, 'global'));
+    const set = activeSet();
+    const f = family();
+    panel.markWarnings(
+      { global: set.global, segment: set.segment[state.segmentSel] ?? [], joint: set.joint[state.jointSel] ?? [] },
+      { global: registry.scoped(f, state.degree, 'global'), segment: registry.scoped(f, state.degree, 'segment'), joint: registry.scoped(f, state.degree, 'joint') },
+    );
     return true;
   }
 
@@ -499,6 +537,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
   function jointMarkers(j: Float64Array): { position: Vec3; badge: string; level: number; detail: string }[] {
     const out: { position: Vec3; badge: string; level: number; detail: string }[] = [];
     const e = (x: number): string => (x < 0 ? t('figure.undefined') : x.toExponential(1));
+    const segments = Math.max(1, samplers[state.active]!.segmentCount);
     for (let k = 0; k + 11 <= j.length; k += 11) {
       const c = j[k + 8]!;
       const g = j[k + 9]!;
@@ -509,7 +548,8 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
         level: g,
         detail: t('figure.jointDetail', {
           a: j[k + 10]!,
-          b: j[k + 10]! + 1,
+          // The outgoing segment; a closed curve's last joint leads back to segment 0.
+          b: (j[k + 10]! + 1) % segments,
           gap: e(j[k + 3]!),
           angle: e(j[k + 4]!),
           kappa: e(j[k + 7]!),
@@ -521,19 +561,28 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     return out;
   }
 
-  /** The overlay legend: one line per parameter set with its colour and global values. */
+  /**
+   * The overlay legend: one line per parameter set with its colour and its global,
+   * per-segment and per-joint values (so that sets differing only at a joint are told apart).
+   */
   let legendText = '';
   function drawLegend(): void {
     const f = family();
     const g = registry.scoped(f, state.degree, 'global');
     const sg = registry.scoped(f, state.degree, 'segment');
+    const jt = registry.scoped(f, state.degree, 'joint');
     const describe = (set: ParamSet): string => {
       const parts = g.map((p, k) => `${p.label} = ${set.global[k]}`);
-      // Per-segment parameters that differ between segments are listed segment by segment.
-      sg.forEach((p, k) => {
-        const v = set.segment.map((l) => l[k]!);
-        parts.push(v.every((x) => x === v[0]) ? `${p.label} = ${v[0]}` : `${p.label} = (${v.join(', ')})`);
-      });
+      // Per-segment and per-joint parameters: one value when all agree, else the list in order.
+      const scoped = (specs: typeof sg, lists: readonly (readonly number[])[]): void => {
+        if (lists.length === 0) return;
+        specs.forEach((p, k) => {
+          const v = lists.map((l) => l[k]!);
+          parts.push(v.every((x) => x === v[0]) ? `${p.label} = ${v[0]}` : `${p.label} = (${v.join(', ')})`);
+        });
+      };
+      scoped(sg, set.segment);
+      scoped(jt, set.joint);
       return parts.join(', ');
     };
     const lines = state.sets.length > 1 ? state.sets.map((set, i) => `${SET_NAMES[i]}: ${describe(set)}`) : [];
@@ -619,7 +668,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
       notices.show(t('figure.fileMessage', { file: file.name, message: result.error }), 'error');
       return;
     }
-    for (const n of result.parsed.notices) notices.show(t('figure.fileMessage', { file: file.name, message: n }), 'warning', 0);
+    for (const n of result.parsed.notices) notices.show(t('figure.fileMessage', { file: file.name, message: noticeText(n) }), n.kind, 0);
     state = result.parsed.state;
     view.setCamera(state.camera);
     load(false);

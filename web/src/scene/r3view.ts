@@ -26,6 +26,7 @@ import type { CameraState } from '../state/schema';
 import { COMB_COLOR, NET_COLOR, POLYGON_COLOR, SET_COLORS, seriesColor } from '../ui/palette';
 import { WasmLine } from './wasmLine';
 import { FrameTask } from '../ui/frameTask';
+import { t } from '../i18n';
 
 export interface R3ViewEvents {
   /** A control point moved (during a drag). */
@@ -36,6 +37,8 @@ export interface R3ViewEvents {
   onPointSelect(index: number): void;
   /** The camera stopped moving. */
   onCameraCommit(camera: CameraState): void;
+  /** A joint badge was clicked or tapped (joint `index`, in the order of `setJoints`). */
+  onJointSelect(index: number): void;
 }
 
 export class R3View {
@@ -66,7 +69,7 @@ export class R3View {
     this.renderer = new WebGLRenderer({ antialias: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     this.renderer.setClearColor(new Color('#ffffff'));
-    this.renderer.domElement.setAttribute('aria-label', 'Curve view: drag the control points; drag the background to orbit');
+    this.renderer.domElement.setAttribute('aria-label', t('figure.canvas'));
     this.renderer.domElement.tabIndex = 0;
     container.appendChild(this.renderer.domElement);
     this.labels.domElement.className = 'labels';
@@ -212,7 +215,8 @@ export class R3View {
 
   /**
    * Joint markers: a badge per joint at its position with its class (e.g. "G2") and the
-   * measured residuals as its tooltip (and on tap). Rebuilt only when the joint count changes.
+   * measured residuals as its tooltip (and on tap); a click also reports the joint
+   * (`onJointSelect`). Rebuilt only when the joint count changes.
    */
   setJoints(joints: readonly { position: Vec3; badge: string; level: number; detail: string }[]): void {
     while (this.jointLabels.length > joints.length) this.jointLabels.pop()!.removeFromParent();
@@ -220,8 +224,13 @@ export class R3View {
       const el = document.createElement('button');
       el.type = 'button';
       el.className = 'joint-badge';
-      el.addEventListener('click', () => el.classList.toggle('open'));
       const o = new CSS2DObject(el);
+      // A click shows or hides the residuals and selects the joint for editing.
+      el.addEventListener('click', () => {
+        el.classList.toggle('open');
+        const i = this.jointLabels.indexOf(o);
+        if (i >= 0) this.events.onJointSelect(i);
+      });
       this.scene.add(o);
       this.jointLabels.push(o);
     }
@@ -235,7 +244,7 @@ export class R3View {
       }
       el.dataset.level = String(j.level);
       el.title = j.detail;
-      el.setAttribute('aria-label', `Joint ${i}: ${j.badge}. ${j.detail}`);
+      el.setAttribute('aria-label', t('figure.jointLabel', { i, badge: j.badge, detail: j.detail }));
     });
     this.requestRender();
   }

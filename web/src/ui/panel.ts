@@ -11,6 +11,7 @@ import type { ParamSpec, Registry, Scope } from '../families';
 import { PRESETS } from '../presets';
 import { COMB_SCALE, MAX_SETS, SAMPLES, SET_NAMES, type ViewState } from '../state/schema';
 import { familyName, presetLabel, t } from '../i18n';
+import { rawNumberEntry } from './rawNumber';
 
 export interface PanelEvents {
   onFamily(id: string): void;
@@ -172,6 +173,8 @@ export class Panel {
         .name(label(spec))
         .onChange((v: number) => this.events.onParam(scope, i, v, false))
         .onFinishChange((v: number) => this.events.onParam(scope, i, v, true));
+      // A typed value beyond the hard range reaches the core, which refuses it with its message.
+      rawNumberEntry(c, spec.hardMin, spec.hardMax, (v) => this.events.onParam(scope, i, v, true));
       c.domElement.dataset.control = scope === 'global' ? spec.key : `${scope}-${spec.key}`;
       c.domElement.title = t('panel.sliderTitle', { label: spec.label, min: fmt(spec.min), max: fmt(spec.max), hardMin: fmt(spec.hardMin), hardMax: fmt(spec.hardMax) });
       return c;
@@ -295,18 +298,24 @@ export class Panel {
     this.gui.title(t('panel.titleFiltered'));
   }
 
-  /** Marks the global sliders whose values are outside the non-negativity range. */
   /** Shows `value` on slider `i` of `scope` (a parameter set by script rather than by the slider). */
   syncParam(scope: Scope, i: number, value: number): void {
     this.model[`${scope}${i}`] = value;
     this.sliders[scope][i]?.updateDisplay();
   }
 
-  markWarnings(global: readonly number[], specs: readonly ParamSpec[]): void {
-    this.sliders.global.forEach((c, i) => {
-      const v = global[i] ?? 0;
-      const spec = specs[i];
-      c.domElement.classList.toggle('beyond-range', !!spec && (v < spec.min || v > spec.max));
-    });
+  /**
+   * Marks (amber) the sliders whose values lie outside the non-negativity range: the global
+   * ones, and the per-segment and per-joint ones with the values they show (`values.segment`
+   * is the selected segment's list, `values.joint` the selected joint's).
+   */
+  markWarnings(values: Record<Scope, readonly number[]>, specs: Record<Scope, readonly ParamSpec[]>): void {
+    for (const scope of ['global', 'segment', 'joint'] as const) {
+      this.sliders[scope].forEach((c, i) => {
+        const v = values[scope][i] ?? 0;
+        const spec = specs[scope][i];
+        c.domElement.classList.toggle('beyond-range', !!spec && (v < spec.min || v > spec.max));
+      });
+    }
   }
 }

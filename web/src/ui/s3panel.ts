@@ -4,13 +4,16 @@
  * rotation (angles in the six coordinate planes), display toggles, parameter sets A–D for
  * overlays, the points (select, type a quaternion, add / insert / delete for splines), the
  * orientation player (play / pause, scrub t, speed, keyframe to edit with the gizmo), presets,
- * Share and Reset view. Every controller carries a `data-control` id; `configure` can reduce
+ * exports and imports (JSON state, CSV, PNG of either view, SVG of the |ω| plot, .glb), Share
+ * and Reset view. Every controller carries a `data-control` id; `configure` can reduce
  * the panel to a list of them (teaching page, embed mode).
  */
 import GUI, { type Controller } from 'lil-gui';
 import { PROJECTIONS, S3_KINDS, type ProjectionId, type S3Kind, type S3ParamSpec } from '../core/s3api';
 import { t, type UiKey } from '../i18n';
 import type { S3Preset } from '../presets_s3';
+import type { S3ExportKind } from '../figure/s3io';
+import { rawNumberEntry } from './rawNumber';
 import { ANGLE, ROTATION_PLANES, S3_MAX_SETS, S3_SAMPLES, SPEED, TANGENT_SCALE, paramShape, type S3Display, type S3State } from '../state/s3';
 
 export interface S3PanelEvents {
@@ -40,7 +43,9 @@ export interface S3PanelEvents {
   onKeyframe(i: number): void;
   onShare(): void;
   onResetView(): void;
-  onExport(kind: 'glb' | 'csv'): void;
+  onExport(kind: S3ExportKind): void;
+  /** The Embed dialog (shown only when the page offers it: `configure({ embed })`). */
+  onEmbed(): void;
 }
 
 type Model = Record<string, number | string | boolean | (() => void)>;
@@ -70,6 +75,7 @@ export class S3Panel {
   private readonly speedC: Controller;
   private readonly playC: Controller;
   private readonly shareC: Controller;
+  private readonly embedC: Controller;
   private readonly compC: Controller[] = [];
   private readonly pointActions: Controller[] = [];
   private sliders: Controller[] = [];
@@ -201,11 +207,23 @@ export class S3Panel {
       'speed',
     );
 
-    const io = this.gui.addFolder(t('s3.panel.export'));
-    m.exportGlb = () => events.onExport('glb');
-    m.exportCsv = () => events.onExport('csv');
-    tag(io.add(m, 'exportGlb').name(t('s3.panel.exportGlb')), 'export-glb');
-    tag(io.add(m, 'exportCsv').name(t('s3.panel.exportCsv')), 'export-csv');
+    const io = this.gui.addFolder(t('panel.io'));
+    const actions: [S3ExportKind, UiKey][] = [
+      ['json', 'panel.saveJson'],
+      ['open', 'panel.openJson'],
+      ['csv', 's3.panel.exportCsv'],
+      ['png', 's3.panel.exportPng'],
+      ['png-body', 's3.panel.exportPngBody'],
+      ['svg', 's3.panel.exportSvg'],
+      ['glb', 's3.panel.exportGlb'],
+    ];
+    for (const [kind, label] of actions) {
+      const key = `export-${kind}`;
+      m[key] = () => events.onExport(kind);
+      tag(io.add(m, key).name(t(label)), key);
+    }
+    m.embed = () => events.onEmbed();
+    this.embedC = tag(io.add(m, 'embed').name(t('panel.embed')), 'export-embed');
     io.close();
     m.share = () => events.onShare();
     m.resetView = () => events.onResetView();
@@ -264,6 +282,7 @@ export class S3Panel {
           .name(`${spec.label}  [${fmt(spec.min)}, ${fmt(spec.max)}]`)
           .onChange((v: number) => this.events.onParam(k, v, false))
           .onFinishChange((v: number) => this.events.onParam(k, v, true));
+        rawNumberEntry(c, spec.hardMin, spec.hardMax, (v) => this.events.onParam(k, v, true));
         c.domElement.dataset.control = s.kind === 'spline' ? `seg-${spec.key}` : spec.key;
         c.domElement.title = t('s3.panel.sliderTitle', { label: spec.label, min: fmt(spec.min), max: fmt(spec.max), hardMin: fmt(spec.hardMin), hardMax: fmt(spec.hardMax) });
         return c;
@@ -362,11 +381,12 @@ export class S3Panel {
 
   /**
    * Restricts the panel: 'full', or only the controllers whose data-control id is listed
-   * (folders left empty are hidden); `share` shows or hides the Share button.
+   * (folders left empty are hidden); `share` and `embed` show or hide the Share and Embed buttons.
    */
-  configure(opts: { controls: 'full' | readonly string[]; share: boolean }): void {
+  configure(opts: { controls: 'full' | readonly string[]; share: boolean; embed?: boolean }): void {
     this.only = opts.controls === 'full' ? undefined : new Set(opts.controls);
     this.shareC.show(opts.share);
+    this.embedC.show(opts.embed ?? false);
     this.applyFilter();
   }
 
