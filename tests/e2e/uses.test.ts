@@ -1,6 +1,7 @@
 /**
- * The uses: embeds (two on one host page, independent, following resizes), the embed
- * snippet, exports and imports (JSON, CSV, PNG, SVG), compressed long links, keyboard-only use.
+ * The uses: embeds (an R³ and an S³ one on one host page, independent, following resizes;
+ * Chinese chrome), the Embed dialog of both apps, exports and imports (JSON, CSV, PNG, SVG),
+ * compressed long links, keyboard-only use.
  */
 import { readFileSync } from 'node:fs';
 import type { Browser, Download, Page } from 'playwright-core';
@@ -34,67 +35,174 @@ async function exportFile(page: Page, kind: string): Promise<{ name: string; tex
 }
 
 describe('embeds', () => {
-  it('two embeds on one host page work independently and follow resizes', async () => {
+  it('an R³ and an S³ embed on one host page render, work independently and follow resizes', async () => {
     const context = await browser.newContext({ viewport: { width: 1300, height: 900 }, acceptDownloads: true });
     const page = await context.newPage();
     const errors: string[] = [];
     page.on('pageerror', (e) => errors.push(e.message));
     page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
     const a = `${served.url}embed.html?controls=lambda,mu#v=2&family=lambda_mu&g=1,0`;
-    const b = `${served.url}embed.html?controls=lambda2&plots=basis#v=2&family=gen_bernstein&n=3&g=0,3,0`;
-    await page.setContent(`<!doctype html><h1>Host page</h1><iframe id="a" src="${a}" width="600" height="380" style="border:0"></iframe><iframe id="b" src="${b}" width="600" height="380" style="border:0"></iframe>`);
+    const b = `${served.url}embed.html?controls=lambda1,lambda2,lambda3&plots=body#space=s3&v=1&play=0`;
+    await page.setContent(`<!doctype html><h1>Host page</h1><iframe id="a" src="${a}" width="600" height="380" style="border:0"></iframe><iframe id="b" src="${b}" width="640" height="400" style="border:0"></iframe>`);
     const fa = page.frameLocator('#a');
     const fb = page.frameLocator('#b');
     for (const f of [fa, fb]) await f.locator('body[data-ready="true"]').waitFor({ timeout: 30_000 });
+    await page.waitForTimeout(300);
     for (const id of ['#a', '#b']) expect((await analyse(await page.locator(id).screenshot())).curvePixels).toBeGreaterThan(300);
-    // Only the listed sliders are shown.
+    expect(await fb.locator('body').getAttribute('data-space')).toBe('s3');
+    // Only the listed controls are shown; the S³ embed shows its orientation view.
     expect(await fa.locator('[data-control="lambda"]').isVisible()).toBe(true);
     expect(await fa.locator('[data-control="family"]').isVisible()).toBe(false);
-    expect(await fb.locator('[data-control="lambda2"]').isVisible()).toBe(true);
-    expect(await fb.locator('[data-control="lambda1"]').isVisible()).toBe(false);
-    const frameB = page.frames().find((f) => f.url().includes('gen_bernstein'))!;
+    expect(await fb.locator('[data-control="seg-lambda2"]').isVisible()).toBe(true);
+    expect(await fb.locator('[data-control="kind"]').isVisible()).toBe(false);
+    expect(await fb.locator('[data-control="export-embed"]').isVisible()).toBe(false);
+    expect(await fb.locator('.body-viewport').isVisible()).toBe(true);
+    const frameB = page.frames().find((f) => f.url().includes('space=s3'))!;
     const frameA = page.frames().find((f) => f.url().includes('lambda_mu'))!;
-    const before = await frameB.evaluate(() => Array.from(window.shapeSplinesEmbed!.samplers[0]!.points));
+    const r3Points = () => frameA.evaluate(() => Array.from(window.shapeSplinesEmbed!.samplers[0]!.points));
+    const s3Quats = () => frameB.evaluate(() => window.shapeSplinesEmbedS3!.sampledQuaternions(0));
+    const r3Before = await r3Points();
+    const s3Before = await s3Quats();
+    // A slider in the R³ embed changes only the R³ figure.
     await fa.locator('[data-control="lambda"] input').fill('-2');
     await fa.locator('[data-control="lambda"] input').press('Enter');
     expect(await frameA.evaluate(() => window.shapeSplinesEmbed!.state().sets[0]!.global[0])).toBe(-2);
-    expect(await frameB.evaluate(() => Array.from(window.shapeSplinesEmbed!.samplers[0]!.points))).toEqual(before);
-    // The "open in Shape Splines" link carries the exact state, in a new tab.
+    expect(await r3Points()).not.toEqual(r3Before);
+    expect(await s3Quats()).toEqual(s3Before);
+    // A slider in the S³ embed changes only the S³ figure.
+    const r3After = await r3Points();
+    await fb.locator('[data-control="seg-lambda2"] input').fill('2');
+    await fb.locator('[data-control="seg-lambda2"] input').press('Enter');
+    const s3State = await frameB.evaluate(() => window.shapeSplinesEmbedS3!.state());
+    expect(s3State.sets[0]!.params.every((l) => l[1] === 2)).toBe(true);
+    expect(await s3Quats()).not.toEqual(s3Before);
+    expect(await r3Points()).toEqual(r3After);
+    // The "open in Shape Splines" links carry the exact state, in a new tab.
     const href = await fa.locator('#open-in-app').getAttribute('href');
     expect(href).toContain('g=-2,0');
     expect(await fa.locator('#open-in-app').getAttribute('target')).toBe('_blank');
-    // Resize: the canvas follows the iframe.
+    expect(await fa.locator('#open-in-app').innerText()).toBe('Open in Shape Splines ↗');
+    const s3Href = new URL((await fb.locator('#open-in-app').getAttribute('href'))!, frameB.url()).href;
+    const opened = await openPage(browser, s3Href);
+    expect(await opened.page.evaluate(() => window.shapeSplinesS3!.state())).toEqual(s3State);
+    expect(await opened.page.evaluate(() => window.shapeSplinesS3!.sampledQuaternions(0))).toEqual(await s3Quats());
+    expect(opened.errors).toEqual([]);
+    await opened.page.context().close();
+    // Resize: both canvases follow their iframes.
+    const s3Views = () =>
+      frameB.evaluate(() => {
+        const f = window.shapeSplinesEmbedS3!;
+        const side = document.querySelector('.side')!.getBoundingClientRect().width;
+        return { views: f.view.renderer.domElement.clientWidth + f.body.renderer.domElement.clientWidth, side, height: f.view.renderer.domElement.clientHeight };
+      });
+    const small = await s3Views();
+    expect(small.views + small.side).toBeGreaterThan(600);
+    expect(small.views + small.side).toBeLessThanOrEqual(640);
     await page.evaluate(() => {
-      const f = document.getElementById('a') as HTMLIFrameElement;
-      f.width = '420';
-      f.height = '300';
+      for (const [id, w, h] of [['a', 420, 300], ['b', 900, 520]] as const) {
+        const f = document.getElementById(id) as HTMLIFrameElement;
+        f.width = String(w);
+        f.height = String(h);
+      }
     });
-    await page.waitForTimeout(400);
-    const w = await frameA.evaluate(() => window.shapeSplinesEmbed!.view.renderer.domElement.clientWidth);
-    expect(w).toBeLessThanOrEqual(420);
-    expect(w).toBeGreaterThan(300);
-    expect((await analyse(await page.locator('#a').screenshot())).curvePixels).toBeGreaterThan(200);
+    await page.waitForTimeout(500);
+    const wa = await frameA.evaluate(() => window.shapeSplinesEmbed!.view.renderer.domElement.clientWidth);
+    expect(wa).toBeLessThanOrEqual(420);
+    expect(wa).toBeGreaterThan(300);
+    const large = await s3Views();
+    expect(large.views + large.side).toBeGreaterThan(860);
+    expect(large.views + large.side).toBeLessThanOrEqual(900);
+    expect(large.views).toBeGreaterThan(small.views + 200);
+    expect(large.height).toBeGreaterThan(small.height + 100);
+    for (const id of ['#a', '#b']) expect((await analyse(await page.locator(id).screenshot())).curvePixels).toBeGreaterThan(200);
     expect(errors).toEqual([]);
     await context.close();
   });
 
-  it('the Embed dialog gives an iframe snippet for the current state', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=lambda_mu&g=0.5,0`);
-    await exportFileless(page);
-    const snippet = await page.locator('dialog.embed-dialog textarea').inputValue();
-    expect(snippet).toMatch(/^<iframe src="http:\/\/127\.0\.0\.1:\d+\/some\/sub\/path\/embed\.html\?controls=lambda,mu#v=2&amp;family=lambda_mu/);
-    expect(snippet).toContain('width="640" height="420"');
-    await page.locator('dialog.embed-dialog input[name="controls"]').fill('mu');
-    expect(await page.locator('dialog.embed-dialog textarea').inputValue()).toContain('embed.html?controls=mu#');
+  it('an embed with lang=zh shows Chinese chrome and links to the Chinese app', async () => {
+    const { page, errors } = await openPage(browser, `${served.url}embed.html?lang=zh&controls=lambda#v=2&family=lambda_mu&g=0.5,0`, { width: 640, height: 420 });
+    expect(await page.evaluate(() => document.documentElement.lang)).toBe('zh-CN');
+    const link = page.locator('#open-in-app');
+    expect(await link.innerText()).toBe('在 Shape Splines 中打开 ↗');
+    expect(await link.getAttribute('href')).toMatch(/^\.\/index\.html\?lang=zh#v=2&/);
+    expect(await page.locator('.r3-figure canvas').first().getAttribute('aria-label')).toContain('曲线视图');
+    expect(await page.locator('.lil-root > .lil-title').innerText()).toBe('参数');
+    expect(await page.title()).toBe('Shape Splines 图形');
     expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('the Embed dialog: checkboxes, size, language and keyboard change and drive the snippet', async () => {
+    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=lambda_mu&g=0.5,0`);
+    const snippet = () => page.locator('dialog.embed-dialog textarea').inputValue();
+    await openEmbed(page);
+    // Focus is in the dialog on open.
+    expect(await page.evaluate(() => document.activeElement?.closest('dialog.embed-dialog') !== null)).toBe(true);
+    expect(await snippet()).toMatch(/^<iframe src="http:\/\/127\.0\.0\.1:\d+\/some\/sub\/path\/embed\.html\?controls=lambda,mu#v=2&amp;family=lambda_mu/);
+    expect(await snippet()).toContain('width="640" height="420"');
+    // The checkboxes are the figure's own controls.
+    const box = (id: string) => page.locator(`dialog.embed-dialog input[name="controls"][value="${id}"]`);
+    expect(await box('lambda').isChecked()).toBe(true);
+    expect(await box('family').isChecked()).toBe(false);
+    expect(await page.locator('dialog.embed-dialog input[name="controls"][value^="export-"]').count()).toBe(0);
+    await box('lambda').uncheck();
+    expect(await snippet()).toContain('embed.html?controls=mu#');
+    await box('family').check();
+    expect(await snippet()).toContain('embed.html?controls=family,mu#');
+    await page.locator('dialog.embed-dialog input[name="plots"][value="curvature"]').check();
+    expect(await snippet()).toContain('?controls=family,mu&amp;plots=curvature#');
+    await page.locator('dialog.embed-dialog button[data-bulk="none"]').click();
+    expect(await snippet()).toContain('?controls=&amp;plots=curvature#');
+    // A bad size is clamped with a message; the language goes into the query.
+    await page.locator('dialog.embed-dialog input[name="width"]').fill('5');
+    expect(await snippet()).toContain('width="120" height="420"');
+    expect(await page.locator('dialog.embed-dialog [role="status"]').innerText()).toContain('from 120 to 4000');
+    await page.locator('dialog.embed-dialog select[name="lang"]').selectOption('zh');
+    expect(await snippet()).toContain('plots=curvature&amp;lang=zh#');
+    // The snippet's src opens an embed with those options.
+    const src = (await snippet()).match(/src="([^"]+)"/)![1]!.replace(/&amp;/g, '&');
+    const embed = await openPage(browser, src);
+    expect(await embed.page.locator('#open-in-app').innerText()).toBe('在 Shape Splines 中打开 ↗');
+    expect(await embed.page.locator('[data-control="mu"]').isVisible()).toBe(false);
+    expect(await embed.page.locator('.plots canvas:visible').count()).toBe(1);
+    expect(await embed.page.locator('.lil-root').isVisible()).toBe(false);
+    expect(await embed.page.evaluate(() => window.shapeSplinesEmbed!.state())).toEqual(await state(page));
+    expect(embed.errors).toEqual([]);
+    await embed.page.context().close();
+    // Escape closes it and focus returns to the Embed button.
+    await page.keyboard.press('Escape');
+    expect(await page.locator('dialog.embed-dialog').count()).toBe(0);
+    expect(await page.evaluate(() => document.activeElement?.closest('[data-control="export-embed"]') !== null)).toBe(true);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('the S³ app has an Embed button whose snippet opens the same S³ state', async () => {
+    const { page, errors } = await openPage(browser, `${served.url}#space=s3&v=1&play=0`);
+    await openEmbed(page);
+    const snippet = await page.locator('dialog.embed-dialog textarea').inputValue();
+    expect(snippet).toMatch(/embed\.html\?controls=seg-lambda1,seg-lambda2,seg-lambda3,play,t&amp;plots=body#space=s3&amp;/);
+    expect(await page.locator('dialog.embed-dialog input[name="plots"][value="omega"]').isChecked()).toBe(false);
+    expect(await page.locator('dialog.embed-dialog input[name="controls"][value="proj"]').count()).toBe(1);
+    const src = snippet.match(/src="([^"]+)"/)![1]!.replace(/&amp;/g, '&');
+    const embed = await openPage(browser, src, { width: 720, height: 460 });
+    expect(await embed.page.evaluate(() => document.body.dataset.ready)).toBe('true');
+    expect(await embed.page.evaluate(() => window.shapeSplinesEmbedS3!.state())).toEqual(await page.evaluate(() => window.shapeSplinesS3!.state()));
+    expect(await embed.page.evaluate(() => window.shapeSplinesEmbedS3!.sampledQuaternions(1))).toEqual(await page.evaluate(() => window.shapeSplinesS3!.sampledQuaternions(1)));
+    expect(await embed.page.locator('[data-control="play"]').isVisible()).toBe(true);
+    expect(await embed.page.locator('[data-control="proj"]').isVisible()).toBe(false);
+    expect((await analyse(await embed.page.screenshot())).curvePixels).toBeGreaterThan(300);
+    expect(errors.concat(embed.errors)).toEqual([]);
+    await embed.page.context().close();
     await page.context().close();
   });
 });
 
-async function exportFileless(page: Page): Promise<void> {
-  const folder = page.locator('.lil-gui .lil-title', { hasText: 'Export / import' });
-  await folder.click();
-  await page.locator('[data-control="export-embed"] button').click();
+/** Opens the panel folder holding the Embed button (if closed) and the dialog. */
+async function openEmbed(page: Page): Promise<void> {
+  const button = page.locator('[data-control="export-embed"] button');
+  if (!(await button.isVisible())) await page.locator('.lil-gui:has(> .lil-children > [data-control="export-embed"]) > .lil-title').click();
+  await button.click();
   await page.locator('dialog.embed-dialog').waitFor();
 }
 

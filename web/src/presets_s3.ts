@@ -14,7 +14,9 @@
  */
 import type { ProjectionId, Quat, S3Api, S3Examples, S3Kind } from './core/s3api';
 import type { CameraState } from './state/schema';
+import { t } from './i18n';
 import {
+  S3_DEFAULT_BODY_CAMERA,
   S3_DEFAULT_CAMERA,
   S3_SAMPLES,
   SPEED,
@@ -97,9 +99,11 @@ const THROUGH_POLE: Quat4[] = [
 const bezierSets = (sets: { name: string; lambdas: number[] }[], reading: 'text' | 'caption'): S3ParamSet[] =>
   sets
     .filter((s) => !s.name.startsWith('B') || s.name.includes(reading))
-    .map((s) => ({ label: s.name, params: [[...s.lambdas]] }));
+    .map((s) => ({ label: s.name.replace(/\((text|caption)\)/, (_, r: 'text' | 'caption') => `(${readingName(r)})`), params: [[...s.lambdas]] }));
 
 const fmt = (v: readonly number[]): string => `(${v.join(', ')})`;
+/** "text" or "caption" (where the thesis gives set B) in the page's language. */
+const readingName = (r: 'text' | 'caption'): string => t(r === 'text' ? 's3.preset.text' : 's3.preset.caption');
 
 
 /** The presets, built from the core's example data. */
@@ -110,19 +114,17 @@ export function buildS3Presets(ex: S3Examples): S3Preset[] {
   const b = (e: S3Examples['example1'], reading: string): string => fmt(e.sets.find((s) => s.name.includes(reading))!.lambdas);
   const example = (n: 1 | 2, reading: 'text' | 'caption'): S3Preset => {
     const e = n === 1 ? ex.example1 : ex.example2;
+    const other = reading === 'text' ? 'caption' : 'text';
     return {
       id: `ex${n}-${reading}`,
-      label: `Example ${n} (Fig. 1${n === 1 ? 'a' : 'b'}), sets A–D, B as in the ${reading} ${b(e, reading)}`,
-      note:
-        `Thesis 3.3, Example ${n}: Algorithm 1 cubics on four control points with z = 0, shown in the w = 0 view ` +
-        `(dropping z is exact here: the curves stay on the unit sphere). Set B follows the ${reading}; ` +
-        `the ${reading === 'text' ? 'caption' : 'text'} has ${b(e, reading === 'text' ? 'caption' : 'text')}.`,
+      label: t('s3.preset.example', { n, fig: n === 1 ? 'a' : 'b', reading: readingName(reading), values: b(e, reading) }),
+      note: t('s3.preset.exampleNote', { n, reading: readingName(reading), other: readingName(other), values: b(e, other) }),
       state: { kind: 'bezier', points: n === 1 ? e1 : e2, sets: bezierSets(e.sets, reading), projection: 'w0', display: { polygon: true, net: false, grid: true } },
     };
   };
   const e3sets = ex.example3.sets.map((s): S3ParamSet => {
     const same = s.segments.every((l) => l.every((v, k) => v === s.segments[0]![k]));
-    return { label: `${s.name} (ours${same ? '' : ', per segment'})`, params: s.segments.map((l) => [...l]) };
+    return { label: t(same ? 's3.preset.ours' : 's3.preset.oursPerSegment', { name: s.name }), params: s.segments.map((l) => [...l]) };
   });
   return [
     example(1, 'text'),
@@ -131,18 +133,14 @@ export function buildS3Presets(ex: S3Examples): S3Preset[] {
     example(2, 'caption'),
     {
       id: 'ex3',
-      label: 'Example 3 (Fig. 2): G¹ spline through six points, per-segment parameters',
-      note:
-        'Thesis 3.3, Example 3: the G¹ interpolating spline of 3.2 through six points (z = 0). The thesis lists no ' +
-        'parameter values; sets A–C are ours: all zero, (1, 3, 1) on every segment, and different values per segment.',
+      label: t('s3.preset.ex3'),
+      note: t('s3.preset.ex3Note'),
       state: { kind: 'spline', points: e3, sets: e3sets, active: 2, projection: 'w0', tangentScale: 1, display: { polygon: false, net: false, grid: true } },
     },
     {
       id: 'cumulative',
-      label: 'Cumulative-basis curve (3.4) on Example 1’s points',
-      note:
-        'The cumulative-basis curve q0·Π exp(ω_i B̃_i(t)) with the λμ-B basis on Example 1’s points. Unlike Algorithm 1 it ' +
-        'leaves the z = 0 sphere (by up to 0.08 at λ = μ = 0), so the w = 0 view is not exact for it: shown stereographically.',
+      label: t('s3.preset.cumulative'),
+      note: t('s3.preset.cumulativeNote'),
       state: {
         kind: 'cumulative',
         points: e1,
@@ -158,11 +156,8 @@ export function buildS3Presets(ex: S3Examples): S3Preset[] {
     },
     {
       id: 'pole',
-      label: 'Through the pole −1: the stereographic image goes to infinity',
-      note:
-        'A G¹ spline through five points, one of them −1 itself: the pole of the default stereographic projection. ' +
-        'Its image runs off to infinity there and comes back from another direction; it is split (never drawn across ' +
-        'infinity) and clipped, and q2 has no image. Switch to "stereographic from +1", or turn the wx angle, to see it whole.',
+      label: t('s3.preset.pole'),
+      note: t('s3.preset.poleNote'),
       state: {
         kind: 'spline',
         points: THROUGH_POLE,
@@ -174,10 +169,8 @@ export function buildS3Presets(ex: S3Examples): S3Preset[] {
     },
     {
       id: 'keyframes',
-      label: 'Orientation keyframes: a spline through six rotations',
-      note:
-        'Six orientations (successive turns about the body axes) interpolated by the G¹ spline; press Play to watch the ' +
-        'body, or choose a keyframe and turn the body with the gizmo to edit it.',
+      label: t('s3.preset.keyframes'),
+      note: t('s3.preset.keyframesNote'),
       state: {
         kind: 'spline',
         points: keyframes(),
@@ -207,6 +200,7 @@ export function withS3Preset(base: S3State, p: S3PresetState): S3State {
     rotation: [...(p.rotation ?? [0, 0, 0, 0, 0, 0])],
     segmentSel: 0,
     keyframe: -1,
+    point: Math.min(base.point, points.length - 1),
     t: 0,
     display: { ...base.display, ...p.display },
     camera: p.camera ? structuredClone(p.camera) : base.camera,
@@ -236,7 +230,9 @@ export function baseS3State(): S3State {
     t: 0,
     speed: SPEED.default,
     keyframe: -1,
+    point: 0,
     camera: structuredClone(S3_DEFAULT_CAMERA),
+    bodyCamera: structuredClone(S3_DEFAULT_BODY_CAMERA),
   };
 }
 

@@ -3,6 +3,7 @@ import './style.css';
 import 'katex/dist/katex.min.css';
 import './teach.css';
 import { mountTeach, type TeachPage } from './pages/teach';
+import { t } from './i18n';
 import { catchUncaught } from './ui/pageErrors';
 
 declare global {
@@ -21,7 +22,7 @@ try {
   const box = document.createElement('div');
   box.className = 'fatal';
   box.setAttribute('role', 'alert');
-  box.textContent = `The teaching page could not start: ${e instanceof Error ? e.message : String(e)}.`;
+  box.textContent = t('teach.fatal', { msg: e instanceof Error ? e.message : String(e) });
   root.prepend(box);
   document.body.dataset.ready = 'error';
   throw e;

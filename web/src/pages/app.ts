@@ -8,9 +8,9 @@ import { mountR3Figure, type R3Figure } from '../figure/r3figure';
 import type { ViewState } from '../state/schema';
 import { packHash } from '../state/link';
 import { hashToState, stateToHash } from '../state/url';
-import { openEmbedDialog } from '../ui/embedDialog';
+import { figureControls, openEmbedDialog } from '../ui/embedDialog';
 import { t } from '../i18n';
-import { UrlSync } from './urlSync';
+import { UrlSync, showNotices } from './urlSync';
 
 export async function mountApp(root: HTMLElement): Promise<R3Figure> {
   const { registry } = await loadShapeSplines();
@@ -33,11 +33,16 @@ export async function mountApp(root: HTMLElement): Promise<R3Figure> {
       const s = figure.state();
       const f = registry.familyOrDefault(s.family);
       const controls = [...registry.scoped(f, s.degree, 'global'), ...registry.scoped(f, s.degree, 'segment')].map((p) => p.key);
-      openEmbedDialog(new URL('embed.html', location.href).href.split('#')[0]!, () => packHash(stateToHash(figure.state())), {
-        width: 640,
-        height: 420,
-        controls,
-        plots: [],
+      openEmbedDialog({
+        base: new URL('embed.html', location.href).href.split(/[?#]/)[0]!,
+        hash: () => packHash(stateToHash(figure.state())),
+        controls: figureControls(figure.root),
+        plots: [
+          { id: 'basis', label: t('embed.pane.basis') },
+          { id: 'curvature', label: t('embed.pane.curvature') },
+          { id: 'torsion', label: t('embed.pane.torsion') },
+        ],
+        defaults: { width: 640, height: 420, controls, plots: [] },
       });
     },
     onShare: () => url.share((m) => figure.notify(m)),
@@ -49,7 +54,7 @@ export async function mountApp(root: HTMLElement): Promise<R3Figure> {
   window.addEventListener('hashchange', () => {
     if (url.isCurrent()) return;
     const p = url.read(location.hash);
-    for (const n of p.notices) figure.notify(n, 'warning');
+    showNotices(p.notices, figure.notify);
     figure.setState(p.state);
   });
   return figure;

@@ -1,48 +1,119 @@
 /**
- * The embed page (`embed.html?controls=…&plots=…#<state>`): the R³ figure with minimal
- * chrome — its few sliders, optional plots and an "Open in Shape Splines" link carrying the
- * exact state — filling whatever iframe it is in and following its resizes. It never
- * navigates its host (the link opens a new tab) and reads nothing from it.
+ * The embed page (`embed.html?controls=…&plots=…&lang=…#<state>`): the R³ figure, or the S³
+ * figure for an S³ state (`space=s3`), with minimal chrome — its few chosen controls, optional
+ * views and plots and an "Open in Shape Splines" link carrying the exact state and language —
+ * filling whatever iframe it is in and following its resizes. It never navigates its host
+ * (the link opens a new tab) and reads nothing from it; several embeds on one page share
+ * nothing.
  *
- * Query options: `controls` — comma-separated control ids (default: the family's global
- * shape parameters, or its segment parameters); `plots` — comma-separated subset of
- * basis, curvature, torsion (default none).
+ * Query options:
+ * - `controls` — comma-separated data-control ids (R³ default: the family's global and segment
+ *   shape parameters; S³ default: the kind's shape parameters, Play and t); empty: none.
+ * - `plots` — views and plots to show (default none). R³: basis, curvature, torsion.
+ *   S³: body (the orientation view), omega (the |ω(t)| plot).
+ * - `lang` — `zh` for Chinese chrome (also read from the hash, like the app).
  */
-import { loadShapeSplines } from '../core/api';
-import { mountR3Figure, type R3Figure } from '../figure/r3figure';
+import { applyDocumentLang, pageLink, stripHashLang, t } from '../i18n';
 import { packHash, unpackHash } from '../state/link';
-import { hashToState, stateToHash } from '../state/url';
+import { isS3Hash } from '../state/s3';
+import type { R3Figure } from '../figure/r3figure';
+import type { S3Figure } from '../figure/s3figure';
 
-type PlotName = 'basis' | 'curvature' | 'torsion';
-const PLOTS: readonly PlotName[] = ['basis', 'curvature', 'torsion'];
+export type Embedded = { space: 'r3'; figure: R3Figure } | { space: 's3'; figure: S3Figure };
 
-export async function mountEmbed(root: HTMLElement): Promise<R3Figure> {
-  const { registry } = await loadShapeSplines();
+export const R3_PLOTS = ['basis', 'curvature', 'torsion'] as const;
+export const S3_PANES = ['body', 'omega'] as const;
+
+const ID_RE = /^[A-Za-z0-9_-]{1,40}$/;
+/** A comma-separated list of ids from the query (malformed entries dropped); undefined when absent. */
+const idList = (query: URLSearchParams, name: string): string[] | undefined => {
+  const raw = query.get(name);
+  if (raw === null) return undefined;
+  return raw
+    .split(',')
+    .map((c) => c.trim())
+    .filter((c) => ID_RE.test(c));
+};
+
+export async function mountEmbed(root: HTMLElement): Promise<Embedded> {
+  applyDocumentLang();
+  document.title = t('embed.frameTitle');
   const query = new URLSearchParams(location.search);
-  const unpacked = unpackHash(location.hash);
+  const unpacked = unpackHash(stripHashLang(location.hash));
+  const link = root.querySelector<HTMLAnchorElement>('#open-in-app')!;
+  link.textContent = t('embed.open');
+  link.title = t('embed.openTitle');
+  // The app reads `lang` from the query: the link carries the embed's language.
+  const setLink = (hash: string): void => {
+    link.href = pageLink('./index.html', packHash(hash));
+  };
+  const host = root.querySelector<HTMLElement>('#figure')!;
+  const controls = idList(query, 'controls');
+  const plots = idList(query, 'plots') ?? [];
+  document.body.dataset.space = isS3Hash(unpacked.hash) ? 's3' : 'r3';
+  if (isS3Hash(unpacked.hash)) {
+    const figure = await mountS3(host, unpacked, controls, plots, setLink);
+    return { space: 's3', figure };
+  }
+  const figure = await mountR3(host, unpacked, controls, plots, setLink);
+  return { space: 'r3', figure };
+}
+
+type Unpacked = ReturnType<typeof unpackHash>;
+
+async function mountR3(host: HTMLElement, unpacked: Unpacked, controls: string[] | undefined, plotIds: string[], setLink: (hash: string) => void): Promise<R3Figure> {
+  const [{ loadShapeSplines }, { mountR3Figure }, { hashToState, stateToHash }] = await Promise.all([
+    import('../core/api'),
+    import('../figure/r3figure'),
+    import('../state/url'),
+  ]);
+  const { registry } = await loadShapeSplines();
   const parsed = hashToState(unpacked.hash, registry);
   if (unpacked.notice) parsed.notices.unshift(unpacked.notice);
   const family = registry.familyOrDefault(parsed.state.family);
   const defaults = [...registry.scoped(family, parsed.state.degree, 'global'), ...registry.scoped(family, parsed.state.degree, 'segment')].map((p) => p.key);
-  const controls = (query.get('controls') ?? defaults.join(','))
-    .split(',')
-    .map((c) => c.trim())
-    .filter((c) => /^[A-Za-z0-9_-]{1,40}$/.test(c));
-  const plots = (query.get('plots') ?? '').split(',').filter((p): p is PlotName => (PLOTS as readonly string[]).includes(p));
-  const link = root.querySelector<HTMLAnchorElement>('#open-in-app')!;
-  const setLink = (hash: string): void => {
-    link.href = `./index.html#${packHash(hash)}`;
-  };
-  const figure = await mountR3Figure(root.querySelector<HTMLElement>('#figure')!, {
+  const plots = plotIds.filter((p): p is (typeof R3_PLOTS)[number] => (R3_PLOTS as readonly string[]).includes(p));
+  const figure = await mountR3Figure(host, {
     initial: parsed.state,
     notices: parsed.notices,
-    controls,
+    controls: controls ?? defaults,
     plots,
     frameCamera: !new URLSearchParams(unpacked.hash).has('cam'),
     onChange: (s) => setLink(stateToHash(s)),
   });
   figure.root.classList.add('embedded');
   if (plots.length === 0) figure.root.classList.add('no-plots');
+  if (controls?.length === 0) figure.root.classList.add('no-controls');
   setLink(stateToHash(figure.state()));
+  return figure;
+}
+
+async function mountS3(host: HTMLElement, unpacked: Unpacked, controls: string[] | undefined, plotIds: string[], setLink: (hash: string) => void): Promise<S3Figure> {
+  const [{ loadS3 }, { mountS3Figure }, { s3Env }, { hashToS3State, s3StateToHash }] = await Promise.all([
+    import('../core/s3api'),
+    import('../figure/s3figure'),
+    import('../presets_s3'),
+    import('../state/s3'),
+  ]);
+  const api = await loadS3();
+  const parsed = hashToS3State(unpacked.hash, s3Env(api));
+  if (unpacked.notice) parsed.notices.unshift(unpacked.notice);
+  const s = parsed.state;
+  const specs = api.params(s.kind, s.kind === 'spline' ? 2 : s.points.length);
+  const defaults = [...specs.map((p) => (s.kind === 'spline' ? `seg-${p.key}` : p.key)), 'play', 't'];
+  const showOmega = plotIds.includes('omega');
+  const figure = await mountS3Figure(host, {
+    initial: s,
+    notices: parsed.notices,
+    controls: controls ?? defaults,
+    plots: showOmega ? ['omega'] : [],
+    body: plotIds.includes('body'),
+    frameCamera: !new URLSearchParams(unpacked.hash).has('cam'),
+    onChange: (st) => setLink(s3StateToHash(st)),
+  });
+  figure.root.classList.add('embedded');
+  if (!showOmega) figure.root.classList.add('no-plots');
+  if (controls?.length === 0) figure.root.classList.add('no-controls');
+  setLink(s3StateToHash(figure.state()));
   return figure;
 }

@@ -1,14 +1,17 @@
 /**
  * The S³ app page: the S³ figure with its full panel, and its URL state (`#space=s3&…`).
  * The URL is written from the state (debounced `replaceState`; long links compressed like
- * the R³ ones) and read at load and when the user edits the hash; "Share link" copies it.
+ * the R³ ones) and read at load and when the user edits the hash; "Share link" copies it, and
+ * "Embed this figure…" gives the `<iframe>` of the embed page for the current state.
  */
 import { loadS3 } from '../core/s3api';
 import { mountS3Figure, type S3Figure } from '../figure/s3figure';
 import { t } from '../i18n';
+import { packHash } from '../state/link';
+import { figureControls, openEmbedDialog } from '../ui/embedDialog';
 import { s3Env } from '../presets_s3';
 import { hashToS3State, isS3Hash, s3StateToHash, type S3State } from '../state/s3';
-import { UrlSync } from './urlSync';
+import { UrlSync, showNotices } from './urlSync';
 
 export async function mountS3App(root: HTMLElement): Promise<S3Figure> {
   const api = await loadS3();
@@ -29,6 +32,22 @@ export async function mountS3App(root: HTMLElement): Promise<S3Figure> {
     },
     onChange: (s, final) => url.changed(s, final),
     onShare: () => url.share((m) => figure.notify(m)),
+    onEmbed() {
+      const s = figure.state();
+      // Checked by default: the shape parameters, Play and t; the orientation view.
+      const specs = api.params(s.kind, s.kind === 'spline' ? 2 : s.points.length);
+      const controls = [...specs.map((p) => (s.kind === 'spline' ? `seg-${p.key}` : p.key)), 'play', 't'];
+      openEmbedDialog({
+        base: new URL('embed.html', location.href).href.split(/[?#]/)[0]!,
+        hash: () => packHash(s3StateToHash(figure.state())),
+        controls: figureControls(figure.root),
+        plots: [
+          { id: 'body', label: t('embed.pane.body') },
+          { id: 'omega', label: t('embed.pane.omega') },
+        ],
+        defaults: { width: 720, height: 460, controls, plots: ['body'] },
+      });
+    },
   });
   url.changed(figure.state(), false);
   url.write();
@@ -39,7 +58,7 @@ export async function mountS3App(root: HTMLElement): Promise<S3Figure> {
     if (url.isCurrent()) return;
     if (!isS3Hash(url.readable(location.hash))) return;
     const p = url.read(location.hash);
-    for (const n of p.notices) figure.notify(n, 'warning');
+    showNotices(p.notices, figure.notify);
     figure.setState(p.state, !url.hasCamera(location.hash));
   });
   return figure;

@@ -28,12 +28,16 @@ import {
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { FrameTask } from '../ui/frameTask';
+import { t } from '../i18n';
+import type { CameraState } from '../state/schema';
 
 export interface BodyEvents {
   /** The gizmo turned the body to q = [w, x, y, z] (during the drag). */
   onRotate(w: number, x: number, y: number, z: number): void;
   /** The gizmo was released. */
   onRotateEnd(): void;
+  /** The user finished orbiting the camera (its new position and target). */
+  onCameraCommit?(camera: CameraState): void;
 }
 
 /** Builds the body: fuselage, nose, a fin on top and a single wing on one side (so no mirror symmetry). */
@@ -79,7 +83,7 @@ export class BodyView {
     this.renderer = new WebGLRenderer({ antialias: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     this.renderer.setClearColor(new Color('#f8fafc'));
-    this.renderer.domElement.setAttribute('aria-label', 'Orientation view: the rigid body turned by q(t); drag to orbit');
+    this.renderer.domElement.setAttribute('aria-label', t('s3.figure.bodyCanvas'));
     this.renderer.domElement.tabIndex = 0;
     container.appendChild(this.renderer.domElement);
     this.camera.position.set(4.4, 3.2, 5.8);
@@ -97,6 +101,7 @@ export class BodyView {
     this.orbit.enableDamping = false;
     this.orbit.enablePan = false;
     this.orbit.addEventListener('change', () => this.requestRender());
+    this.orbit.addEventListener('end', () => events.onCameraCommit?.(this.cameraState()));
 
     this.gizmo = new TransformControls(this.camera, this.renderer.domElement);
     this.gizmo.setMode('rotate');
@@ -129,6 +134,22 @@ export class BodyView {
   /** Turns the body by the unit quaternion (w, x, y, z) (normalised; sign-insensitive). */
   setOrientation(w: number, x: number, y: number, z: number): void {
     this.body.quaternion.set(x, y, z, w).normalize();
+    this.requestRender();
+  }
+
+  /** The camera: position and orbit target. */
+  cameraState(): CameraState {
+    const p = this.camera.position;
+    const c = this.orbit.target;
+    return { position: [p.x, p.y, p.z], target: [c.x, c.y, c.z] };
+  }
+
+  /** Moves the camera (e.g. to the one a link carries). */
+  setCamera(c: CameraState): void {
+    this.camera.position.set(...c.position);
+    this.orbit.target.set(...c.target);
+    this.camera.up.set(0, 1, 0);
+    this.orbit.update();
     this.requestRender();
   }
 

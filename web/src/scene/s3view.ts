@@ -31,6 +31,7 @@ import type { CameraState } from '../state/schema';
 import { NET_COLOR, POLYGON_COLOR, SET_COLORS, seriesColor } from '../ui/palette';
 import { WasmLine } from './wasmLine';
 import { FrameTask } from '../ui/frameTask';
+import { t } from '../i18n';
 
 export type Vec3 = [number, number, number];
 
@@ -54,6 +55,7 @@ const FLAG_COLOR = 0xb91c1c;
 const AXIS_NAMES: Record<ProjectionId, [string, string, string]> = {
   'stereo-neg': ['x', 'y', 'z'],
   'stereo-pos': ['x', 'y', 'z'],
+  'stereo-pole': ['x′', 'y′', 'z′'],
   w0: ['w', 'x', 'y'],
 };
 
@@ -90,7 +92,7 @@ export class S3View {
     this.renderer = new WebGLRenderer({ antialias: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
     this.renderer.setClearColor(new Color('#ffffff'));
-    this.renderer.domElement.setAttribute('aria-label', 'S³ view: drag the points (they stay on S³); drag the background to orbit');
+    this.renderer.domElement.setAttribute('aria-label', t('s3.figure.canvas'));
     this.renderer.domElement.tabIndex = 0;
     container.appendChild(this.renderer.domElement);
     this.labels.domElement.className = 'labels';

@@ -1,85 +1,225 @@
 /**
- * The "Embed this figure" dialog: the `<iframe>` snippet for the current state, with its
- * width, height and the controls to show, ready to copy into a host page.
+ * The "Embed this figure" dialog (R³ and S³ apps): the `<iframe>` snippet for the current
+ * state, with its width and height, checkboxes of the controls the current figure has, of
+ * the views and plots it can show, and the figure's language. The snippet is rebuilt on every
+ * change and can be copied. Keyboard: focus moves into the dialog on open, the page behind it is
+ * inert (a modal `<dialog>`), Escape closes it and focus returns to where it was.
  */
+import { lang, LANGS, t, type Lang, type UiKey } from '../i18n';
+
 export interface EmbedOptions {
   width: number;
   height: number;
+  /** data-control ids of the controls to show (empty: none). */
   controls: string[];
+  /** Views and plots to show (R³: basis, curvature, torsion; S³: body, omega). */
   plots: string[];
+  /** The figure's language ('en' adds nothing to the URL). */
+  lang?: Lang;
+}
+
+/** One checkbox of the dialog: a control (or view) id and its label. */
+export interface EmbedChoice {
+  id: string;
+  label: string;
+}
+
+export interface EmbedDialogSpec {
+  /** The embed page's absolute URL (…/embed.html, no query or hash). */
+  base: string;
+  /** The packed state hash (without '#'), read when the snippet is built. */
+  hash(): string;
+  /** The controls the figure has, in panel order. */
+  controls: readonly EmbedChoice[];
+  /** The views and plots the figure can show. */
+  plots: readonly EmbedChoice[];
+  defaults: EmbedOptions;
+}
+
+/** Iframe sizes accepted by the dialog (px). */
+export const EMBED_SIZE = { min: 120, max: 4000 } as const;
+
+const ID_RE = /^[A-Za-z0-9_-]{1,40}$/;
+const attr = (text: string): string => text.replace(/&/g, '&amp;').replace(/"/g, '&quot;').replace(/</g, '&lt;');
+
+/** The embed URL for a base (…/embed.html), a packed state hash and options. */
+export function embedUrl(base: string, hash: string, o: EmbedOptions): string {
+  const q = new URLSearchParams();
+  // Always written, also when empty: no `controls` means the default controls.
+  q.set('controls', o.controls.filter((c) => ID_RE.test(c)).join(','));
+  const plots = o.plots.filter((c) => ID_RE.test(c));
+  if (plots.length) q.set('plots', plots.join(','));
+  if (o.lang && o.lang !== 'en') q.set('lang', o.lang);
+  const query = q.toString().replace(/%2C/g, ',');
+  return `${base}?${query}#${hash}`;
 }
 
 /** The iframe snippet for an embed URL base (…/embed.html), a packed state hash and options. */
 export function embedSnippet(base: string, hash: string, o: EmbedOptions): string {
-  const q = new URLSearchParams();
-  if (o.controls.length) q.set('controls', o.controls.join(','));
-  if (o.plots.length) q.set('plots', o.plots.join(','));
-  const query = q.toString().replace(/%2C/g, ',');
-  const src = `${base}${query ? `?${query}` : ''}#${hash}`;
-  const attr = (t: string): string => t.replace(/&/g, '&amp;').replace(/"/g, '&quot;');
-  return `<iframe src="${attr(src)}" width="${o.width}" height="${o.height}" style="border:0" title="Shape Splines figure" loading="lazy" sandbox="allow-scripts allow-same-origin allow-popups allow-popups-to-escape-sandbox"></iframe>`;
+  const title = t('embed.frameTitle');
+  return (
+    `<iframe src="${attr(embedUrl(base, hash, o))}" width="${o.width}" height="${o.height}" style="border:0" title="${attr(title)}" ` +
+    'loading="lazy" sandbox="allow-scripts allow-same-origin allow-popups allow-popups-to-escape-sandbox"></iframe>'
+  );
 }
 
-export function openEmbedDialog(base: string, hash: () => string, defaults: EmbedOptions): HTMLDialogElement {
+/**
+ * The controls shown in a figure's panel (lil-gui controllers with a data-control id), labelled
+ * "folder: name"; exports, Share and Embed are left out (an embed has none of them).
+ */
+export function figureControls(root: HTMLElement): EmbedChoice[] {
+  const out: EmbedChoice[] = [];
+  const seen = new Set<string>();
+  for (const el of root.querySelectorAll<HTMLElement>('.lil-controller[data-control]')) {
+    const id = el.dataset.control ?? '';
+    if (!ID_RE.test(id) || seen.has(id) || /^(export-|share$)/.test(id)) continue;
+    if (el.style.display === 'none' || el.classList.contains('hidden-by-sync')) continue;
+    const name = el.querySelector('.lil-name')?.textContent?.trim() || id;
+    const folder = el.parentElement?.closest('.lil-gui:not(.lil-root)')?.querySelector(':scope > .lil-title')?.textContent?.trim();
+    seen.add(id);
+    out.push({ id, label: folder ? `${folder}: ${name}` : name });
+  }
+  return out;
+}
+
+/** Reads a size field: a whole number in range, else the clamped value and a message. */
+function readSize(input: HTMLInputElement, fallback: number): { value: number; message: string } {
+  const raw = Number(input.value);
+  const value = Number.isFinite(raw) && input.value.trim() !== '' ? Math.round(Math.max(EMBED_SIZE.min, Math.min(EMBED_SIZE.max, raw))) : fallback;
+  const ok = Number.isInteger(raw) && raw === value && input.value.trim() !== '';
+  return { value, message: ok ? '' : t('embed.sizeRange', { min: EMBED_SIZE.min, max: EMBED_SIZE.max, value }) };
+}
+
+export function openEmbedDialog(spec: EmbedDialogSpec): HTMLDialogElement {
+  const opener = document.activeElement instanceof HTMLElement ? document.activeElement : null;
   const dialog = document.createElement('dialog');
   dialog.className = 'embed-dialog';
-  dialog.setAttribute('aria-label', 'Embed this figure');
   const h = document.createElement('h2');
-  h.textContent = 'Embed this figure';
-  const field = (label: string, input: HTMLInputElement): HTMLLabelElement => {
+  h.id = 'embed-dialog-title';
+  h.textContent = t('embed.dialogTitle');
+  dialog.setAttribute('aria-labelledby', h.id);
+  const intro = document.createElement('p');
+  intro.textContent = t('embed.dialogIntro');
+  const el = <K extends keyof HTMLElementTagNameMap>(tag: K, cls: string): HTMLElementTagNameMap[K] => {
+    const e = document.createElement(tag);
+    e.className = cls;
+    return e;
+  };
+  const field = (label: UiKey, input: HTMLElement): HTMLLabelElement => {
     const l = document.createElement('label');
-    l.append(document.createTextNode(label), input);
+    l.append(document.createTextNode(t(label)), input);
     return l;
   };
-  const num = (v: number): HTMLInputElement => {
+  const num = (name: string, v: number): HTMLInputElement => {
     const i = document.createElement('input');
     i.type = 'number';
-    i.min = '120';
-    i.max = '4000';
+    i.name = name;
+    i.min = String(EMBED_SIZE.min);
+    i.max = String(EMBED_SIZE.max);
+    i.step = '1';
     i.value = String(v);
     return i;
   };
-  const width = num(defaults.width);
-  const height = num(defaults.height);
-  const controls = document.createElement('input');
-  controls.type = 'text';
-  controls.value = defaults.controls.join(',');
-  controls.name = 'controls';
-  const plots = document.createElement('input');
-  plots.type = 'text';
-  plots.value = defaults.plots.join(',');
-  plots.placeholder = 'basis,curvature,torsion';
+  const width = num('width', spec.defaults.width);
+  const height = num('height', spec.defaults.height);
+  const sizes = el('div', 'embed-sizes');
+  const langSel = document.createElement('select');
+  langSel.name = 'lang';
+  for (const l of LANGS) {
+    const o = document.createElement('option');
+    o.value = l;
+    o.textContent = t(l === 'en' ? 'lang.en' : 'lang.zh');
+    langSel.append(o);
+  }
+  langSel.value = spec.defaults.lang ?? lang();
+  sizes.append(field('embed.width', width), field('embed.height', height), field('embed.lang', langSel));
+
+  /** A fieldset of checkboxes; returns it and a reader of the checked ids. */
+  const checks = (legend: UiKey, name: string, choices: readonly EmbedChoice[], chosen: readonly string[], bulk: boolean): [HTMLFieldSetElement, () => string[], HTMLInputElement[]] => {
+    const fs = el('fieldset', `embed-${name}`);
+    const lg = document.createElement('legend');
+    lg.textContent = t(legend);
+    fs.append(lg);
+    const picked = new Set(chosen);
+    const boxes = choices.map((c) => {
+      const box = document.createElement('input');
+      box.type = 'checkbox';
+      box.name = name;
+      box.value = c.id;
+      // A segment / joint slider is also chosen by its bare parameter key.
+      box.checked = picked.has(c.id) || picked.has(c.id.replace(/^(segment|joint|seg)-/, ''));
+      const l = document.createElement('label');
+      l.append(box, document.createTextNode(c.label));
+      return { box, l };
+    });
+    if (bulk && boxes.length > 1) {
+      const bar = el('div', 'embed-bulk');
+      const b = (key: UiKey, on: boolean): HTMLButtonElement => {
+        const btn = document.createElement('button');
+        btn.type = 'button';
+        btn.textContent = t(key);
+        btn.dataset.bulk = on ? 'all' : 'none';
+        btn.addEventListener('click', () => {
+          for (const x of boxes) x.box.checked = on;
+          refresh();
+        });
+        return btn;
+      };
+      bar.append(b('embed.allControls', true), b('embed.noControls', false));
+      fs.append(bar);
+    }
+    const list = el('div', 'embed-choices');
+    list.append(...boxes.map((x) => x.l));
+    fs.append(list);
+    return [fs, () => boxes.filter((x) => x.box.checked).map((x) => x.box.value), boxes.map((x) => x.box)];
+  };
+  const [controlsFs, controls, controlBoxes] = checks('embed.controls', 'controls', spec.controls, spec.defaults.controls, true);
+  const [plotsFs, plots, plotBoxes] = checks('embed.panes', 'plots', spec.plots, spec.defaults.plots, false);
+
   const out = document.createElement('textarea');
   out.readOnly = true;
-  out.setAttribute('aria-label', 'Embed code');
+  out.rows = 5;
+  out.setAttribute('aria-label', t('embed.code'));
+  const buttons = el('div', 'embed-buttons');
   const copy = document.createElement('button');
   copy.type = 'button';
-  copy.textContent = 'Copy';
+  copy.textContent = t('embed.copy');
   const close = document.createElement('button');
   close.type = 'button';
-  close.textContent = 'Close';
+  close.textContent = t('embed.close');
   const status = document.createElement('span');
+  status.className = 'embed-status';
   status.setAttribute('role', 'status');
-  const list = (t: string): string[] => t.split(',').map((x) => x.trim()).filter((x) => /^[A-Za-z0-9_-]{1,40}$/.test(x));
-  const refresh = (): void => {
-    out.value = embedSnippet(base, hash(), {
-      width: Math.max(120, Math.min(4000, Number(width.value) || defaults.width)),
-      height: Math.max(120, Math.min(4000, Number(height.value) || defaults.height)),
-      controls: list(controls.value),
-      plots: list(plots.value),
-    });
-  };
-  for (const i of [width, height, controls, plots]) i.addEventListener('input', refresh);
+  buttons.append(copy, close, status);
+
+  function refresh(): void {
+    const w = readSize(width, spec.defaults.width);
+    const hh = readSize(height, spec.defaults.height);
+    status.textContent = w.message || hh.message;
+    out.value = embedSnippet(spec.base, spec.hash(), { width: w.value, height: hh.value, controls: controls(), plots: plots(), lang: langSel.value === 'zh' ? 'zh' : 'en' });
+  }
+  for (const i of [width, height, langSel, ...controlBoxes, ...plotBoxes]) {
+    i.addEventListener('input', refresh);
+    i.addEventListener('change', refresh);
+  }
   copy.addEventListener('click', () => {
+    out.focus();
     out.select();
-    const ok = (): void => void (status.textContent = ' Copied.');
-    if (navigator.clipboard?.writeText) navigator.clipboard.writeText(out.value).then(ok, () => (status.textContent = ' Select the text and copy it.'));
+    const manual = (): void => void (status.textContent = t('embed.copyByHand'));
+    if (navigator.clipboard?.writeText) navigator.clipboard.writeText(out.value).then(() => (status.textContent = t('embed.copied')), manual);
+    else manual();
   });
   close.addEventListener('click', () => dialog.close());
-  dialog.addEventListener('close', () => dialog.remove());
-  dialog.append(h, field('Width', width), field('Height', height), field('Controls', controls), field('Plots', plots), out, copy, close, status);
+  dialog.addEventListener('close', () => {
+    dialog.remove();
+    if (opener?.isConnected) opener.focus();
+  });
+  dialog.append(h, intro, sizes, controlsFs, plotsFs, out, buttons);
+  if (spec.plots.length === 0) plotsFs.hidden = true;
   document.body.appendChild(dialog);
   refresh();
+  // showModal makes the rest of the page inert (Tab stays in the dialog) and Escape closes it.
   dialog.showModal();
+  width.focus();
   return dialog;
 }

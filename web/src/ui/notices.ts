@@ -2,6 +2,8 @@
  * The message area: dismissible notices (errors, link problems, confirmations) and the
  * persistent warnings of the current parameters. Text only: nothing is inserted as HTML.
  */
+import { t } from '../i18n';
+
 export type NoticeKind = 'error' | 'info' | 'warning';
 
 export class Notices {
@@ -33,7 +35,7 @@ export class Notices {
     close.type = 'button';
     close.className = 'notice-close';
     close.textContent = '×';
-    close.setAttribute('aria-label', 'Dismiss message');
+    close.setAttribute('aria-label', t('notices.dismiss'));
     close.addEventListener('click', () => item.remove());
     item.append(text, close);
     this.list.appendChild(item);
