@@ -1,11 +1,12 @@
 /**
- * The S³ exports: the .glb of the rigid body loads back with three's GLTFLoader, and its
- * quaternion track reproduces the spline's quaternions (at every sample, and at the
- * keyframe times through the keyframes themselves); the quaternion CSV matches the samples.
+ * The S³ exports: the .glb of the scene loads back with three's GLTFLoader; its quaternion
+ * track reproduces the spline's quaternions (at every sample, and at the keyframe times
+ * through the keyframes themselves), and it carries the projected curve of every set and the
+ * control polygon as line geometry; the samples CSV matches the samples.
  */
 import { readFileSync } from 'node:fs';
 import type { Browser, Page } from 'playwright-core';
-import { QuaternionKeyframeTrack, QuaternionLinearInterpolant } from 'three';
+import { LineSegments, QuaternionKeyframeTrack, QuaternionLinearInterpolant } from 'three';
 import { GLTFLoader, type GLTF } from 'three/addons/loaders/GLTFLoader.js';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { launch, serveDist, type Served } from './harness';
@@ -24,7 +25,7 @@ afterAll(async () => {
 });
 
 async function download(page: Page, id: string): Promise<Buffer> {
-  if (!(await page.locator(`[data-control="${id}"]`).isVisible())) await page.locator('.lil-gui .lil-title', { hasText: /^Export$/ }).click();
+  if (!(await page.locator(`[data-control="${id}"]`).isVisible())) await page.locator('.lil-gui .lil-title', { hasText: 'Export / import' }).click();
   const [dl] = await Promise.all([page.waitForEvent('download'), page.locator(`[data-control="${id}"] button`).click()]);
   return readFileSync((await dl.path())!);
 }
@@ -65,13 +66,38 @@ describe('S³ exports', () => {
       const dot = Math.abs(v[0]! * x! + v[1]! * y! + v[2]! * z! + v[3]! * w!);
       expect(dot, `keyframe ${i}`).toBeGreaterThan(1 - 1e-5);
     });
-    // The CSV carries the same samples.
+    // The projection view's curves (one per set) and polygon, as plain lines, vertex for vertex.
+    const shown = await page.evaluate(() => {
+      const f = window.shapeSplinesS3!;
+      const st = f.state();
+      return { sets: st.sets.length, polygonShown: st.display.polygon, lines: f.samplers.map((sm) => Array.from(sm.line)), polygon: Array.from(f.samplers[0]!.polygon) };
+    });
+    expect(shown.sets).toBeGreaterThan(1);
+    shown.lines.slice(0, shown.sets).forEach((line, i) => {
+      const node = gltf.scene.getObjectByName(`ShapeSplinesCurve${'ABCD'[i]}`);
+      expect(node, `curve of set ${'ABCD'[i]}`).toBeInstanceOf(LineSegments);
+      const pos = (node as LineSegments).geometry.getAttribute('position');
+      expect(pos.count * 3).toBe(line.length);
+      expect(line.length).toBeGreaterThan(300);
+      for (let j = 0; j < line.length; j += 97) expect(pos.array[j]).toBeCloseTo(line[j]!, 6);
+    });
+    expect(gltf.scene.getObjectByName('ShapeSplinesCurveD')).toBeUndefined();
+    // The control polygon goes with the curves when the view shows it.
+    const polygon = gltf.scene.getObjectByName('ShapeSplinesPolygon') as LineSegments | undefined;
+    if (shown.polygonShown) expect(polygon!.geometry.getAttribute('position').count * 3).toBe(shown.polygon.length);
+    else {
+      expect(polygon).toBeUndefined();
+      await page.locator('[data-control="poly"] input').check();
+      const withPolygon = (await parse(await download(page, 'export-glb'))).scene.getObjectByName('ShapeSplinesPolygon') as LineSegments;
+      expect(withPolygon.geometry.getAttribute('position').count * 3).toBe(shown.polygon.length);
+      expect(shown.polygon.length).toBeGreaterThan(30);
+    }
+    // The CSV carries the same samples (set A's rows are the track's quaternions).
     const csv = (await download(page, 'export-csv')).toString('utf8').trim().split('\n');
-    expect(csv[0]).toBe('time_s,w,x,y,z,omega');
-    expect(csv.length - 1).toBe(anim.times.length);
-    const row = csv[1 + Math.floor(anim.times.length / 2)]!.split(',').map(Number);
+    const rows = csv.filter((l) => l.startsWith('A,'));
+    expect(rows.length).toBe(anim.times.length);
     const k = Math.floor(anim.times.length / 2);
-    expect(row.slice(1, 5)).toEqual(anim.quaternions.slice(4 * k, 4 * k + 4));
+    expect(rows[k]!.split(',').slice(3, 7).map(Number)).toEqual(anim.quaternions.slice(4 * k, 4 * k + 4));
     expect(errors).toEqual([]);
     await context.close();
   });

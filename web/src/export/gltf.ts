@@ -1,9 +1,11 @@
 /**
- * glTF binary (.glb) of the S³ orientation view: the rigid body with its axes, animated by a
- * quaternion track sampled from the quaternion spline (glTF stores xyzw; our arrays are
- * scalar-first wxyz). three's GLTFLoader and Blender read it back.
+ * glTF binary (.glb) of the S³ scene: the rigid body of the orientation view with its axes,
+ * animated by a quaternion track sampled from the curve on S³ (glTF stores xyzw; our arrays
+ * are scalar-first wxyz), and the projection view's curves (one per parameter set) and control
+ * polygon as plain line geometry in the view's R³ coordinates (the app's fat `Line2` lines do
+ * not export, so each is copied into a `LineSegments`). three's GLTFLoader and Blender read it.
  */
-import { AnimationClip, QuaternionKeyframeTrack, Scene, type Object3D } from 'three';
+import { AnimationClip, BufferGeometry, Float32BufferAttribute, Group, LineBasicMaterial, LineSegments, QuaternionKeyframeTrack, Scene, type Object3D } from 'three';
 import { GLTFExporter } from 'three/addons/exporters/GLTFExporter.js';
 
 export interface OrientationAnimation {
@@ -14,16 +16,41 @@ export interface OrientationAnimation {
   quaternions: number[];
 }
 
-export const BODY_NODE = 'ShapeSplinesBody';
+/** A polyline of the projection view in segment layout: x, y, z of both ends per segment (f32). */
+export interface SceneLine {
+  /** Node name (letters and digits: loaders rewrite other characters). */
+  name: string;
+  color: string;
+  segments: ArrayLike<number>;
+}
 
-/** The .glb bytes of `body` (cloned, rest orientation) turning by `anim`. */
-export async function orientationGlb(body: Object3D, anim: OrientationAnimation): Promise<ArrayBuffer> {
+export const BODY_NODE = 'ShapeSplinesBody';
+/** The group holding the projection view's lines. */
+export const PROJECTION_NODE = 'ShapeSplinesProjection';
+/** Curve nodes are named this and the set's letter (ShapeSplinesCurveA …). */
+export const CURVE_NODE = 'ShapeSplinesCurve';
+
+/** A `LineSegments` copy of a segment-layout polyline (the data is copied: it may be a wasm view). */
+export function lineNode(line: SceneLine): LineSegments {
+  const g = new BufferGeometry();
+  g.setAttribute('position', new Float32BufferAttribute(Float32Array.from(line.segments), 3));
+  const node = new LineSegments(g, new LineBasicMaterial({ color: line.color }));
+  node.name = line.name;
+  return node;
+}
+
+/** The .glb bytes of `body` (cloned, rest orientation) turning by `anim`, beside the projected `lines`. */
+export async function orientationGlb(body: Object3D, anim: OrientationAnimation, lines: readonly SceneLine[] = []): Promise<ArrayBuffer> {
   const node = body.clone(true);
   node.name = BODY_NODE;
   node.quaternion.identity();
   const scene = new Scene();
   scene.name = 'Shape Splines orientation';
   scene.add(node);
+  const projection = new Group();
+  projection.name = PROJECTION_NODE;
+  for (const l of lines) if (l.segments.length >= 6) projection.add(lineNode(l));
+  if (projection.children.length) scene.add(projection);
   const xyzw = new Float32Array(anim.quaternions.length);
   for (let i = 0; i + 3 < anim.quaternions.length; i += 4) {
     xyzw[i] = anim.quaternions[i + 1]!;
@@ -36,14 +63,4 @@ export async function orientationGlb(body: Object3D, anim: OrientationAnimation)
   const out = await new GLTFExporter().parseAsync(scene, { binary: true, animations: [clip] });
   if (!(out instanceof ArrayBuffer)) throw new Error('the glTF exporter did not produce binary output');
   return out;
-}
-
-/** CSV of the sampled quaternions with time and angular velocity: t, w, x, y, z, |ω|. */
-export function quaternionCsv(anim: OrientationAnimation, omega: ArrayLike<number>): string {
-  const rows = ['time_s,w,x,y,z,omega'];
-  for (let k = 0; k < anim.times.length; k++) {
-    const q = anim.quaternions.slice(4 * k, 4 * k + 4);
-    rows.push([anim.times[k], ...q, omega[k] ?? ''].join(','));
-  }
-  return `${rows.join('\n')}\n`;
 }

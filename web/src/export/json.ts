@@ -1,10 +1,12 @@
 /**
- * The full state as a JSON file, and its import. An imported file is validated by the same
+ * The full R³ state as a JSON file, and its import. An imported file is validated by the same
  * field-by-field parser as a link (every field is re-encoded as link text and parsed): a
  * wrong field falls back with a notice, and a file that is not a Shape Splines state at all
- * is refused with a message, the current state kept.
+ * is refused with a message, the current state kept. `readEnvelope` is the part both spaces
+ * share (the S³ state file: `s3json.ts`).
  */
 import type { Registry } from '../families';
+import { t } from '../i18n';
 import { STATE_VERSION, type ViewState } from '../state/schema';
 import { hashToState, type ParsedState } from '../state/url';
 
@@ -16,10 +18,10 @@ export function stateToJson(s: ViewState): string {
   return JSON.stringify({ format: FORMAT, version: STATE_VERSION, space: 'r3', state: s }, null, 2);
 }
 
-const text = (v: unknown): string => (typeof v === 'number' || typeof v === 'string' || typeof v === 'boolean' ? String(v) : '');
-const list = (v: unknown): string => (Array.isArray(v) ? v.map(text).join(',') : text(v));
-const lists = (v: unknown): string => (Array.isArray(v) ? v.map(list).join(';') : text(v));
-const flag = (v: unknown): string => (v === true ? '1' : v === false ? '0' : text(v));
+export const text = (v: unknown): string => (typeof v === 'number' || typeof v === 'string' || typeof v === 'boolean' ? String(v) : '');
+export const list = (v: unknown): string => (Array.isArray(v) ? v.map(text).join(',') : text(v));
+export const lists = (v: unknown): string => (Array.isArray(v) ? v.map(list).join(';') : text(v));
+export const flag = (v: unknown): string => (v === true ? '1' : v === false ? '0' : text(v));
 
 /** Re-encodes a parsed JSON state as link text, without trusting any field's type. */
 function toHash(state: Record<string, unknown>, version: unknown): string {
@@ -57,19 +59,37 @@ function toHash(state: Record<string, unknown>, version: unknown): string {
 
 export type ImportResult = { ok: true; parsed: ParsedState } | { ok: false; error: string };
 
-/** Validates an imported file's text. */
-export function jsonToState(textIn: string, registry: Registry): ImportResult {
-  if (textIn.length > MAX_IMPORT_BYTES) return { ok: false, error: `The file is too large (${textIn.length} bytes; at most ${MAX_IMPORT_BYTES}).` };
+/** A state file's envelope: its untrusted state object and version, or why it is refused. */
+export type Envelope = { ok: true; state: Record<string, unknown>; version: unknown } | { ok: false; error: string };
+
+/**
+ * Checks a state file's text up to its state object: size, JSON syntax, the `format` marker
+ * and the space (`r3` or `s3`; a file without `space` is an R³ file, as written before S³
+ * files existed). The fields themselves are left to the link parser.
+ */
+export function readEnvelope(textIn: string, space: 'r3' | 's3'): Envelope {
+  if (textIn.length > MAX_IMPORT_BYTES) return { ok: false, error: t('io.tooLargeText', { size: textIn.length, max: MAX_IMPORT_BYTES }) };
   let doc: unknown;
   try {
     doc = JSON.parse(textIn);
   } catch (e) {
-    return { ok: false, error: `The file is not valid JSON (${e instanceof Error ? e.message : String(e)}); nothing was changed.` };
+    return { ok: false, error: t('io.notJson', { message: e instanceof Error ? e.message : String(e) }) };
   }
-  if (typeof doc !== 'object' || doc === null || Array.isArray(doc)) return { ok: false, error: 'The file is not a Shape Splines state (no JSON object); nothing was changed.' };
+  if (typeof doc !== 'object' || doc === null || Array.isArray(doc)) return { ok: false, error: t('io.noObject') };
   const o = doc as Record<string, unknown>;
-  if (o.format !== FORMAT) return { ok: false, error: `The file is not a Shape Splines state (format ${JSON.stringify(o.format ?? null)}); nothing was changed.` };
-  if (o.space !== undefined && o.space !== 'r3') return { ok: false, error: `The file holds a ${text(o.space)} state; open it in that view.` };
-  if (typeof o.state !== 'object' || o.state === null) return { ok: false, error: 'The file has no state object; nothing was changed.' };
-  return { ok: true, parsed: hashToState(toHash(o.state as Record<string, unknown>, o.version), registry) };
+  if (o.format !== FORMAT) return { ok: false, error: t('io.wrongFormat', { format: JSON.stringify(o.format ?? null) }) };
+  const fileSpace = o.space ?? 'r3';
+  if (fileSpace !== space) {
+    if (fileSpace === 'r3' || fileSpace === 's3') return { ok: false, error: t('io.otherSpace', { tab: t(fileSpace === 's3' ? 'tabs.s3' : 'tabs.r3') }) };
+    return { ok: false, error: t('io.unknownSpace', { space: JSON.stringify(fileSpace) }) };
+  }
+  if (typeof o.state !== 'object' || o.state === null || Array.isArray(o.state)) return { ok: false, error: t('io.noState') };
+  return { ok: true, state: o.state as Record<string, unknown>, version: o.version };
+}
+
+/** Validates an imported R³ file's text. */
+export function jsonToState(textIn: string, registry: Registry): ImportResult {
+  const env = readEnvelope(textIn, 'r3');
+  if (!env.ok) return env;
+  return { ok: true, parsed: hashToState(toHash(env.state, env.version), registry) };
 }

@@ -7,6 +7,11 @@
  * set) → typed-array views → three.js buffers, body, plot; every state change is reported
  * through `onChange` (the app writes it to the URL).
  *
+ * Keyboard on the focused projection view: N selects the next point (Shift+N the previous; the
+ * next keyframe while one is edited), the arrow keys and PageUp/PageDown turn the selected
+ * point along the view's right, up and viewing directions on S³ (Shift: a tenth of the step),
+ * A / Insert / Delete add, insert and delete spline points; a live region says what is selected. Exports and imports: `s3io.ts`.
+ *
  * Invalid input (a parameter out of range, a zero quaternion) is refused with a message. Valid
  * points on which a curve is undefined — two of them antipodal, so that the great circle
  * through them is not determined — are kept: that curve is not drawn, a warning says why, the
@@ -18,10 +23,11 @@ import { loadS3, type PlaneAngles, type S3Api, type S3ParamSpec, S3_KINDS } from
 import { errorMessage, isCurveError } from '../core/errors';
 import { t, type UiKey } from '../i18n';
 import { PROBE, S3CurveSampler } from '../core/s3sampler';
-import { buildS3Presets, defaultS3State, withS3Preset, type S3Preset } from '../presets_s3';
+import { buildS3Presets, defaultS3State, s3Env, withS3Preset, type S3Preset } from '../presets_s3';
 import { BodyView, LOOP_SECONDS, Player, prefersReducedMotion } from '../scene/body';
-import { download } from '../export/download';
-import { orientationGlb, quaternionCsv } from '../export/gltf';
+import { attachS3Io } from './s3io';
+import { turnAlongView, type Vec3 } from './s3nudge';
+import { brokenJoints } from './s3joints';
 import { S3View } from '../scene/s3view';
 import { quantize, type CameraState } from '../state/schema';
 import {
@@ -35,11 +41,13 @@ import {
   flatSet,
   isValidLabel,
   normalizeQuat,
+  normalizedPole,
   zeroSet,
   type Quat4,
   type S3State,
 } from '../state/s3';
 import { Notices } from '../ui/notices';
+import { noticeText, type LinkNotice } from '../state/notice';
 import { FrameTask } from '../ui/frameTask';
 import { LinePlot, type PlotSeries } from '../ui/plot';
 import { SET_COLORS } from '../ui/palette';
@@ -49,6 +57,8 @@ import { S3Panel, kindLabel } from '../ui/s3panel';
 export const S3_CLIP_RADIUS = 12;
 export const S3_MAX_CHORD = 0.03;
 const READOUT_MS = 120;
+/** Keyboard turn of the selected point (radians on S³; Shift: a tenth). */
+export const S3_KEY_STEP = 0.02;
 
 export interface S3Figure {
   state(): S3State;
@@ -90,8 +100,8 @@ export interface S3Figure {
 
 export interface S3FigureOptions {
   initial: S3State;
-  /** Messages to show at once (e.g. what was wrong with a link). */
-  notices?: readonly string[];
+  /** What was wrong with the link (or how an older one was read), shown at once in the page's language. */
+  notices?: readonly LinkNotice[];
   /** 'full' panel, or only the listed controls (data-control ids, e.g. ['lambda1', 'proj', 'play', 't']). */
   controls?: 'full' | readonly string[];
   /** Which plots to show (default all). */
@@ -104,6 +114,8 @@ export interface S3FigureOptions {
   onChange?(s: S3State, final: boolean): void;
   /** The Share action; without it the Share button is hidden. */
   onShare?(): void;
+  /** The Embed action (the app's Embed dialog); without it the Embed button is hidden. */
+  onEmbed?(): void;
   /** Receives the one-line description of the current curve kind. */
   onSummary?(text: string): void;
 }
@@ -173,9 +185,14 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
   const editHint = document.createElement('div');
   editHint.className = 'body-hint';
   bodyport.append(readout, editHint);
+  const live = document.createElement('div');
+  live.className = 's3-live';
+  live.setAttribute('role', 'status');
+  live.setAttribute('aria-live', 'polite');
+  viewport.appendChild(live);
 
   let state: S3State = structuredClone(opts.initial);
-  for (const n of opts.notices ?? []) notices.show(n, 'warning', 0);
+  for (const n of opts.notices ?? []) notices.show(noticeText(n), n.kind, n.kind === 'info' ? 9000 : 0);
   const samplers: S3CurveSampler[] = [];
   const samplerFor = (i: number): S3CurveSampler => {
     let s = samplers[i];
@@ -197,11 +214,14 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
   const listSpecs = (): S3ParamSpec[] => api.params(state.kind, state.kind === 'spline' ? 2 : state.points.length);
   const rotated = (): boolean => state.rotation.some((a) => a !== 0);
   const radians = (): number[] => state.rotation.map((d) => (d * Math.PI) / 180);
+  /** The pole of `stereo-pole` (−1 unless chosen). */
+  const pole = (): Quat4 => state.pole ?? [-1, 0, 0, 0];
 
   const view = new S3View(viewport, {
     onPointSelect(i) {
       selectPoint(i);
       if (state.keyframe >= 0 && state.keyframe !== i) setKeyframe(i);
+      else changed();
     },
     onPointMove(i, p) {
       const s0 = samplerFor(0);
@@ -248,6 +268,10 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       updateBody();
       changed();
     },
+    onCameraCommit(c) {
+      state.bodyCamera = quantizeCamera(c);
+      changed();
+    },
   });
 
   let lastReadout = 0;
@@ -266,8 +290,17 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
   }
 
   function selectPoint(i: number): void {
+    state.point = i;
     view.select(i);
     panel.showPoint(state, i);
+    view.renderer.domElement.setAttribute('aria-label', t('s3.figure.canvasLabel', { name: names()[i] ?? '' }));
+  }
+
+  /** Says in the live region which point is selected and where it is. */
+  function announce(i: number): void {
+    const q = state.points[i];
+    if (!q) return;
+    live.textContent = t(state.keyframe === i ? 's3.figure.keyframeSelected' : 's3.figure.pointSelected', { name: names()[i]!, q: q.map(f3).join(', ') });
   }
 
   /** Writes one set's inputs into its sampler. */
@@ -279,6 +312,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     s.setTangentScale(state.tangentScale);
     s.setProjection(state.projection);
     s.setRotationAngles(radians());
+    s.setPole(pole());
   }
 
   /** Pushes the whole state into the samplers, views and panel. */
@@ -376,6 +410,15 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     if (ok && state.kind === 'spline' && Array.from(a.g1).some((r) => r < 0)) {
       warnings.push(t('s3.figure.jointVanishes'));
     }
+    if (ok && state.kind === 'spline') {
+      const broken = brokenJoints(a.g1, state.sets[state.active]!.params);
+      for (const cause of ['cusp', 'wrapped'] as const) {
+        const at = broken.filter((b) => b.cause === cause);
+        if (at.length === 0) continue;
+        const angle = Math.max(...at.map((b) => b.angle));
+        warnings.push(t(cause === 'cusp' ? 's3.figure.cusp' : 's3.figure.wrapped', { points: at.map((b) => `q${b.point}`).join(', '), angle: angle.toFixed(3) }));
+      }
+    }
     if (state.kind === 'cumulative' && state.projection === 'w0') {
       warnings.push(t('s3.figure.w0Cumulative'));
     }
@@ -397,7 +440,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     const rotation = api.rotation(radians() as unknown as PlaneAngles);
     state.points.forEach((q, i) => {
       try {
-        const p = api.project([q], state.projection, rotation);
+        const p = api.project([q], state.projection, rotation, pole());
         if (Math.hypot(p[0]!, p[1]!, p[2]!) <= S3_CLIP_RADIUS) out.set([p[0]!, p[1]!, p[2]!, 1], 4 * i);
       } catch {
         // At the pole of the projection: not shown (as the samplers do).
@@ -415,6 +458,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     }
     gridOnly.setProjection(state.projection);
     gridOnly.setRotationAngles(radians());
+    gridOnly.setPole(pole());
     gridOnly.update(S3_SAMPLES.min);
     return gridOnly.grid;
   }
@@ -520,6 +564,8 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
 
   /** Reports the state to the host. */
   function changed(final = true): void {
+    // The selected point stays a point of the curve (the panel shows the last one when points go).
+    state.point = Math.min(state.point, state.points.length - 1);
     opts.onChange?.(state, final);
   }
 
@@ -708,6 +754,14 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       recompute();
       if (final) changed();
     },
+    onPole(c, value) {
+      const q: number[] = [...pole()];
+      q[c] = value;
+      setPole(normalizedPole(q));
+    },
+    onPoleFromPoint() {
+      setPole(normalizedPole(state.points[panel.selectedPoint] ?? []));
+    },
     onResetRotation() {
       state.rotation = [0, 0, 0, 0, 0, 0];
       state.sets.forEach((_, i) => samplerFor(i).setRotationAngles(radians()));
@@ -786,6 +840,8 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     },
     onPointSelect(i) {
       selectPoint(i);
+      announce(i);
+      changed();
     },
     onPointComponent(c, value) {
       const i = panel.selectedPoint;
@@ -827,20 +883,15 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     onShare() {
       opts.onShare?.();
     },
+    onEmbed() {
+      opts.onEmbed?.();
+    },
     onExport(kind) {
-      if (!defined(state.active)) {
+      if (kind === 'glb' && !defined(state.active)) {
         notices.show(t('s3.figure.undefinedCurve', { message: undefinedWhy[state.active]! }), 'error');
         return;
       }
-      const anim = handle.animation();
-      if (kind === 'csv') {
-        download('shape-splines-quaternions.csv', quaternionCsv(anim, samplerFor(state.active).omega), 'text/csv');
-        return;
-      }
-      orientationGlb(body.body, anim).then(
-        (bytes) => download('shape-splines-orientation.glb', new Blob([bytes], { type: 'model/gltf-binary' })),
-        (e: unknown) => notices.show(t('s3.figure.glbFailed', { message: errorMessage(e) }), 'error'),
-      );
+      exportAs(kind);
     },
     onResetView() {
       view.setCamera(S3_DEFAULT_CAMERA);
@@ -850,20 +901,32 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       changed();
     },
   });
-  panel.configure({ controls: opts.controls ?? 'full', share: opts.onShare !== undefined });
+  panel.configure({ controls: opts.controls ?? 'full', share: opts.onShare !== undefined, embed: opts.onEmbed !== undefined });
 
-  /** Starts from `s` (the link's state); the default scene if it cannot be drawn. */
-  function start(s: S3State, frameCamera: boolean): void {
+  /**
+   * Starts from `s` (the link's state); when it cannot be drawn, the default scene — or, with
+   * `keep`, the state before (and false is returned).
+   */
+  function start(s: S3State, frameCamera: boolean, keep = false): boolean {
     player.pause();
+    const before = state;
     state = structuredClone(s);
     view.setCamera(state.camera);
+    body.setCamera(state.bodyCamera);
+    let ok = true;
     if (!load(frameCamera)) {
-      notices.show(t('s3.figure.fallback'), 'error', 0);
-      state = defaultS3State(presets);
-      load(true);
+      ok = false;
+      if (keep) state = before;
+      else {
+        notices.show(t('s3.figure.fallback'), 'error', 0);
+        state = defaultS3State(presets);
+      }
+      view.setCamera(state.camera);
+      body.setCamera(state.bodyCamera);
+      load(!keep);
     }
     body.setEditing(state.keyframe >= 0);
-    if (state.keyframe >= 0) selectPoint(state.keyframe);
+    selectPoint(state.keyframe >= 0 ? state.keyframe : Math.min(state.point, state.points.length - 1));
     const wantPlay = state.play && state.keyframe < 0;
     if (wantPlay && prefersReducedMotion()) {
       notices.show(t('s3.figure.reducedMotion'), 'info', 8000);
@@ -871,9 +934,99 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     }
     setPlaying(state.play && state.keyframe < 0);
     updateBody();
+    return ok;
   }
 
+  // Keyboard on the focused projection view: select, and turn the selected point on S³.
+  view.renderer.domElement.addEventListener('keydown', (e) => {
+    const key = e.key;
+    const count = state.points.length;
+    const sel = Math.min(panel.selectedPoint, count - 1);
+    if (key === 'Delete' || key === 'Backspace') editPoints('delete');
+    else if (key === 'Insert') editPoints('insert');
+    else if (key === 'a' || key === 'A') editPoints('add');
+    else if (key === 'n' || key === 'N') {
+      const next = (sel + (e.shiftKey ? count - 1 : 1)) % count;
+      if (state.keyframe >= 0) setKeyframe(next);
+      else {
+        selectPoint(next);
+        changed();
+      }
+      announce(next);
+    } else if (key.startsWith('Arrow') || key === 'PageUp' || key === 'PageDown') {
+      // The camera's right (x), up (y) and towards-the-viewer (z) axes.
+      const m = view.camera.matrixWorld.elements;
+      const axis = key === 'ArrowLeft' || key === 'ArrowRight' ? 0 : key === 'ArrowUp' || key === 'ArrowDown' ? 1 : 2;
+      const sign = key === 'ArrowLeft' || key === 'ArrowDown' || key === 'PageDown' ? -1 : 1;
+      const dir: Vec3 = [sign * m[4 * axis]!, sign * m[4 * axis + 1]!, sign * m[4 * axis + 2]!];
+      nudge(sel, dir, e.shiftKey ? S3_KEY_STEP / 10 : S3_KEY_STEP);
+    } else return;
+    e.preventDefault();
+  });
+
+  /** Makes `p` the pole of `stereo-pole` (refused, with a message, when undefined: a zero quaternion). */
+  function setPole(p: Quat4 | undefined): void {
+    if (!p) notices.show(t('s3.figure.zeroPole'), 'error');
+    else {
+      state.pole = p;
+      state.sets.forEach((_, i) => samplerFor(i).setPole(p));
+      recompute();
+      changed();
+    }
+    panel.sync(state, listSpecs(), names());
+  }
+
+  /** Turns point i by `angle` along the view direction `dir` (see s3nudge.ts); refused moves keep the point. */
+  function nudge(i: number, dir: Vec3, angle: number): void {
+    const old = state.points[i]!;
+    const rotation = api.rotation(radians() as unknown as PlaneAngles);
+    let q: Quat4 | undefined;
+    try {
+      const turned = turnAlongView(old, dir, angle, (x) => {
+        const p = api.project([x as Quat4], state.projection, rotation, pole());
+        return [p[0]!, p[1]!, p[2]!];
+      });
+      q = turned && normalizeQuat(turned);
+    } catch (e) {
+      notices.show(errorMessage(e), 'error');
+      return;
+    }
+    if (!q) {
+      live.textContent = t('s3.figure.cannotTurn', { name: names()[i]! });
+      return;
+    }
+    selectPoint(i);
+    setPointEverywhere(i, q);
+    if (!recompute()) {
+      setPointEverywhere(i, old);
+      recompute();
+    } else changed();
+    panel.showPoint(state, i);
+    announce(i);
+  }
+
+  const exportAs = attachS3Io({
+    root,
+    api,
+    env: s3Env(api, presets),
+    notices,
+    state: () => state,
+    samplers,
+    defined,
+    views: [view, body],
+    body: body.body,
+    animation: () => handle.animation(),
+    omegaPlot,
+    flushPlot: () => omegaFrame.flush(),
+    importState(s) {
+      if (!start(s, false, true)) return false;
+      changed();
+      return true;
+    },
+  });
+
   start(state, opts.frameCamera ?? false);
+  view.renderer.domElement.setAttribute('aria-label', t('s3.figure.canvasLabel', { name: names()[panel.selectedPoint] ?? '' }));
   changed();
 
   const handle: S3Figure = {

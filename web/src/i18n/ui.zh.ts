@@ -116,7 +116,7 @@ export const UI_ZH: Record<keyof typeof UI_EN, string> = {
   's3.proj.stereoPos': '自 +1 的球极投影',
   's3.proj.stereoPole': '自选定极点 P 的球极投影（−P 位于原点）',
   's3.panel.pole': '极点 P',
-  's3.panel.poleComponent': 'P {c}',
+  's3.panel.poleComponent': 'P 的 {c} 分量',
   's3.panel.poleTitle': '投影的极点 P = (w, x, y, z)，自动单位化：P 映到无穷远，−P 映到原点。',
   's3.panel.poleFromPoint': 'P = 选中的点',
   's3.figure.zeroPole': '极点必须是非零四元数；保留原来的极点。',

@@ -21,6 +21,10 @@ export interface S3PanelEvents {
   onDegree(n: number): void;
   onPreset(id: string): void;
   onProjection(id: ProjectionId): void;
+  /** Component c (w, x, y, z) of the pole of `stereo-pole` typed in; the figure normalises. */
+  onPole(component: number, value: number): void;
+  /** The pole of `stereo-pole` := the selected point. */
+  onPoleFromPoint(): void;
   onRotation(plane: number, degrees: number, final: boolean): void;
   onResetRotation(): void;
   onDisplay(change: Partial<S3Display>): void;
@@ -53,7 +57,14 @@ type Model = Record<string, number | string | boolean | (() => void)>;
 const fmt = (x: number): string => String(Number(x.toPrecision(6)));
 const COMPONENTS = ['w', 'x', 'y', 'z'] as const;
 const KIND_KEYS: Record<S3Kind, UiKey> = { bezier: 's3.kind.bezier', spline: 's3.kind.spline', cumulative: 's3.kind.cumulative' };
-const PROJECTION_KEYS: Record<ProjectionId, UiKey> = { 'stereo-neg': 's3.proj.stereoNeg', 'stereo-pos': 's3.proj.stereoPos', w0: 's3.proj.w0' };
+const PROJECTION_KEYS: Record<ProjectionId, UiKey> = {
+  'stereo-neg': 's3.proj.stereoNeg',
+  'stereo-pos': 's3.proj.stereoPos',
+  'stereo-pole': 's3.proj.stereoPole',
+  w0: 's3.proj.w0',
+};
+/** The pole of `stereo-pole` when the state has none. */
+const DEFAULT_POLE = [-1, 0, 0, 0] as const;
 /** A curve kind's display name in the current language. */
 export const kindLabel = (kind: S3Kind): string => t(KIND_KEYS[kind]);
 
@@ -65,6 +76,8 @@ export class S3Panel {
   private readonly presetC: Controller;
   private readonly projC: Controller;
   private readonly rotC: Controller[] = [];
+  private readonly poleFolder: GUI;
+  private readonly poleC: Controller[] = [];
   private readonly displayC: Controller[] = [];
   private readonly samplesC: Controller;
   private readonly paramsFolder: GUI;
@@ -139,6 +152,20 @@ export class S3Panel {
     const view = this.gui.addFolder(t('s3.panel.view'));
     const projections = Object.fromEntries(PROJECTIONS.map((p) => [t(PROJECTION_KEYS[p.id]), p.id]));
     this.projC = tag(view.add(m, 'proj', projections).name(t('s3.panel.projection')).onChange((v: ProjectionId) => events.onProjection(v)), 'proj');
+    this.poleFolder = view.addFolder(t('s3.panel.pole'));
+    this.poleFolder.domElement.title = t('s3.panel.poleTitle');
+    COMPONENTS.forEach((c, i) => {
+      const k = `pole${c}`;
+      m[k] = DEFAULT_POLE[i]!;
+      const ctl = this.poleFolder
+        .add(m, k)
+        .step(0.0001)
+        .name(t('s3.panel.poleComponent', { c }))
+        .onFinishChange((v: number) => events.onPole(i, v));
+      this.poleC.push(tag(ctl, `pole-${c}`));
+    });
+    m.poleFromPoint = () => events.onPoleFromPoint();
+    this.poleC.push(tag(this.poleFolder.add(m, 'poleFromPoint').name(t('s3.panel.poleFromPoint')), 'poleFromPoint'));
     const rot = view.addFolder(t('s3.panel.rotation'));
     ROTATION_PLANES.forEach((plane, i) => {
       const k = `rot${i}`;
@@ -249,6 +276,9 @@ export class S3Panel {
       speed: s.speed,
     });
     s.rotation.forEach((v, i) => (m[`rot${i}`] = v));
+    COMPONENTS.forEach((c, i) => (m[`pole${c}`] = (s.pole ?? DEFAULT_POLE)[i]!));
+    for (const c of this.poleC) c.updateDisplay();
+    this.poleFolder.show(s.projection === 'stereo-pole');
     for (const c of [this.kindC, this.degreeC, this.presetC, this.projC, this.samplesC, this.tC, this.speedC, ...this.rotC, ...this.displayC]) c.updateDisplay();
     this.degreeC.show(s.kind === 'bezier');
     const { lists } = paramShape(s.kind, count);
