@@ -4,7 +4,8 @@
  * Examples 1 and 2 show their four parameter sets in four colours; dragging keeps points on
  * S³; projections switch; a curve through the pole is split with no NaN and no overlong
  * segment; the rigid body turns when scrubbing and playing, and rotating a keyframe with the
- * gizmo changes the spline; a share link reproduces the sampled quaternions; reduced motion
+ * gizmo changes the spline; a share link reproduces the sampled quaternions (for every preset,
+ * the orientation view's camera included); reduced motion
  * is honoured; the 360 px phone layout renders.
  */
 import { mkdirSync } from 'node:fs';
@@ -526,6 +527,48 @@ describe('S³ app', () => {
     await fresh.page.context().close();
   });
 
+  it('a share link round-trips for every S³ preset: same state and sampled quaternions (to 1e-9) in a fresh page, the orientation view\'s camera included', async () => {
+    const { page, errors } = await openPage(browser, s3url('&play=0'));
+    // Orbit the orientation view: its camera goes into the link (bcam) and presets keep it.
+    const h0 = await hash(page);
+    const box = (await page.locator('.body-viewport canvas').boundingBox())!;
+    await page.mouse.move(box.x + box.width * 0.3, box.y + box.height * 0.5);
+    await page.mouse.down();
+    await page.mouse.move(box.x + box.width * 0.7, box.y + box.height * 0.4, { steps: 8 });
+    await page.mouse.up();
+    const h1 = await settledHash(page, h0);
+    const bodyCamera = (await state(page)).bodyCamera;
+    expect(bodyCamera.position).not.toEqual([4.4, 3.2, 5.8]);
+    expect(h1).toContain(`bcam=${bodyCamera.position.join(',')};${bodyCamera.target.join(',')}`);
+    const ids = await page.evaluate(() => window.shapeSplinesS3!.presets.map((p) => p.id));
+    expect(ids.length).toBeGreaterThanOrEqual(4);
+    const path = served.origin + new URL(page.url()).pathname;
+    for (const id of ids) {
+      await preset(page, id);
+      // The debounced URL write has happened once the hash reads back as the figure's state.
+      await page.waitForTimeout(400);
+      const link = await hash(page);
+      const s = await state(page);
+      expect(s.bodyCamera, id).toEqual(bodyCamera);
+      const q = await Promise.all(s.sets.map((_, i) => quats(page, i)));
+      const fresh = await openPage(browser, path + link);
+      expect(await state(fresh.page), id).toEqual(s);
+      const q2 = await Promise.all(s.sets.map((_, i) => quats(fresh.page, i)));
+      for (let k = 0; k < q.length; k++) {
+        expect(q2[k]!.length, `${id} set ${k}`).toBe(q[k]!.length);
+        expect(q[k]!.length).toBeGreaterThan(0);
+        const worst = q[k]!.reduce((m, x, i) => Math.max(m, Math.abs(x - q2[k]![i]!)), 0);
+        expect(worst, `${id} set ${k}`).toBeLessThanOrEqual(1e-9);
+      }
+      expect(await hash(fresh.page), id).toBe(link);
+      expect(await fresh.page.locator('.notice').count(), id).toBe(0);
+      expect(fresh.errors, id).toEqual([]);
+      await fresh.page.context().close();
+    }
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
   it('plays by itself unless the system asks for reduced motion', async () => {
     const moving = await openPage(browser, s3url());
     expect(await moving.page.evaluate(() => window.shapeSplinesS3!.playing)).toBe(true);
@@ -571,6 +614,19 @@ describe('S³ app', () => {
     await page.waitForFunction(() => document.body.dataset.ready === 'true');
     expect(await hash(page)).toBe(s3hash);
     expect((await state(page)).sets[0]!.params).toEqual([[0.5, 15, 0]]);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('on a Chinese page, a bad link\'s messages are in Chinese', async () => {
+    const { page, errors } = await openPage(browser, `${served.url}?lang=zh#space=s3&v=1&kind=bezier&q=1,0,0,0;0.8,0.6,0,0;0,0,0,0;0,0,1,0&p=0.5,99,0&play=0&bcam=1,2&zzz=1`);
+    expect((await state(page)).sets[0]!.params).toEqual([[0.5, 15, 0]]);
+    const text = await page.locator('.messages').innerText();
+    expect(text).toContain('点 2 为零，在 S³ 上没有方向；使用一个默认点。');
+    expect(text).toContain('λ2（参数组 A）= 99 超出允许范围 [-15, 15]；已截取为 15。');
+    expect(text).toContain('已忽略链接中的未知字段 "zzz"。');
+    expect(text).toContain('链接中姿态视图的相机不是两个点；使用其默认视角。');
+    expect(text).not.toMatch(/is outside|Unknown field|has no direction/);
     expect(errors).toEqual([]);
     await page.context().close();
   });
@@ -677,6 +733,39 @@ describe('S³ app', () => {
     // Everything stayed unit and drawable.
     expect(await page.evaluate(() => window.shapeSplinesS3!.samplers.every((x) => x.normError < 1e-12 && x.line.length > 0))).toBe(true);
     expect((await checkLines(page)).problems).toEqual([]);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('projects from a chosen pole (P = selected point, or typed): P is hidden, −P at the origin, kept in the URL; a cusp joint is warned about', async () => {
+    const { page, errors } = await openPage(browser, s3url('&kind=spline&q=0.953,0.095,0.286,0;0.632,0.632,0.447,0;0,2,-1,0;-0.635,0.629,0.449,0;-0.88,0.176,-0.44,0;-0.6,0.2,-0.2,0&p=0,0,0;0,0,0;-4,0,0;0,0,0;0,0,0&play=0'));
+    expect(await page.locator('[data-control="poleFromPoint"]').isVisible()).toBe(false);
+    await page.locator('[data-control="proj"] select').selectOption({ label: 'Stereographic from a chosen pole P (−P at the origin)' });
+    await page.waitForTimeout(200);
+    expect((await state(page)).projection).toBe('stereo-pole');
+    expect(await page.locator('.s3-axis-label').allTextContents()).toEqual(['x′', 'y′', 'z′']);
+    await page.locator('[data-control="point"] select').selectOption({ index: 3 });
+    await page.locator('[data-control="poleFromPoint"] button').click();
+    await page.waitForTimeout(200);
+    const s = await state(page);
+    const q = s.points[3]!;
+    const n = Math.hypot(...q);
+    s.pole!.forEach((c, k) => expect(Math.abs(c - q[k]! / n)).toBeLessThan(1e-6));
+    // Point q3 is the pole: not drawn (visible flag 0); the curve runs off to infinity and back.
+    const control = await page.evaluate(() => Array.from(window.shapeSplinesS3!.samplers[0]!.control));
+    expect(control[4 * 3 + 3]).toBe(0);
+    expect(control[4 * 2 + 3]).toBe(1);
+    expect(await page.evaluate(() => window.shapeSplinesS3!.samplers[0]!.runs)).toBeGreaterThan(1);
+    expect(await settledHash(page, '')).toContain('&pole=');
+    // Typed: (0, 0, 0, 2) is normalised; all zero is refused and the pole kept.
+    for (const c of ['w', 'x', 'y']) await setNumber(page, `pole-${c}`, 0);
+    await setNumber(page, 'pole-z', 2);
+    expect((await state(page)).pole).toEqual([0, 0, 0, 1]);
+    await setNumber(page, 'pole-z', 0);
+    expect((await state(page)).pole).toEqual([0, 0, 0, 1]);
+    expect(await page.locator('body').innerText()).toContain('The pole must be a non-zero quaternion');
+    // λ1 = −4 on segment 2: the joint at q2 is a cusp, and the figure says so.
+    expect(await page.locator('body').innerText()).toContain('Not G¹ at q2');
     expect(errors).toEqual([]);
     await page.context().close();
   });

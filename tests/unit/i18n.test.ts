@@ -12,6 +12,7 @@ import type { ShapeSplines } from '../../web/src/core/api';
 import { UI, familyName, format, hashLang, lang, langOf, presetLabel, setLang, stripHashLang, t, withLang } from '../../web/src/i18n';
 import { FAMILY_ZH, PRESET_ZH } from '../../web/src/i18n/names.zh';
 import { TEACH, tt } from '../../web/src/i18n/teach';
+import { LINK } from '../../web/src/state/notice';
 import { PRESETS } from '../../web/src/presets';
 import { buildS3Presets } from '../../web/src/presets_s3';
 import { SECTIONS } from '../../web/src/teach/index';
@@ -38,6 +39,39 @@ function files(dir: string): string[] {
   });
 }
 
+/** Literals that are not UI prose: the product's name, metadata inside exported files, a developer error. */
+const ALLOWED_LITERALS = new Set(["'Shape Splines'", "'Shape Splines orientation'", "'the glTF exporter did not produce binary output'"]);
+/** A string literal: '…', "…" or a template (\u0060…\u0060) on one line. */
+const LIT = String.raw`(?:'[^'\n]*'|\u0060[^\u0060\n]*\u0060|"[^"\n]*")`;
+const LITERAL_RULES: [string, RegExp][] = [
+  // An English label passed to lil-gui directly.
+  ['lil-gui name', new RegExp(String.raw`\.name\(${LIT}\)`, 'g')],
+  ['lil-gui folder', new RegExp(String.raw`addFolder\(${LIT}\)`, 'g')],
+  // Messages, texts, titles and accessible names written as literals.
+  ['message', new RegExp(String.raw`(?:notices\.show|notify|\.push)\(\s*${LIT}`, 'g')],
+  ['text', new RegExp(String.raw`(?:textContent|innerText|\.title|\.placeholder|\.alt)\s*=\s*${LIT}`, 'g')],
+  ['attribute', new RegExp(String.raw`setAttribute\(\s*'(?:aria-label|aria-description|title|placeholder|alt)'\s*,\s*${LIT}`, 'g')],
+  ['error', new RegExp(String.raw`\berror:\s*${LIT}`, 'g')],
+  // Any literal holding an English sentence (three words or more).
+  ['sentence', new RegExp(String.raw`(?:'[A-Za-z][a-z]+(?: [A-Za-z,.’()-]+){2,}[^'\n]*'|\u0060[A-Za-z][a-z]+(?: [A-Za-z,.’()-]+){2,}[^\u0060\n]*\u0060)`, 'g')],
+];
+
+/** English prose written as a literal in source code (outside comments): `rule: literal`, once per literal. */
+function literalProblems(text: string): string[] {
+  const code = text.replace(/\/\*[\s\S]*?\*\//g, '').replace(/^\s*\/\/.*$/gm, '').replace(/\s\/\/ .*$/gm, '');
+  const found = new Map<string, string>();
+  for (const [rule, re] of LITERAL_RULES) {
+    for (const m of code.matchAll(re)) {
+      const quoted = new RegExp(`${LIT}\\s*\\)?$`).exec(m[0])?.[0].replace(/\s*\)$/, '') ?? m[0];
+      // Literals without words (symbols such as '×' or '⚠', placeholders, markup only) are not prose.
+      if (!/[A-Za-z]{2}/.test(quoted.replace(/\$\{[^}]*\}/g, '').replace(/<[^>]*>/g, ''))) continue;
+      if (ALLOWED_LITERALS.has(quoted)) continue;
+      if (!found.has(quoted)) found.set(quoted, rule);
+    }
+  }
+  return [...found].map(([quoted, rule]) => `${rule}: ${quoted}`);
+}
+
 /** Every figure and every block of the teaching page. */
 const blocks: Block[] = SECTIONS.flatMap((s) => s.blocks);
 const figures: FigureSpec[] = blocks.flatMap((b) => (b.kind === 'figure' ? [b.figure] : []));
@@ -46,6 +80,7 @@ describe('tables', () => {
   for (const [name, tables] of [
     ['UI', UI],
     ['teaching page', TEACH],
+    ['share-link notices', LINK],
   ] as const) {
     it(`${name}: en and zh have the same keys, non-empty, with the same placeholders`, () => {
       const en = tables.en as Record<string, string>;
@@ -120,14 +155,38 @@ describe('keys used in the code exist', () => {
   });
 
   it('the app files route their strings through the tables', () => {
-    for (const f of ['ui/panel.ts', 'figure/r3figure.ts', 'pages/app.ts']) {
-      const text = readFileSync(join(SRC, f), 'utf8');
-      expect(text, f).toMatch(/from '\.\.\/i18n'/);
-      // No English label passed to lil-gui directly.
-      expect(text.match(/\.name\('[^']*'\)/g) ?? [], f).toEqual([]);
-      expect(text.match(/addFolder\('[^']*'\)/g) ?? [], f).toEqual([]);
-      expect(text.match(/notices\.show\(`[A-Z]/g) ?? [], f).toEqual([]);
-    }
+    // Every file of the app's user-facing code: panels, figures, scenes, link state, exports, pages.
+    const dirs = ['ui', 'figure', 'scene', 'state', 'export', 'pages'];
+    const checked = sources.filter(({ p }) => dirs.some((d) => p.startsWith(join(SRC, d, ''))));
+    expect(checked.length).toBeGreaterThan(30);
+    expect(checked.flatMap(({ p, text }) => literalProblems(text).map((m) => `${p.slice(SRC.length + 1)} ${m}`))).toEqual([]);
+  });
+
+  it('the string check finds English literals and lets symbols, markup and comments pass', () => {
+    const bad = [
+      "folder.add(m, 'x').name('Family');",
+      "gui.addFolder('Display');",
+      "notices.show('Something went wrong', 'error');",
+      "notices.show(`The file ${name} is bad`, 'error');",
+      "figure.notify(\"Copied\");",
+      "el.textContent = 'Drag to orbit';",
+      "b.title = 'Reset';",
+      "el.setAttribute('aria-label', 'Dismiss message');",
+      "return { ok: false, error: 'Not a state' };",
+      "const msg = 'the curve is undefined here';",
+    ];
+    for (const code of bad) expect(literalProblems(code), code).toHaveLength(1);
+    const good = [
+      "close.textContent = '×';",
+      "d.textContent = `⚠ ${l}`;",
+      "out.push('</svg>');",
+      "notices.show(t('figure.opened', { file }), 'info');",
+      "// A comment that says a whole sentence in English.",
+      "/** Doc comments say what code does in English. */",
+      "el.className = 'notice notice-info';",
+      "const brand = 'Shape Splines';",
+    ];
+    for (const code of good) expect(literalProblems(code), code).toEqual([]);
   });
 
   it('every key of every teaching section exists, in both languages', () => {

@@ -8,7 +8,9 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { type S3Api } from '../../web/src/core/s3api';
 import { S3CurveSampler } from '../../web/src/core/s3sampler';
 import { baseS3State, buildS3Presets, s3Env, withS3Preset } from '../../web/src/presets_s3';
-import { flatSet, hashToS3State, s3StateToHash, type S3Env } from '../../web/src/state/s3';
+import { UrlSync } from '../../web/src/pages/urlSync';
+import { noticeText } from '../../web/src/state/notice';
+import { flatSet, hashToS3State, s3StateToHash, type S3Env, type S3State } from '../../web/src/state/s3';
 import { rng } from './rng';
 import { loadS3Core } from './wasm';
 
@@ -55,11 +57,16 @@ describe('S³ URL fuzz', () => {
     const r = rng(314);
     const seeds = [env.defaultState(), ...buildS3Presets(api.examples).map((p) => withS3Preset(baseS3State(), p.state))].map(s3StateToHash);
     const sampler = new S3CurveSampler();
+    const sync = new UrlSync<S3State>((h) => hashToS3State(h, env), s3StateToHash);
     let noticed = 0;
     for (let k = 0; k < 10_000; k++) {
-      const { state, notices } = hashToS3State(mutate(seeds[k % seeds.length]!, r), env);
+      const { state, notices } = sync.read(mutate(seeds[k % seeds.length]!, r));
       if (notices.length) noticed++;
-      expect(hashToS3State(s3StateToHash(state), env).state).toEqual(state);
+      for (const n of notices) expect(noticeText(n), n.key).not.toMatch(/\{\w+\}|^\s*$/);
+      // Round trip through the pages' path (hash, compressed when long, and back).
+      const back = sync.read(sync.hashOf(state));
+      expect(back.state).toEqual(state);
+      expect(back.notices).toEqual([]);
       if (k % 10 !== 0) continue;
       // Every tenth state is sampled by the core: an error is allowed (e.g. antipodal data
       // points the parser cannot judge), a panic or a non-finite output is not.

@@ -7,8 +7,10 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import type { ShapeSplines } from '../../web/src/core/api';
 import { CurveSampler } from '../../web/src/core/sampler';
 import { PRESETS } from '../../web/src/presets';
+import { UrlSync } from '../../web/src/pages/urlSync';
 import { unpackHash } from '../../web/src/state/link';
-import { defaultState, withPreset } from '../../web/src/state/schema';
+import { noticeText } from '../../web/src/state/notice';
+import { defaultState, withPreset, type ViewState } from '../../web/src/state/schema';
 import { hashToState, stateToHash } from '../../web/src/state/url';
 import { loadCore } from './wasm';
 import { rng } from './rng';
@@ -65,13 +67,19 @@ describe('URL fuzz', () => {
     const r = rng(7);
     const seeds = [defaultState(ss.registry), ...PRESETS.map((p) => withPreset(ss.registry, defaultState(ss.registry), p.state))].map(stateToHash);
     const sampler = new CurveSampler();
+    const sync = new UrlSync<ViewState>((h) => hashToState(h, ss.registry), stateToHash);
     let withNotices = 0;
     for (let k = 0; k < 10_000; k++) {
       const link = mutate(seeds[k % seeds.length]!, r);
       const unpacked = unpackHash(link);
       const { state, notices } = hashToState(unpacked.hash, ss.registry);
       if (notices.length || unpacked.notice) withNotices++;
-      for (const n of notices) expect(typeof n).toBe('string');
+      // Every notice has a text: no placeholder left unfilled, nothing empty.
+      for (const n of [...notices, ...(unpacked.notice ? [unpacked.notice] : [])]) {
+        const text = noticeText(n);
+        expect(text.trim()).not.toBe('');
+        expect(text, n.key).not.toMatch(/\{\w+\}/);
+      }
       // The parsed state is valid for the core, set by set.
       sampler.setFamily(state.family, state.degree);
       sampler.setTopology(state.points.length, state.closed);
@@ -82,9 +90,10 @@ describe('URL fuzz', () => {
         sampler.setJointParams(set.joint);
         sampler.samplePoints(8);
       }
-      // And it round-trips.
-      const back = hashToState(stateToHash(state), ss.registry);
+      // And it round-trips through the pages' path (hash, compressed when long, and back).
+      const back = sync.read(sync.hashOf(state));
       expect(back.state).toEqual(state);
+      expect(back.notices).toEqual([]);
     }
     expect(withNotices).toBeGreaterThan(5000);
   });
@@ -96,7 +105,7 @@ describe('URL fuzz', () => {
       const { state, notices } = hashToState(link, ss.registry);
       expect(state.points).toEqual(good.points);
       expect(state.sets).toEqual(good.sets);
-      if (h !== '') expect(notices.join('\n')).toContain('Unknown curve family');
+      if (h !== '') expect(notices.map(noticeText).join('\n')).toContain('Unknown curve family');
     }
   });
 });

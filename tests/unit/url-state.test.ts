@@ -1,4 +1,8 @@
-/** URL state: every field round-trips; bad and old links give messages and fall back per field. */
+/**
+ * URL state: every field round-trips (through the pages' full path: hash, compressed when
+ * long, and back); bad and old links give messages — in English and Chinese — and fall back
+ * per field.
+ */
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { Registry } from '../../web/src/families';
 import { PRESETS } from '../../web/src/presets';
@@ -13,7 +17,11 @@ import {
   withPreset,
   type ViewState,
 } from '../../web/src/state/schema';
-import { hashToState, stateToHash } from '../../web/src/state/url';
+import { setLang } from '../../web/src/i18n';
+import { UrlSync } from '../../web/src/pages/urlSync';
+import { COMPRESS_OVER } from '../../web/src/state/link';
+import { noticeText } from '../../web/src/state/notice';
+import { hashToState as parseLink, stateToHash } from '../../web/src/state/url';
 import { rng } from './rng';
 import { loadCore } from './wasm';
 
@@ -21,6 +29,12 @@ let registry: Registry;
 beforeAll(async () => {
   registry = (await loadCore()).registry;
 });
+
+/** The parser with its notices as text in the current language (English unless set). */
+function hashToState(hash: string, reg: Registry): { state: ViewState; notices: string[] } {
+  const p = parseLink(hash, reg);
+  return { state: p.state, notices: p.notices.map(noticeText) };
+}
 
 function randomState(r: () => number): ViewState {
   const family = registry.families[Math.floor(r() * registry.families.length)]!;
@@ -31,7 +45,8 @@ function randomState(r: () => number): ViewState {
   let count = degree + 1;
   if (t.kind === 'spline') {
     closed = t.closable && r() < 0.4;
-    const k = 1 + Math.floor(r() * 6);
+    // Some long polygons, so that a good share of the links is compressed.
+    const k = 1 + Math.floor(r() * (r() < 0.3 ? 40 : 6));
     count = closed ? Math.max(Math.ceil(Math.max(3, t.window) / t.step), k) * t.step : t.window + (k - 1) * t.step;
   }
   const segments = registry.segmentCount(family, degree, count, closed);
@@ -59,14 +74,25 @@ function randomState(r: () => number): ViewState {
 }
 
 describe('URL state', () => {
-  it('round-trips every field of 1000 random states exactly, with no notices', () => {
+  it('round-trips every field of 1000 random states exactly through the pages\' path (long ones compressed), with no notices', () => {
     const r = rng(42);
+    const sync = new UrlSync<ViewState>((h) => parseLink(h, registry), stateToHash);
+    let compressed = 0;
     for (let k = 0; k < 1000; k++) {
       const s = randomState(r);
-      const parsed = hashToState(`#${stateToHash(s)}`, registry);
+      const hash = sync.hashOf(s);
+      const long = stateToHash(s).length > COMPRESS_OVER;
+      expect(hash.startsWith('#z=1.'), `state ${k}`).toBe(long);
+      if (long) compressed++;
+      const parsed = sync.read(hash);
       expect(parsed.notices).toEqual([]);
       expect(parsed.state).toEqual(s);
+      // The language field of a Chinese link is not part of the state.
+      expect(sync.read(`${hash}&lang=zh`).state).toEqual(s);
     }
+    // Both paths are exercised.
+    expect(compressed).toBeGreaterThan(100);
+    expect(compressed).toBeLessThan(900);
   });
 
   it('round-trips every preset', () => {
@@ -90,7 +116,8 @@ describe('URL state', () => {
   it('reads version-1 links: p becomes parameter set A, everything else kept', () => {
     const v1 = 'v=1&family=lambda_mu&n=3&p=0.5,-1&pts=-3,0,0;-1,2,0;1,2,0;3,0,0&samples=100&cam=0,0,10;0,0,0';
     const { state, notices } = hashToState(v1, registry);
-    expect(notices).toEqual([]);
+    expect(notices).toEqual(['This link uses schema version 1; it was upgraded to version 2.']);
+    expect(parseLink(v1, registry).notices.map((n) => n.kind)).toEqual(['info']);
     expect(state.sets).toEqual([{ global: [0.5, -1], segment: [[]], joint: [] }]);
     expect(state.points[1]).toEqual([-1, 2, 0]);
     expect(state.samples).toBe(100);
@@ -99,8 +126,50 @@ describe('URL state', () => {
     expect(hashToState(stateToHash(state), registry).state).toEqual(state);
     // A v1 link of the generalized Bernstein family.
     const gb = hashToState('v=1&family=gen_bernstein&n=2&p=1,-1&pts=0,0,0;1,1,0;2,0,0', registry);
-    expect(gb.notices).toEqual([]);
+    expect(gb.notices).toEqual(['This link uses schema version 1; it was upgraded to version 2.']);
     expect(gb.state.sets[0]!.global).toEqual([1, -1]);
+  });
+
+  it('an invalid version-1 link falls back per field with notices, keeps its valid fields, and says it was upgraded', () => {
+    const v1 = 'v=1&family=lambda_mu&n=3&p=0.5,zz&pts=-3,0,0;-1,2,0;1,2;3,0,0&samples=100&cam=0,0,10;0,0,0&old=1';
+    const { state, notices } = hashToState(v1, registry);
+    expect(state.sets[0]!.global).toEqual([0.5, 0]);
+    expect(state.points[0]).toEqual([-3, 0, 0]);
+    expect(state.points[1]).toEqual([-1, 2, 0]);
+    expect(state.points[2]).toEqual(defaultPoints(4)[2]);
+    expect(state.points[3]).toEqual([3, 0, 0]);
+    expect(state.samples).toBe(100);
+    expect(state.camera).toEqual({ position: [0, 0, 10], target: [0, 0, 0] });
+    expect(notices).toEqual([
+      'This link uses schema version 1; it was upgraded to version 2.',
+      'Unknown field "old" in the link was ignored.',
+      'Control point P2 = "1,2" is not three numbers; using its default.',
+      'μ = "zz" is not a number; using 0.',
+    ]);
+    const kinds = parseLink(v1, registry).notices.map((n) => n.kind);
+    expect(kinds).toEqual(['info', 'warning', 'warning', 'warning']);
+  });
+
+  it('notices are composed in the page\'s language: Chinese for a Chinese page, with family names and phrases', () => {
+    const link = '#v=2&family=gen_bernstein&n=12&g=1,abc&s=1&foo=1&cam=1,2';
+    const en = hashToState(link, registry).notices;
+    setLang('zh');
+    try {
+      const zh = hashToState(link, registry).notices;
+      expect(zh.length).toBe(en.length);
+      for (const [i, text] of zh.entries()) {
+        expect(text, en[i]).toMatch(/[\u3400-\u9fff]/);
+        expect(text).not.toBe(en[i]);
+        // No English sentence left: at most symbols, field names and quoted user text.
+        expect(text.replace(/"[^"]*"/g, '').replace(/Bézier|Bernstein/g, ''), text).not.toMatch(/[A-Za-z]{4,}/);
+      }
+      expect(zh).toContain('已忽略链接中的未知字段 "foo"。');
+      expect(zh.find((x) => x.startsWith('次数 n = 12'))).toContain('广义');
+      expect(zh).toContain('形状参数应有 10 个值，实际为 2 个；缺少的值使用默认值。');
+      expect(hashToState('v=1&p=1,0', registry).notices).toEqual(['该链接使用第 1 版链接格式；已升级为第 2 版。']);
+    } finally {
+      setLang('en');
+    }
   });
 
   it('falls back field by field, keeping the valid fields and saying what was wrong', () => {
@@ -180,7 +249,7 @@ describe('URL state', () => {
     const c = hashToState(`v=abc&${good}`, registry);
     expect(c.notices).toEqual(['Unknown link version "abc"; it was read as version 2.']);
     const d = hashToState('p=1,0', registry);
-    expect(d.notices).toEqual(['The link has no version; it was read as version 1.']);
+    expect(d.notices).toEqual(['The link has no version; it was read as version 1.', 'This link uses schema version 1; it was upgraded to version 2.']);
     expect(d.state.sets[0]!.global).toEqual([1, 0]);
   });
 

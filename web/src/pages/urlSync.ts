@@ -6,12 +6,18 @@
  */
 import { stripHashLang, t } from '../i18n';
 import { packHash, unpackHash } from '../state/link';
+import { noticeText, type LinkNotice } from '../state/notice';
 
 export const URL_DEBOUNCE_MS = 250;
 
 export interface Parsed<S> {
   state: S;
-  notices: string[];
+  notices: LinkNotice[];
+}
+
+/** Shows a link's notices in the page's language, each as its kind (info or warning). */
+export function showNotices(notices: readonly LinkNotice[], notify: (message: string, kind: 'info' | 'warning') => void): void {
+  for (const n of notices) notify(noticeText(n), n.kind);
 }
 
 export class UrlSync<S> {

@@ -5,6 +5,7 @@
  * any other link; a corrupt payload gives a notice and the default state.
  */
 import { deflateSync, inflateSync, strFromU8, strToU8 } from 'fflate';
+import { warn, type LinkNotice } from './notice';
 
 /** Hashes longer than this many characters are compressed. */
 export const COMPRESS_OVER = 1200;
@@ -32,20 +33,20 @@ export function packHash(readable: string): string {
 }
 
 /** The readable hash of a link's hash ('#…' or '…'); compressed payloads are inflated. */
-export function unpackHash(hash: string): { hash: string; notice?: string } {
+export function unpackHash(hash: string): { hash: string; notice?: LinkNotice } {
   const raw = hash.startsWith('#') ? hash.slice(1) : hash;
   if (!raw.startsWith('z=')) return { hash: raw };
   const payload = raw.slice(2);
   const dot = payload.indexOf('.');
   const version = dot < 0 ? '' : payload.slice(0, dot);
   if (version !== PAYLOAD_VERSION) {
-    return { hash: '', notice: `The compressed link has an unknown format (${JSON.stringify(version.slice(0, 8))}); showing the default scene.` };
+    return { hash: '', notice: warn('z.unknownFormat', { text: JSON.stringify(version.slice(0, 8)) }) };
   }
   try {
     const bytes = inflateSync(fromBase64Url(payload.slice(dot + 1)), { out: undefined });
     if (bytes.length > MAX_INFLATED) throw new Error('too large');
     return { hash: strFromU8(bytes) };
   } catch {
-    return { hash: '', notice: 'The compressed link is damaged (it could not be decompressed); showing the default scene.' };
+    return { hash: '', notice: warn('z.damaged') };
   }
 }

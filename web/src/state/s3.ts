@@ -6,8 +6,8 @@
  * URL schema (hash part), S³ version 1 — every S³ link starts with `space=s3`:
  *
  *   #space=s3&v=1&kind=spline&q=w,x,y,z;w,x,y,z;…&p=λ1,λ2,λ3;…&p1=…&p2=…&p3=…&lab=A;B;C
- *    &s=1&proj=stereo-neg&rot=wx,wy,wz,xy,xz,yz&samples=256&active=0&seg=0&all=1
- *    &poly=1&net=0&grid=1&play=1&t=0&speed=1&key=-1&cam=px,py,pz;tx,ty,tz
+ *    &s=1&proj=stereo-neg&rot=wx,wy,wz,xy,xz,yz&pole=w,x,y,z&samples=256&active=0&seg=0&all=1
+ *    &poly=1&net=0&grid=1&play=1&t=0&speed=1&key=-1&pt=0&cam=px,py,pz;tx,ty,tz&bcam=px,py,pz;tx,ty,tz
  *
  * - `kind`: `bezier` (Algorithm 1, degree = points − 1), `spline` (G¹ spline through the
  *   points), `cumulative` (3.4, four points).
@@ -15,18 +15,23 @@
  * - `p`, `p1`…`p3`: parameter sets A–D. A set is a list of lists (';' between lists, ','
  *   within): bezier one list λ1..λn; spline one [λ1, λ2, λ3] per segment; cumulative one [λ, μ].
  *   `lab`: the sets' labels (';'-separated; omitted when they are the letters A–D).
- * - `s`: the spline's tangent scale; `proj`: `stereo-neg` | `stereo-pos` | `w0`; `rot`: the 4D
- *   rotation as angles in degrees in the planes wx, wy, wz, xy, xz, yz (applied in that order).
+ * - `s`: the spline's tangent scale; `proj`: `stereo-neg` | `stereo-pos` | `stereo-pole` | `w0`;
+ *   `rot`: the 4D rotation as angles in degrees in the planes wx, wy, wz, xy, xz, yz (applied in
+ *   that order); `pole`: the unit quaternion `stereo-pole` projects from (written only when
+ *   set; absent: −1).
  * - `active`: the set being edited (and driving the body); `seg`, `all`: selected spline
  *   segment and whether segment sliders act on all segments; `poly`, `net`, `grid`: display.
  * - `play`, `t`, `speed`: the orientation player (t ∈ [0, 1] is the fraction of the domain;
- *   speed in loops per 6 s); `key`: the keyframe being edited (−1: none); `cam`: the camera.
+ *   speed in loops per 6 s); `key`: the keyframe being edited (−1: none); `pt`: the selected
+ *   point (its coordinates are in the panel; the keyframe being edited, if any); `cam`: the camera of
+ *   the projection view; `bcam`: the camera of the orientation view (the rigid body).
  *
  * Parsing is field by field: a missing or wrong field falls back to its default (a number out
  * of range is clamped) with a notice; the valid fields are kept. Nothing read from a link is
  * executed or inserted as HTML.
  */
 import { parseInteger, parseNumber, show } from './fields';
+import { phrase, warn, type LinkNotice, type NoticeValue } from './notice';
 import type { ProjectionId, S3Kind, S3ParamSpec } from '../core/s3api';
 import { quantize, type CameraState } from './schema';
 
@@ -39,7 +44,7 @@ export const TANGENT_SCALE = { min: 0, max: 4, default: 1 } as const;
 export const ANGLE = { min: -180, max: 180 } as const;
 export const ROTATION_PLANES = ['wx', 'wy', 'wz', 'xy', 'xz', 'yz'] as const;
 export const KINDS: readonly S3Kind[] = ['bezier', 'spline', 'cumulative'];
-export const PROJECTION_IDS: readonly ProjectionId[] = ['stereo-neg', 'stereo-pos', 'w0'];
+export const PROJECTION_IDS: readonly ProjectionId[] = ['stereo-neg', 'stereo-pos', 'w0', 'stereo-pole'];
 /** Point counts per kind (bezier: degree 1..10; the sampler holds 64 points). */
 export const POINT_COUNTS: Record<S3Kind, { min: number; max: number }> = {
   bezier: { min: 2, max: 11 },
@@ -47,6 +52,8 @@ export const POINT_COUNTS: Record<S3Kind, { min: number; max: number }> = {
   cumulative: { min: 4, max: 4 },
 };
 export const S3_DEFAULT_CAMERA: CameraState = { position: [2.2, 1.6, 3.4], target: [0, 0, 0] };
+/** The orientation view's camera, orbiting the body at the origin. */
+export const S3_DEFAULT_BODY_CAMERA: CameraState = { position: [4.4, 3.2, 5.8], target: [0, 0, 0] };
 const LABEL_RE = /^[\p{L}\p{N} ()\-−–—.,:=+·′'/≤≥]{0,40}$/u;
 const MAX_FIELD = 16384;
 
@@ -80,6 +87,8 @@ export interface S3State {
   projection: ProjectionId;
   /** Degrees in the planes wx, wy, wz, xy, xz, yz. */
   rotation: number[];
+  /** The pole of `stereo-pole` (unit, quantized); absent: −1. */
+  pole?: Quat4;
   samples: number;
   segmentSel: number;
   allAtOnce: boolean;
@@ -88,7 +97,12 @@ export interface S3State {
   t: number;
   speed: number;
   keyframe: number;
+  /** The selected point (shown in the panel; the keyframe when one is edited). */
+  point: number;
+  /** The projection view's camera. */
   camera: CameraState;
+  /** The orientation view's camera. */
+  bodyCamera: CameraState;
 }
 
 /** What parsing needs from the core: parameter ranges, and the default scene. */
@@ -155,12 +169,25 @@ export function fallbackPoints(count: number): Quat4[] {
 }
 
 const num = (x: number): string => String(quantize(x));
+
+/**
+ * Four finite numbers, not all (nearly) zero, normalised and quantized; else undefined. Values
+ * already unit to within the quantization (|‖v‖ − 1| ≤ 1e-5) are only quantized, so that a
+ * pole read back from a link is exactly the pole written (the core normalises anyway).
+ */
+export function normalizedPole(v: readonly number[]): Quat4 | undefined {
+  if (v.length !== 4 || !v.every(Number.isFinite)) return undefined;
+  const n = Math.hypot(v[0]!, v[1]!, v[2]!, v[3]!);
+  if (!(n > 1e-9)) return undefined;
+  const k = Math.abs(n - 1) <= 1e-5 ? 1 : n;
+  return [quantize(v[0]! / k), quantize(v[1]! / k), quantize(v[2]! / k), quantize(v[3]! / k)];
+}
 const list = (v: readonly number[]): string => v.map(num).join(',');
 const lists = (v: readonly (readonly number[])[]): string => v.map(list).join(';');
 const setKey = (i: number): string => (i === 0 ? 'p' : `p${i}`);
 const KNOWN = new Set([
-  'space', 'v', 'kind', 'q', 'p', 'p1', 'p2', 'p3', 'lab', 's', 'proj', 'rot', 'samples', 'active', 'seg', 'all',
-  'poly', 'net', 'grid', 'play', 't', 'speed', 'key', 'cam',
+  'space', 'v', 'kind', 'q', 'p', 'p1', 'p2', 'p3', 'lab', 's', 'proj', 'rot', 'pole', 'samples', 'active', 'seg', 'all',
+  'poly', 'net', 'grid', 'play', 't', 'speed', 'key', 'pt', 'cam', 'bcam',
 ]);
 
 /** The hash (without '#') for an S³ state. */
@@ -175,6 +202,7 @@ export function s3StateToHash(s: S3State): string {
   q.set('s', num(s.tangentScale));
   q.set('proj', s.projection);
   q.set('rot', list(s.rotation));
+  if (s.pole) q.set('pole', list(s.pole));
   q.set('samples', String(s.samples));
   q.set('active', String(s.active));
   q.set('seg', String(s.segmentSel));
@@ -186,7 +214,9 @@ export function s3StateToHash(s: S3State): string {
   q.set('t', num(s.t));
   q.set('speed', num(s.speed));
   q.set('key', String(s.keyframe));
+  q.set('pt', String(s.point));
   q.set('cam', lists([s.camera.position, s.camera.target]));
+  q.set('bcam', lists([s.bodyCamera.position, s.bodyCamera.target]));
   return q.toString().replace(/%2C/g, ',').replace(/%3B/g, ';');
 }
 
@@ -202,7 +232,8 @@ export function isS3Hash(hash: string): boolean {
 
 export interface ParsedS3State {
   state: S3State;
-  notices: string[];
+  /** What was wrong with the link, one notice per problem (`noticeText` gives their text). */
+  notices: LinkNotice[];
 }
 
 function parseList(text: string, n: number): number[] | undefined {
@@ -212,10 +243,9 @@ function parseList(text: string, n: number): number[] | undefined {
   return v.some((x) => x === undefined) ? undefined : v.map((x) => quantize(x!));
 }
 
-/** Shortens user text for a notice (shown as text, never as HTML). */
 /** Reads an S³ state from a location hash. An empty hash gives the default state. */
 export function hashToS3State(hash: string, env: S3Env): ParsedS3State {
-  const notices: string[] = [];
+  const notices: LinkNotice[] = [];
   const s = env.defaultState();
   const raw = hash.startsWith('#') ? hash.slice(1) : hash;
   if (raw.trim() === '') return { state: s, notices };
@@ -223,13 +253,13 @@ export function hashToS3State(hash: string, env: S3Env): ParsedS3State {
   try {
     q = new URLSearchParams(raw);
   } catch {
-    return { state: s, notices: ['The link could not be read; showing the default S³ scene.'] };
+    return { state: s, notices: [warn('s3.unreadable')] };
   }
   const get = (k: string): string | undefined => {
     const value = q.get(k);
     if (value === null) return undefined;
     if (value.length > MAX_FIELD) {
-      notices.push(`Field "${k}" is too long (${value.length} characters); it was ignored.`);
+      notices.push(warn('tooLong', { field: k, length: value.length }));
       return undefined;
     }
     return value;
@@ -238,35 +268,35 @@ export function hashToS3State(hash: string, env: S3Env): ParsedS3State {
     const t = get(k);
     if (t === undefined) return fallback;
     if (t === '1' || t === '0') return t === '1';
-    notices.push(`${k} = ${show(t)} should be 0 or 1; using ${fallback ? 1 : 0}.`);
+    notices.push(warn('notFlag', { field: k, text: show(t), fallback: fallback ? 1 : 0 }));
     return fallback;
   };
-  const ranged = (k: string, what: string, lo: number, hi: number, fallback: number, integer = false): number => {
+  const ranged = (k: string, what: NoticeValue, lo: number, hi: number, fallback: number, integer = false): number => {
     const t = get(k);
     if (t === undefined) return fallback;
     const x = integer ? parseInteger(t) : parseNumber(t);
     if (x === undefined) {
-      notices.push(`${what} = ${show(t)} is not ${integer ? 'an integer' : 'a number'}; using ${fallback}.`);
+      notices.push(warn(integer ? 'notInteger' : 'notNumber', { what, text: show(t), fallback }));
       return fallback;
     }
     if (x < lo || x > hi) {
       const c = quantize(Math.min(hi, Math.max(lo, x)));
-      notices.push(`${what} = ${x} is outside [${lo}, ${hi}]; clamped to ${c}.`);
+      notices.push(warn('outside', { what, value: x, min: lo, max: hi, clamped: c }));
       return c;
     }
     return quantize(x);
   };
 
-  if (q.get('space') !== 's3') notices.push('The link does not say space=s3; it was read as an S³ link.');
+  if (q.get('space') !== 's3') notices.push(warn('s3.notS3'));
   const v = get('v');
-  if (v === undefined) notices.push(`The link has no version; it was read as S³ version ${S3_VERSION}.`);
+  if (v === undefined) notices.push(warn('s3.noVersion', { version: S3_VERSION }));
   else {
     const n = parseInteger(v);
-    if (n === undefined || n < 1) notices.push(`Unknown link version ${show(v)}; it was read as S³ version ${S3_VERSION}.`);
-    else if (n > S3_VERSION) notices.push(`The link is from a newer version (v=${n}) of Shape Splines; fields this version understands were kept.`);
+    if (n === undefined || n < 1) notices.push(warn('s3.unknownVersion', { text: show(v), version: S3_VERSION }));
+    else if (n > S3_VERSION) notices.push(warn('newerVersion', { n }));
   }
   for (const k of new Set(q.keys())) {
-    if (!KNOWN.has(k)) notices.push(`Unknown field ${show(k)} in the link was ignored.`);
+    if (!KNOWN.has(k)) notices.push(warn('unknownField', { text: show(k) }));
   }
 
   // Kind and points.
@@ -274,7 +304,7 @@ export function hashToS3State(hash: string, env: S3Env): ParsedS3State {
   let kind = s.kind;
   if (kindText !== undefined) {
     if ((KINDS as readonly string[]).includes(kindText)) kind = kindText as S3Kind;
-    else notices.push(`Unknown curve kind ${show(kindText)}; using ${kind}.`);
+    else notices.push(warn('s3.unknownKind', { text: show(kindText), kind }));
   }
   const counts = POINT_COUNTS[kind];
   let points = kind === s.kind ? s.points : fallbackPoints(4);
@@ -282,19 +312,18 @@ export function hashToS3State(hash: string, env: S3Env): ParsedS3State {
   if (qText !== undefined) {
     const parts = qText.split(';');
     if (parts.length < counts.min || parts.length > counts.max) {
-      notices.push(
-        `A ${kind} curve cannot use ${parts.length} points (it takes ${counts.min === counts.max ? counts.min : `${counts.min} to ${counts.max}`}); using the default points.`,
-      );
+      const takes = counts.min === counts.max ? counts.min : phrase('count.range', { min: counts.min, max: counts.max });
+      notices.push(warn('s3.pointCount', { kind, count: parts.length, takes }));
     } else {
       const fallback = fallbackPoints(parts.length);
       points = parts.map((t, i) => {
         const p = parseList(t, 4);
         if (!p) {
-          notices.push(`Point ${i} = ${show(t)} is not four numbers w,x,y,z; using a default point.`);
+          notices.push(warn('s3.pointNotFour', { i, text: show(t) }));
           return fallback[i]!;
         }
         if (p.every((x) => x === 0)) {
-          notices.push(`Point ${i} is zero and has no direction on S³; using a default point.`);
+          notices.push(warn('s3.pointZero', { i }));
           return fallback[i]!;
         }
         return p as Quat4;
@@ -312,7 +341,7 @@ export function hashToS3State(hash: string, env: S3Env): ParsedS3State {
   const { lists: nLists, per } = paramShape(kind, count);
   const readSet = (text: string, name: string): number[][] => {
     const parts = text.split(';');
-    if (parts.length !== nLists) notices.push(`Expected ${nLists} parameter list${nLists > 1 ? 's' : ''} in set ${name}, got ${parts.length}; the others use neighbouring values.`);
+    if (parts.length !== nLists) notices.push(warn(nLists > 1 ? 's3.listCount' : 's3.listCountOne', { expected: nLists, set: name, given: parts.length }));
     const out: number[][] = [];
     for (let i = 0; i < nLists; i++) {
       const t = parts[i];
@@ -321,20 +350,20 @@ export function hashToS3State(hash: string, env: S3Env): ParsedS3State {
         continue;
       }
       const vals = t === '' ? [] : t.split(',');
-      const where = kind === 'spline' ? `segment ${i} of set ${name}` : `set ${name}`;
-      if (vals.length !== per) notices.push(`Expected ${per} values for ${where}, got ${vals.length}; missing ones are 0.`);
+      const where = kind === 'spline' ? phrase('where.segmentOfSet', { i, set: name }) : phrase('where.set', { set: name });
+      if (vals.length !== per) notices.push(warn('s3.valueCount', { expected: per, where, given: vals.length }));
       out.push(
         specs.map((spec, k) => {
           const vt = vals[k];
           if (vt === undefined) return 0;
           const x = parseNumber(vt);
           if (x === undefined) {
-            notices.push(`${spec.label} (${where}) = ${show(vt)} is not a number; using 0.`);
+            notices.push(warn('notNumberWhere', { what: spec.label, where, text: show(vt), fallback: 0 }));
             return 0;
           }
           if (x < spec.hardMin || x > spec.hardMax) {
             const c = Math.min(spec.hardMax, Math.max(spec.hardMin, x));
-            notices.push(`${spec.label} (${where}) = ${x} is outside the allowed range [${spec.hardMin}, ${spec.hardMax}]; clamped to ${c}.`);
+            notices.push(warn('outsideAllowedWhere', { what: spec.label, where, value: x, min: spec.hardMin, max: spec.hardMax, clamped: c }));
             return quantize(c);
           }
           return quantize(x);
@@ -362,36 +391,42 @@ export function hashToS3State(hash: string, env: S3Env): ParsedS3State {
       const set = sets[i];
       if (!set) return;
       if (LABEL_RE.test(l)) set.label = l;
-      else notices.push(`The label of set ${defaultLabel(i)} (${show(l)}) has characters a label cannot have; using ${defaultLabel(i)}.`);
+      else notices.push(warn('s3.badLabel', { set: defaultLabel(i), text: show(l) }));
     });
   }
   s.sets = sets;
 
-  s.tangentScale = ranged('s', 'Tangent scale s', TANGENT_SCALE.min, TANGENT_SCALE.max, s.tangentScale);
+  s.tangentScale = ranged('s', phrase('what.tangentScale'), TANGENT_SCALE.min, TANGENT_SCALE.max, s.tangentScale);
   const proj = get('proj');
   if (proj !== undefined) {
     if ((PROJECTION_IDS as readonly string[]).includes(proj)) s.projection = proj as ProjectionId;
-    else notices.push(`Unknown projection ${show(proj)}; using ${s.projection}.`);
+    else notices.push(warn('s3.unknownProjection', { text: show(proj), projection: s.projection }));
   }
   const rot = get('rot');
   if (rot !== undefined) {
     const parts = rot.split(',');
-    if (parts.length !== 6) notices.push(`rot = ${show(rot)} should be six angles (wx, wy, wz, xy, xz, yz, in degrees); missing ones are 0.`);
+    if (parts.length !== 6) notices.push(warn('s3.badRot', { text: show(rot) }));
     s.rotation = ROTATION_PLANES.map((plane, i) => {
       const t = parts[i];
       if (t === undefined) return 0;
       const x = parseNumber(t);
       if (x === undefined) {
-        notices.push(`The rotation angle in the ${plane} plane (${show(t)}) is not a number; using 0.`);
+        notices.push(warn('s3.rotNotNumber', { plane, text: show(t) }));
         return 0;
       }
       if (x < ANGLE.min || x > ANGLE.max) {
         const c = quantize(Math.min(ANGLE.max, Math.max(ANGLE.min, x)));
-        notices.push(`The rotation angle in the ${plane} plane (${x}°) is outside [−180°, 180°]; clamped to ${c}°.`);
+        notices.push(warn('s3.rotOutside', { plane, value: x, clamped: c }));
         return c;
       }
       return quantize(x);
     });
+  }
+  const pole = get('pole');
+  if (pole !== undefined) {
+    const p = normalizedPole(pole.split(',').map((t) => parseNumber(t) ?? NaN));
+    if (p) s.pole = p;
+    else notices.push(warn('s3.badPole', { text: show(pole) }));
   }
   s.samples = ranged('samples', 'samples', S3_SAMPLES.min, S3_SAMPLES.max, s.samples, true);
   s.active = ranged('active', 'active', 0, sets.length - 1, Math.min(s.active, sets.length - 1), true);
@@ -402,13 +437,20 @@ export function hashToS3State(hash: string, env: S3Env): ParsedS3State {
   s.t = ranged('t', 't', 0, 1, s.t);
   s.speed = ranged('speed', 'speed', SPEED.min, SPEED.max, s.speed);
   s.keyframe = ranged('key', 'key', -1, count - 1, Math.min(s.keyframe, count - 1), true);
-  const camText = get('cam');
-  if (camText !== undefined) {
-    const parts = camText.split(';').map((t) => parseList(t, 3));
+  s.point = ranged('pt', 'pt', 0, count - 1, Math.min(s.point, count - 1), true);
+  if (s.keyframe >= 0) s.point = s.keyframe;
+  /** A camera field: two points, position ≠ target; undefined (with a notice) otherwise. */
+  const camera = (k: string, notTwo: LinkNotice, degenerate: LinkNotice): CameraState | undefined => {
+    const text = get(k);
+    if (text === undefined) return undefined;
+    const parts = text.split(';').map((t) => parseList(t, 3));
     const [pos, target] = parts;
-    if (parts.length !== 2 || !pos || !target) notices.push('The camera in the link is not two points; using the default view.');
-    else if (pos.every((x, i) => x === target[i])) notices.push('The camera position equals its target; using the default view.');
-    else s.camera = { position: [pos[0]!, pos[1]!, pos[2]!], target: [target[0]!, target[1]!, target[2]!] };
-  }
+    if (parts.length !== 2 || !pos || !target) notices.push(notTwo);
+    else if (pos.every((x, i) => x === target[i])) notices.push(degenerate);
+    else return { position: [pos[0]!, pos[1]!, pos[2]!], target: [target[0]!, target[1]!, target[2]!] };
+    return undefined;
+  };
+  s.camera = camera('cam', warn('cameraNotTwo'), warn('cameraDegenerate')) ?? s.camera;
+  s.bodyCamera = camera('bcam', warn('s3.bodyCameraNotTwo'), warn('s3.bodyCameraDegenerate')) ?? s.bodyCamera;
   return { state: s, notices };
 }

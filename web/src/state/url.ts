@@ -6,15 +6,17 @@
  *
  * `g`, `s`, `j` are parameter set A's global values, per-segment lists (';' between segments)
  * and per-joint lists; `g1`/`s1`/`j1` … `g3`/`s3`/`j3` are sets B–D of the overlay.
- * Version 1 (`p` = global values, no sets, no display fields) is migrated on read.
+ * Version 1 (`p` = global values, no sets, no display fields) is migrated on read, with an
+ * info notice saying so.
  *
  * Parsing is field by field: a field that is missing or wrong falls back to its default (a
  * number out of range is clamped) with a notice saying what was wrong; the valid fields are
  * kept. Nothing read from a URL is executed or inserted as HTML.
  */
 import { parseInteger, parseNumber, show } from './fields';
+import { familyRef, info, phrase, warn, type LinkNotice, type Phrase } from './notice';
 import type { Vec3 } from '../core/api';
-import type { FamilySpec, ParamSpec, Registry, Scope } from '../families';
+import type { FamilySpec, ParamSpec, Registry } from '../families';
 import {
   COMB_SCALE,
   MAX_SETS,
@@ -68,8 +70,9 @@ export function stateToHash(s: ViewState): string {
 
 export interface ParsedState {
   state: ViewState;
-  /** What was wrong with the link, one message per problem (empty for a clean link). */
-  notices: string[];
+  /** What was wrong with the link (or how an older one was read), one notice per problem;
+   * empty for a clean current link. `noticeText` gives their text. */
+  notices: LinkNotice[];
 }
 
 function parseVec3(text: string): Vec3 | undefined {
@@ -92,7 +95,7 @@ export function migrate(q: URLSearchParams, version: number): void {
 
 /** Reads a state from a location hash ('#…' or '…'). An empty hash gives the default state. */
 export function hashToState(hash: string, registry: Registry): ParsedState {
-  const notices: string[] = [];
+  const notices: LinkNotice[] = [];
   const def = defaultState(registry);
   const raw = hash.startsWith('#') ? hash.slice(1) : hash;
   if (raw.trim() === '') return { state: def, notices };
@@ -100,7 +103,7 @@ export function hashToState(hash: string, registry: Registry): ParsedState {
   try {
     q = new URLSearchParams(raw);
   } catch {
-    return { state: def, notices: ['The link could not be read; showing the default scene.'] };
+    return { state: def, notices: [warn('unreadable')] };
   }
 
   // Version: links without one that use v1's `p` are v1; otherwise they are read as current.
@@ -108,21 +111,24 @@ export function hashToState(hash: string, registry: Registry): ParsedState {
   let version = STATE_VERSION;
   if (v === null) {
     version = q.has('p') ? 1 : STATE_VERSION;
-    notices.push(`The link has no version; it was read as version ${version}.`);
+    notices.push(warn('noVersion', { version }));
   } else {
     const n = parseInteger(v);
-    if (n === undefined || n < 1) notices.push(`Unknown link version ${show(v)}; it was read as version ${STATE_VERSION}.`);
+    if (n === undefined || n < 1) notices.push(warn('unknownVersion', { text: show(v), version: STATE_VERSION }));
     else if (n > STATE_VERSION)
-      notices.push(`The link is from a newer version (v=${n}) of Shape Splines; fields this version understands were kept.`);
+      notices.push(warn('newerVersion', { n }));
     else version = n;
   }
-  if (version < STATE_VERSION) migrate(q, version);
+  if (version < STATE_VERSION) {
+    migrate(q, version);
+    notices.push(info('upgraded', { from: version, to: STATE_VERSION }));
+  }
 
   const get = (k: string): string | undefined => {
     const value = q.get(k);
     if (value === null) return undefined;
     if (value.length > MAX_FIELD) {
-      notices.push(`Field "${k}" is too long (${value.length} characters); it was ignored.`);
+      notices.push(warn('tooLong', { field: k, length: value.length }));
       return undefined;
     }
     return value;
@@ -131,12 +137,12 @@ export function hashToState(hash: string, registry: Registry): ParsedState {
     const t = get(k);
     if (t === undefined) return fallback;
     if (t === '1' || t === '0') return t === '1';
-    notices.push(`${k} = ${show(t)} should be 0 or 1; using ${fallback ? 1 : 0}.`);
+    notices.push(warn('notFlag', { field: k, text: show(t), fallback: fallback ? 1 : 0 }));
     return fallback;
   };
 
   for (const k of new Set(q.keys())) {
-    if (!KNOWN.has(k)) notices.push(`Unknown field ${show(k)} in the link was ignored.`);
+    if (!KNOWN.has(k)) notices.push(warn('unknownField', { text: show(k) }));
   }
 
   const s: ViewState = def;
@@ -146,7 +152,7 @@ export function hashToState(hash: string, registry: Registry): ParsedState {
   if (familyText !== undefined) {
     const f = registry.family(familyText);
     if (f) family = f;
-    else notices.push(`Unknown curve family ${show(familyText)}; using ${family.name}.`);
+    else notices.push(warn('unknownFamily', { text: show(familyText), name: familyRef(family) }));
   }
   s.family = family.id;
 
@@ -155,10 +161,10 @@ export function hashToState(hash: string, registry: Registry): ParsedState {
   if (nText !== undefined) {
     const n = parseNumber(nText);
     if (n === undefined || !Number.isInteger(n)) {
-      notices.push(`Degree n = ${show(nText)} is not an integer; using n = ${degree}.`);
+      notices.push(warn('degreeNotInteger', { text: show(nText), n: degree }));
     } else if (n < family.minDegree || n > family.maxDegree) {
       degree = Math.min(family.maxDegree, Math.max(family.minDegree, n));
-      notices.push(`Degree n = ${n} is outside [${family.minDegree}, ${family.maxDegree}] for ${family.name}; using n = ${degree}.`);
+      notices.push(warn('degreeOutside', { value: n, min: family.minDegree, max: family.maxDegree, name: familyRef(family), n: degree }));
     } else degree = n;
   }
   s.degree = degree;
@@ -166,7 +172,7 @@ export function hashToState(hash: string, registry: Registry): ParsedState {
   // Topology: closed flag and polygon.
   let closed = flag('closed', false);
   if (closed && !(family.topology.kind === 'spline' && family.topology.closable)) {
-    notices.push(`${family.name} cannot be closed; the polygon was opened.`);
+    notices.push(warn('cannotClose', { name: familyRef(family) }));
     closed = false;
   }
   const spline = family.topology.kind === 'spline';
@@ -176,13 +182,13 @@ export function hashToState(hash: string, registry: Registry): ParsedState {
   if (ptsText !== undefined) {
     const parts = ptsText.split(';');
     if (!registry.validPointCount(family, degree, parts.length, closed)) {
-      notices.push(`${family.name} cannot use ${parts.length} control points${closed ? ' (closed)' : ''}; using the default polygon.`);
+      notices.push(warn(closed ? 'pointCountClosed' : 'pointCount', { name: familyRef(family), count: parts.length }));
       closed = false;
     } else {
       const fallback = defaultPoints(parts.length, spline);
       points = parts.map((t, i) => {
         const p = parseVec3(t);
-        if (!p) notices.push(`Control point P${i} = ${show(t)} is not three numbers; using its default.`);
+        if (!p) notices.push(warn('pointNotThree', { i, text: show(t) }));
         return p ?? fallback[i]!;
       });
     }
@@ -194,31 +200,32 @@ export function hashToState(hash: string, registry: Registry): ParsedState {
   // Parameter sets A–D.
   const segments = registry.segmentCount(family, degree, points.length, closed);
   const joints = registry.jointCount(segments, closed);
-  const readValues = (text: string, specs: ParamSpec[], where: string): number[] => {
+  const readValues = (text: string, specs: ParamSpec[], where: Phrase): number[] => {
     const parts = text === '' ? [] : text.split(',');
     const out = specs.map((p) => p.default);
     if (parts.length !== specs.length) {
-      notices.push(`Expected ${specs.length} values for ${where}, got ${parts.length}; missing ones use their defaults.`);
+      notices.push(warn('valueCount', { expected: specs.length, where, given: parts.length }));
     }
     specs.forEach((spec, i) => {
       const t = parts[i];
       if (t === undefined) return;
       const x = parseNumber(t);
       if (x === undefined) {
-        notices.push(`${spec.label}${where.startsWith('the') ? '' : ` (${where})`} = ${show(t)} is not a number; using ${spec.default}.`);
+        const vars = { what: spec.label, where, text: show(t), fallback: spec.default };
+        notices.push(warn(where.key === 'where.shapeParams' || where.key === 'where.shapeParamsOfSet' ? 'notNumber' : 'notNumberWhere', vars));
       } else if (x < spec.hardMin || x > spec.hardMax) {
         const c = Math.min(spec.hardMax, Math.max(spec.hardMin, x));
-        notices.push(`${spec.label} = ${x} is outside the allowed range [${spec.hardMin}, ${spec.hardMax}]; clamped to ${c}.`);
+        notices.push(warn('outsideAllowed', { what: spec.label, value: x, min: spec.hardMin, max: spec.hardMax, clamped: c }));
         out[i] = quantize(c);
       } else out[i] = quantize(x);
     });
     return out;
   };
-  const readLists = (text: string, scope: Scope, count: number, name: string, setName: string): number[][] => {
+  const readLists = (text: string, scope: 'segment' | 'joint', count: number, setName: string): number[][] => {
     const specs = registry.scoped(family, degree, scope);
     const parts = text.split(';');
-    if (parts.length !== count) notices.push(`Expected ${count} ${name} lists in set ${setName}, got ${parts.length}; the others use neighbouring values.`);
-    return parts.slice(0, count).map((t, i) => readValues(t, specs, `${name} ${i} of set ${setName}`));
+    if (parts.length !== count) notices.push(warn(`${scope}ListCount`, { expected: count, set: setName, given: parts.length }));
+    return parts.slice(0, count).map((t, i) => readValues(t, specs, phrase(`where.${scope}OfSet`, { i, set: setName })));
   };
   const sets: ParamSet[] = [];
   for (let i = 0; i < MAX_SETS; i++) {
@@ -228,9 +235,9 @@ export function hashToState(hash: string, registry: Registry): ParsedState {
     if (i > 0 && g === undefined && sg === undefined && jn === undefined) break;
     const name = SET_NAMES[i]!;
     const set = defaultSet(registry, family, degree, points.length, closed);
-    if (g !== undefined) set.global = readValues(g, registry.scoped(family, degree, 'global'), i === 0 ? 'the shape parameters' : `the shape parameters of set ${name}`);
-    if (sg !== undefined) set.segment = readLists(sg, 'segment', segments, 'segment', name);
-    if (jn !== undefined) set.joint = readLists(jn, 'joint', joints, 'joint', name);
+    if (g !== undefined) set.global = readValues(g, registry.scoped(family, degree, 'global'), i === 0 ? phrase('where.shapeParams') : phrase('where.shapeParamsOfSet', { set: name }));
+    if (sg !== undefined) set.segment = readLists(sg, 'segment', segments, name);
+    if (jn !== undefined) set.joint = readLists(jn, 'joint', joints, name);
     sets.push(fitSet(registry, family, degree, set, points.length, closed));
   }
   s.sets = sets;
@@ -238,13 +245,13 @@ export function hashToState(hash: string, registry: Registry): ParsedState {
   const activeText = get('active');
   if (activeText !== undefined) {
     const a = parseInteger(activeText);
-    if (a === undefined || a < 0 || a >= sets.length) notices.push(`active = ${show(activeText)} is not a parameter set of this link; using set A.`);
+    if (a === undefined || a < 0 || a >= sets.length) notices.push(warn('badActive', { text: show(activeText) }));
     else s.active = a;
   }
   const selText = get('sel');
   if (selText !== undefined) {
     const [a, b] = selText.split(',').map(parseInteger);
-    if (a === undefined || b === undefined || a < 0 || b < 0) notices.push(`sel = ${show(selText)} is not a segment and a joint index; using 0,0.`);
+    if (a === undefined || b === undefined || a < 0 || b < 0) notices.push(warn('badSel', { text: show(selText) }));
     else {
       s.segmentSel = Math.min(a, segments - 1);
       s.jointSel = Math.min(b, Math.max(0, joints - 1));
@@ -256,10 +263,10 @@ export function hashToState(hash: string, registry: Registry): ParsedState {
   if (samplesText !== undefined) {
     const n = parseNumber(samplesText);
     if (n === undefined || !Number.isInteger(n)) {
-      notices.push(`samples = ${show(samplesText)} is not an integer; using ${SAMPLES.default}.`);
+      notices.push(warn('notInteger', { what: 'samples', text: show(samplesText), fallback: SAMPLES.default }));
     } else if (n < SAMPLES.min || n > SAMPLES.max) {
       s.samples = Math.min(SAMPLES.max, Math.max(SAMPLES.min, n));
-      notices.push(`samples = ${n} is outside [${SAMPLES.min}, ${SAMPLES.max}]; clamped to ${s.samples}.`);
+      notices.push(warn('outside', { what: 'samples', value: n, min: SAMPLES.min, max: SAMPLES.max, clamped: s.samples }));
     } else s.samples = n;
   }
 
@@ -268,17 +275,17 @@ export function hashToState(hash: string, registry: Registry): ParsedState {
   const cs = get('cs');
   if (cs !== undefined) {
     const x = parseNumber(cs);
-    if (x === undefined) notices.push(`cs = ${show(cs)} is not a number; using ${COMB_SCALE.default}.`);
+    if (x === undefined) notices.push(warn('notNumber', { what: 'cs', text: show(cs), fallback: COMB_SCALE.default }));
     else {
       const c = Math.min(COMB_SCALE.max, Math.max(COMB_SCALE.min, x));
-      if (c !== x) notices.push(`cs = ${x} is outside [${COMB_SCALE.min}, ${COMB_SCALE.max}]; clamped to ${c}.`);
+      if (c !== x) notices.push(warn('outside', { what: 'cs', value: x, min: COMB_SCALE.min, max: COMB_SCALE.max, clamped: c }));
       s.display.combScale = quantize(c);
     }
   }
   const xText = get('x');
   if (xText !== undefined) {
     if (xText === 't' || xText === 's') s.display.plotX = xText;
-    else notices.push(`x = ${show(xText)} should be t or s; using t.`);
+    else notices.push(warn('badPlotX', { text: show(xText) }));
   }
 
   const camText = get('cam');
@@ -286,9 +293,9 @@ export function hashToState(hash: string, registry: Registry): ParsedState {
     const parts = camText.split(';').map(parseVec3);
     const [pos, target] = parts;
     if (parts.length !== 2 || !pos || !target) {
-      notices.push('The camera in the link is not two points; using the default view.');
+      notices.push(warn('cameraNotTwo'));
     } else if (pos.every((x, i) => x === target[i])) {
-      notices.push('The camera position equals its target; using the default view.');
+      notices.push(warn('cameraDegenerate'));
     } else s.camera = { position: pos, target };
   }
 
