@@ -737,7 +737,7 @@ describe('S³ app', () => {
     await page.context().close();
   });
 
-  it('projects from a chosen pole (P = selected point, or typed): P is hidden, −P at the origin, kept in the URL; a cusp joint is warned about', async () => {
+  it('projects from a chosen pole (P = selected point, or typed): P is not drawn, the curve is split there, the pole is kept in the URL; a cusp joint is warned about', async () => {
     const { page, errors } = await openPage(browser, s3url('&kind=spline&q=0.953,0.095,0.286,0;0.632,0.632,0.447,0;0,2,-1,0;-0.635,0.629,0.449,0;-0.88,0.176,-0.44,0;-0.6,0.2,-0.2,0&p=0,0,0;0,0,0;-4,0,0;0,0,0;0,0,0&play=0'));
     expect(await page.locator('[data-control="poleFromPoint"]').isVisible()).toBe(false);
     await page.locator('[data-control="proj"] select').selectOption({ label: 'Stereographic from a chosen pole P (−P at the origin)' });
@@ -758,8 +758,8 @@ describe('S³ app', () => {
     expect(await page.evaluate(() => window.shapeSplinesS3!.samplers[0]!.runs)).toBeGreaterThan(1);
     expect(await settledHash(page, '')).toContain('&pole=');
     // Typed: (0, 0, 0, 2) is normalised; all zero is refused and the pole kept.
-    for (const c of ['w', 'x', 'y']) await setNumber(page, `pole-${c}`, 0);
     await setNumber(page, 'pole-z', 2);
+    for (const c of ['w', 'x', 'y']) await setNumber(page, `pole-${c}`, 0);
     expect((await state(page)).pole).toEqual([0, 0, 0, 1]);
     await setNumber(page, 'pole-z', 0);
     expect((await state(page)).pole).toEqual([0, 0, 0, 1]);

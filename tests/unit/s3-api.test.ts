@@ -5,6 +5,7 @@ import { type Quat, type S3Api, type S3CurveSpec } from '../../web/src/core/s3ap
 import { PROBE, S3CurveSampler } from '../../web/src/core/s3sampler';
 import { S3UniformSampling } from '../../web/src/core/s3uniform';
 import { s3Wasm } from '../../web/src/core/wasm_s3';
+import { brokenJoints } from '../../web/src/figure/s3joints';
 import { buildS3Presets } from '../../web/src/presets_s3';
 import { loadS3Core } from './wasm';
 
@@ -187,9 +188,15 @@ describe('S³ API', () => {
         }
         expect(dist(q[0]!, unit(e.points[0]!))).toBeLessThan(1e-15);
         expect(dist(q[500]!, unit(e.points[3]!))).toBeLessThan(1e-15);
-        // In the w = 0 view the curve lies on the unit sphere of R³.
-        const p = s3.project(c.points, 'w0');
-        expect(Math.abs(Math.hypot(p[0]!, p[1]!, p[2]!) - 1)).toBeLessThan(1e-15);
+        // In the w = 0 view the curve lies on the unit sphere of R³: every sampled point, and
+        // every control point.
+        for (const pts of [q, c.points]) {
+          const p = s3.project(pts, 'w0');
+          expect(p.length).toBe(3 * pts.length);
+          for (let i = 0; i < pts.length; i++) {
+            expect(Math.abs(Math.hypot(p[3 * i]!, p[3 * i + 1]!, p[3 * i + 2]!) - 1), `${e === ex.example1 ? 1 : 2} ${set.name} #${i}`).toBeLessThanOrEqual(1e-12);
+          }
+        }
       }
     }
     // Outside the box: warnings for 1 B (both readings), 1 D, 2 D; none for 1 A, 1 C.
@@ -250,6 +257,70 @@ describe('S³ API', () => {
     } catch (e) {
       expect(isCurveError(e) && e.code).toBe('projection-pole');
     }
+  });
+
+  it('stereographic from a chosen pole: round trip, −P at the origin, P a projection-pole error, P = −1 is stereo-neg', () => {
+    const P = unit([0.3, 0.5, -0.2, 0.8]);
+    const minusP: Q = [-P[0], -P[1], -P[2], -P[3]];
+    const r = s3.rotation([0.2, -0.4, 0.1, 0.3, 0, 0.5]);
+    const pts: Q[] = [unit([0.9, -0.1, 0.35, 0.2]), unit([-0.2, 0.7, 0.1, -0.6]), unit([0, 0, 1, 0])];
+    for (const rot of [undefined, r]) {
+      const p = s3.project(pts, 'stereo-pole', rot, P);
+      const back = quats(s3.unproject(p, 'stereo-pole', rot, P));
+      back.forEach((q, i) => expect(dist(q, pts[i]!)).toBeLessThan(1e-14));
+      const o = s3.project([minusP], 'stereo-pole', rot, P);
+      expect(Math.hypot(o[0]!, o[1]!, o[2]!)).toBeLessThan(1e-14);
+      let code = '';
+      try {
+        s3.project([P], 'stereo-pole', rot, P);
+      } catch (e) {
+        code = isCurveError(e) ? e.code : 'not a CurveError';
+      }
+      expect(code).toBe('projection-pole');
+      // The image is the default projection of −P̄q (the rotation sending P to −1).
+      if (!rot) {
+        const mp = mul(conj(P).map((c) => -c), pts[0]!);
+        const d = s3.project([mp], 'stereo-neg');
+        for (let c = 0; c < 3; c++) expect(Math.abs(p[c]! - d[c]!)).toBeLessThan(1e-13);
+      }
+    }
+    expect(Array.from(s3.project(pts, 'stereo-pole', undefined, [-1, 0, 0, 0]))).toEqual(Array.from(s3.project(pts, 'stereo-neg')));
+    expect(Array.from(s3.project(pts, 'stereo-pole'))).toEqual(Array.from(s3.project(pts, 'stereo-neg')));
+    expect(() => s3.project(pts, 'stereo-pole', undefined, [0, 0, 0, 0])).toThrow();
+    // The sampler: a point dragged to the origin becomes −P; the pole keeps after a bad one.
+    const s = new S3CurveSampler();
+    s.configure('bezier', 4);
+    s.setPoints([[1, 0, 0, 0], [0.8, 0.6, 0, 0], [0.6, 0, 0.8, 0], [0.2, 0.1, 0.3, 0.9]]);
+    s.setProjection('stereo-pole');
+    s.setPole(P);
+    expect(() => s.setPole([0, 0, 0, 0])).toThrow();
+    expect(s.movePoint(1, 0, 0, 0)).toBe(true);
+    s.update(64);
+    const c = s.control;
+    expect(c[4 + 3]).toBe(1);
+    expect(Math.hypot(c[4]!, c[5]!, c[6]!)).toBeLessThan(1e-6);
+  });
+
+  it('non-G¹ joints are measured and named with their cause (λ ≤ −3: cusp; an end leg past π: wrapped)', () => {
+    const ex = s3.examples.example3;
+    const lam = (): number[][] => ex.sets[0]!.segments.map((seg) => [...seg]);
+    const spline = (l: number[][], s = 1, points: readonly Quat[] = ex.points): Extract<S3CurveSpec, { kind: 'spline' }> => ({ kind: 'spline', points, lambdas: l, tangentScale: s });
+    expect(brokenJoints(s3.g1Residuals(spline(lam())), lam())).toEqual([]);
+    const cusp = lam();
+    cusp[2]![0] = -4; // λ1 of segment 2: the joint at q2
+    const broken = brokenJoints(s3.g1Residuals(spline(cusp)), cusp);
+    expect(broken.map((b) => [b.point, b.cause])).toEqual([[2, 'cusp']]);
+    expect(Math.abs(broken[0]!.angle - Math.PI)).toBeLessThan(1e-9);
+    cusp[1]![2] = -3.5; // both tangents reversed: G¹ again
+    expect(brokenJoints(s3.g1Residuals(spline(cusp)), cusp)).toEqual([]);
+    // λ1 = 9 on a long tangent arc: 3·∠ > π on the outgoing side only.
+    const pts: Quat[] = [[0, 0, 1, 0], [-0.26857246162196596, 0, 0.9632594836586441, 0], [-0.9738559352518225, 0, 0.2271664970342203, 0]];
+    const wide = [[0, 0, 0], [9, 0, 0]];
+    const w = brokenJoints(s3.g1Residuals(spline(wide, 1.7555, pts)), wide);
+    expect(w.map((b) => [b.point, b.cause])).toEqual([[1, 'wrapped']]);
+    expect(brokenJoints(s3.g1Residuals(spline([[0, 0, 0], [1, 0, 0]], 1.7555, pts)), wide)).toEqual([]);
+    // Undefined residuals (a vanishing tangent, −1) are not "broken".
+    expect(brokenJoints([-1, 0, 2e-9], [[0, 0, 0], [0, 0, 0], [0, 0, 0], [0, 0, 0]])).toEqual([{ point: 3, angle: 2e-9, cause: 'wrapped' }]);
   });
 
   it('antipodal input is a typed error, not NaN; orientations are never antipodal; ranges are enforced', () => {

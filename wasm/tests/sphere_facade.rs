@@ -6,8 +6,8 @@
 use js_sys::Reflect;
 use shape_splines::js::sphere::{
     s3_angular_velocity, s3_end_tangents, s3_evaluate, s3_examples, s3_g1_residuals, s3_knots,
-    s3_param_ranges, s3_param_warnings, s3_project, s3_rotation, s3_slerp_orientations,
-    s3_slerp_points, s3_unproject, S3Sampler,
+    s3_param_ranges, s3_param_warnings, s3_project, s3_project_from_pole, s3_rotation,
+    s3_slerp_orientations, s3_slerp_points, s3_unproject, s3_unproject_from_pole, S3Sampler,
 };
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
@@ -182,6 +182,52 @@ fn projections_rotations_and_ranges() {
     let w = s3_param_warnings("bezier", 4, &[0.96, 0.0, 1.2]).unwrap();
     assert_eq!(w.len(), 1);
     assert!(s3_examples().contains("\"example3\""));
+}
+
+/// `stereo-pole` through the facade: round trip, −pole at the origin, the pole itself a
+/// `projection-pole` error, the default pole −1 equal to `stereo-neg`, bad poles typed errors.
+#[wasm_bindgen_test]
+fn projection_from_a_chosen_pole() {
+    let pole = unit(&[0.3, 0.5, -0.2, 0.8]);
+    let r = s3_rotation(&[0.2, -0.4, 0.1, 0.3, 0.0, 0.5]).unwrap();
+    let q = unit(&[0.9, -0.1, 0.35, 0.2]);
+    for rot in [&[][..], &r[..]] {
+        let p = s3_project_from_pole("stereo-pole", rot, &pole, &q).unwrap();
+        let back = s3_unproject_from_pole("stereo-pole", rot, &pole, &p).unwrap();
+        for k in 0..4 {
+            assert!((back[k] - q[k]).abs() < 1e-14, "{back:?}");
+        }
+        let minus: Vec<f64> = pole.iter().map(|c| -c).collect();
+        let o = s3_project_from_pole("stereo-pole", rot, &pole, &minus).unwrap();
+        assert!(o.iter().all(|c| c.abs() < 1e-14), "{o:?}");
+        let e = s3_project_from_pole("stereo-pole", rot, &pole, &pole).unwrap_err();
+        assert_eq!(field(&e, "code").as_string().unwrap(), "projection-pole");
+        let origin = s3_unproject_from_pole("stereo-pole", rot, &pole, &[0.0; 3]).unwrap();
+        for k in 0..4 {
+            assert!((origin[k] + pole[k]).abs() < 1e-14);
+        }
+    }
+    assert_eq!(
+        s3_project("stereo-pole", &[], &q).unwrap(),
+        s3_project("stereo-neg", &[], &q).unwrap()
+    );
+    let e = s3_project_from_pole("stereo-pole", &[], &[0.0; 4], &q).unwrap_err();
+    assert_eq!(field(&e, "code").as_string().unwrap(), "zero-norm");
+    assert!(s3_project_from_pole("stereo-pole", &[], &[1.0, 0.0], &q).is_err());
+    let mut s = S3Sampler::new();
+    s.set_projection("stereo-pole").unwrap();
+    s.set_pole(pole[0], pole[1], pole[2], pole[3]).unwrap();
+    assert!(s.set_pole(f64::NAN, 0.0, 0.0, 0.0).is_err());
+    s.configure("bezier", 4).unwrap();
+    assert!(s.move_point(2, 0.0, 0.0, 0.0));
+    s.update(64).unwrap();
+    // Control point 2 is drawn at the origin (x, y, z, visible).
+    let c = unsafe { std::slice::from_raw_parts(s.control_ptr(), s.control_len()) };
+    assert_eq!(c[4 * 2 + 3], 1.0);
+    assert!(
+        c[8].abs() < 1e-6 && c[9].abs() < 1e-6 && c[10].abs() < 1e-6,
+        "{c:?}"
+    );
 }
 
 #[wasm_bindgen_test]

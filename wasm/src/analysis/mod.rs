@@ -14,6 +14,8 @@
 //!   parameter or arc length, into caller-provided buffers.
 
 pub mod arclength;
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod closed_form_tests;
 pub mod continuity;
 pub mod curvature;
 pub mod frames;

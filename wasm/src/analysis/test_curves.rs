@@ -57,6 +57,50 @@ impl ParamCurve3 for Helix {
     }
 }
 
+/// The circle of radius `r` about `centre` in the plane spanned by the orthonormal `u`, `v`:
+/// c(t) = centre + r(cos ωt·u + sin ωt·v), ω = 2π·turns, on t ∈ [0, 1]. κ = 1/r, τ = 0,
+/// |c′| = rω, length 2πr·turns. Overrides `d3` exactly.
+#[derive(Clone, Copy, Debug)]
+pub struct Circle {
+    pub centre: DVec3,
+    pub r: f64,
+    pub u: DVec3,
+    pub v: DVec3,
+    pub omega: f64,
+}
+
+impl Circle {
+    /// The circle in the plane with unit normal `normal` (u, v an orthonormal basis of it).
+    pub fn new(centre: DVec3, r: f64, normal: DVec3, turns: f64) -> Self {
+        let (u, v) = normal.normalize().any_orthonormal_pair();
+        Self {
+            centre,
+            r,
+            u,
+            v,
+            omega: TAU * turns,
+        }
+    }
+}
+
+impl ParamCurve3 for Circle {
+    fn eval(&self, t: f64, order: usize) -> DVec3 {
+        let (s, c) = (self.omega * t).sin_cos();
+        let rw = |k: i32| self.r * self.omega.powi(k);
+        match order {
+            0 => self.centre + self.r * (c * self.u + s * self.v),
+            1 => rw(1) * (-s * self.u + c * self.v),
+            2 => rw(2) * (-c * self.u - s * self.v),
+            _ => DVec3::ZERO,
+        }
+    }
+
+    fn d3(&self, t: f64) -> Option<DVec3> {
+        let (s, c) = (self.omega * t).sin_cos();
+        Some(self.r * self.omega.powi(3) * (s * self.u - c * self.v))
+    }
+}
+
 /// The same helix without the exact `d3`, so the trait's numerical default is used.
 #[derive(Clone, Copy, Debug)]
 pub struct NumericHelix(pub Helix);

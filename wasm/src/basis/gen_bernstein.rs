@@ -212,17 +212,23 @@ mod tests {
         }
     }
 
-    #[test]
-    fn zero_parameters_give_bernstein() {
-        for n in 1..=MAX_DEGREE {
-            let b = GenBernstein::new(n, &vec![0.0; n]);
-            for j in 0..=20 {
-                let t = j as f64 / 20.0;
-                let v = b.eval_array(t, 0);
-                for (i, vi) in v.iter().enumerate().take(n + 1) {
-                    assert!((vi - bernstein(n, i as i64, t)).abs() < 1e-14);
-                }
+    proptest! {
+        /// All λ = 0: the basis is Bernstein's, and the curve on random points is the
+        /// ordinary Bézier curve (de Casteljau), at any t and degree.
+        #[test]
+        fn zero_parameters_give_bernstein(
+            n in 1usize..=MAX_DEGREE,
+            t in 0.0..=1.0f64,
+            pts in prop::collection::vec((-10.0..10.0f64, -10.0..10.0f64, -10.0..10.0f64), MAX_DEGREE + 1),
+        ) {
+            let b = GenBernstein::new(n, &vec![0.0; n]).eval_array(t, 0);
+            for i in 0..=n {
+                prop_assert!((b[i] - bernstein(n, i as i64, t)).abs() < 1e-14, "n={n} i={i}");
             }
+            let pts: Vec<glam::DVec3> = pts[..=n].iter().map(|&(x, y, z)| glam::DVec3::new(x, y, z)).collect();
+            let sum: glam::DVec3 = pts.iter().zip(&b).map(|(p, w)| *p * *w).sum();
+            let reference = crate::curve::degree_elevation::de_casteljau(&pts, t);
+            prop_assert!((sum - reference).length() < 1e-12, "{sum} vs {reference}");
         }
     }
 

@@ -135,15 +135,22 @@ mod tests {
         }
     }
 
-    #[test]
-    fn zero_parameters_give_bernstein() {
-        let b = LambdaMu::new(0.0, 0.0);
-        for j in 0..=50 {
-            let t = j as f64 / 50.0;
-            let v = b.eval4(t, 0);
+    proptest! {
+        /// λ = μ = 0: the cubic Bernstein basis, and on random points the ordinary cubic
+        /// Bézier curve (de Casteljau), at any t.
+        #[test]
+        fn zero_parameters_give_bernstein(
+            t in 0.0..=1.0f64,
+            pts in prop::collection::vec((-10.0..10.0f64, -10.0..10.0f64, -10.0..10.0f64), 4),
+        ) {
+            let v = LambdaMu::new(0.0, 0.0).eval4(t, 0);
             for (i, vi) in v.iter().enumerate() {
-                assert!((vi - bernstein(3, i as i64, t)).abs() < 1e-15);
+                prop_assert!((vi - bernstein(3, i as i64, t)).abs() < 1e-15, "b{i}");
             }
+            let pts: Vec<glam::DVec3> = pts.iter().map(|&(x, y, z)| glam::DVec3::new(x, y, z)).collect();
+            let sum: glam::DVec3 = pts.iter().zip(&v).map(|(p, w)| *p * *w).sum();
+            let reference = crate::curve::degree_elevation::de_casteljau(&pts, t);
+            prop_assert!((sum - reference).length() < 1e-13, "{sum} vs {reference}");
         }
     }
 

@@ -306,7 +306,7 @@ fn validate(
 mod tests {
     use super::*;
     use crate::analysis::{curvature_vector, ParamCurve3};
-    use crate::curve::joining::g2_points;
+    use crate::curve::joining::{g2_points, SHAPE_MAX, SHAPE_MIN};
     use proptest::prelude::*;
 
     fn point() -> impl Strategy<Value = DVec3> {
@@ -369,15 +369,78 @@ mod tests {
     fn spline_inputs(
         closed: bool,
     ) -> impl Strategy<Value = (Vec<DVec3>, Vec<BetaJoint>, Vec<LambdaMu>)> {
+        inputs_from(closed, joint().boxed(), shape().boxed())
+    }
+
+    fn inputs_from(
+        closed: bool,
+        joint: BoxedStrategy<BetaJoint>,
+        shape: BoxedStrategy<LambdaMu>,
+    ) -> impl Strategy<Value = (Vec<DVec3>, Vec<BetaJoint>, Vec<LambdaMu>)> {
         (3usize..9).prop_flat_map(move |n| {
             let points = if closed { n } else { n + 3 };
             let joints = if closed { n } else { n - 1 };
             (
                 prop::collection::vec(point(), points),
-                prop::collection::vec(joint(), joints),
-                prop::collection::vec(shape(), n),
+                prop::collection::vec(joint.clone(), joints),
+                prop::collection::vec(shape.clone(), n),
             )
         })
+    }
+
+    /// λ, μ over the whole accepted range [−3, 5] ([`SHAPE_MIN`], [`SHAPE_MAX`]), its ends
+    /// and μ = −1 included.
+    fn wide_shape() -> BoxedStrategy<LambdaMu> {
+        let v = || prop_oneof![6 => SHAPE_MIN..=SHAPE_MAX, 1 => Just(SHAPE_MIN), 1 => Just(SHAPE_MAX), 1 => Just(-1.0)];
+        (v(), v()).prop_map(|(l, m)| LambdaMu::new(l, m)).boxed()
+    }
+
+    /// β1, β2 over the registry's whole ranges ([0.05, 10] and [−40, 40]), with their ends and
+    /// the β2 values that make a denominator vanish for λ = μ = 0 (−4, −12).
+    fn wide_joint() -> BoxedStrategy<BetaJoint> {
+        let b1 = prop_oneof![6 => 0.05..=10.0f64, 1 => Just(0.05), 1 => Just(10.0), 1 => Just(1.0)];
+        let b2 = prop_oneof![6 => -40.0..=40.0f64, 1 => Just(-40.0), 1 => Just(40.0), 1 => Just(-4.0), 1 => Just(-12.0)];
+        (b1, b2)
+            .prop_map(|(beta1, beta2)| BetaJoint { beta1, beta2 })
+            .boxed()
+    }
+
+    /// Over the hard ranges: a typed [`CurveError::ZeroDenominator`] where the construction
+    /// is undefined, else finite points, and G² at every joint whenever the joint is measurable
+    /// (legs not vanishing: μ = −3 collapses P_{3j−1} onto the joint, λ = −3 of a first
+    /// segment its leg P_0P_1 — no tangent to compare; and not ill-conditioned).
+    fn check_wide(
+        d: &[DVec3],
+        joints: &[BetaJoint],
+        bases: &[LambdaMu],
+        closed: bool,
+    ) -> Result<(), TestCaseError> {
+        prop_assume!(non_degenerate(d, closed));
+        let s = match BetaSpline::new(d, joints, bases, closed) {
+            Ok(s) => s,
+            Err(CurveError::ZeroDenominator { what, value }) => {
+                prop_assert!(!what.is_empty() && value.is_finite(), "{what} = {value}");
+                return Ok(());
+            }
+            Err(e) => return Err(TestCaseError::fail(e.to_string())),
+        };
+        prop_assert!(s.points.iter().all(|p| p.is_finite()));
+        prop_assert!(s.g.iter().chain(&s.k).all(|x| x.is_finite()));
+        let c = s.piecewise();
+        for seg in &c.segments {
+            for t in [0.0, 0.25, 0.5, 0.75, 1.0] {
+                prop_assert!(
+                    seg.point(t).is_finite() && seg.d1(t).is_finite() && seg.d2(t).is_finite()
+                );
+            }
+        }
+        if !well_conditioned(&s) {
+            return Ok(());
+        }
+        for (j, m) in joint_measures(&c, joints).iter().enumerate() {
+            prop_assert!(m.iter().all(|x| *x <= 1e-9), "joint {j}: {m:?}");
+        }
+        Ok(())
     }
 
     fn check_g2(
@@ -419,6 +482,21 @@ mod tests {
         #[test]
         fn closed_spline_is_g2((d, joints, bases) in spline_inputs(true)) {
             check_g2(&d, &joints, &bases, true)?;
+        }
+
+        /// The wide-range variant of the two above (see [`check_wide`]).
+        #[test]
+        fn wide_parameters_open_are_g2_or_a_typed_error(
+            (d, joints, bases) in inputs_from(false, wide_joint(), wide_shape()),
+        ) {
+            check_wide(&d, &joints, &bases, false)?;
+        }
+
+        #[test]
+        fn wide_parameters_closed_are_g2_or_a_typed_error(
+            (d, joints, bases) in inputs_from(true, wide_joint(), wide_shape()),
+        ) {
+            check_wide(&d, &joints, &bases, true)?;
         }
 
         /// Each joint is the G² joining of [`super::super::joining`]: P_{3j+1}, P_{3j+2} are

@@ -68,6 +68,26 @@ mod tests {
         }
     }
 
+    proptest! {
+        /// For points in the unit cube the elevated curve agrees to an absolute 1e-12 (with
+        /// λ in the box every basis value lies in [0, 1], so rounding is a few ε).
+        #[test]
+        fn elevated_curve_equals_original_in_the_unit_cube(
+            n in 1usize..=10,
+            pts in prop::collection::vec((0.0..=1.0f64, 0.0..=1.0f64, 0.0..=1.0f64), 11),
+            u in prop::collection::vec(0.0..=1.0f64, 10),
+            t in 0.0..=1.0f64,
+        ) {
+            let pts: Vec<DVec3> = pts.iter().map(|&(x, y, z)| DVec3::new(x, y, z)).collect();
+            let lam: Vec<f64> = (1..=n).map(|i| { let (lo, hi) = range(n, i); lo + (hi - lo) * u[i - 1] }).collect();
+            let basis = GenBernstein::new(n, &lam);
+            let q = elevate(&basis, &pts[..=n]);
+            let c = BasisBezier::new(FamilyBasis::GenBernstein(basis), &pts[..=n]);
+            let (a, b) = (c.point(t), de_casteljau(&q, t));
+            prop_assert!((a - b).length() <= 1e-12, "{a} vs {b}: {:e}", (a - b).length());
+        }
+    }
+
     #[test]
     fn cubic_weights_are_the_thesis_q1_q2_q3() {
         let p = [DVec3::ZERO, DVec3::X, DVec3::new(1.0, 1.0, 0.0), DVec3::Y];

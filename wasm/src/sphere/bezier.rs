@@ -21,6 +21,12 @@
 //! q′(1) = (n+1)(1−w_n) Pn ln(P_{n−1}⁻¹Pn) = (n − s_n λ_n) Pn ln(P_{n−1}⁻¹Pn), which is
 //! (n+λn) for n ≥ 2 but **(1 − λ1) for n = 1** (there s_1 = +1: the degree-1 basis
 //! B_1 = t(1 + λ1 − λ1 t) has B_1′(1) = 1 − λ1). MATH.md's "(n+λn)" holds for n ≥ 2 only.
+//! Both need the elevated end legs P0Q⁰_1 and Q⁰_nP_n to be shorter than π: their lengths are
+//! w_1θ_1 = (n+λ1)θ_1/(n+1) and (1−w_n)θ_n, θ_k = ∠(P_{k−1}, P_k). A weight beyond the box
+//! can extrapolate a leg past π (n = 3, λ1 = 9: w_1 = 3, so θ_1 > 60° suffices); the slerp
+//! then goes the other way round and the end tangent reverses (so does Theorem 1's G¹ at a
+//! spline joint, see [`super::spline`]). [`SphereBezier::start_tangent`] and
+//! [`SphereBezier::end_tangent`] are computed from the elevated legs: they match the curve.
 //!
 //! *Derivative*: dq/dt by differentiating the recursion: level 1 has fixed end points
 //! (∂/∂t of a slerp), every further level moves its end points ([`GreatArc::moving`]).
@@ -51,7 +57,7 @@ use super::lanes::{Lanes, Wide};
 use super::quat::{conj, log_unit, mul, normalize_all, pure, to_wxyz};
 use super::slerp::{check_parameter, GreatArc};
 use super::SphereCurve;
-use crate::basis::gen_bernstein::{range, sign, MAX_DEGREE as BASIS_MAX_DEGREE};
+use crate::basis::gen_bernstein::{range, MAX_DEGREE as BASIS_MAX_DEGREE};
 use crate::basis::GenBernstein;
 use crate::error::CurveError;
 
@@ -142,11 +148,14 @@ impl SphereBezier {
             first: k - 1,
             second: k,
         };
-        let nf = n as f64;
-        let l0 = log_unit(mul(conj(points[0]), points[1])).ok_or_else(|| antipodal(1))?;
-        let ln = log_unit(mul(conj(points[n - 1]), points[n])).ok_or_else(|| antipodal(n))?;
-        let start_tangent = mul(points[0], pure(l0)) * (nf + lambdas[0]);
-        let end_tangent = mul(points[n], pure(ln)) * (nf - sign(n, n) * lambdas[n - 1]);
+        // From the elevated end legs, (n+1) Q0 ln(Q0⁻¹Q1) and (n+1) Q_{n+1} ln(Q_n⁻¹Q_{n+1}),
+        // which the recursion differentiates to: (3-8), (3-9) while those legs are shorter
+        // than π (see the module doc), reversed beyond.
+        let np1 = (n + 1) as f64;
+        let l0 = log_unit(mul(conj(elevated[0]), elevated[1])).ok_or_else(|| antipodal(1))?;
+        let ln = log_unit(mul(conj(elevated[n]), elevated[n + 1])).ok_or_else(|| antipodal(n))?;
+        let start_tangent = mul(points[0], pure(l0)) * np1;
+        let end_tangent = mul(points[n], pure(ln)) * np1;
         Ok(Self {
             basis,
             points,
@@ -190,12 +199,14 @@ impl SphereBezier {
             .collect()
     }
 
-    /// q′(0) = (n+λ1) P0 ln(P0⁻¹P1) (3-8).
+    /// q′(0) = (n+1) P0 ln(P0⁻¹Q⁰_1): (n+λ1) P0 ln(P0⁻¹P1) (3-8) while the leg P0Q⁰_1 is
+    /// shorter than π (see the module doc).
     pub fn start_tangent(&self) -> DQuat {
         self.start_tangent
     }
 
-    /// q′(1) = (n − s_n λn) Pn ln(P_{n−1}⁻¹Pn) (3-9): (n+λn) for n ≥ 2, (1−λ1) for n = 1.
+    /// q′(1) = (n+1) Pn ln((Q⁰_n)⁻¹Pn): (n − s_n λn) Pn ln(P_{n−1}⁻¹Pn) (3-9) — (n+λn) for
+    /// n ≥ 2, (1−λ1) for n = 1 — while the leg Q⁰_nPn is shorter than π.
     pub fn end_tangent(&self) -> DQuat {
         self.end_tangent
     }

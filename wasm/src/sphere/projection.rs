@@ -14,6 +14,16 @@
 //!   cumulative curve of 3.4 it is not. Its inverse lifts p (‖p‖ ≤ 1) to the hemisphere
 //!   z = √(1 − ‖p‖²) ≥ 0 — for thesis data (‖p‖ = 1) back to z = 0.
 //!
+//! - [`Projection::StereographicFromPole`]: stereographic from a chosen unit pole P. It is
+//!   the default projection after the 4D rotation p ↦ −P̄p ([`Rotation4::pole_to_minus_one`]),
+//!   which sends P to −1 (so P goes to infinity) and −P to 1 (so the point opposite the pole
+//!   is drawn at the origin): q ↦ (−P̄q)_{xyz} / (1 + (−P̄q)_w). The pole is not stored in
+//!   the enum: a caller folds that rotation into its 4D rotation with
+//!   [`Rotation4::with_pole`], after which [`Projection::project`] / [`Projection::unproject`]
+//!   of this variant act as from −1. P = −1 gives the default projection exactly; P = +1 the
+//!   stereographic projection from +1 mirrored through the origin (a rotation cannot undo
+//!   that mirror: stereographic from +1 is the default after the reflection w ↦ −w).
+//!
 //! Near the pole, (x, y, z)/(1 ± w) is evaluated as (x, y, z)(1 ∓ w)/‖(x, y, z)‖² (equal
 //! on S³, since (1+w)(1−w) = x² + y² + z²), which has no cancellation.
 //!
@@ -45,23 +55,33 @@ pub enum Projection {
     StereographicFromMinusOne,
     /// Stereographic from (1, 0, 0, 0): (x, y, z)/(1 − w); −1 ↦ origin.
     StereographicFromOne,
+    /// Stereographic from a chosen pole P, on points already rotated by
+    /// [`Rotation4::with_pole`] (see the module doc): then the same map as from −1.
+    StereographicFromPole,
 }
 
 impl Projection {
     /// All projections, the default first.
-    pub const ALL: [Projection; 3] = [
+    pub const ALL: [Projection; 4] = [
         Projection::StereographicFromMinusOne,
         Projection::StereographicFromOne,
+        Projection::StereographicFromPole,
         Projection::DropFourth,
     ];
 
-    /// A stable id for URLs and the facade: `stereo-neg`, `stereo-pos`, `w0`.
+    /// A stable id for URLs and the facade: `stereo-neg`, `stereo-pos`, `stereo-pole`, `w0`.
     pub fn id(self) -> &'static str {
         match self {
             Projection::StereographicFromMinusOne => "stereo-neg",
             Projection::StereographicFromOne => "stereo-pos",
+            Projection::StereographicFromPole => "stereo-pole",
             Projection::DropFourth => "w0",
         }
+    }
+
+    /// Whether the projection takes a pole ([`Rotation4::with_pole`]).
+    pub fn has_pole(self) -> bool {
+        self == Projection::StereographicFromPole
     }
 
     /// The projection with that [`Projection::id`].
@@ -75,7 +95,9 @@ impl Projection {
         let v = vector_part(u);
         match self {
             Projection::DropFourth => Some(DVec3::new(u.w, u.x, u.y)),
-            Projection::StereographicFromMinusOne => stereographic(v, u.w),
+            Projection::StereographicFromMinusOne | Projection::StereographicFromPole => {
+                stereographic(v, u.w)
+            }
             Projection::StereographicFromOne => stereographic(v, -u.w),
         }
     }
@@ -94,15 +116,17 @@ impl Projection {
                 }
                 try_normalize(from_wxyz([p.x, p.y, p.z, (1.0 - r2).max(0.0).sqrt()]))
             }
-            Projection::StereographicFromMinusOne | Projection::StereographicFromOne => {
+            Projection::StereographicFromMinusOne
+            | Projection::StereographicFromOne
+            | Projection::StereographicFromPole => {
                 if !r2.is_finite() {
                     return None;
                 }
                 let d = 1.0 + r2;
-                let w = if self == Projection::StereographicFromMinusOne {
-                    (1.0 - r2) / d
-                } else {
+                let w = if self == Projection::StereographicFromOne {
                     (r2 - 1.0) / d
+                } else {
+                    (1.0 - r2) / d
                 };
                 let v = p * (2.0 / d);
                 Some(from_wxyz([w, v.x, v.y, v.z]))
@@ -204,6 +228,25 @@ impl Rotation4 {
             left: l,
             right: conj(l),
         })
+    }
+
+    /// p ↦ −P̄p for the unit pole P (normalised here; errors [`CurveError::NotFinite`],
+    /// [`CurveError::ZeroNorm`]): a left multiplication, so a rotation of R⁴, sending P to
+    /// −1 and −P to 1. It depends continuously on P and is the identity for P = −1.
+    pub fn pole_to_minus_one(pole: DQuat) -> Result<Self, CurveError> {
+        let p = normalize(pole, "projection pole", 0)?;
+        Ok(Self {
+            left: -conj(p),
+            right: DQuat::IDENTITY,
+        })
+    }
+
+    /// `self`, then the rotation that sends the image of `pole` to −1: the 4D rotation of
+    /// [`Projection::StereographicFromPole`] from `pole`, with `pole` given in the curve's
+    /// own coordinates (before `self`), so that it stays at infinity whatever `self` is.
+    pub fn with_pole(&self, pole: DQuat) -> Result<Self, CurveError> {
+        let p = normalize(pole, "projection pole", 0)?;
+        Ok(Self::pole_to_minus_one(self.apply(p))?.after(self))
     }
 
     /// l.
@@ -502,6 +545,125 @@ mod tests {
             let rot2 = Rotation4::new(r, l).unwrap();
             prop_assert!((rot2.after(&rot).apply(q) - rot2.apply(rot.apply(q))).length() < 1e-14);
         }
+    }
+
+    /// A curve through a chosen point: the great circle through `a` and `b` (a ⊥ b).
+    struct GreatCircle {
+        a: DQuat,
+        b: DQuat,
+    }
+
+    impl SphereCurve for GreatCircle {
+        fn domain(&self) -> (f64, f64) {
+            (0.0, 1.0)
+        }
+        fn point(&self, t: f64) -> Result<DQuat, CurveError> {
+            let (s, c) = (2.0 * PI * t).sin_cos();
+            Ok(self.a * c + self.b * s)
+        }
+        fn derivative(&self, _t: f64) -> Result<DQuat, CurveError> {
+            Ok(DQuat::IDENTITY)
+        }
+    }
+
+    proptest! {
+        /// From a random pole P, after a random 4D rotation: the pole has no image, −P maps to
+        /// the origin, the rotation sends P to −1, and projecting then unprojecting (with the
+        /// inverse rotation) returns every point not near P.
+        #[test]
+        fn arbitrary_pole_round_trips(pole in unit_quat(), q in unit_quat(), l in unit_quat(), r in unit_quat()) {
+            let pr = Projection::StereographicFromPole;
+            for user in [Rotation4::IDENTITY, Rotation4::new(l, r).unwrap()] {
+                let rot = user.with_pole(pole).unwrap();
+                prop_assert!((rot.apply(pole) + DQuat::IDENTITY).length() < 1e-14);
+                prop_assert!((rot.apply(-pole) - DQuat::IDENTITY).length() < 1e-14);
+                // At infinity: no image, or (rounding leaves a vector part of ~1e-17) one
+                // beyond any clip radius.
+                prop_assert!(pr.project(rot.apply(pole)).is_none_or(|p| p.length() > 1e12));
+                prop_assert!(pr.project(rot.apply(-pole)).unwrap().length() < 1e-14);
+                prop_assume!((q - pole).length() > 1e-3);
+                let p = pr.project(rot.apply(q)).unwrap();
+                let back = rot.inverse().apply(pr.unproject(p).unwrap());
+                prop_assert!((back - q).length() < 1e-12 * (1.0 + p.length()), "{back} vs {q}");
+                // The image of q is the default projection of −P̄q (module doc), or of its
+                // user-rotated counterpart.
+                let u = user.apply(q);
+                let expected = Projection::default().project(mul(-conj(user.apply(pole)), u)).unwrap();
+                prop_assert!((p - expected).length() < 1e-12 * (1.0 + p.length_squared()));
+            }
+        }
+    }
+
+    #[test]
+    fn pole_minus_one_is_the_default_projection() {
+        let minus_one = from_wxyz([-1.0, 0.0, 0.0, 0.0]);
+        let rot = Rotation4::IDENTITY.with_pole(minus_one).unwrap();
+        assert_eq!(rot, Rotation4::IDENTITY);
+        let q = from_wxyz([0.3, -0.5, 0.7, 0.1]);
+        assert_eq!(
+            Projection::StereographicFromPole.project(rot.apply(q)),
+            Projection::default().project(q)
+        );
+        // +1: stereographic from +1 mirrored through the origin.
+        let rot = Rotation4::pole_to_minus_one(DQuat::IDENTITY).unwrap();
+        let a = Projection::StereographicFromPole
+            .project(rot.apply(q))
+            .unwrap();
+        let b = Projection::StereographicFromOne.project(q).unwrap();
+        assert!((a + b).length() < 1e-15, "{a} vs {b}");
+        // The id round-trips; a bad pole is a typed error.
+        assert_eq!(
+            Projection::from_id("stereo-pole"),
+            Some(Projection::StereographicFromPole)
+        );
+        assert!(Projection::StereographicFromPole.has_pole());
+        assert!(matches!(
+            Rotation4::pole_to_minus_one(from_wxyz([0.0; 4])),
+            Err(CurveError::ZeroNorm { .. })
+        ));
+        assert!(matches!(
+            Rotation4::IDENTITY.with_pole(from_wxyz([f64::NAN, 0.0, 0.0, 0.0])),
+            Err(CurveError::NotFinite { .. })
+        ));
+    }
+
+    /// A great circle through the chosen pole goes to infinity there: sampled as two runs,
+    /// clipped, never across infinity; the same circle seen from a pole off it is one closed
+    /// run through the origin's neighbourhood when it passes −P.
+    #[test]
+    fn sampling_from_a_chosen_pole_clips_at_the_pole() {
+        let o = SampleOptions::default();
+        let pole = try_normalize(from_wxyz([0.2, -0.4, 0.5, 0.7])).unwrap();
+        let other = try_normalize(from_wxyz([0.1, 0.9, 0.3, -0.2])).unwrap();
+        let b = try_normalize(other - pole * other.dot(pole)).unwrap();
+        let rot = Rotation4::plane(1, 2, 0.7)
+            .unwrap()
+            .with_pole(pole)
+            .unwrap();
+        // t = 0 is the pole, t = ½ is −P.
+        let through = GreatCircle { a: pole, b };
+        let runs = sample_projected(&through, Projection::StereographicFromPole, &rot, &o).unwrap();
+        check_runs(&runs, &o);
+        assert_eq!(runs.len(), 1, "{} runs", runs.len());
+        let run = &runs[0];
+        assert!(
+            run[0].length() > 0.5 * o.clip_radius
+                && run.last().unwrap().length() > 0.5 * o.clip_radius
+        );
+        let nearest = run.iter().map(|p| p.length()).fold(f64::INFINITY, f64::min);
+        assert!(nearest < 1e-3, "−P is drawn at the origin: {nearest}");
+        // Shifted by a quarter turn the circle passes the pole at t = ¾: two runs.
+        let shifted = GreatCircle { a: b, b: -pole };
+        let runs = sample_projected(&shifted, Projection::StereographicFromPole, &rot, &o).unwrap();
+        check_runs(&runs, &o);
+        assert_eq!(runs.len(), 2);
+        // A circle orthogonal to P and −P is a bounded closed loop (a circle of radius 1).
+        let c = try_normalize(from_wxyz([0.5, 0.5, -0.5, 0.5])).unwrap();
+        let c = try_normalize(c - pole * c.dot(pole) - b * c.dot(b)).unwrap();
+        let loop_ = GreatCircle { a: b, b: c };
+        let runs = sample_projected(&loop_, Projection::StereographicFromPole, &rot, &o).unwrap();
+        assert_eq!(runs.len(), 1);
+        assert!(runs[0].iter().all(|p| (p.length() - 1.0).abs() < 1e-12));
     }
 
     #[test]

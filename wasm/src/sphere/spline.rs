@@ -24,6 +24,10 @@
 //! (3+λ3⁽ⁱ⁻¹⁾) q_i ln(ω_i⁻¹q_i) and (3+λ1⁽ⁱ⁾) q_i ln(q_i⁻¹v_i) are parallel, with length ratio
 //! μ_i = (3+λ1⁽ⁱ⁾)/(3+λ3⁽ⁱ⁻¹⁾) in local parameters. [`SphereSpline::g1_residual`] measures
 //! the angle between them. C¹ would also need λ1⁽ⁱ⁾ = λ3⁽ⁱ⁻¹⁾ and equal knot spans.
+//! *Where G¹ fails*: λ1⁽ⁱ⁾ < −3 or λ3⁽ⁱ⁻¹⁾ < −3 reverses that side's tangent (a cusp at q_i,
+//! residual π), and so does an elevated end leg (3+λ)/4·∠(q_i, v_i) that the extrapolation
+//! carries past π (λ1 = 9 with ∠ > 60°, see [`super::bezier`]): Theorem 1 assumes both
+//! legs shorter than π. Both sides reversed is G¹ again. The residual is measured, not assumed.
 //!
 //! *Parametrization*: chord-length knots t0 = 0, t_{i+1} = t_i + ‖q_{i+1} − q_i‖, local
 //! τ = (u − t_i)/(t_{i+1} − t_i); knots only reparametrise. A segment between two equal data
@@ -321,15 +325,29 @@ mod tests {
     use crate::sphere::quat::{from_wxyz, try_normalize};
     use crate::sphere::slerp::angle_between;
     use proptest::prelude::*;
+    use std::f64::consts::{PI, TAU};
 
     /// A random walk q0..qm with steps of 0.05..1.2 rad, and λ1, λ3 ∈ [−2.9, 1],
     /// λ2 ∈ [−3, 3] per segment.
     fn spline_input() -> impl Strategy<Value = (Vec<DQuat>, Vec<[f64; 3]>)> {
-        (1usize..=8).prop_flat_map(|m| {
+        walk_with((-2.9..1.0f64, -3.0..3.0f64, -2.9..1.0f64).boxed())
+    }
+
+    /// λ1, λ3 over (−3, 9] (the hard range's part where Theorem 1 holds: 3 + λ > 0), λ2
+    /// over the hard range [−15, 15], with the ends and points just above −3.
+    fn wide_lambdas() -> BoxedStrategy<(f64, f64, f64)> {
+        let end = || prop_oneof![6 => -2.999..=9.0f64, 1 => Just(9.0), 1 => Just(-3.0 + 1e-6)];
+        (end(), -15.0..=15.0f64, end()).boxed()
+    }
+
+    fn walk_with(
+        lambdas: BoxedStrategy<(f64, f64, f64)>,
+    ) -> impl Strategy<Value = (Vec<DQuat>, Vec<[f64; 3]>)> {
+        (1usize..=8).prop_flat_map(move |m| {
             (
                 unit_quat(),
                 prop::collection::vec((unit_quat(), 0.05..1.2f64), m),
-                prop::collection::vec((-2.9..1.0f64, -3.0..3.0f64, -2.9..1.0f64), m),
+                prop::collection::vec(lambdas.clone(), m),
             )
                 .prop_map(|(start, steps, lam)| {
                     let mut q = vec![start];
@@ -343,32 +361,90 @@ mod tests {
         })
     }
 
+    /// Interpolation, |q| = 1 and G¹ with the length ratio (3+λ1⁽ⁱ⁾)/(3+λ3⁽ⁱ⁻¹⁾) of Theorem 1,
+    /// for a spline that was built.
+    fn check_spline(sp: &SphereSpline, lam: &[[f64; 3]], u: f64) -> Result<(), TestCaseError> {
+        for (i, k) in sp.knots().iter().enumerate() {
+            prop_assert!((sp.point_global(*k).unwrap() - sp.data_points()[i]).length() < 1e-12);
+        }
+        for i in 0..sp.segment_count() {
+            prop_assert!((sp.point_local(i, 0.0).unwrap() - sp.data_points()[i]).length() < 1e-15);
+            prop_assert!(
+                (sp.point_local(i, 1.0).unwrap() - sp.data_points()[i + 1]).length() < 1e-15
+            );
+        }
+        let x = sp.point_global(u * sp.domain().1).unwrap();
+        prop_assert!((x.length() - 1.0).abs() < 1e-12);
+        for (j, r) in sp.g1_residuals().unwrap().into_iter().enumerate() {
+            let r = r.expect("λ1, λ3 > −3: tangents do not vanish");
+            let (a, b) = sp.joint_tangents(j + 1).unwrap();
+            // The de Casteljau derivative is accurate to a few ε of |q| = 1, so a tangent's
+            // direction to about ε/|q′|: very short tangents (3 + λ → 0 with small s and
+            // steps) get the proportionally looser bound 1e-13/|q′|.
+            let tol = 1e-9f64.max(1e-13 / a.length().min(b.length()));
+            // Theorem 1 needs the elevated end legs (3+λ)/4·∠ shorter than π (bezier.rs);
+            // a leg that wraps past π (mod 2π) reverses its tangent.
+            let (incoming, outgoing) = (&sp.segments()[j], &sp.segments()[j + 1]);
+            let q = sp.data_points()[j + 1];
+            let leg_in = (3.0 + lam[j][2]) / 4.0 * angle_between(incoming.control_points()[2], q);
+            let leg_out =
+                (3.0 + lam[j + 1][0]) / 4.0 * angle_between(q, outgoing.control_points()[1]);
+            let near_pi = |x: f64| (x.rem_euclid(PI) < 1e-6) || (x.rem_euclid(PI) > PI - 1e-6);
+            if near_pi(leg_in) || near_pi(leg_out) {
+                continue;
+            }
+            let reversed = |x: f64| x.rem_euclid(TAU) > PI;
+            if reversed(leg_in) != reversed(leg_out) {
+                prop_assert!(
+                    r >= PI - tol,
+                    "joint {}: one tangent reversed, residual {r}",
+                    j + 1
+                );
+                continue;
+            }
+            prop_assert!(r <= tol, "joint {}: {r:e} > {tol:e}", j + 1);
+            // Tangent lengths 4·(leg taken the short way round): the ratio
+            // (3+λ1⁽ⁱ⁾)/(3+λ3⁽ⁱ⁻¹⁾) of Theorem 1 while neither leg wraps.
+            let short = |x: f64| x.rem_euclid(TAU).min(TAU - x.rem_euclid(TAU));
+            let mu = short(leg_out) / short(leg_in);
+            if leg_in < PI && leg_out < PI {
+                let theorem = (3.0 + lam[j + 1][0]) / (3.0 + lam[j][2]);
+                prop_assert!((mu - theorem).abs() <= 1e-12 * theorem);
+            }
+            prop_assert!(
+                (b.length() / a.length() - mu).abs() < tol * mu,
+                "ratio {} vs {mu}",
+                b.length() / a.length()
+            );
+        }
+        Ok(())
+    }
+
     proptest! {
         #[test]
         fn interpolates_unit_and_g1((q, lam) in spline_input(), s in 0.2..=1.5f64, u in 0.0..=1.0f64) {
-            let sp = match SphereSpline::new(&q, &lam, s) {
-                Ok(sp) => sp,
+            match SphereSpline::new(&q, &lam, s) {
+                Ok(sp) => check_spline(&sp, &lam, u)?,
                 // Random walks can fold back onto an antipodal configuration: then the typed
                 // error is the right answer.
-                Err(CurveError::Antipodal { .. }) => return Ok(()),
+                Err(CurveError::Antipodal { .. }) => {}
                 Err(e) => return Err(TestCaseError::fail(e.to_string())),
-            };
-            for (i, k) in sp.knots().iter().enumerate() {
-                prop_assert!((sp.point_global(*k).unwrap() - sp.data_points()[i]).length() < 1e-12);
             }
-            for i in 0..sp.segment_count() {
-                prop_assert!((sp.point_local(i, 0.0).unwrap() - sp.data_points()[i]).length() < 1e-15);
-                prop_assert!((sp.point_local(i, 1.0).unwrap() - sp.data_points()[i + 1]).length() < 1e-15);
-            }
-            let x = sp.point_global(u * sp.domain().1).unwrap();
-            prop_assert!((x.length() - 1.0).abs() < 1e-12);
-            for (j, r) in sp.g1_residuals().unwrap().into_iter().enumerate() {
-                let r = r.expect("λ1, λ3 > −3: tangents do not vanish");
-                prop_assert!(r <= 1e-9, "joint {}: {r:e}", j + 1);
-                // The length ratio is (3+λ1⁽ⁱ⁾)/(3+λ3⁽ⁱ⁻¹⁾).
-                let (a, b) = sp.joint_tangents(j + 1).unwrap();
-                let mu = (3.0 + lam[j + 1][0]) / (3.0 + lam[j][2]);
-                prop_assert!((b.length() / a.length() - mu).abs() < 1e-9 * mu);
+        }
+
+        /// Theorem 1 over the whole range where it holds: λ1, λ3 ∈ (−3, 9], λ2 ∈ [−15, 15],
+        /// s ∈ (0, 4]. Long tangents can make an arc of the construction reach π: then the
+        /// typed antipodal error is expected.
+        #[test]
+        fn interpolates_unit_and_g1_over_the_hard_range(
+            (q, lam) in walk_with(wide_lambdas()),
+            s in prop_oneof![6 => 0.01..=4.0f64, 1 => Just(4.0)],
+            u in 0.0..=1.0f64,
+        ) {
+            match SphereSpline::new(&q, &lam, s) {
+                Ok(sp) => check_spline(&sp, &lam, u)?,
+                Err(CurveError::Antipodal { .. }) => {}
+                Err(e) => return Err(TestCaseError::fail(e.to_string())),
             }
         }
 
@@ -384,6 +460,49 @@ mod tests {
             let fd = (sp.point_global(u + h).unwrap() - sp.point_global(u - h).unwrap()) * (0.5 / h);
             prop_assert!((fd - d).length() < 1e-5 * (1.0 + d.length()), "{fd} vs {d}");
         }
+    }
+
+    /// A tangent that reverses on one side of a joint breaks G¹ (residual π): λ1 or λ3 < −3,
+    /// or an end leg carried past π; reversing both sides restores it.
+    #[test]
+    fn reversed_tangents_break_g1() {
+        let q: Vec<DQuat> = EXAMPLE3_POINTS.iter().map(|p| from_wxyz(*p)).collect();
+        let residuals = |lam: &[[f64; 3]], s: f64| -> Vec<f64> {
+            let sp = SphereSpline::new(&q, lam, s).unwrap();
+            sp.g1_residuals()
+                .unwrap()
+                .into_iter()
+                .map(|r| r.unwrap())
+                .collect()
+        };
+        let mut lam = [[0.0; 3]; 5];
+        lam[2][0] = -4.0; // outgoing at joint 2
+        let r = residuals(&lam, 1.0);
+        assert!((r[1] - PI).abs() < 1e-9, "{r:?}");
+        assert!(
+            r.iter().enumerate().all(|(j, x)| j == 1 || *x < 1e-9),
+            "{r:?}"
+        );
+        lam[1][2] = -3.5; // incoming at joint 2 reversed too: G¹ again
+        assert!(residuals(&lam, 1.0)[1] < 1e-9);
+        lam[1][2] = -3.0 + 1e-3; // just inside Theorem 1's range
+        assert!((residuals(&lam, 1.0)[1] - PI).abs() < 1e-9);
+        // λ1 = 9 with a long tangent leg: 3·∠ passes π on the outgoing side only.
+        let data = [
+            from_wxyz([0.0, 0.0, 1.0, 0.0]),
+            from_wxyz([-0.26857246162196596, 0.0, 0.9632594836586441, 0.0]),
+            from_wxyz([-0.9738559352518225, 0.0, 0.2271664970342203, 0.0]),
+        ];
+        let sp = SphereSpline::new(&data, &[[0.0; 3], [9.0, 0.0, 0.0]], 1.7555).unwrap();
+        let v = sp.segments()[1].control_points()[1];
+        assert!(3.0 * angle_between(data[1], v) > PI);
+        assert!((sp.g1_residual(1).unwrap().unwrap() - PI).abs() < 1e-9);
+        // The reported end tangent is the curve's, reversed with it.
+        let (_, out) = sp.joint_tangents(1).unwrap();
+        assert!((sp.segments()[1].start_tangent() - out).length() < 1e-12 * out.length());
+        // λ1 = 1 (in the box) keeps it G¹.
+        let sp = SphereSpline::new(&data, &[[0.0; 3], [1.0, 0.0, 0.0]], 1.7555).unwrap();
+        assert!(sp.g1_residual(1).unwrap().unwrap() < 1e-9);
     }
 
     #[test]

@@ -21,7 +21,7 @@ import { s3Wasm } from './wasm_s3';
 /** A quaternion [w, x, y, z]. */
 export type Quat = readonly [number, number, number, number];
 export type S3Kind = 'bezier' | 'spline' | 'cumulative';
-export type ProjectionId = 'stereo-neg' | 'stereo-pos' | 'w0';
+export type ProjectionId = 'stereo-neg' | 'stereo-pos' | 'stereo-pole' | 'w0';
 
 export const S3_KINDS: readonly { id: S3Kind; label: string; section: string }[] = [
   { id: 'bezier', label: 'Algorithm 1 spherical Bézier', section: '3.1.2' },
@@ -32,6 +32,7 @@ export const S3_KINDS: readonly { id: S3Kind; label: string; section: string }[]
 export const PROJECTIONS: readonly { id: ProjectionId; label: string }[] = [
   { id: 'stereo-neg', label: 'Stereographic from −1 (identity at the origin)' },
   { id: 'stereo-pos', label: 'Stereographic from +1' },
+  { id: 'stereo-pole', label: 'Stereographic from a chosen pole P (−P at the origin)' },
   { id: 'w0', label: 'w = 0 view: drop z, show (w, x, y) (thesis figures)' },
 ];
 
@@ -98,10 +99,13 @@ export interface S3Api {
   slerpPoints(a: Quat, b: Quat, t: ArrayLike<number>): Float64Array;
   /** Shortest-path slerp of orientations (q ≡ −q). */
   slerpOrientations(a: Quat, b: Quat, t: ArrayLike<number>): Float64Array;
-  /** Projects quaternions (rotated first) to R³: xyz per quaternion; at the pole a CurveError `projection-pole`. */
-  project(quats: readonly Quat[] | Float64Array, projection?: ProjectionId, rotation?: Rotation4): Float64Array;
+  /**
+   * Projects quaternions (rotated first) to R³: xyz per quaternion; at the pole a CurveError `projection-pole`.
+   * `stereo-pole` projects from `pole` (default −1): the pole goes to infinity and −pole to the origin.
+   */
+  project(quats: readonly Quat[] | Float64Array, projection?: ProjectionId, rotation?: Rotation4, pole?: Quat): Float64Array;
   /** The inverse of `project` (w0: the unit ball, lifted to z ≥ 0; else `projection-domain`). */
-  unproject(points: ArrayLike<number>, projection?: ProjectionId, rotation?: Rotation4): Float64Array;
+  unproject(points: ArrayLike<number>, projection?: ProjectionId, rotation?: Rotation4, pole?: Quat): Float64Array;
   /** The rotation by plane angles (radians, order wx, wy, wz, xy, xz, yz). */
   rotation(angles: PlaneAngles): Rotation4;
   /** The shape parameters of a kind on `points` points (flat: bezier λ1..λn; spline λ1..λ3 per segment; λ, μ). */
@@ -131,6 +135,8 @@ const tangentScale = (c: S3CurveSpec): number => (c.kind === 'spline' ? (c.tange
 const pointCount = (c: S3CurveSpec): number => (c.points instanceof Float64Array ? c.points.length / 4 : c.points.length);
 const f64 = (a: ArrayLike<number>): Float64Array => (a instanceof Float64Array ? a : Float64Array.from(a));
 const rot = (r: Rotation4 | undefined): Float64Array => (r ? Float64Array.from([...r.left, ...r.right]) : new Float64Array(0));
+/** The pole of `stereo-pole` (normalised by the core), or none: −1. */
+const poleArg = (p: Quat | undefined): Float64Array => (p ? Float64Array.from(p) : new Float64Array(0));
 
 /** Labels and keys of the flat parameters of `kind` with `count` points. */
 function paramNames(kind: S3Kind, count: number): { key: string; label: string }[] {
@@ -172,8 +178,8 @@ export async function loadS3(wasmBytes?: BufferSource): Promise<S3Api> {
     g1Residuals: (c) => core.s3G1Residuals(flatQuats(c.points), flatParams(c), tangentScale(c)),
     slerpPoints: (a, b, t) => core.s3SlerpPoints(Float64Array.from(a), Float64Array.from(b), f64(t)),
     slerpOrientations: (a, b, t) => core.s3SlerpOrientations(Float64Array.from(a), Float64Array.from(b), f64(t)),
-    project: (q, projection = 'stereo-neg', r) => core.s3Project(projection, rot(r), flatQuats(q)),
-    unproject: (p, projection = 'stereo-neg', r) => core.s3Unproject(projection, rot(r), f64(p)),
+    project: (q, projection = 'stereo-neg', r, pole) => core.s3ProjectFromPole(projection, rot(r), poleArg(pole), flatQuats(q)),
+    unproject: (p, projection = 'stereo-neg', r, pole) => core.s3UnprojectFromPole(projection, rot(r), poleArg(pole), f64(p)),
     rotation(angles) {
       const v = core.s3Rotation(Float64Array.from(angles));
       return { left: [v[0]!, v[1]!, v[2]!, v[3]!], right: [v[4]!, v[5]!, v[6]!, v[7]!] };

@@ -92,6 +92,12 @@ export class S3CurveSampler {
     this.s.setProjection(id);
   }
 
+  /** The pole of `stereo-pole` (w, x, y, z; normalised by the core; throws a CurveError for zero or non-finite). */
+  setPole(q: readonly number[]): void {
+    this.dirty = true;
+    this.s.setPole(q[0] ?? NaN, q[1] ?? NaN, q[2] ?? NaN, q[3] ?? NaN);
+  }
+
   /** Angles in radians in the planes wx, wy, wz, xy, xz, yz (applied in that order). */
   setRotationAngles(a: readonly number[]): void {
     this.dirty = true;

@@ -395,7 +395,8 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     view.setControlPoints(shownControl, names());
     const why = undefinedWhy.filter((w) => w);
     view.flagPoints(why.length > 0 ? antipodalPoints() : NONE);
-    view.setProjection(state.projection, rotated());
+    // From a chosen pole the axes are those after the pole's rotation: primed.
+    view.setProjection(state.projection, rotated() || state.projection === 'stereo-pole');
     omegaFrame.schedule();
     const warnings: string[] = [];
     if (why.length === state.sets.length && why.every((w) => w === why[0])) warnings.push(t('s3.figure.undefinedCurve', { message: why[0]! }));

@@ -55,7 +55,7 @@ const FLAG_COLOR = 0xb91c1c;
 const AXIS_NAMES: Record<ProjectionId, [string, string, string]> = {
   'stereo-neg': ['x', 'y', 'z'],
   'stereo-pos': ['x', 'y', 'z'],
-  'stereo-pole': ['x′', 'y′', 'z′'],
+  'stereo-pole': ['x', 'y', 'z'],
   w0: ['w', 'x', 'y'],
 };
 

@@ -151,7 +151,16 @@ export class S3Panel {
 
     const view = this.gui.addFolder(t('s3.panel.view'));
     const projections = Object.fromEntries(PROJECTIONS.map((p) => [t(PROJECTION_KEYS[p.id]), p.id]));
-    this.projC = tag(view.add(m, 'proj', projections).name(t('s3.panel.projection')).onChange((v: ProjectionId) => events.onProjection(v)), 'proj');
+    this.projC = tag(
+      view
+        .add(m, 'proj', projections)
+        .name(t('s3.panel.projection'))
+        .onChange((v: ProjectionId) => {
+          this.poleFolder.show(v === 'stereo-pole');
+          events.onProjection(v);
+        }),
+      'proj',
+    );
     this.poleFolder = view.addFolder(t('s3.panel.pole'));
     this.poleFolder.domElement.title = t('s3.panel.poleTitle');
     COMPONENTS.forEach((c, i) => {
