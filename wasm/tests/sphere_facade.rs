@@ -6,8 +6,8 @@
 use js_sys::Reflect;
 use shape_splines::js::sphere::{
     s3_angular_velocity, s3_end_tangents, s3_evaluate, s3_examples, s3_g1_residuals, s3_knots,
-    s3_param_ranges, s3_param_warnings, s3_project, s3_project_from_pole, s3_rotation,
-    s3_slerp_orientations, s3_slerp_points, s3_unproject, s3_unproject_from_pole, S3Sampler,
+    s3_param_ranges, s3_param_warnings, s3_project, s3_rotation, s3_slerp_orientations,
+    s3_slerp_points, s3_unproject, S3Sampler,
 };
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
@@ -184,40 +184,57 @@ fn projections_rotations_and_ranges() {
     assert!(s3_examples().contains("\"example3\""));
 }
 
-/// `stereo-pole` through the facade: round trip, −pole at the origin, the pole itself a
-/// `projection-pole` error, the default pole −1 equal to `stereo-neg`, bad poles typed errors.
+/// The projection from a chosen pole through the facade: `stereo-neg` after the rotation
+/// with a pole (12 values l, r, P; or `s3Rotation` of six angles and P) round-trips, puts −P
+/// at the origin, refuses P itself (`projection-pole`), equals `stereo-neg` for P = −1; bad
+/// poles are typed errors; the sampler given that rotation draws a point dragged to the
+/// origin at −P.
 #[wasm_bindgen_test]
 fn projection_from_a_chosen_pole() {
     let pole = unit(&[0.3, 0.5, -0.2, 0.8]);
-    let r = s3_rotation(&[0.2, -0.4, 0.1, 0.3, 0.0, 0.5]).unwrap();
+    let angles = [0.2, -0.4, 0.1, 0.3, 0.0, 0.5];
+    let r = s3_rotation(&angles).unwrap();
     let q = unit(&[0.9, -0.1, 0.35, 0.2]);
-    for rot in [&[][..], &r[..]] {
-        let p = s3_project_from_pole("stereo-pole", rot, &pole, &q).unwrap();
-        let back = s3_unproject_from_pole("stereo-pole", rot, &pole, &p).unwrap();
+    let with_pole = |user: &[f64]| -> Vec<f64> { [user, &pole[..]].concat() };
+    let identity = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0];
+    for user in [&identity[..], &r[..]] {
+        let rot = with_pole(user);
+        let p = s3_project("stereo-neg", &rot, &q).unwrap();
+        let back = s3_unproject("stereo-neg", &rot, &p).unwrap();
         for k in 0..4 {
             assert!((back[k] - q[k]).abs() < 1e-14, "{back:?}");
         }
         let minus: Vec<f64> = pole.iter().map(|c| -c).collect();
-        let o = s3_project_from_pole("stereo-pole", rot, &pole, &minus).unwrap();
+        let o = s3_project("stereo-neg", &rot, &minus).unwrap();
         assert!(o.iter().all(|c| c.abs() < 1e-14), "{o:?}");
-        let e = s3_project_from_pole("stereo-pole", rot, &pole, &pole).unwrap_err();
+        let e = s3_project("stereo-neg", &rot, &pole).unwrap_err();
         assert_eq!(field(&e, "code").as_string().unwrap(), "projection-pole");
-        let origin = s3_unproject_from_pole("stereo-pole", rot, &pole, &[0.0; 3]).unwrap();
+        let origin = s3_unproject("stereo-neg", &rot, &[0.0; 3]).unwrap();
         for k in 0..4 {
             assert!((origin[k] + pole[k]).abs() < 1e-14);
         }
     }
+    // s3Rotation with a pole is the same rotation.
+    let composed = s3_rotation(&[&angles[..], &pole[..]].concat()).unwrap();
     assert_eq!(
-        s3_project("stereo-pole", &[], &q).unwrap(),
+        s3_project("stereo-neg", &composed, &q).unwrap(),
+        s3_project("stereo-neg", &with_pole(&r), &q).unwrap()
+    );
+    let minus_one = with_pole(&identity);
+    let minus_one: Vec<f64> = [&minus_one[..8], &[-1.0, 0.0, 0.0, 0.0][..]].concat();
+    assert_eq!(
+        s3_project("stereo-neg", &minus_one, &q).unwrap(),
         s3_project("stereo-neg", &[], &q).unwrap()
     );
-    let e = s3_project_from_pole("stereo-pole", &[], &[0.0; 4], &q).unwrap_err();
+    let zero: Vec<f64> = [&identity[..], &[0.0; 4][..]].concat();
+    let e = s3_project("stereo-neg", &zero, &q).unwrap_err();
     assert_eq!(field(&e, "code").as_string().unwrap(), "zero-norm");
-    assert!(s3_project_from_pole("stereo-pole", &[], &[1.0, 0.0], &q).is_err());
+    assert!(s3_rotation(&[&angles[..], &[f64::NAN, 0.0, 0.0, 0.0][..]].concat()).is_err());
+    assert!(s3_rotation(&angles[..5]).is_err());
     let mut s = S3Sampler::new();
-    s.set_projection("stereo-pole").unwrap();
-    s.set_pole(pole[0], pole[1], pole[2], pole[3]).unwrap();
-    assert!(s.set_pole(f64::NAN, 0.0, 0.0, 0.0).is_err());
+    let c = &composed;
+    s.set_rotation(c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7])
+        .unwrap();
     s.configure("bezier", 4).unwrap();
     assert!(s.move_point(2, 0.0, 0.0, 0.0));
     s.update(64).unwrap();

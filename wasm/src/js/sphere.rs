@@ -18,11 +18,11 @@
 //! NaN or ±∞ are refused with a `param-out-of-range` error naming the parameter and the range.
 //!
 //! *Projections* are named by [`Projection::id`]: `stereo-neg` (default, from −1), `stereo-pos`
-//! (from +1), `stereo-pole` (from a chosen unit pole P, `setPole` / [`s3_project_from_pole`]:
-//! P at infinity, −P at the origin), `w0` (drop the fourth component: the thesis's figures).
-//! A 4D rotation p ↦ l p r (two unit quaternions, 8 f64: l then r, each wxyz) is applied
-//! before projecting; for `stereo-pole` it is followed by the rotation sending the rotated
-//! pole to −1 ([`Rotation4::with_pole`]).
+//! (from +1), `w0` (drop the fourth component: the thesis's figures). A 4D rotation p ↦ l p r
+//! (two unit quaternions, 8 f64: l then r, each wxyz) is applied before projecting. The
+//! stereographic projection from any unit pole P is `stereo-neg` after that rotation followed
+//! by the one sending the rotated P to −1 ([`Rotation4::with_pole`]): a rotation argument of
+//! 12 values (l, r, P) or angles of 10 ([`s3_rotation`]: six angles, P) give it.
 //!
 //! [`S3Sampler`] is the viewer's allocation-free path (its buffers are reused; they grow only
 //! with the sample or point count): inputs (quaternions, parameters) and outputs (projected
@@ -745,11 +745,6 @@ pub struct S3Sampler {
     params_in: Vec<f64>,
     tangent_scale: f64,
     projector: Projector,
-    /// The 4D rotation set by the caller; `projector.rotation` is it, composed with the
-    /// pole's rotation for `stereo-pole` ([`Rotation4::with_pole`]).
-    view_rotation: Rotation4,
-    /// The pole of `stereo-pole` (unit; −1 by default).
-    pole: DQuat,
     grid_dirty: bool,
     scratch: Vec<DQuat>,
     next_points: Vec<DQuat>,
@@ -802,32 +797,9 @@ impl S3Sampler {
             self.projector.projection = projection;
             self.grid_dirty = true;
         }
-        self.update_view_rotation();
     }
 
     pub(crate) fn set_rotation_inner(&mut self, rotation: Rotation4) {
-        self.view_rotation = rotation;
-        self.update_view_rotation();
-    }
-
-    /// Sets the pole of `stereo-pole` (normalised; errors for zero or non-finite input).
-    pub(crate) fn set_pole_inner(&mut self, pole: DQuat) -> Result<(), CurveError> {
-        self.pole = normalize(pole, "projection pole", 0)?;
-        self.update_view_rotation();
-        Ok(())
-    }
-
-    /// The rotation applied before projecting: the caller's, then for `stereo-pole` the one
-    /// that sends the (rotated) pole to −1.
-    fn update_view_rotation(&mut self) {
-        let rotation = if self.projector.projection.has_pole() {
-            // The pole is unit (checked when set): `with_pole` cannot fail.
-            self.view_rotation
-                .with_pole(self.pole)
-                .unwrap_or(self.view_rotation)
-        } else {
-            self.view_rotation
-        };
         if self.projector.rotation != rotation {
             self.projector.rotation = rotation;
             self.grid_dirty = true;
@@ -1194,8 +1166,6 @@ impl S3Sampler {
             max_omega: 0.0,
             stats: LineStats::default(),
             warning_count: 0,
-            view_rotation: Rotation4::IDENTITY,
-            pole: from_wxyz([-1.0, 0.0, 0.0, 0.0]),
         }
     }
 
@@ -1253,7 +1223,7 @@ impl S3Sampler {
         self.set_tangent_scale_inner(s).map_err(to_js)
     }
 
-    /// Chooses the projection by id (`stereo-neg`, `stereo-pos`, `stereo-pole`, `w0`).
+    /// Chooses the projection by id (`stereo-neg`, `stereo-pos`, `w0`).
     #[wasm_bindgen(js_name = setProjection)]
     pub fn set_projection(&mut self, id: &str) -> Result<(), JsValue> {
         let p = Projection::from_id(id).ok_or_else(|| {
@@ -1263,15 +1233,6 @@ impl S3Sampler {
         })?;
         self.set_projection_inner(p);
         Ok(())
-    }
-
-    /// The pole of `stereo-pole`, (w, x, y, z) normalised (−1 until set): it is drawn at
-    /// infinity and −pole at the origin, whatever the 4D rotation (see
-    /// [`Rotation4::with_pole`]). Throws for a zero or non-finite quaternion, keeping the
-    /// previous pole.
-    #[wasm_bindgen(js_name = setPole)]
-    pub fn set_pole(&mut self, w: f64, x: f64, y: f64, z: f64) -> Result<(), JsValue> {
-        self.set_pole_inner(from_wxyz([w, x, y, z])).map_err(to_js)
     }
 
     /// The 4D rotation p ↦ l p r applied before projecting (l, r normalised).
@@ -1652,15 +1613,27 @@ fn quat_arg(a: &[f64], what: &'static str, index: usize) -> Result<DQuat, CurveE
 pub fn rotation_arg(rotation: &[f64]) -> Result<Rotation4, CurveError> {
     match rotation.len() {
         0 => Ok(Rotation4::IDENTITY),
-        8 => Rotation4::from_wxyz(
-            [rotation[0], rotation[1], rotation[2], rotation[3]],
-            [rotation[4], rotation[5], rotation[6], rotation[7]],
-        ),
+        8 | 12 => {
+            let r = Rotation4::from_wxyz(
+                [rotation[0], rotation[1], rotation[2], rotation[3]],
+                [rotation[4], rotation[5], rotation[6], rotation[7]],
+            )?;
+            with_pole_arg(r, &rotation[8..])
+        }
         n => Err(CurveError::WrongLength {
-            what: "4D rotation (l then r, wxyz each)",
+            what: "4D rotation (l then r, wxyz each; then a pole)",
             expected: 8,
             given: n,
         }),
+    }
+}
+
+/// `r`, then for a pole P (4 values wxyz after the rotation's own, see [`s3_project`]) the
+/// rotation sending the image of P to −1 ([`Rotation4::with_pole`]).
+fn with_pole_arg(r: Rotation4, pole: &[f64]) -> Result<Rotation4, CurveError> {
+    match pole {
+        [w, x, y, z] => r.with_pole(from_wxyz([*w, *x, *y, *z])),
+        _ => Ok(r),
     }
 }
 
@@ -1849,63 +1822,20 @@ pub fn s3_slerp_orientations(a: &[f64], b: &[f64], ts: &[f64]) -> Result<Vec<f64
     slerp_many(a, b, ts, slerp_orientations).map_err(to_js)
 }
 
-/// Projects quaternions (normalised; rotated by `rotation` = l, r wxyz, or none) to R³:
-/// 3 values per quaternion. A quaternion at the projection pole throws an error with code
-/// `projection-pole` and its `index`. For `stereo-pole` the pole is −1 (see
-/// [`s3_project_from_pole`]).
+/// Projects quaternions (normalised; rotated by `rotation` = l, r wxyz, or none; l, r, P for
+/// the rotation followed by the one sending P to −1, see the module doc) to R³: 3 values per
+/// quaternion. A quaternion at the projection pole throws an error with code
+/// `projection-pole` and its `index`.
 #[wasm_bindgen(js_name = s3Project)]
 pub fn s3_project(projection: &str, rotation: &[f64], quats: &[f64]) -> Result<Vec<f64>, JsValue> {
-    s3_project_from_pole(projection, rotation, &[], quats)
-}
-
-/// The 4D rotation of a projection: `rotation` (8 values or none), then for `stereo-pole`
-/// the one sending `pole` (4 values wxyz, normalised; none = −1) to −1.
-fn view_rotation_arg(
-    pr: Projection,
-    rotation: &[f64],
-    pole: &[f64],
-) -> Result<Rotation4, CurveError> {
-    let rot = rotation_arg(rotation)?;
-    let pole = match pole.len() {
-        0 => from_wxyz([-1.0, 0.0, 0.0, 0.0]),
-        4 => from_wxyz([pole[0], pole[1], pole[2], pole[3]]),
-        n => {
-            return Err(CurveError::WrongLength {
-                what: "projection pole (w, x, y, z)",
-                expected: 4,
-                given: n,
-            })
-        }
-    };
-    if pr.has_pole() {
-        rot.with_pole(pole)
-    } else {
-        normalize(pole, "projection pole", 0)?;
-        Ok(rot)
-    }
-}
-
-/// [`s3_project`] with the pole of `stereo-pole` (`pole` = wxyz, or none for −1; ignored, but
-/// validated, by the other projections): the pole has no image (`projection-pole` error) and
-/// −pole maps to the origin.
-#[wasm_bindgen(js_name = s3ProjectFromPole)]
-pub fn s3_project_from_pole(
-    projection: &str,
-    rotation: &[f64],
-    pole: &[f64],
-    quats: &[f64],
-) -> Result<Vec<f64>, JsValue> {
     let pr = projection_arg(projection).map_err(to_js)?;
-    let rot = view_rotation_arg(pr, rotation, pole).map_err(to_js)?;
+    let rot = rotation_arg(rotation).map_err(to_js)?;
     let pts = unit_points_from_wxyz(quats, "quaternions").map_err(to_js)?;
     let mut out = Vec::with_capacity(3 * pts.len());
     for (i, q) in pts.iter().enumerate() {
-        // From a chosen pole, rounding in −P̄q leaves the pole itself a vector part of
-        // ~1e-17: an image beyond 1e15 is the pole.
-        let p = pr
-            .project(rot.apply(*q))
-            .filter(|p| !pr.has_pole() || p.length() <= 1e15)
-            .ok_or_else(|| {
+        // Rounding in a rotation that sends a pole to −1 (s3PoleRotation) leaves the pole a
+        // vector part of ~1e-17: an image beyond 1e15 is the pole.
+        let p = pr.project(rot.apply(*q)).filter(|p| p.length() <= 1e15).ok_or_else(|| {
             projection_error(
                 "projection-pole",
                 format!("quaternion {i} lies at the pole of the {projection} projection: its image is at infinity"),
@@ -1926,21 +1856,8 @@ pub fn s3_unproject(
     rotation: &[f64],
     points: &[f64],
 ) -> Result<Vec<f64>, JsValue> {
-    s3_unproject_from_pole(projection, rotation, &[], points)
-}
-
-/// [`s3_unproject`] with the pole of `stereo-pole` (wxyz, or none for −1).
-#[wasm_bindgen(js_name = s3UnprojectFromPole)]
-pub fn s3_unproject_from_pole(
-    projection: &str,
-    rotation: &[f64],
-    pole: &[f64],
-    points: &[f64],
-) -> Result<Vec<f64>, JsValue> {
     let pr = projection_arg(projection).map_err(to_js)?;
-    let rot = view_rotation_arg(pr, rotation, pole)
-        .map_err(to_js)?
-        .inverse();
+    let rot = rotation_arg(rotation).map_err(to_js)?.inverse();
     if !points.len().is_multiple_of(3) {
         return Err(to_js(CurveError::WrongLength {
             what: "point coordinates (3 per point)",
@@ -1963,20 +1880,23 @@ pub fn s3_unproject_from_pole(
 }
 
 /// The rotation by angles (radians) in the planes wx, wy, wz, xy, xz, yz (in that order) as
-/// p ↦ l p r: 8 values, l then r (wxyz).
+/// p ↦ l p r: 8 values, l then r (wxyz). With 4 more values, a pole P (wxyz; zero or
+/// non-finite is an error): that rotation followed by the one sending its image of P to −1,
+/// so that `stereo-neg` after it is the stereographic projection from P (P at infinity, −P
+/// at the origin, whatever the angles).
 #[wasm_bindgen(js_name = s3Rotation)]
 pub fn s3_rotation(angles: &[f64]) -> Result<Vec<f64>, JsValue> {
     let run = || -> Result<Vec<f64>, CurveError> {
-        if angles.len() != 6 {
+        if angles.len() != 6 && angles.len() != 10 {
             return Err(CurveError::WrongLength {
-                what: "rotation angles (wx, wy, wz, xy, xz, yz)",
+                what: "rotation angles (wx, wy, wz, xy, xz, yz; then a pole)",
                 expected: 6,
                 given: angles.len(),
             });
         }
         let mut a = [0.0; 6];
-        a.copy_from_slice(angles);
-        let r = rotation_from_angles(&a)?;
+        a.copy_from_slice(&angles[..6]);
+        let r = with_pole_arg(rotation_from_angles(&a)?, &angles[6..])?;
         let mut out = Vec::with_capacity(8);
         push4(&mut out, r.left());
         push4(&mut out, r.right());
@@ -2105,31 +2025,24 @@ mod tests {
     use crate::sphere::projection::sample_projected;
     use std::f64::consts::PI;
 
-    /// `stereo-pole`: dragging a point to the origin puts it at −pole and the pole's image is
-    /// beyond any clip radius, whatever the 4D rotation; the rotation reported back to the
-    /// other projections is the caller's own; a bad pole is refused and the previous kept.
+    /// From a chosen pole (the sampler given the rotation of [`s3_pole_rotation`]): dragging
+    /// a point to the origin puts it at −pole and the pole's image is at infinity, whatever
+    /// the caller's 4D rotation.
     #[test]
     fn sampler_projects_from_a_chosen_pole() {
         let mut s = S3Sampler::new();
         s.configure_inner(Kind::Bezier, 4).unwrap();
-        s.set_projection_inner(Projection::StereographicFromPole);
         let pole = crate::sphere::quat::try_normalize(from_wxyz([0.3, 0.5, -0.2, 0.8])).unwrap();
-        s.set_pole_inner(pole * 2.0).unwrap();
         let user = rotation_from_angles(&[0.2, -0.4, 0.1, 0.3, 0.0, 0.5]).unwrap();
-        s.set_rotation_inner(user);
+        s.set_rotation_inner(user.with_pole(pole * 2.0).unwrap());
         assert!(s.move_point_inner(0, DVec3::ZERO));
         assert!((s.point_in(0) + pole).length() < 1e-14, "{}", s.point_in(0));
-        assert!(s.projector.view(pole).is_none());
+        assert!(s.projector.view(pole).is_none_or(|p| p.length() > 1e12));
         assert!(s.projector.view(-pole).unwrap().length() < 1e-14);
         // Another point keeps its image through unproject/project.
         assert!(s.move_point_inner(1, DVec3::new(0.4, -1.2, 2.0)));
         let p = s.projector.view(s.point_in(1)).unwrap();
         assert!((p - DVec3::new(0.4, -1.2, 2.0)).length() < 1e-13);
-        assert!(s.set_pole_inner(from_wxyz([0.0; 4])).is_err());
-        assert!((s.projector.rotation.apply(pole) + DQuat::IDENTITY).length() < 1e-14);
-        // Back to stereo-neg: only the caller's rotation.
-        s.set_projection_inner(Projection::StereographicFromMinusOne);
-        assert_eq!(s.projector.rotation, user);
     }
 
     fn write_points(s: &mut S3Sampler, pts: &[[f64; 4]]) {
@@ -2183,16 +2096,8 @@ mod tests {
                     initial_samples: 199,
                     ..s.projector.options
                 };
-                // The rotation the sampler applies: `rot`, and for stereo-pole then the one
-                // sending rot(pole) to −1.
-                let view = if projection.has_pole() {
-                    rot.with_pole(from_wxyz([-1.0, 0.0, 0.0, 0.0])).unwrap()
-                } else {
-                    rot
-                };
-                assert_eq!(s.projector.rotation, view);
                 let runs =
-                    sample_projected(s.curve.as_ref().unwrap(), projection, &view, &o).unwrap();
+                    sample_projected(s.curve.as_ref().unwrap(), projection, &rot, &o).unwrap();
                 assert_eq!(s.line, segments_of(&runs), "{projection:?}");
                 assert_eq!(s.stats.runs, runs.len());
             }

@@ -14,15 +14,14 @@
 //!   cumulative curve of 3.4 it is not. Its inverse lifts p (‖p‖ ≤ 1) to the hemisphere
 //!   z = √(1 − ‖p‖²) ≥ 0 — for thesis data (‖p‖ = 1) back to z = 0.
 //!
-//! - [`Projection::StereographicFromPole`]: stereographic from a chosen unit pole P. It is
-//!   the default projection after the 4D rotation p ↦ −P̄p ([`Rotation4::pole_to_minus_one`]),
-//!   which sends P to −1 (so P goes to infinity) and −P to 1 (so the point opposite the pole
-//!   is drawn at the origin): q ↦ (−P̄q)_{xyz} / (1 + (−P̄q)_w). The pole is not stored in
-//!   the enum: a caller folds that rotation into its 4D rotation with
-//!   [`Rotation4::with_pole`], after which [`Projection::project`] / [`Projection::unproject`]
-//!   of this variant act as from −1. P = −1 gives the default projection exactly; P = +1 the
-//!   stereographic projection from +1 mirrored through the origin (a rotation cannot undo
-//!   that mirror: stereographic from +1 is the default after the reflection w ↦ −w).
+//! - Stereographic from a chosen unit pole P: the default projection after the 4D rotation
+//!   p ↦ −P̄p ([`Rotation4::pole_to_minus_one`]), which sends P to −1 (so P goes to
+//!   infinity) and −P to 1 (so the point opposite the pole is drawn at the origin):
+//!   q ↦ (−P̄q)_{xyz} / (1 + (−P̄q)_w). It is not a variant of its own: a caller folds that
+//!   rotation into its 4D rotation with [`Rotation4::with_pole`] and projects from −1.
+//!   P = −1 gives the default projection exactly; P = +1 the stereographic projection from
+//!   +1 mirrored through the origin (a rotation cannot undo that mirror: stereographic from
+//!   +1 is the default after the reflection w ↦ −w).
 //!
 //! Near the pole, (x, y, z)/(1 ± w) is evaluated as (x, y, z)(1 ∓ w)/‖(x, y, z)‖² (equal
 //! on S³, since (1+w)(1−w) = x² + y² + z²), which has no cancellation.
@@ -55,33 +54,23 @@ pub enum Projection {
     StereographicFromMinusOne,
     /// Stereographic from (1, 0, 0, 0): (x, y, z)/(1 − w); −1 ↦ origin.
     StereographicFromOne,
-    /// Stereographic from a chosen pole P, on points already rotated by
-    /// [`Rotation4::with_pole`] (see the module doc): then the same map as from −1.
-    StereographicFromPole,
 }
 
 impl Projection {
     /// All projections, the default first.
-    pub const ALL: [Projection; 4] = [
+    pub const ALL: [Projection; 3] = [
         Projection::StereographicFromMinusOne,
         Projection::StereographicFromOne,
-        Projection::StereographicFromPole,
         Projection::DropFourth,
     ];
 
-    /// A stable id for URLs and the facade: `stereo-neg`, `stereo-pos`, `stereo-pole`, `w0`.
+    /// A stable id for URLs and the facade: `stereo-neg`, `stereo-pos`, `w0`.
     pub fn id(self) -> &'static str {
         match self {
             Projection::StereographicFromMinusOne => "stereo-neg",
             Projection::StereographicFromOne => "stereo-pos",
-            Projection::StereographicFromPole => "stereo-pole",
             Projection::DropFourth => "w0",
         }
-    }
-
-    /// Whether the projection takes a pole ([`Rotation4::with_pole`]).
-    pub fn has_pole(self) -> bool {
-        self == Projection::StereographicFromPole
     }
 
     /// The projection with that [`Projection::id`].
@@ -95,9 +84,7 @@ impl Projection {
         let v = vector_part(u);
         match self {
             Projection::DropFourth => Some(DVec3::new(u.w, u.x, u.y)),
-            Projection::StereographicFromMinusOne | Projection::StereographicFromPole => {
-                stereographic(v, u.w)
-            }
+            Projection::StereographicFromMinusOne => stereographic(v, u.w),
             Projection::StereographicFromOne => stereographic(v, -u.w),
         }
     }
@@ -116,9 +103,7 @@ impl Projection {
                 }
                 try_normalize(from_wxyz([p.x, p.y, p.z, (1.0 - r2).max(0.0).sqrt()]))
             }
-            Projection::StereographicFromMinusOne
-            | Projection::StereographicFromOne
-            | Projection::StereographicFromPole => {
+            Projection::StereographicFromMinusOne | Projection::StereographicFromOne => {
                 if !r2.is_finite() {
                     return None;
                 }
@@ -242,11 +227,15 @@ impl Rotation4 {
     }
 
     /// `self`, then the rotation that sends the image of `pole` to −1: the 4D rotation of
-    /// [`Projection::StereographicFromPole`] from `pole`, with `pole` given in the curve's
+    /// the stereographic projection from `pole` (module doc), with `pole` given in the curve's
     /// own coordinates (before `self`), so that it stays at infinity whatever `self` is.
+    /// With P̂ = pole/|pole| and q = l P̂ r: p ↦ (−q̄ l) p r.
     pub fn with_pole(&self, pole: DQuat) -> Result<Self, CurveError> {
         let p = normalize(pole, "projection pole", 0)?;
-        Ok(Self::pole_to_minus_one(self.apply(p))?.after(self))
+        Ok(Self {
+            left: mul(-conj(self.apply(p)), self.left),
+            right: self.right,
+        })
     }
 
     /// l.
@@ -572,7 +561,7 @@ mod tests {
         /// inverse rotation) returns every point not near P.
         #[test]
         fn arbitrary_pole_round_trips(pole in unit_quat(), q in unit_quat(), l in unit_quat(), r in unit_quat()) {
-            let pr = Projection::StereographicFromPole;
+            let pr = Projection::StereographicFromMinusOne;
             for user in [Rotation4::IDENTITY, Rotation4::new(l, r).unwrap()] {
                 let rot = user.with_pole(pole).unwrap();
                 prop_assert!((rot.apply(pole) + DQuat::IDENTITY).length() < 1e-14);
@@ -601,22 +590,17 @@ mod tests {
         assert_eq!(rot, Rotation4::IDENTITY);
         let q = from_wxyz([0.3, -0.5, 0.7, 0.1]);
         assert_eq!(
-            Projection::StereographicFromPole.project(rot.apply(q)),
+            Projection::StereographicFromMinusOne.project(rot.apply(q)),
             Projection::default().project(q)
         );
         // +1: stereographic from +1 mirrored through the origin.
         let rot = Rotation4::pole_to_minus_one(DQuat::IDENTITY).unwrap();
-        let a = Projection::StereographicFromPole
+        let a = Projection::StereographicFromMinusOne
             .project(rot.apply(q))
             .unwrap();
         let b = Projection::StereographicFromOne.project(q).unwrap();
         assert!((a + b).length() < 1e-15, "{a} vs {b}");
-        // The id round-trips; a bad pole is a typed error.
-        assert_eq!(
-            Projection::from_id("stereo-pole"),
-            Some(Projection::StereographicFromPole)
-        );
-        assert!(Projection::StereographicFromPole.has_pole());
+        // A bad pole is a typed error.
         assert!(matches!(
             Rotation4::pole_to_minus_one(from_wxyz([0.0; 4])),
             Err(CurveError::ZeroNorm { .. })
@@ -642,7 +626,8 @@ mod tests {
             .unwrap();
         // t = 0 is the pole, t = ½ is −P.
         let through = GreatCircle { a: pole, b };
-        let runs = sample_projected(&through, Projection::StereographicFromPole, &rot, &o).unwrap();
+        let runs =
+            sample_projected(&through, Projection::StereographicFromMinusOne, &rot, &o).unwrap();
         check_runs(&runs, &o);
         assert_eq!(runs.len(), 1, "{} runs", runs.len());
         let run = &runs[0];
@@ -654,14 +639,16 @@ mod tests {
         assert!(nearest < 1e-3, "−P is drawn at the origin: {nearest}");
         // Shifted by a quarter turn the circle passes the pole at t = ¾: two runs.
         let shifted = GreatCircle { a: b, b: -pole };
-        let runs = sample_projected(&shifted, Projection::StereographicFromPole, &rot, &o).unwrap();
+        let runs =
+            sample_projected(&shifted, Projection::StereographicFromMinusOne, &rot, &o).unwrap();
         check_runs(&runs, &o);
         assert_eq!(runs.len(), 2);
         // A circle orthogonal to P and −P is a bounded closed loop (a circle of radius 1).
         let c = try_normalize(from_wxyz([0.5, 0.5, -0.5, 0.5])).unwrap();
         let c = try_normalize(c - pole * c.dot(pole) - b * c.dot(b)).unwrap();
         let loop_ = GreatCircle { a: b, b: c };
-        let runs = sample_projected(&loop_, Projection::StereographicFromPole, &rot, &o).unwrap();
+        let runs =
+            sample_projected(&loop_, Projection::StereographicFromMinusOne, &rot, &o).unwrap();
         assert_eq!(runs.len(), 1);
         assert!(runs[0].iter().all(|p| (p.length() - 1.0).abs() < 1e-12));
     }

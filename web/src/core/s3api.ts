@@ -17,6 +17,7 @@
  */
 import * as core from '../../pkg/s3/shape_splines_s3.js';
 import { s3Wasm } from './wasm_s3';
+import { coreView } from './s3pole';
 
 /** A quaternion [w, x, y, z]. */
 export type Quat = readonly [number, number, number, number];
@@ -135,8 +136,6 @@ const tangentScale = (c: S3CurveSpec): number => (c.kind === 'spline' ? (c.tange
 const pointCount = (c: S3CurveSpec): number => (c.points instanceof Float64Array ? c.points.length / 4 : c.points.length);
 const f64 = (a: ArrayLike<number>): Float64Array => (a instanceof Float64Array ? a : Float64Array.from(a));
 const rot = (r: Rotation4 | undefined): Float64Array => (r ? Float64Array.from([...r.left, ...r.right]) : new Float64Array(0));
-/** The pole of `stereo-pole` (normalised by the core), or none: −1. */
-const poleArg = (p: Quat | undefined): Float64Array => (p ? Float64Array.from(p) : new Float64Array(0));
 
 /** Labels and keys of the flat parameters of `kind` with `count` points. */
 function paramNames(kind: S3Kind, count: number): { key: string; label: string }[] {
@@ -178,8 +177,14 @@ export async function loadS3(wasmBytes?: BufferSource): Promise<S3Api> {
     g1Residuals: (c) => core.s3G1Residuals(flatQuats(c.points), flatParams(c), tangentScale(c)),
     slerpPoints: (a, b, t) => core.s3SlerpPoints(Float64Array.from(a), Float64Array.from(b), f64(t)),
     slerpOrientations: (a, b, t) => core.s3SlerpOrientations(Float64Array.from(a), Float64Array.from(b), f64(t)),
-    project: (q, projection = 'stereo-neg', r, pole) => core.s3ProjectFromPole(projection, rot(r), poleArg(pole), flatQuats(q)),
-    unproject: (p, projection = 'stereo-neg', r, pole) => core.s3UnprojectFromPole(projection, rot(r), poleArg(pole), f64(p)),
+    project(q, projection = 'stereo-neg', r, pole) {
+      const v = coreView(projection, rot(r), pole);
+      return core.s3Project(v.projection, v.rotation, flatQuats(q));
+    },
+    unproject(p, projection = 'stereo-neg', r, pole) {
+      const v = coreView(projection, rot(r), pole);
+      return core.s3Unproject(v.projection, v.rotation, f64(p));
+    },
     rotation(angles) {
       const v = core.s3Rotation(Float64Array.from(angles));
       return { left: [v[0]!, v[1]!, v[2]!, v[3]!], right: [v[4]!, v[5]!, v[6]!, v[7]!] };

@@ -5,8 +5,9 @@
  * views on wasm memory (see `wasm/src/js/sphere.rs`). Views are cached and re-acquired only
  * when a buffer moved or wasm memory grew; reading an output copies nothing.
  */
-import { S3Sampler } from '../../pkg/s3/shape_splines_s3.js';
+import { S3Sampler, s3Rotation } from '../../pkg/s3/shape_splines_s3.js';
 import type { ProjectionId, Quat, S3Kind } from './s3api';
+import { MINUS_ONE } from './s3pole';
 import { f32View, f64View } from './views';
 import { s3Wasm } from './wasm_s3';
 import { s3Warnings } from './warnings';
@@ -30,6 +31,10 @@ export class S3CurveSampler {
   private readonly keyTimesOut = f64View(s3Wasm);
   private readonly g1Out = f64View(s3Wasm);
   private messages: string[] = [];
+  /** The view: projection, plane angles of the 4D rotation, pole of `stereo-pole` (see `applyView`). */
+  private projection: ProjectionId = 'stereo-neg';
+  private angles: readonly number[] = [0, 0, 0, 0, 0, 0];
+  private pole: readonly number[] = MINUS_ONE;
   /** Whether an input changed since the last successful update (see `update`). */
   private dirty = true;
   private sampledAt = -1;
@@ -88,20 +93,45 @@ export class S3CurveSampler {
   }
 
   setProjection(id: ProjectionId): void {
-    this.dirty = true;
-    this.s.setProjection(id);
+    this.projection = id;
+    this.applyView();
   }
 
-  /** The pole of `stereo-pole` (w, x, y, z; normalised by the core; throws a CurveError for zero or non-finite). */
+  /**
+   * The pole of `stereo-pole` (w, x, y, z; normalised by the core). Throws a CurveError for
+   * a zero or non-finite quaternion, keeping the previous pole.
+   */
   setPole(q: readonly number[]): void {
-    this.dirty = true;
-    this.s.setPole(q[0] ?? NaN, q[1] ?? NaN, q[2] ?? NaN, q[3] ?? NaN);
+    const previous = this.pole;
+    this.pole = [...q];
+    try {
+      this.applyView();
+    } catch (e) {
+      this.pole = previous;
+      this.applyView();
+      throw e;
+    }
   }
 
   /** Angles in radians in the planes wx, wy, wz, xy, xz, yz (applied in that order). */
   setRotationAngles(a: readonly number[]): void {
+    this.angles = [...a];
+    this.applyView();
+  }
+
+  /** Hands the view to the core: `stereo-pole` as `stereo-neg` after the pole's rotation (see ./s3pole.ts). */
+  private applyView(): void {
     this.dirty = true;
-    this.s.setRotationAngles(a[0] ?? 0, a[1] ?? 0, a[2] ?? 0, a[3] ?? 0, a[4] ?? 0, a[5] ?? 0);
+    const a = this.angles;
+    if (this.projection !== 'stereo-pole') {
+      this.s.setProjection(this.projection);
+      this.s.setRotationAngles(a[0] ?? 0, a[1] ?? 0, a[2] ?? 0, a[3] ?? 0, a[4] ?? 0, a[5] ?? 0);
+      return;
+    }
+    // Six angles and the pole: the rotation, then the one sending the rotated pole to −1.
+    const r = s3Rotation(Float64Array.from({ length: 10 }, (_, i) => (i < 6 ? (a[i] ?? 0) : (this.pole[i - 6] ?? NaN))));
+    this.s.setProjection('stereo-neg');
+    this.s.setRotation(r[0]!, r[1]!, r[2]!, r[3]!, r[4]!, r[5]!, r[6]!, r[7]!);
   }
 
   setClip(clipRadius: number, maxChord: number): void {
