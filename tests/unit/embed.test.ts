@@ -4,12 +4,15 @@
  * dropped and the markup is escaped; the translated preset set labels are valid labels and
  * survive a link round trip.
  */
-import { afterEach, describe, expect, it } from 'vitest';
-import { setLang } from '../../web/src/i18n';
+import { afterEach, beforeAll, describe, expect, it } from 'vitest';
+import { loadTables, setLang } from '../../web/src/i18n';
 import { buildS3Presets, defaultS3State, s3Env, withS3Preset } from '../../web/src/presets_s3';
 import { hashToS3State, isValidLabel, s3StateToHash } from '../../web/src/state/s3';
 import { embedSnippet, embedUrl } from '../../web/src/ui/embedDialog';
 import { loadS3Core } from './wasm';
+
+// The Chinese tables are a chunk a page loads when it needs them.
+beforeAll(() => loadTables('zh'));
 
 afterEach(() => setLang('en'));
 

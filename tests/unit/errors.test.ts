@@ -5,8 +5,11 @@ import { errorMessage, isCurveError, zhPhrase, type CurveError } from '../../web
 import type { S3Api } from '../../web/src/core/s3api';
 import { CurveSampler } from '../../web/src/core/sampler';
 import { S3CurveSampler } from '../../web/src/core/s3sampler';
-import { setLang } from '../../web/src/i18n';
+import { loadTables, setLang } from '../../web/src/i18n';
 import { loadCore, loadS3Core } from './wasm';
+
+// The Chinese tables are a chunk a page loads when it needs them.
+beforeAll(() => loadTables('zh'));
 
 let ss: ShapeSplines;
 let s3: S3Api;

@@ -9,7 +9,7 @@ import { join, resolve } from 'node:path';
 import katex from 'katex';
 import { beforeAll, describe, expect, it } from 'vitest';
 import type { ShapeSplines } from '../../web/src/core/api';
-import { UI, familyName, format, hashLang, lang, langOf, presetLabel, setLang, stripHashLang, t, withLang } from '../../web/src/i18n';
+import { familyName, format, hashLang, lang, langOf, loadTables, presetLabel, setLang, stripHashLang, t, UI, withLang } from '../../web/src/i18n';
 import { FAMILY_ZH, PRESET_ZH } from '../../web/src/i18n/names.zh';
 import { TEACH, tt } from '../../web/src/i18n/teach';
 import { LINK } from '../../web/src/state/notice';
@@ -19,6 +19,9 @@ import { SECTIONS } from '../../web/src/teach/index';
 import { localizeTex, tokens } from '../../web/src/teach/render';
 import type { Block, FigureSpec } from '../../web/src/teach/types';
 import { loadCore, loadS3Core } from './wasm';
+
+// The Chinese tables are a chunk a page loads when it needs them.
+beforeAll(() => loadTables('zh'));
 
 const SRC = resolve(import.meta.dirname, '../../web/src');
 const CJK = /[\u3400-\u9fff]/;

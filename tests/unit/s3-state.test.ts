@@ -6,7 +6,7 @@
 import { beforeAll, describe, expect, it } from 'vitest';
 import { type S3Api, type S3Kind } from '../../web/src/core/s3api';
 import { baseS3State, buildS3Presets, s3Env, withS3Preset } from '../../web/src/presets_s3';
-import { setLang } from '../../web/src/i18n';
+import { loadTables, setLang } from '../../web/src/i18n';
 import { UrlSync } from '../../web/src/pages/urlSync';
 import { COMPRESS_OVER, packHash, unpackHash } from '../../web/src/state/link';
 import { noticeText } from '../../web/src/state/notice';
@@ -30,6 +30,9 @@ import {
   type S3State,
 } from '../../web/src/state/s3';
 import { loadS3Core } from './wasm';
+
+// The Chinese tables are a chunk a page loads when it needs them.
+beforeAll(() => loadTables('zh'));
 
 let api: S3Api;
 let env: S3Env;

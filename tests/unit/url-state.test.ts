@@ -17,13 +17,16 @@ import {
   withPreset,
   type ViewState,
 } from '../../web/src/state/schema';
-import { setLang } from '../../web/src/i18n';
+import { loadTables, setLang } from '../../web/src/i18n';
 import { UrlSync } from '../../web/src/pages/urlSync';
 import { COMPRESS_OVER } from '../../web/src/state/link';
 import { noticeText } from '../../web/src/state/notice';
 import { hashToState as parseLink, stateToHash } from '../../web/src/state/url';
 import { rng } from './rng';
 import { loadCore } from './wasm';
+
+// The Chinese tables are a chunk a page loads when it needs them.
+beforeAll(() => loadTables('zh'));
 
 let registry: Registry;
 beforeAll(async () => {

@@ -2,7 +2,7 @@
 import { mountEmbed } from './pages/embed';
 import type { R3Figure } from './figure/r3figure';
 import type { S3Figure } from './figure/s3figure';
-import { t } from './i18n';
+import { loadTables, t } from './i18n';
 import { catchUncaught } from './ui/pageErrors';
 
 declare global {
@@ -13,6 +13,9 @@ declare global {
     shapeSplinesEmbedS3?: S3Figure;
   }
 }
+
+// The page's language tables (Chinese is a chunk of its own) before anything is rendered.
+await loadTables();
 
 catchUncaught();
 const root = document.getElementById('app')!;

@@ -6,7 +6,7 @@
  */
 import type { R3Figure } from './figure/r3figure';
 import type { S3Figure } from './figure/s3figure';
-import { stripHashLang, t } from './i18n';
+import { loadTables, stripHashLang, t } from './i18n';
 import { mountApp } from './pages/app';
 import { unpackHash } from './state/link';
 import { isS3Hash } from './state/s3';
@@ -22,6 +22,9 @@ declare global {
     shapeSplinesError?: string;
   }
 }
+
+// The page's language tables (Chinese is a chunk of its own) before anything is rendered.
+await loadTables();
 
 type Space = 'r3' | 's3';
 const spaceOf = (hash: string): Space => (isS3Hash(unpackHash(stripHashLang(hash)).hash) ? 's3' : 'r3');

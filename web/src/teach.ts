@@ -3,7 +3,7 @@ import './style.css';
 import 'katex/dist/katex.min.css';
 import './teach.css';
 import { mountTeach, type TeachPage } from './pages/teach';
-import { t } from './i18n';
+import { loadTables, t } from './i18n';
 import { catchUncaught } from './ui/pageErrors';
 
 declare global {
@@ -12,6 +12,9 @@ declare global {
     shapeSplinesTeach?: TeachPage;
   }
 }
+
+// The page's language tables (Chinese is a chunk of its own) before anything is rendered.
+await loadTables();
 
 catchUncaught();
 const root = document.getElementById('teach')!;

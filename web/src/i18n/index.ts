@@ -9,10 +9,13 @@
  * again at run time). `t(key, vars)` looks a key up in the UI table and fills `{name}`
  * placeholders; `translator(tables)` makes such a lookup for another table pair (the teaching
  * page's prose).
+ *
+ * The Chinese tables of the app (UI, names, link notices) are a chunk of their own (./zh.ts):
+ * a page awaits `loadTables()` before it renders, which fetches them only for a Chinese page
+ * (a missing key falls back to English).
  */
 import { UI_EN } from './ui.en';
-import { UI_ZH } from './ui.zh';
-import { FAMILY_ZH, PRESET_ZH } from './names.zh';
+import { LINK_EN } from './link.en';
 
 export type Lang = 'en' | 'zh';
 export const LANGS: readonly Lang[] = ['en', 'zh'];
@@ -72,14 +75,43 @@ export function format(text: string, vars?: Vars): string {
   return text.replace(/\{(\w+)\}/g, (m, k: string) => (k in vars ? String(vars[k]) : m));
 }
 
-export type Tables<K extends string> = { en: Record<K, string>; zh: Record<K, string> };
+/** A table pair: English complete; Chinese complete once loaded (see `loadTables`). */
+export type Tables<K extends string> = { en: Record<K, string>; zh: Partial<Record<K, string>> };
 
 /** A lookup over a pair of tables, in the current language. */
 export function translator<K extends string>(tables: Tables<K>): (key: K, vars?: Vars) => string {
   return (key, vars) => format(tables[current][key] ?? tables.en[key] ?? key, vars);
 }
 
-export const UI: Tables<UiKey> = { en: UI_EN, zh: UI_ZH };
+export const UI: Tables<UiKey> = { en: UI_EN, zh: {} };
+export type LinkKey = keyof typeof LINK_EN;
+/** The link parsers' notices (state/notice.ts). */
+export const LINK: Tables<LinkKey> = { en: LINK_EN, zh: {} };
+/** Chinese names of the families (by id) and the presets (by id), once loaded. */
+const FAMILY_ZH: Record<string, { name: string; summary: string } | undefined> = {};
+const PRESET_ZH: Record<string, string | undefined> = {};
+
+let zhLoaded: Promise<void> | undefined;
+/**
+ * Loads the tables of language `l` (the page's by default); English is always there. Never
+ * rejects: if the Chinese chunk cannot be fetched the page stays in English.
+ */
+export function loadTables(l: Lang = current): Promise<void> {
+  if (l === 'en') return Promise.resolve();
+  zhLoaded ??= import('./zh').then(
+    (zh) => {
+      Object.assign(UI.zh, zh.UI_ZH);
+      Object.assign(LINK.zh, zh.LINK_ZH);
+      Object.assign(FAMILY_ZH, zh.FAMILY_ZH);
+      Object.assign(PRESET_ZH, zh.PRESET_ZH);
+    },
+    () => {
+      // The chunk did not load: the page shows English rather than nothing; a later call retries.
+      zhLoaded = undefined;
+    },
+  );
+  return zhLoaded;
+}
 
 /** The app's UI strings in the current language. */
 export const t = translator(UI);

@@ -3,7 +3,7 @@
  * teaching page's), with their styles.
  */
 import './switch.css';
-import { HTML_LANG, LANGS, UI, lang, pageLink, t, withLang } from './index';
+import { HTML_LANG, LANGS, lang, pageLink, t, withLang } from './index';
 
 /**
  * The language switch: one link per language ("English", "中文"), the current one marked with
@@ -16,7 +16,7 @@ export function languageSwitch(): HTMLElement {
   nav.setAttribute('aria-label', t('lang.switch'));
   for (const l of LANGS) {
     const a = document.createElement('a');
-    a.textContent = UI[l][`lang.${l}`];
+    a.textContent = t(`lang.${l}`); // each language by its own name, the same in both tables
     a.lang = HTML_LANG[l];
     a.hreflang = HTML_LANG[l];
     a.dataset.lang = l;

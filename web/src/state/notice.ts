@@ -8,12 +8,9 @@
  * `show`), a phrase (another key with its own values: "segment 2 of set B") or a family (its
  * name is shown in the page's language).
  */
-import { familyName, translator, type Tables } from '../i18n';
-import { LINK_EN } from '../i18n/link.en';
-import { LINK_ZH } from '../i18n/link.zh';
+import { familyName, LINK, translator, type LinkKey } from '../i18n';
 
-export type LinkKey = keyof typeof LINK_EN;
-export const LINK: Tables<LinkKey> = { en: LINK_EN, zh: LINK_ZH };
+export { LINK, type LinkKey };
 const lt = translator(LINK);
 
 /** A phrase placed inside a notice. */
