@@ -19,7 +19,10 @@ for half in r3 s3; do
     --out-dir "../$OUT" --out-name "shape_splines_$half" --no-pack -- --no-default-features --features "$half"
   # The features rustc enables by default for wasm32-unknown-unknown, and simd128, which the
   # build enables (every browser with WebGL2 and wasm has had it since 2021).
-  node_modules/.bin/wasm-opt -O3 \
+  # --low-memory-unused: nothing lives below address 1024 (rustc links wasm32 stack-first:
+  # the 1 MiB stack grows down from 1 MiB to 0, the data follow it), so wasm-opt may fold
+  # pointer arithmetic into load/store offsets: 0.5 KiB gzip less for the S³ module.
+  node_modules/.bin/wasm-opt -O3 --low-memory-unused \
     --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
     --enable-mutable-globals --enable-reference-types --enable-multivalue --enable-simd \
     --strip-producers --strip-target-features "$WASM" -o "$WASM.opt"

@@ -9,6 +9,8 @@ use shape_splines::js::sphere::{
     s3_param_ranges, s3_param_warnings, s3_project, s3_rotation, s3_slerp_orientations,
     s3_slerp_points, s3_unproject, S3Sampler,
 };
+use shape_splines::sphere::projection::Rotation4;
+use shape_splines::sphere::quat::{from_wxyz, to_wxyz};
 use wasm_bindgen::JsValue;
 use wasm_bindgen_test::*;
 
@@ -184,21 +186,22 @@ fn projections_rotations_and_ranges() {
     assert!(s3_examples().contains("\"example3\""));
 }
 
-/// The projection from a chosen pole through the facade: `stereo-neg` after the rotation
-/// with a pole (12 values l, r, P; or `s3Rotation` of six angles and P) round-trips, puts −P
-/// at the origin, refuses P itself (`projection-pole`), equals `stereo-neg` for P = −1; bad
-/// poles are typed errors; the sampler given that rotation draws a point dragged to the
+/// The projection from a chosen pole through the facade: `stereo-neg` after the rotation of
+/// [`Rotation4::with_pole`] (what web/src/core/s3pole.ts composes) round-trips, puts −P at
+/// the origin and refuses P itself (`projection-pole`: rounding leaves P a vector part of
+/// ~1e-17, an image beyond 1e15); the sampler given that rotation draws a point dragged to the
 /// origin at −P.
 #[wasm_bindgen_test]
 fn projection_from_a_chosen_pole() {
     let pole = unit(&[0.3, 0.5, -0.2, 0.8]);
-    let angles = [0.2, -0.4, 0.1, 0.3, 0.0, 0.5];
-    let r = s3_rotation(&angles).unwrap();
+    let p4 = from_wxyz([pole[0], pole[1], pole[2], pole[3]]);
+    let r = s3_rotation(&[0.2, -0.4, 0.1, 0.3, 0.0, 0.5]).unwrap();
     let q = unit(&[0.9, -0.1, 0.35, 0.2]);
-    let with_pole = |user: &[f64]| -> Vec<f64> { [user, &pole[..]].concat() };
-    let identity = [1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0];
-    for user in [&identity[..], &r[..]] {
-        let rot = with_pole(user);
+    let user = Rotation4::from_wxyz([r[0], r[1], r[2], r[3]], [r[4], r[5], r[6], r[7]]).unwrap();
+    let mut last = Vec::new();
+    for user in [Rotation4::IDENTITY, user] {
+        let w = user.with_pole(p4).unwrap();
+        let rot: Vec<f64> = [to_wxyz(w.left()), to_wxyz(w.right())].concat();
         let p = s3_project("stereo-neg", &rot, &q).unwrap();
         let back = s3_unproject("stereo-neg", &rot, &p).unwrap();
         for k in 0..4 {
@@ -213,26 +216,10 @@ fn projection_from_a_chosen_pole() {
         for k in 0..4 {
             assert!((origin[k] + pole[k]).abs() < 1e-14);
         }
+        last = rot;
     }
-    // s3Rotation with a pole is the same rotation.
-    let composed = s3_rotation(&[&angles[..], &pole[..]].concat()).unwrap();
-    assert_eq!(
-        s3_project("stereo-neg", &composed, &q).unwrap(),
-        s3_project("stereo-neg", &with_pole(&r), &q).unwrap()
-    );
-    let minus_one = with_pole(&identity);
-    let minus_one: Vec<f64> = [&minus_one[..8], &[-1.0, 0.0, 0.0, 0.0][..]].concat();
-    assert_eq!(
-        s3_project("stereo-neg", &minus_one, &q).unwrap(),
-        s3_project("stereo-neg", &[], &q).unwrap()
-    );
-    let zero: Vec<f64> = [&identity[..], &[0.0; 4][..]].concat();
-    let e = s3_project("stereo-neg", &zero, &q).unwrap_err();
-    assert_eq!(field(&e, "code").as_string().unwrap(), "zero-norm");
-    assert!(s3_rotation(&[&angles[..], &[f64::NAN, 0.0, 0.0, 0.0][..]].concat()).is_err());
-    assert!(s3_rotation(&angles[..5]).is_err());
+    let c = &last;
     let mut s = S3Sampler::new();
-    let c = &composed;
     s.set_rotation(c[0], c[1], c[2], c[3], c[4], c[5], c[6], c[7])
         .unwrap();
     s.configure("bezier", 4).unwrap();

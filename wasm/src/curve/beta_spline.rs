@@ -437,10 +437,34 @@ mod tests {
         if !well_conditioned(&s) {
             return Ok(());
         }
-        for (j, m) in joint_measures(&c, joints).iter().enumerate() {
-            prop_assert!(m.iter().all(|x| *x <= 1e-9), "joint {j}: {m:?}");
+        for (j, (m, cond)) in joint_measures(&c, joints)
+            .iter()
+            .zip(curvature_conditions(&c))
+            .enumerate()
+        {
+            // The curvature vector's rounding grows with how tangential the acceleration is
+            // (β2 large against β1², e.g. β1 = 0.05, β2 = 13): its tolerance scales with
+            // 1/sin∠(r′, r″); the other measures keep 1e-9.
+            let tol = [1e-9, 1e-9, 1e-9 + 1e-12 * cond, 1e-9, 1e-9];
+            prop_assert!(
+                m.iter().zip(tol).all(|(x, t)| *x <= t),
+                "joint {j}: {m:?} (cond {cond:e})"
+            );
         }
         Ok(())
+    }
+
+    /// At every joint, max over both sides of |r′||r″| / |r′ × r″| = 1/sin∠(r′, r″): the
+    /// condition number of the curvature vector computed from r′ and r″.
+    fn curvature_conditions(c: &Piecewise) -> Vec<f64> {
+        let cond = |v: DVec3, a: DVec3| v.length() * a.length() / v.cross(a).length();
+        c.joints()
+            .into_iter()
+            .map(|(i, k)| {
+                let (s0, s1) = (&c.segments[i], &c.segments[k]);
+                cond(s0.d1(1.0), s0.d2(1.0)).max(cond(s1.d1(0.0), s1.d2(0.0)))
+            })
+            .collect()
     }
 
     fn check_g2(

@@ -21,8 +21,8 @@
 //! (from +1), `w0` (drop the fourth component: the thesis's figures). A 4D rotation p ↦ l p r
 //! (two unit quaternions, 8 f64: l then r, each wxyz) is applied before projecting. The
 //! stereographic projection from any unit pole P is `stereo-neg` after that rotation followed
-//! by the one sending the rotated P to −1 ([`Rotation4::with_pole`]): a rotation argument of
-//! 12 values (l, r, P) or angles of 10 ([`s3_rotation`]: six angles, P) give it.
+//! by the one sending the rotated P to −1 ([`Rotation4::with_pole`]; the front end composes
+//! it, web/src/core/s3pole.ts, so that it costs the wasm module nothing).
 //!
 //! [`S3Sampler`] is the viewer's allocation-free path (its buffers are reused; they grow only
 //! with the sample or point count): inputs (quaternions, parameters) and outputs (projected
@@ -1613,27 +1613,15 @@ fn quat_arg(a: &[f64], what: &'static str, index: usize) -> Result<DQuat, CurveE
 pub fn rotation_arg(rotation: &[f64]) -> Result<Rotation4, CurveError> {
     match rotation.len() {
         0 => Ok(Rotation4::IDENTITY),
-        8 | 12 => {
-            let r = Rotation4::from_wxyz(
-                [rotation[0], rotation[1], rotation[2], rotation[3]],
-                [rotation[4], rotation[5], rotation[6], rotation[7]],
-            )?;
-            with_pole_arg(r, &rotation[8..])
-        }
+        8 => Rotation4::from_wxyz(
+            [rotation[0], rotation[1], rotation[2], rotation[3]],
+            [rotation[4], rotation[5], rotation[6], rotation[7]],
+        ),
         n => Err(CurveError::WrongLength {
-            what: "4D rotation (l then r, wxyz each; then a pole)",
+            what: "4D rotation (l then r, wxyz each)",
             expected: 8,
             given: n,
         }),
-    }
-}
-
-/// `r`, then for a pole P (4 values wxyz after the rotation's own, see [`s3_project`]) the
-/// rotation sending the image of P to −1 ([`Rotation4::with_pole`]).
-fn with_pole_arg(r: Rotation4, pole: &[f64]) -> Result<Rotation4, CurveError> {
-    match pole {
-        [w, x, y, z] => r.with_pole(from_wxyz([*w, *x, *y, *z])),
-        _ => Ok(r),
     }
 }
 
@@ -1822,9 +1810,8 @@ pub fn s3_slerp_orientations(a: &[f64], b: &[f64], ts: &[f64]) -> Result<Vec<f64
     slerp_many(a, b, ts, slerp_orientations).map_err(to_js)
 }
 
-/// Projects quaternions (normalised; rotated by `rotation` = l, r wxyz, or none; l, r, P for
-/// the rotation followed by the one sending P to −1, see the module doc) to R³: 3 values per
-/// quaternion. A quaternion at the projection pole throws an error with code
+/// Projects quaternions (normalised; rotated by `rotation` = l, r wxyz, or none) to R³:
+/// 3 values per quaternion. A quaternion at the projection pole throws an error with code
 /// `projection-pole` and its `index`.
 #[wasm_bindgen(js_name = s3Project)]
 pub fn s3_project(projection: &str, rotation: &[f64], quats: &[f64]) -> Result<Vec<f64>, JsValue> {
@@ -1880,23 +1867,20 @@ pub fn s3_unproject(
 }
 
 /// The rotation by angles (radians) in the planes wx, wy, wz, xy, xz, yz (in that order) as
-/// p ↦ l p r: 8 values, l then r (wxyz). With 4 more values, a pole P (wxyz; zero or
-/// non-finite is an error): that rotation followed by the one sending its image of P to −1,
-/// so that `stereo-neg` after it is the stereographic projection from P (P at infinity, −P
-/// at the origin, whatever the angles).
+/// p ↦ l p r: 8 values, l then r (wxyz).
 #[wasm_bindgen(js_name = s3Rotation)]
 pub fn s3_rotation(angles: &[f64]) -> Result<Vec<f64>, JsValue> {
     let run = || -> Result<Vec<f64>, CurveError> {
-        if angles.len() != 6 && angles.len() != 10 {
+        if angles.len() != 6 {
             return Err(CurveError::WrongLength {
-                what: "rotation angles (wx, wy, wz, xy, xz, yz; then a pole)",
+                what: "rotation angles (wx, wy, wz, xy, xz, yz)",
                 expected: 6,
                 given: angles.len(),
             });
         }
         let mut a = [0.0; 6];
-        a.copy_from_slice(&angles[..6]);
-        let r = with_pole_arg(rotation_from_angles(&a)?, &angles[6..])?;
+        a.copy_from_slice(angles);
+        let r = rotation_from_angles(&a)?;
         let mut out = Vec::with_capacity(8);
         push4(&mut out, r.left());
         push4(&mut out, r.right());

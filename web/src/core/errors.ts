@@ -69,8 +69,7 @@ const WHAT_ZH: Record<string, string> = {
   'spline joint index': '样条连接点编号',
   'parameter index': '参数编号',
   '4D rotation angle': '四维旋转角',
-  'rotation angles (wx, wy, wz, xy, xz, yz; then a pole)': '旋转角（wx, wy, wz, xy, xz, yz；然后是极点）',
-  '4D rotation (l then r, wxyz each; then a pole)': '四维旋转（先 l 后 r，各为 wxyz；然后是极点）',
+  'rotation angles (wx, wy, wz, xy, xz, yz)': '旋转角（wx, wy, wz, xy, xz, yz）',
   'projection pole': '投影极点',
 };
 

@@ -7,7 +7,7 @@
  */
 import { S3Sampler, s3Rotation } from '../../pkg/s3/shape_splines_s3.js';
 import type { ProjectionId, Quat, S3Kind } from './s3api';
-import { MINUS_ONE } from './s3pole';
+import { MINUS_ONE, poleRotation } from './s3pole';
 import { f32View, f64View } from './views';
 import { s3Wasm } from './wasm_s3';
 import { s3Warnings } from './warnings';
@@ -128,8 +128,8 @@ export class S3CurveSampler {
       this.s.setRotationAngles(a[0] ?? 0, a[1] ?? 0, a[2] ?? 0, a[3] ?? 0, a[4] ?? 0, a[5] ?? 0);
       return;
     }
-    // Six angles and the pole: the rotation, then the one sending the rotated pole to −1.
-    const r = s3Rotation(Float64Array.from({ length: 10 }, (_, i) => (i < 6 ? (a[i] ?? 0) : (this.pole[i - 6] ?? NaN))));
+    // The rotation of the angles, then the one sending the rotated pole to −1.
+    const r = poleRotation(s3Rotation(Float64Array.from({ length: 6 }, (_, i) => a[i] ?? 0)), this.pole);
     this.s.setProjection('stereo-neg');
     this.s.setRotation(r[0]!, r[1]!, r[2]!, r[3]!, r[4]!, r[5]!, r[6]!, r[7]!);
   }
