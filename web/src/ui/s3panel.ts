@@ -335,7 +335,9 @@ export class S3Panel {
           .onFinishChange((v: number) => this.events.onTangentScale(v, true));
         this.sC.domElement.dataset.control = 's';
       }
-      const setNames = Object.fromEntries(s.sets.map((x, i) => [t('s3.panel.setOption', { letter: 'ABCD'[i]!, label: x.label }), i]));
+      // "Set A: λ = 0", not "Set A: A: λ = 0" for a label that already starts with its letter.
+      const own = (letter: string, label: string): string => label.replace(new RegExp(`^${letter}\\s*[:：]\\s*`), '');
+      const setNames = Object.fromEntries(s.sets.map((x, i) => [t('s3.panel.setOption', { letter: 'ABCD'[i]!, label: own('ABCD'[i]!, x.label) }), i]));
       m.active = s.active;
       this.activeC = this.setsFolder.add(m, 'active', setNames).name(t('panel.editing')).onChange((v: number) => this.events.onActiveSet(Number(v)));
       this.activeC.domElement.dataset.control = 'active';
