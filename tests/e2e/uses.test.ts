@@ -306,6 +306,15 @@ describe('links and keyboard', () => {
     await page.waitForTimeout(100);
     const moved = await state(page);
     expect(moved.points[0]![1]).toBeCloseTo(before.points[0]![1] + 0.1, 9);
+    // N again: point 1 is selected, and the link carries the selection (pt=1) into a fresh page.
+    await page.keyboard.press('n');
+    await page.waitForFunction(() => location.hash.includes('pt=1'), null, { timeout: 5000 });
+    expect((await state(page)).point).toBe(1);
+    const again = await openPage(browser, page.url());
+    expect((await state(again.page)).point).toBe(1);
+    expect(await again.page.evaluate(() => window.shapeSplines!.view.objects().find((o) => o.name === 'P1')!.scale.x > window.shapeSplines!.view.objects().find((o) => o.name === 'P0')!.scale.x)).toBe(true);
+    expect(again.errors).toEqual([]);
+    await again.page.context().close();
     expect(errors).toEqual([]);
     await page.context().close();
   });

@@ -43,7 +43,7 @@ function files(dir: string): string[] {
 }
 
 /** Literals that are not UI prose: the product's name, metadata inside exported files, a developer error. */
-const ALLOWED_LITERALS = new Set(["'Shape Splines'", "'Shape Splines orientation'", "'the glTF exporter did not produce binary output'"]);
+const ALLOWED_LITERALS = new Set(["'Shape Splines'", "'Shape Splines orientation'"]);
 /** A string literal: '…', "…" or a template (\u0060…\u0060) on one line. */
 const LIT = String.raw`(?:'[^'\n]*'|\u0060[^\u0060\n]*\u0060|"[^"\n]*")`;
 const LITERAL_RULES: [string, RegExp][] = [

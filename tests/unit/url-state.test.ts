@@ -69,6 +69,7 @@ function randomState(r: () => number): ViewState {
     active: Math.floor(r() * nsets),
     segmentSel: Math.floor(r() * segments),
     jointSel: Math.floor(r() * Math.max(1, joints)),
+    point: Math.floor(r() * (count + 1)) - 1,
     allAtOnce: r() < 0.5,
     samples: SAMPLES.min + Math.floor(r() * (SAMPLES.max - SAMPLES.min + 1)),
     display: { comb: r() < 0.5, combScale: q(COMB_SCALE.min, COMB_SCALE.max), net: r() < 0.5, plotX: r() < 0.5 ? 't' : 's' },
@@ -228,6 +229,12 @@ describe('URL state', () => {
       `cs = 99 is outside [${COMB_SCALE.min}, ${COMB_SCALE.max}]; clamped to ${COMB_SCALE.max}.`,
       'x = "q" should be t or s; using t.',
     ]);
+    // The selected control point: kept, clamped to the polygon, or refused with a notice.
+    expect(hashToState('#v=2&g=0,0&pt=2', registry).state.point).toBe(2);
+    expect(hashToState('#v=2&g=0,0&pt=99', registry).state.point).toBe(3);
+    const bad = hashToState('#v=2&g=0,0&pt=x', registry);
+    expect(bad.state.point).toBe(-1);
+    expect(bad.notices).toEqual(['pt = "x" is not a control point index; no point is selected.']);
   });
 
   it('unknown family, unknown fields, NaN and Infinity are refused with notices', () => {

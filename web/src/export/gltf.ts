@@ -7,6 +7,7 @@
  */
 import { AnimationClip, BufferGeometry, Float32BufferAttribute, Group, LineBasicMaterial, LineSegments, QuaternionKeyframeTrack, Scene, type Object3D } from 'three';
 import { GLTFExporter } from 'three/addons/exporters/GLTFExporter.js';
+import { t } from '../i18n';
 
 export interface OrientationAnimation {
   seconds: number;
@@ -61,6 +62,6 @@ export async function orientationGlb(body: Object3D, anim: OrientationAnimation,
   const track = new QuaternionKeyframeTrack(`${BODY_NODE}.quaternion`, anim.times, Array.from(xyzw));
   const clip = new AnimationClip('orientation', anim.seconds, [track]);
   const out = await new GLTFExporter().parseAsync(scene, { binary: true, animations: [clip] });
-  if (!(out instanceof ArrayBuffer)) throw new Error('the glTF exporter did not produce binary output');
+  if (!(out instanceof ArrayBuffer)) throw new Error(t('export.gltfNotBinary'));
   return out;
 }

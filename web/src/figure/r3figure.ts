@@ -132,7 +132,6 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
 
   let state = structuredClone(opts.initial);
   for (const n of opts.notices ?? []) notices.show(noticeText(n), n.kind, n.kind === 'info' ? 9000 : 0);
-  let selectedPoint = -1;
 
   const samplers: CurveSampler[] = [];
   const samplerFor = (i: number): CurveSampler => (samplers[i] ??= new CurveSampler());
@@ -155,8 +154,9 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
       changed();
     },
     onPointSelect(i) {
-      selectedPoint = i;
+      state.point = i;
       view.select(i);
+      changed(); // the selection is part of the link (pt)
     },
     onCameraCommit(c) {
       state.camera = { position: quantize3(c.position), target: quantize3(c.target) };
@@ -325,9 +325,9 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     }
     const step = f.topology.step;
     const pts = state.points.map((p) => [...p] as Vec3);
-    const at = selectedPoint >= 0 && selectedPoint < pts.length ? selectedPoint : pts.length - 1;
+    const at = state.point >= 0 && state.point < pts.length ? state.point : pts.length - 1;
     if (action === 'delete') {
-      if (selectedPoint < 0) {
+      if (state.point < 0) {
         notices.show(t('figure.selectFirst'), 'error');
         return;
       }
@@ -354,8 +354,8 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     }
     state.points = pts;
     // Keep a selection so that repeated Delete / Insert keep working.
-    selectedPoint = action === 'delete' ? Math.min(at, pts.length - 1) : Math.min(pts.length - 1, at + (action === 'insert' ? 1 : 0));
-    view.select(selectedPoint);
+    state.point = action === 'delete' ? Math.min(at, pts.length - 1) : Math.min(pts.length - 1, at + (action === 'insert' ? 1 : 0));
+    view.select(state.point);
     refit();
   }
 
@@ -429,6 +429,8 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     }));
     opts.onSummary?.(t('app.summary', { name: familyName(f), section: f.section, summary: familySummary(f) }));
     view.setControlPoints(state.points);
+    if (state.point >= state.points.length) state.point = -1;
+    view.select(state.point);
     panel.sync(state);
     if (frameCamera) {
       view.frame(state.points);
@@ -609,24 +611,25 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     else if (key === 'a' || key === 'A') editPoints('add');
     else if (key === 'Tab' && e.shiftKey === false && e.altKey) return;
     else if (key.startsWith('Arrow') || key === 'PageUp' || key === 'PageDown') {
-      if (selectedPoint < 0) {
-        selectedPoint = 0;
+      if (state.point < 0) {
+        state.point = 0;
         view.select(0);
       }
       const d = e.shiftKey ? NUDGE / 10 : NUDGE;
-      const p: [number, number, number] = [...state.points[selectedPoint]!];
+      const p: [number, number, number] = [...state.points[state.point]!];
       if (key === 'ArrowLeft') p[0] -= d;
       if (key === 'ArrowRight') p[0] += d;
       if (key === 'ArrowUp') p[1] += d;
       if (key === 'ArrowDown') p[1] -= d;
       if (key === 'PageUp') p[2] += d;
       if (key === 'PageDown') p[2] -= d;
-      view.setControlPoint(selectedPoint, p);
-      view.events.onPointMove(selectedPoint, p);
+      view.setControlPoint(state.point, p);
+      view.events.onPointMove(state.point, p);
       changed();
     } else if (key === 'n' || key === 'N') {
-      selectedPoint = (selectedPoint + 1) % state.points.length;
-      view.select(selectedPoint);
+      state.point = (state.point + 1) % state.points.length;
+      view.select(state.point);
+      changed();
     } else return;
     e.preventDefault();
   });

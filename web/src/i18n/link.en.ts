@@ -44,6 +44,7 @@ export const LINK_EN = {
   jointListCount: 'Expected {expected} joint lists in set {set}, got {given}; the others use neighbouring values.',
   badActive: 'active = {text} is not a parameter set of this link; using set A.',
   badSel: 'sel = {text} is not a segment and a joint index; using 0,0.',
+  badPoint: 'pt = {text} is not a control point index; no point is selected.',
   badPlotX: 'x = {text} should be t or s; using t.',
 
   // S³ links

@@ -38,6 +38,7 @@ export const LINK_ZH: Record<keyof typeof LINK_EN, string> = {
   jointListCount: '参数组 {set} 应有 {expected} 个连接点列表，实际为 {given} 个；其余沿用相邻的值。',
   badActive: 'active = {text} 不是此链接中的参数组；改用参数组 A。',
   badSel: 'sel = {text} 不是一个段编号和一个连接点编号；改用 0,0。',
+  badPoint: 'pt = {text} 不是控制顶点编号；不选中任何点。',
   badPlotX: 'x = {text} 应为 t 或 s；改用 t。',
 
   's3.unknownKind': '未知的曲线类型 {text}；改用 {kind}。',

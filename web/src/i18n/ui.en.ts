@@ -128,6 +128,7 @@ export const UI_EN = {
   's3.panel.poleTitle': 'The pole P = (w, x, y, z) of the projection, normalised: P is drawn at infinity and −P at the origin.',
   's3.panel.poleFromPoint': 'P = selected point',
   's3.figure.zeroPole': 'The pole must be a non-zero quaternion; the previous pole is kept.',
+  'export.gltfNotBinary': 'The glTF exporter did not produce a binary file (.glb); nothing was saved.',
   's3.proj.w0': 'w = 0 view: drop z, show (w, x, y) (thesis figures)',
   's3.panel.rotation': '4D rotation (degrees, applied before projecting)',
   's3.panel.plane': 'plane {plane}',

@@ -120,6 +120,7 @@ export const UI_ZH: Record<keyof typeof UI_EN, string> = {
   's3.panel.poleTitle': '投影的极点 P = (w, x, y, z)，自动单位化：P 映到无穷远，−P 映到原点。',
   's3.panel.poleFromPoint': 'P = 选中的点',
   's3.figure.zeroPole': '极点必须是非零四元数；保留原来的极点。',
+  'export.gltfNotBinary': 'glTF 导出器未生成二进制文件（.glb）；未保存任何内容。',
   's3.proj.w0': 'w = 0 视图：舍去 z，显示 (w, x, y)（论文插图）',
   's3.panel.rotation': '四维旋转（角度，投影前施加）',
   's3.panel.plane': '{plane} 平面',

@@ -51,6 +51,8 @@ export interface ViewState {
   /** Selected segment / joint (their sliders are shown); -1 when none. */
   segmentSel: number;
   jointSel: number;
+  /** Selected control point (the keyboard moves it; Insert / Delete act there); -1 when none. */
+  point: number;
   /** Per-segment and per-joint sliders set every segment / joint at once. */
   allAtOnce: boolean;
   samples: number;
@@ -135,6 +137,7 @@ export function defaultStateFor(registry: Registry, family: FamilySpec, degree =
     active: 0,
     segmentSel: 0,
     jointSel: 0,
+    point: -1,
     allAtOnce: true,
     samples: SAMPLES.default,
     display: { ...DEFAULT_DISPLAY },
@@ -171,6 +174,7 @@ export function withPreset(registry: Registry, base: ViewState, p: PresetState):
     active: 0,
     segmentSel: 0,
     jointSel: 0,
+    point: -1,
     display: { ...base.display, ...p.display },
   };
 }

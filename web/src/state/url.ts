@@ -2,7 +2,7 @@
  * The URL schema (hash part), version 2:
  *
  *   #v=2&family=beta&n=3&pts=x,y,z;x,y,z;…&closed=1&g=…&s=a,b;c,d&j=…&g1=…&s1=…&j1=…
- *    &active=0&sel=0,0&all=1&samples=256&comb=1&cs=1&net=0&x=t&cam=px,py,pz;tx,ty,tz
+ *    &active=0&sel=0,0&pt=2&all=1&samples=256&comb=1&cs=1&net=0&x=t&cam=px,py,pz;tx,ty,tz
  *
  * `g`, `s`, `j` are parameter set A's global values, per-segment lists (';' between segments)
  * and per-joint lists; `g1`/`s1`/`j1` … `g3`/`s3`/`j3` are sets B–D of the overlay.
@@ -33,7 +33,7 @@ import {
 } from './schema';
 
 const SET_FIELDS = ['g', 's', 'j', 'g1', 's1', 'j1', 'g2', 's2', 'j2', 'g3', 's3', 'j3'];
-const KNOWN = new Set(['v', 'family', 'n', 'pts', 'closed', 'active', 'sel', 'all', 'samples', 'comb', 'cs', 'net', 'x', 'cam', ...SET_FIELDS]);
+const KNOWN = new Set(['v', 'family', 'n', 'pts', 'closed', 'active', 'sel', 'pt', 'all', 'samples', 'comb', 'cs', 'net', 'x', 'cam', ...SET_FIELDS]);
 /** Longest field value read (longer ones are refused, not parsed). */
 const MAX_FIELD = 1 << 20;
 
@@ -57,6 +57,7 @@ export function stateToHash(s: ViewState): string {
   });
   if (s.active !== 0) q.set('active', String(s.active));
   if (s.segmentSel !== 0 || s.jointSel !== 0) q.set('sel', `${s.segmentSel},${s.jointSel}`);
+  if (s.point >= 0) q.set('pt', String(s.point));
   if (!s.allAtOnce) q.set('all', '0');
   q.set('samples', String(s.samples));
   if (s.display.comb) q.set('comb', '1');
@@ -256,6 +257,12 @@ export function hashToState(hash: string, registry: Registry): ParsedState {
       s.segmentSel = Math.min(a, segments - 1);
       s.jointSel = Math.min(b, Math.max(0, joints - 1));
     }
+  }
+  const ptText = get('pt');
+  if (ptText !== undefined) {
+    const p = parseInteger(ptText);
+    if (p === undefined || p < -1) notices.push(warn('badPoint', { text: show(ptText) }));
+    else s.point = Math.min(p, points.length - 1);
   }
   s.allAtOnce = flag('all', true);
 
