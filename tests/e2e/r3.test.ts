@@ -182,6 +182,8 @@ describe('R³ families and analysis', () => {
     expect(await page.locator('.set-legend').innerText()).toBe(
       'A: λ = (0, 1, 0, -1, 0, 0), μ = (0, -1, 0, 0.5, 0, 0), β1 = (1, 1.5, 1, 0.6, 1, 1), β2 = (0, 2, 8, 0, 0, 0)\nB: λ = 0, μ = 0, β1 = 1, β2 = 0',
     );
+    // The badges are the label renderer's DOM, written on the next frame: poll.
+    await expect.poll(() => page.locator('.joint-badge').count(), { timeout: 5000 }).toBe(6);
     const titles = await page.locator('.joint-badge').evaluateAll((els) => els.map((e) => e.getAttribute('title') ?? ''));
     expect(titles.length).toBe(6);
     expect(titles[0]).toContain('Joint of segments 0 → 1');

@@ -171,7 +171,8 @@ describe('embeds', () => {
     await embed.page.context().close();
     // Escape closes it and focus returns to the Embed button.
     await page.keyboard.press('Escape');
-    expect(await page.locator('dialog.embed-dialog').count()).toBe(0);
+    // The dialog's close event (which removes it) is a task after the keypress: poll.
+    await expect.poll(() => page.locator('dialog.embed-dialog').count(), { timeout: 5000 }).toBe(0);
     expect(await page.evaluate(() => document.activeElement?.closest('[data-control="export-embed"]') !== null)).toBe(true);
     expect(errors).toEqual([]);
     await page.context().close();
