@@ -11,7 +11,7 @@ import { S3CurveSampler } from '../../web/src/core/s3sampler';
 import { FORMAT } from '../../web/src/export/json';
 import { S3_CSV_COLUMNS, parseS3Csv, s3SamplesCsv } from '../../web/src/export/s3csv';
 import { jsonToS3State, s3StateToJson } from '../../web/src/export/s3json';
-import { turnAlongView, type Vec3 } from '../../web/src/figure/s3nudge';
+import { turnAlongView, turnKeepingHidden, type Vec3 } from '../../web/src/figure/s3nudge';
 import { baseS3State, buildS3Presets, s3Env, withS3Preset } from '../../web/src/presets_s3';
 import { flatSet, type S3Env, type S3State } from '../../web/src/state/s3';
 import { loadS3Core } from './wasm';
@@ -174,5 +174,45 @@ describe('keyboard turn on S³', () => {
     expect(r[0]).toBeGreaterThan(q[0]!);
     // Radial (along (w, x, y) itself): the view cannot show it at z = 0.
     expect(turnAlongView(q, [0.6, 0, 0.8], 0.02, w0)).toBeUndefined();
+  });
+
+  it('the w = 0 view\'s turn keeps the hidden coordinate (after the 4D rotation), turns by its angle on S³ and moves the shown point along the direction', () => {
+    const rotations = [
+      api.rotation([0, 0, 0, 0, 0, 0]),
+      api.rotation([0.3, -0.7, 0.2, 0.5, -0.1, 0.9]),
+    ];
+    const qs = [
+      [0.6, 0, 0.8, 0],
+      [0.3, -0.5, 0.7, 0.4],
+      [-0.6, 0.2, 0.1, 0.77],
+    ].map((q) => q.map((v) => v / Math.hypot(...q)));
+    const dirs: Vec3[] = [[1, 0, 0], [0, -1, 0], [0, 0, 1], [-0.2, 0.3, -0.9]];
+    for (const rot of rotations) {
+      // What the w = 0 view shows, and its hidden coordinate, through the core.
+      const shown = (q: readonly number[]): number[] => Array.from(api.project([q as [number, number, number, number]], 'w0', rot));
+      // The hidden coordinate's square, 1 − |shown|² (its sign is what the view cannot show).
+      const hidden2 = (q: readonly number[]): number => {
+        const p = shown(q);
+        return 1 - p[0]! ** 2 - p[1]! ** 2 - p[2]! ** 2;
+      };
+      for (const q of qs) {
+        for (const d of dirs) {
+          const r = turnKeepingHidden(q, d, 0.02, rot);
+          if (!r) continue; // radial at this point
+          expect(Math.hypot(...r)).toBeCloseTo(1, 14);
+          const dot = q.reduce((acc, v, i) => acc + v * r[i]!, 0);
+          expect(Math.acos(Math.min(1, dot))).toBeCloseTo(0.02, 9);
+          expect(hidden2(r)).toBeCloseTo(hidden2(q), 13);
+          const p0 = shown(q);
+          const p1 = shown(r);
+          const m = [p1[0]! - p0[0]!, p1[1]! - p0[1]!, p1[2]! - p0[2]!];
+          expect(m[0]! * d[0] + m[1]! * d[1] + m[2]! * d[2]).toBeGreaterThan(0);
+        }
+      }
+    }
+    // At z = 0 the point stays at z = 0 (the thesis's data), and a radial direction gives no step.
+    const r = turnKeepingHidden([0.6, 0, 0.8, 0], [0, 1, 0], 0.02, rotations[0]!)!;
+    expect(r[3]).toBe(0);
+    expect(turnKeepingHidden([0.6, 0, 0.8, 0], [0.6, 0, 0.8], 0.02, rotations[0]!)).toBeUndefined();
   });
 });

@@ -11,26 +11,15 @@
  * Composed here rather than in wasm: four quaternion products once per view change, and the
  * S³ module stays within its size budget (docs/PERFORMANCE.md).
  */
+import { qmul as mul, type Q } from './quat';
 import type { ProjectionId } from './s3api';
 
 /** The projections the core knows (`stereo-pole` is `stereo-neg` after a rotation). */
 export type CoreProjection = Exclude<ProjectionId, 'stereo-pole'>;
 
-type Q = readonly [number, number, number, number];
-
 /** The default pole, −1 (with it `stereo-pole` is `stereo-neg`). */
 export const MINUS_ONE: Q = [-1, 0, 0, 0];
 const IDENTITY: readonly number[] = [1, 0, 0, 0, 1, 0, 0, 0];
-
-/** The Hamilton product a·b of quaternions (w, x, y, z). */
-function mul(a: Q, b: Q): Q {
-  return [
-    a[0] * b[0] - a[1] * b[1] - a[2] * b[2] - a[3] * b[3],
-    a[0] * b[1] + a[1] * b[0] + a[2] * b[3] - a[3] * b[2],
-    a[0] * b[2] - a[1] * b[3] + a[2] * b[0] + a[3] * b[1],
-    a[0] * b[3] + a[1] * b[2] - a[2] * b[1] + a[3] * b[0],
-  ];
-}
 
 /** The error the core would throw for a pole that is not a direction (`zero-norm` / `not-finite`). */
 function poleError(pole: readonly number[]): Error {

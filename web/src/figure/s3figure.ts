@@ -26,7 +26,7 @@ import { PROBE, S3CurveSampler } from '../core/s3sampler';
 import { buildS3Presets, defaultS3State, s3Env, withS3Preset, type S3Preset } from '../presets_s3';
 import { BodyView, LOOP_SECONDS, Player, prefersReducedMotion } from '../scene/body';
 import { attachS3Io } from './s3io';
-import { turnAlongView, type Vec3 } from './s3nudge';
+import { turnAlongView, turnKeepingHidden, type Vec3 } from './s3nudge';
 import { brokenJoints } from './s3joints';
 import { S3View } from '../scene/s3view';
 import { quantize, type CameraState } from '../state/schema';
@@ -983,10 +983,14 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     const rotation = api.rotation(radians() as unknown as PlaneAngles);
     let q: Quat4 | undefined;
     try {
-      const turned = turnAlongView(old, dir, angle, (x) => {
-        const p = api.project([x as Quat4], state.projection, rotation, pole());
-        return [p[0]!, p[1]!, p[2]!];
-      });
+      // The w = 0 view keeps the hidden coordinate (as its drag does); the others turn freely.
+      const turned =
+        state.projection === 'w0'
+          ? turnKeepingHidden(old, dir, angle, rotation)
+          : turnAlongView(old, dir, angle, (x) => {
+              const p = api.project([x as Quat4], state.projection, rotation, pole());
+              return [p[0]!, p[1]!, p[2]!];
+            });
       q = turned && normalizeQuat(turned);
     } catch (e) {
       notices.show(errorMessage(e), 'error');

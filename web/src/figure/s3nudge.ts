@@ -11,6 +11,8 @@
  * hidden component — gives no step instead of a huge one), and the step is the exact
  * great-circle turn q cos δ + v̂ sin δ.
  */
+import { qconj, qmul } from '../core/quat';
+
 export type Vec3 = [number, number, number];
 type Q = [number, number, number, number];
 
@@ -79,4 +81,37 @@ export function turnAlongView(q: readonly number[], dir: Vec3, angle: number, pr
   const vn = Math.hypot(...v);
   if (!(vn > 0)) return undefined;
   return turn(u, v.map((x) => x / vn), angle);
+}
+
+/**
+ * The w = 0 view's turn, which keeps the hidden coordinate, as a drag there does (the thesis's
+ * data have z = 0, and the view is exact only while they keep it). With u = l q r (the 4D
+ * rotation) the view shows p = (u_w, u_x, u_y) on the sphere |p| = ρ = √(1 − u_z²); p turns
+ * on that sphere towards `dir` (its part tangent to the sphere) by the angle α with
+ * ρ² cos α + u_z² = cos `angle`, so that q moves by exactly `angle` on S³; then q' = l̄ u' r̄.
+ * Undefined where the view shows no such direction (`dir` radial, or ρ ≈ 0).
+ */
+export function turnKeepingHidden(q: readonly number[], dir: Vec3, angle: number, rotation: { left: readonly number[]; right: readonly number[] }): Q | undefined {
+  const n = Math.hypot(q[0]!, q[1]!, q[2]!, q[3]!);
+  const l = rotation.left as unknown as [number, number, number, number];
+  const r = rotation.right as unknown as [number, number, number, number];
+  const u = qmul(qmul(l, [q[0]! / n, q[1]! / n, q[2]! / n, q[3]! / n]), r);
+  const p: Vec3 = [u[0], u[1], u[2]];
+  const rho = Math.hypot(...p);
+  const e = Math.hypot(...dir);
+  if (!(rho > 1e-6) || !(e > 0)) return undefined;
+  const pn: Vec3 = [p[0] / rho, p[1] / rho, p[2] / rho];
+  const d: Vec3 = [dir[0] / e, dir[1] / e, dir[2] / e];
+  const radial = d[0] * pn[0] + d[1] * pn[1] + d[2] * pn[2];
+  const tan: Vec3 = [d[0] - radial * pn[0], d[1] - radial * pn[1], d[2] - radial * pn[2]];
+  const tn = Math.hypot(...tan);
+  if (!(tn > 0.2)) return undefined;
+  const cosA = (Math.cos(angle) - u[3] * u[3]) / (rho * rho);
+  if (!(cosA >= -1 && cosA <= 1)) return undefined;
+  const a = Math.acos(cosA);
+  const c = Math.cos(a);
+  const s = Math.sin(a) * rho;
+  const moved: Q = [c * p[0] + (s * tan[0]) / tn, c * p[1] + (s * tan[1]) / tn, c * p[2] + (s * tan[2]) / tn, u[3]];
+  const back = qmul(qmul(qconj(l), moved), qconj(r));
+  return [back[0], back[1], back[2], back[3]];
 }
