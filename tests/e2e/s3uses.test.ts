@@ -66,11 +66,14 @@ describe('S³ state files', () => {
 
     await preset(page, 'pole');
     expect((await state(page)).kind).toBe('spline');
+    await page.waitForTimeout(400); // the preset's own (debounced) link written
+    const poleHash = await page.evaluate(() => location.hash);
     await pick(page, 'state.json', json.text);
     await page.waitForTimeout(300);
     expect(await state(page)).toEqual(s0);
     expect(await messages(page)).toContain('Opened state.json.');
-    // The URL follows (debounced): a fresh page on it shows the same state.
+    // The URL follows (debounced; polled, the machine may be slow): a fresh page on it shows the same state.
+    await page.waitForFunction((prev) => location.hash !== prev, poleHash, { timeout: 5000 });
     await page.waitForTimeout(400);
     const again = await open(await page.evaluate(() => location.hash));
     expect(await state(again.page)).toEqual(s0);
@@ -254,10 +257,9 @@ describe('S³ keyboard', () => {
       return f.samplers.slice(0, f.state().sets.length).map((sm) => Array.from(sm.probe(sm.keyTimes[2]!)!.slice(0, 4)));
     });
     for (const p of through) expect(Math.hypot(...p.map((v, i) => v - q[i]! / Math.hypot(...q)))).toBeLessThan(1e-9);
-    // The URL follows (debounced): its q field holds the moved point.
-    await page.waitForTimeout(400);
-    const fromUrl = await page.evaluate(() => new URLSearchParams(location.hash.slice(1)).get('q')!.split(';')[2]!.split(',').map(Number));
-    expect(fromUrl).toEqual(q);
+    // The URL follows (debounced; polled, the machine may be slow): its q field holds the moved point.
+    const fromUrl = (): Promise<number[]> => page.evaluate(() => new URLSearchParams(location.hash.slice(1)).get('q')!.split(';')[2]!.split(',').map(Number));
+    await expect.poll(fromUrl, { timeout: 5000 }).toEqual(q);
 
     // While a keyframe is edited, N moves to the next keyframe (and the body shows it).
     await page.locator('[data-control="key"] select').selectOption({ index: 2 });

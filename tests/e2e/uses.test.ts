@@ -266,7 +266,7 @@ describe('links and keyboard', () => {
   it('a long state is compressed into a versioned payload and restores exactly', async () => {
     const pts = Array.from({ length: 120 }, (_, i) => `${(i * 0.37).toFixed(3)},${Math.sin(i).toFixed(4)},${Math.cos(i * 0.7).toFixed(4)}`).join(';');
     const { page, errors } = await openPage(browser, `${served.url}#v=2&family=xu_wang_cubic&pts=${pts}`);
-    await page.waitForTimeout(400);
+    await page.waitForFunction(() => location.hash.startsWith('#z='), null, { timeout: 5000 });
     const h = await page.evaluate(() => location.hash);
     expect(h).toMatch(/^#z=1\.[A-Za-z0-9_-]+$/);
     expect(h.length).toBeLessThan(pts.length);
