@@ -27,6 +27,7 @@ import {
   type ViewState,
 } from '../state/schema';
 import { Notices } from '../ui/notices';
+import { acceptStateFiles } from '../ui/fileDrop';
 import { noticeText, type LinkNotice } from '../state/notice';
 import { Panel } from '../ui/panel';
 import { FrameTask } from '../ui/frameTask';
@@ -640,32 +641,9 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
   }
 
   // Export / import (JSON, CSV, PNG, SVG) and drag-and-drop of a state file.
-  const fileInput = document.createElement('input');
-  fileInput.type = 'file';
-  fileInput.accept = '.json,application/json';
-  fileInput.hidden = true;
-  fileInput.setAttribute('aria-label', t('figure.openFile'));
-  root.appendChild(fileInput);
-  fileInput.addEventListener('change', () => {
-    const file = fileInput.files?.[0];
-    if (file) void importFile(file);
-    fileInput.value = '';
-  });
-  root.addEventListener('dragover', (e) => {
-    if (e.dataTransfer?.types.includes('Files')) e.preventDefault();
-  });
-  root.addEventListener('drop', (e) => {
-    const file = e.dataTransfer?.files[0];
-    if (!file) return;
-    e.preventDefault();
-    void importFile(file);
-  });
+  const fileInput = acceptStateFiles(root, notices, MAX_IMPORT_BYTES, importFile);
 
   async function importFile(file: File): Promise<void> {
-    if (file.size > MAX_IMPORT_BYTES) {
-      notices.show(t('figure.tooLarge', { file: file.name, size: file.size, max: MAX_IMPORT_BYTES }), 'error');
-      return;
-    }
     const result = jsonToState(await file.text(), registry);
     if (!result.ok) {
       notices.show(t('figure.fileMessage', { file: file.name, message: result.error }), 'error');

@@ -17,6 +17,7 @@ import { noticeText } from '../state/notice';
 import { quantize } from '../state/schema';
 import { S3_SET_NAMES, type S3Env, type S3State } from '../state/s3';
 import type { Notices } from '../ui/notices';
+import { acceptStateFiles } from '../ui/fileDrop';
 import { POLYGON_COLOR, SET_COLORS } from '../ui/palette';
 import { plotToSvg, type LinePlot } from '../ui/plot';
 import type { Object3D, WebGLRenderer } from 'three';
@@ -44,32 +45,9 @@ export interface S3IoHost {
 
 /** Wires the file picker and drag-and-drop; returns the export action. */
 export function attachS3Io(h: S3IoHost): (kind: S3ExportKind) => void {
-  const fileInput = document.createElement('input');
-  fileInput.type = 'file';
-  fileInput.accept = '.json,application/json';
-  fileInput.hidden = true;
-  fileInput.setAttribute('aria-label', t('figure.openFile'));
-  h.root.appendChild(fileInput);
-  fileInput.addEventListener('change', () => {
-    const file = fileInput.files?.[0];
-    if (file) void importFile(file);
-    fileInput.value = '';
-  });
-  h.root.addEventListener('dragover', (e) => {
-    if (e.dataTransfer?.types.includes('Files')) e.preventDefault();
-  });
-  h.root.addEventListener('drop', (e) => {
-    const file = e.dataTransfer?.files[0];
-    if (!file) return;
-    e.preventDefault();
-    void importFile(file);
-  });
+  const fileInput = acceptStateFiles(h.root, h.notices, MAX_IMPORT_BYTES, importFile);
 
   async function importFile(file: File): Promise<void> {
-    if (file.size > MAX_IMPORT_BYTES) {
-      h.notices.show(t('figure.tooLarge', { file: file.name, size: file.size, max: MAX_IMPORT_BYTES }), 'error');
-      return;
-    }
     let text: string;
     try {
       text = await file.text();

@@ -30,6 +30,7 @@ import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { FrameTask } from '../ui/frameTask';
 import { t } from '../i18n';
 import type { CameraState } from '../state/schema';
+import { orbitCameraState, setOrbitCamera } from './orbitCamera';
 
 export interface BodyEvents {
   /** The gizmo turned the body to q = [w, x, y, z] (during the drag). */
@@ -139,17 +140,12 @@ export class BodyView {
 
   /** The camera: position and orbit target. */
   cameraState(): CameraState {
-    const p = this.camera.position;
-    const c = this.orbit.target;
-    return { position: [p.x, p.y, p.z], target: [c.x, c.y, c.z] };
+    return orbitCameraState(this.camera, this.orbit);
   }
 
   /** Moves the camera (e.g. to the one a link carries). */
   setCamera(c: CameraState): void {
-    this.camera.position.set(...c.position);
-    this.orbit.target.set(...c.target);
-    this.camera.up.set(0, 1, 0);
-    this.orbit.update();
+    setOrbitCamera(this.camera, this.orbit, c);
     this.requestRender();
   }
 

@@ -28,6 +28,7 @@ import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { CSS2DObject, CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
 import type { ProjectionId } from '../core/s3api';
 import type { CameraState } from '../state/schema';
+import { orbitCameraState, setOrbitCamera } from './orbitCamera';
 import { NET_COLOR, POLYGON_COLOR, SET_COLORS, seriesColor } from '../ui/palette';
 import { WasmLine } from './wasmLine';
 import { FrameTask } from '../ui/frameTask';
@@ -301,16 +302,11 @@ export class S3View {
   }
 
   cameraState(): CameraState {
-    const p = this.camera.position;
-    const t = this.orbit.target;
-    return { position: [p.x, p.y, p.z], target: [t.x, t.y, t.z] };
+    return orbitCameraState(this.camera, this.orbit);
   }
 
   setCamera(c: CameraState): void {
-    this.camera.position.set(...c.position);
-    this.orbit.target.set(...c.target);
-    this.camera.up.set(0, 1, 0);
-    this.orbit.update();
+    setOrbitCamera(this.camera, this.orbit, c);
     this.requestRender();
   }
 
