@@ -7,19 +7,23 @@ const here = fileURLToPath(new URL('.', import.meta.url));
 /**
  * The Content-Security-Policy of every built page: scripts only from the site itself (no
  * inline script; wasm compilation allowed), nothing loaded from elsewhere, no plugins, no
- * forms, no <base> tricks. Styles allow inline because lil-gui and KaTeX set styles at run
- * time. The dev server (npm start) runs without it: vite's client injects inline scripts.
+ * forms, no <base> at all. Styles come from the site's own files only (no 'unsafe-inline'):
+ * lil-gui's stylesheet is bundled as a file (the panels pass `injectStyles: false`), and KaTeX
+ * and three.js set styles through the CSSOM, which the policy does not restrict.
+ * `frame-ancestors` cannot be set by a meta tag: the README gives the header for the app and
+ * the teaching page. The dev server (npm start) runs without it: vite's client injects inline
+ * scripts.
  */
 export const CSP = [
   "default-src 'self'",
   "script-src 'self' 'wasm-unsafe-eval'",
-  "style-src 'self' 'unsafe-inline'",
+  "style-src 'self'",
   "img-src 'self' data: blob:",
   "font-src 'self' data:", // lil-gui's icon font is a data: URI in its stylesheet
   "connect-src 'self'",
   "worker-src 'self'",
   "object-src 'none'",
-  "base-uri 'self'",
+  "base-uri 'none'",
   "form-action 'none'",
 ].join('; ');
 
@@ -34,6 +38,8 @@ function contentSecurityPolicy(): Plugin {
 export default defineConfig({
   root: 'web',
   plugins: [contentSecurityPolicy()],
+  // lil-gui's stylesheet (its package exports only the script): imported by style.css.
+  resolve: { alias: { 'lil-gui/lil-gui.css': fileURLToPath(new URL('node_modules/lil-gui/dist/lil-gui.css', import.meta.url)) } },
   // Relative base: the built site works from any static host under any sub-path.
   base: './',
   build: {
@@ -51,8 +57,10 @@ export default defineConfig({
       },
     },
   },
-  server: { port: 5173, strictPort: false },
-  preview: { port: 4173, strictPort: false },
+  // Access-Control-Allow-Origin as GitHub Pages sends it: an isolated embed (a sandbox without
+  // allow-same-origin, see the README) loads the site's files as cross-origin requests.
+  server: { port: 5173, strictPort: false, headers: { 'Access-Control-Allow-Origin': '*' } },
+  preview: { port: 4173, strictPort: false, headers: { 'Access-Control-Allow-Origin': '*' } },
   test: {
     root: here,
     projects: [

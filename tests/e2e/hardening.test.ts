@@ -41,7 +41,11 @@ describe('hardening', () => {
       });
       expect(ran).toBe(false);
       await page.waitForTimeout(300);
-      expect(errors.filter((e) => !e.includes("script-src 'self' 'wasm-unsafe-eval'") && !e.includes('inline')), path).toEqual([]);
+      // Only the inline script injected above may be refused: any other violation (an inline
+      // style from lil-gui, say, now that style-src has no 'unsafe-inline') is an error.
+      expect(errors.filter((e) => !e.includes("script-src 'self' 'wasm-unsafe-eval'") && !/CSP violation: script-src(-elem)? inline/.test(e)), path).toEqual([]);
+      expect(csp).toContain("style-src 'self';");
+      expect(csp).toContain("base-uri 'none'");
       await page.context().close();
     }
   });

@@ -33,7 +33,9 @@ export interface Served {
   requests: string[];
 }
 
-export async function serveDist(): Promise<Served> {
+/** Serves `dist/` under BASE_PATH; `pages` adds HTML pages of the same origin (a host page
+ * for embeds: path below BASE_PATH → content). */
+export async function serveDist(pages: Record<string, string> = {}): Promise<Served> {
   if (!existsSync(join(DIST, 'index.html'))) throw new Error('dist/ is missing: run `vite build` first');
   const requests: string[] = [];
   const server = createServer((req, res) => {
@@ -42,6 +44,11 @@ export async function serveDist(): Promise<Served> {
       requests.push(url.pathname);
       if (!url.pathname.startsWith(BASE_PATH)) {
         res.writeHead(404).end();
+        return;
+      }
+      const extra = pages[url.pathname.slice(BASE_PATH.length)];
+      if (extra !== undefined) {
+        res.writeHead(200, { 'content-type': TYPES['.html']! }).end(extra);
         return;
       }
       let rel = normalize(decodeURIComponent(url.pathname.slice(BASE_PATH.length)));
@@ -54,7 +61,9 @@ export async function serveDist(): Promise<Served> {
       try {
         const s = await stat(file);
         if (!s.isFile()) throw new Error('not a file');
-        res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream' });
+        // Access-Control-Allow-Origin as GitHub Pages sends it: an isolated embed (sandbox
+        // without allow-same-origin) loads the site's files as cross-origin requests.
+        res.writeHead(200, { 'content-type': TYPES[extname(file)] ?? 'application/octet-stream', 'access-control-allow-origin': '*' });
         res.end(await readFile(file));
       } catch {
         res.writeHead(404).end();

@@ -29,8 +29,10 @@ describe('embed snippet', () => {
   it('escapes the src and localizes the title', () => {
     const s = embedSnippet(base, 'v=2&family=beta', { width: 500, height: 300, controls: ['beta1'], plots: ['curvature'] });
     expect(s).toBe(
-      `<iframe src="${base}?controls=beta1&amp;plots=curvature#v=2&amp;family=beta" width="500" height="300" style="border:0" title="Shape Splines figure" loading="lazy" sandbox="allow-scripts allow-same-origin allow-popups allow-popups-to-escape-sandbox"></iframe>`,
+      `<iframe src="${base}?controls=beta1&amp;plots=curvature#v=2&amp;family=beta" width="500" height="300" style="border:0" title="Shape Splines figure" loading="lazy" sandbox="allow-scripts allow-popups allow-popups-to-escape-sandbox"></iframe>`,
     );
+    // The isolated sandbox is the default; allow-same-origin only when asked for.
+    expect(embedSnippet(base, 'h', { width: 1, height: 1, controls: [], plots: [], sandbox: 'same-origin' })).toContain('sandbox="allow-scripts allow-same-origin allow-popups allow-popups-to-escape-sandbox"');
     expect(embedSnippet(base, 'a"b<c', { width: 1, height: 1, controls: [], plots: [] })).toContain('#a&quot;b&lt;c"');
     setLang('zh');
     expect(embedSnippet(base, 'h', { width: 1, height: 1, controls: [], plots: [] })).toContain('title="Shape Splines 图形"');

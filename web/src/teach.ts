@@ -5,6 +5,7 @@ import './teach.css';
 import { mountTeach, type TeachPage } from './pages/teach';
 import { loadTables, t } from './i18n';
 import { catchUncaught } from './ui/pageErrors';
+import { langNotice, noticeText } from './state/notice';
 
 declare global {
   interface Window {
@@ -16,7 +17,9 @@ declare global {
 // The page's language tables (Chinese is a chunk of its own) before anything is rendered.
 await loadTables();
 
-catchUncaught();
+const messages = catchUncaught();
+const badLang = langNotice(location.hash);
+if (badLang) messages.show(noticeText(badLang), 'warning');
 const root = document.getElementById('teach')!;
 try {
   window.shapeSplinesTeach = mountTeach(root);

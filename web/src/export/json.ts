@@ -22,6 +22,36 @@ export const text = (v: unknown): string => (typeof v === 'number' || typeof v =
 export const list = (v: unknown): string => (Array.isArray(v) ? v.map(text).join(',') : text(v));
 export const lists = (v: unknown): string => (Array.isArray(v) ? v.map(list).join(';') : text(v));
 export const flag = (v: unknown): string => (v === true ? '1' : v === false ? '0' : text(v));
+const isRecord = (v: unknown): v is Record<string, unknown> => typeof v === 'object' && v !== null && !Array.isArray(v);
+/** `v` when it is a plain object (not null, not an array); `{}` otherwise. */
+export const record = (v: unknown): Record<string, unknown> => (isRecord(v) ? v : {});
+const typeName = (v: unknown): string => (v === null ? 'null' : Array.isArray(v) ? 'array' : typeof v);
+
+/** The structure of a state file: which keys hold objects, and which hold a list of objects. */
+export interface Structure {
+  objects: readonly string[];
+  listsOfObjects: readonly string[];
+}
+const R3_STRUCTURE: Structure = { objects: ['display', 'camera'], listsOfObjects: ['sets'] };
+
+/**
+ * The refusal message for a state whose structure is wrong (a key that holds an object or a
+ * list of objects holds something else), undefined when it is right. Leaf values of a wrong
+ * type are left to the link parser, which replaces each by its default with a notice.
+ */
+export function structureError(state: Record<string, unknown>, structure: Structure): string | undefined {
+  for (const k of structure.objects) {
+    if (k in state && !isRecord(state[k])) return t('io.badStructure', { field: k, expected: 'object', found: typeName(state[k]) });
+  }
+  for (const k of structure.listsOfObjects) {
+    if (!(k in state)) continue;
+    const v = state[k];
+    if (!Array.isArray(v)) return t('io.badStructure', { field: k, expected: 'array', found: typeName(v) });
+    const i = v.findIndex((x) => !isRecord(x));
+    if (i >= 0) return t('io.badStructure', { field: `${k}[${i}]`, expected: 'object', found: typeName(v[i]) });
+  }
+  return undefined;
+}
 
 /** Re-encodes a parsed JSON state as link text, without trusting any field's type. */
 function toHash(state: Record<string, unknown>, version: unknown): string {
@@ -36,7 +66,7 @@ function toHash(state: Record<string, unknown>, version: unknown): string {
   if ('closed' in state) put('closed', flag(state.closed));
   if (Array.isArray(state.sets)) {
     state.sets.slice(0, 8).forEach((set: unknown, i: number) => {
-      const s = (set ?? {}) as Record<string, unknown>;
+      const s = record(set);
       const key = (b: string): string => (i === 0 ? b : `${b}${i}`);
       put(key('g'), list(s.global));
       if (Array.isArray(s.segment) && s.segment.length && Array.isArray(s.segment[0]) && s.segment[0].length) put(key('s'), lists(s.segment));
@@ -47,13 +77,15 @@ function toHash(state: Record<string, unknown>, version: unknown): string {
   if ('segmentSel' in state || 'jointSel' in state) put('sel', `${text(state.segmentSel ?? 0)},${text(state.jointSel ?? 0)}`);
   if ('allAtOnce' in state) put('all', flag(state.allAtOnce));
   if ('samples' in state) put('samples', text(state.samples));
-  const d = (state.display ?? {}) as Record<string, unknown>;
+  const d = record(state.display);
   if ('comb' in d) put('comb', flag(d.comb));
   if ('combScale' in d) put('cs', text(d.combScale));
   if ('net' in d) put('net', flag(d.net));
   if ('plotX' in d) put('x', text(d.plotX));
-  const c = (state.camera ?? undefined) as Record<string, unknown> | undefined;
-  if (c) put('cam', lists([c.position, c.target]));
+  if ('camera' in state) {
+    const c = record(state.camera);
+    put('cam', lists([c.position, c.target]));
+  }
   return q.toString();
 }
 
@@ -87,9 +119,25 @@ export function readEnvelope(textIn: string, space: 'r3' | 's3'): Envelope {
   return { ok: true, state: o.state as Record<string, unknown>, version: o.version };
 }
 
+/**
+ * `read()`, or the refusal message if it throws: whatever a file holds, an import ends in its
+ * result or in "the file was refused because …", never in an uncaught error.
+ */
+export function refuseOnThrow<T>(read: () => T): T | { ok: false; error: string } {
+  try {
+    return read();
+  } catch (e) {
+    return { ok: false, error: t('io.unreadable', { message: e instanceof Error ? e.message : String(e) }) };
+  }
+}
+
 /** Validates an imported R³ file's text. */
 export function jsonToState(textIn: string, registry: Registry): ImportResult {
-  const env = readEnvelope(textIn, 'r3');
-  if (!env.ok) return env;
-  return { ok: true, parsed: hashToState(toHash(env.state, env.version), registry) };
+  return refuseOnThrow((): ImportResult => {
+    const env = readEnvelope(textIn, 'r3');
+    if (!env.ok) return env;
+    const error = structureError(env.state, R3_STRUCTURE);
+    if (error) return { ok: false, error };
+    return { ok: true, parsed: hashToState(toHash(env.state, env.version), registry) };
+  });
 }

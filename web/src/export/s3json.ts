@@ -6,7 +6,9 @@
  * link would give and the valid fields are kept; a file that is no S³ state is refused.
  */
 import { S3_MAX_SETS, S3_VERSION, hashToS3State, type ParsedS3State, type S3Env, type S3State } from '../state/s3';
-import { FORMAT, flag, list, lists, readEnvelope, text } from './json';
+import { FORMAT, flag, list, lists, readEnvelope, record, refuseOnThrow, structureError, text, type Structure } from './json';
+
+const S3_STRUCTURE: Structure = { objects: ['display', 'camera', 'bodyCamera'], listsOfObjects: ['sets'] };
 
 export function s3StateToJson(s: S3State): string {
   return JSON.stringify({ format: FORMAT, version: S3_VERSION, space: 's3', state: s }, null, 2);
@@ -24,7 +26,7 @@ function toS3Hash(state: Record<string, unknown>, version: unknown): string {
   if (has('kind')) put('kind', text(state.kind));
   if (has('points')) put('q', lists(state.points));
   if (Array.isArray(state.sets)) {
-    const sets = state.sets.slice(0, S3_MAX_SETS).map((x: unknown) => (typeof x === 'object' && x !== null ? (x as Record<string, unknown>) : {}));
+    const sets = state.sets.slice(0, S3_MAX_SETS).map(record);
     sets.forEach((s, i) => put(i === 0 ? 'p' : `p${i}`, lists(s.params)));
     if (sets.some((s) => 'label' in s)) put('lab', sets.map((s, i) => ('label' in s ? text(s.label) : 'ABCD'[i]!)).join(';'));
   }
@@ -35,7 +37,7 @@ function toS3Hash(state: Record<string, unknown>, version: unknown): string {
   if (has('samples')) put('samples', text(state.samples));
   if (has('segmentSel')) put('seg', text(state.segmentSel));
   if (has('allAtOnce')) put('all', flag(state.allAtOnce));
-  const d = typeof state.display === 'object' && state.display !== null ? (state.display as Record<string, unknown>) : {};
+  const d = record(state.display);
   if ('polygon' in d) put('poly', flag(d.polygon));
   if ('net' in d) put('net', flag(d.net));
   if ('grid' in d) put('grid', flag(d.grid));
@@ -43,10 +45,14 @@ function toS3Hash(state: Record<string, unknown>, version: unknown): string {
   if (has('t')) put('t', text(state.t));
   if (has('speed')) put('speed', text(state.speed));
   if (has('keyframe')) put('key', text(state.keyframe));
-  const c = typeof state.camera === 'object' && state.camera !== null ? (state.camera as Record<string, unknown>) : undefined;
-  if (c) put('cam', lists([c.position, c.target]));
-  const b = typeof state.bodyCamera === 'object' && state.bodyCamera !== null ? (state.bodyCamera as Record<string, unknown>) : undefined;
-  if (b) put('bcam', lists([b.position, b.target]));
+  if (has('camera')) {
+    const c = record(state.camera);
+    put('cam', lists([c.position, c.target]));
+  }
+  if (has('bodyCamera')) {
+    const b = record(state.bodyCamera);
+    put('bcam', lists([b.position, b.target]));
+  }
   return q.toString();
 }
 
@@ -54,7 +60,11 @@ export type S3ImportResult = { ok: true; parsed: ParsedS3State } | { ok: false; 
 
 /** Validates an imported S³ file's text (`env` as for links: parameter ranges, the default scene). */
 export function jsonToS3State(textIn: string, env: S3Env): S3ImportResult {
-  const e = readEnvelope(textIn, 's3');
-  if (!e.ok) return e;
-  return { ok: true, parsed: hashToS3State(toS3Hash(e.state, e.version), env) };
+  return refuseOnThrow((): S3ImportResult => {
+    const e = readEnvelope(textIn, 's3');
+    if (!e.ok) return e;
+    const error = structureError(e.state, S3_STRUCTURE);
+    if (error) return { ok: false, error };
+    return { ok: true, parsed: hashToS3State(toS3Hash(e.state, e.version), env) };
+  });
 }

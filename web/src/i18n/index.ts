@@ -33,14 +33,37 @@ export function parseLang(code: string | null | undefined): Lang | undefined {
   return undefined;
 }
 
-/** The `lang` field of a hash ('#a=1&lang=zh'), if any. */
-export function hashLang(hash: string): Lang | undefined {
+/** The raw value of a hash's `lang` field ('#a=1&lang=zh' → 'zh'), if any. */
+function hashLangField(hash: string): string | undefined {
   const raw = hash.startsWith('#') ? hash.slice(1) : hash;
   for (const part of raw.split('&')) {
     const eq = part.indexOf('=');
-    if (eq > 0 && part.slice(0, eq) === 'lang') return parseLang(decodeURIComponent(part.slice(eq + 1)));
+    if (eq > 0 && part.slice(0, eq) === 'lang') return part.slice(eq + 1);
   }
   return undefined;
+}
+
+/** `decodeURIComponent` that gives undefined for a malformed escape ('%E0', '%') instead of
+ * throwing: this runs while the page's modules load, before any error handler exists. */
+function decodeOrUndefined(text: string): string | undefined {
+  try {
+    return decodeURIComponent(text);
+  } catch {
+    return undefined;
+  }
+}
+
+/** The `lang` field of a hash ('#a=1&lang=zh'), if any and readable. */
+export function hashLang(hash: string): Lang | undefined {
+  const field = hashLangField(hash);
+  return field === undefined ? undefined : parseLang(decodeOrUndefined(field));
+}
+
+/** The raw text of a hash's `lang` field when it cannot be decoded (a malformed %-escape);
+ * undefined when the field is absent or readable. The pages say so in a notice. */
+export function unreadableHashLang(hash: string): string | undefined {
+  const field = hashLangField(hash);
+  return field !== undefined && decodeOrUndefined(field) === undefined ? field : undefined;
 }
 
 /** The hash without its `lang` field (the rest unchanged). */

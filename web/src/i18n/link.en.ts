@@ -10,6 +10,10 @@ export const LINK_EN = {
   's3.unreadable': 'The link could not be read; showing the default S³ scene.',
   'z.unknownFormat': 'The compressed link has an unknown format ({text}); showing the default scene.',
   'z.damaged': 'The compressed link is damaged (it could not be decompressed); showing the default scene.',
+  'z.tooLong': 'The compressed link is too long ({length} characters; at most {max}); it was not read, showing the default scene.',
+  'z.tooLarge': 'The compressed link expands to more than {max} bytes; it was not read, showing the default scene.',
+  linkTooLong: 'The link is too long ({length} characters; at most {max}); it was not read, showing the default scene.',
+  badLang: 'The language field lang={text} of the link could not be read (a malformed %-escape); it was ignored.',
   noVersion: 'The link has no version; it was read as version {version}.',
   unknownVersion: 'Unknown link version {text}; it was read as version {version}.',
   newerVersion: 'The link is from a newer version (v={n}) of Shape Splines; fields this version understands were kept.',
@@ -17,7 +21,7 @@ export const LINK_EN = {
   's3.notS3': 'The link does not say space=s3; it was read as an S³ link.',
   's3.noVersion': 'The link has no version; it was read as S³ version {version}.',
   's3.unknownVersion': 'Unknown link version {text}; it was read as S³ version {version}.',
-  tooLong: 'Field "{field}" is too long ({length} characters); it was ignored.',
+  tooLong: 'Field "{field}" is too long ({length} characters; at most {max}); it was ignored.',
   unknownField: 'Unknown field {text} in the link was ignored.',
 
   // Fields of both link kinds

@@ -15,6 +15,7 @@
  */
 import { applyDocumentLang, pageLink, stripHashLang, t } from '../i18n';
 import { packHash, unpackHash } from '../state/link';
+import { langNotice } from '../state/notice';
 import { isS3Hash } from '../state/s3';
 import type { R3Figure } from '../figure/r3figure';
 import type { S3Figure } from '../figure/s3figure';
@@ -70,6 +71,8 @@ async function mountR3(host: HTMLElement, unpacked: Unpacked, controls: string[]
   const { registry } = await loadShapeSplines();
   const parsed = hashToState(unpacked.hash, registry);
   if (unpacked.notice) parsed.notices.unshift(unpacked.notice);
+  const lang = langNotice(location.hash);
+  if (lang) parsed.notices.unshift(lang);
   const family = registry.familyOrDefault(parsed.state.family);
   const defaults = [...registry.scoped(family, parsed.state.degree, 'global'), ...registry.scoped(family, parsed.state.degree, 'segment')].map((p) => p.key);
   const plots = plotIds.filter((p): p is (typeof R3_PLOTS)[number] => (R3_PLOTS as readonly string[]).includes(p));
@@ -98,6 +101,8 @@ async function mountS3(host: HTMLElement, unpacked: Unpacked, controls: string[]
   const api = await loadS3();
   const parsed = hashToS3State(unpacked.hash, s3Env(api));
   if (unpacked.notice) parsed.notices.unshift(unpacked.notice);
+  const lang = langNotice(location.hash);
+  if (lang) parsed.notices.unshift(lang);
   const s = parsed.state;
   const specs = api.params(s.kind, s.kind === 'spline' ? 2 : s.points.length);
   const defaults = [...specs.map((p) => (s.kind === 'spline' ? `seg-${p.key}` : p.key)), 'play', 't'];

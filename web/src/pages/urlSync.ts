@@ -6,7 +6,7 @@
  */
 import { stripHashLang, t } from '../i18n';
 import { packHash, unpackHash } from '../state/link';
-import { noticeText, type LinkNotice } from '../state/notice';
+import { langNotice, noticeText, type LinkNotice } from '../state/notice';
 
 export const URL_DEBOUNCE_MS = 250;
 
@@ -39,6 +39,8 @@ export class UrlSync<S> {
     const unpacked = unpackHash(stripHashLang(hash));
     const p = this.parse(unpacked.hash);
     if (unpacked.notice) p.notices.unshift(unpacked.notice);
+    const lang = langNotice(hash);
+    if (lang) p.notices.unshift(lang);
     return p;
   }
 

@@ -8,7 +8,8 @@
  * `show`), a phrase (another key with its own values: "segment 2 of set B") or a family (its
  * name is shown in the page's language).
  */
-import { familyName, LINK, translator, type LinkKey } from '../i18n';
+import { familyName, LINK, translator, unreadableHashLang, type LinkKey } from '../i18n';
+import { show } from './fields';
 
 export { LINK, type LinkKey };
 const lt = translator(LINK);
@@ -50,4 +51,11 @@ export function noticeText(n: Phrase): string {
   const vars: Record<string, string | number> = {};
   for (const [k, v] of Object.entries(n.vars ?? {})) vars[k] = valueText(v);
   return lt(n.key, vars);
+}
+
+/** The notice for a link whose `lang` field cannot be decoded (the page is then shown in its
+ * default language), if it has one. */
+export function langNotice(hash: string): LinkNotice | undefined {
+  const bad = unreadableHashLang(hash);
+  return bad === undefined ? undefined : warn('badLang', { text: show(bad) });
 }

@@ -30,7 +30,7 @@
  * of range is clamped) with a notice; the valid fields are kept. Nothing read from a link is
  * executed or inserted as HTML.
  */
-import { parseInteger, parseNumber, show } from './fields';
+import { FIELD_LIMITS, parseInteger, parseNumber, show } from './fields';
 import { phrase, warn, type LinkNotice, type NoticeValue } from './notice';
 import type { ProjectionId, S3Kind, S3ParamSpec } from '../core/s3api';
 import { quantize, type CameraState } from './schema';
@@ -55,7 +55,14 @@ export const S3_DEFAULT_CAMERA: CameraState = { position: [2.2, 1.6, 3.4], targe
 /** The orientation view's camera, orbiting the body at the origin. */
 export const S3_DEFAULT_BODY_CAMERA: CameraState = { position: [4.4, 3.2, 5.8], target: [0, 0, 0] };
 const LABEL_RE = /^[\p{L}\p{N} ()\-−–—.,:=+·′'/≤≥]{0,40}$/u;
-const MAX_FIELD = 16384;
+/** Longest value read per S³ field (a longer one is refused by its length, not parsed): the
+ * points (up to 64 quaternions) and the parameter sets (up to 63 segments of 3 values) hold
+ * 16 KB, the labels, camera, rotation and pole a few numbers, everything else one value. */
+export function s3FieldLimit(key: string): number {
+  if (key === 'q' || /^p[123]?$/.test(key)) return 16384;
+  if (key === 'lab' || key === 'cam' || key === 'bcam' || key === 'rot' || key === 'pole') return FIELD_LIMITS.short;
+  return FIELD_LIMITS.scalar;
+}
 
 export type Quat4 = [number, number, number, number];
 
@@ -258,8 +265,9 @@ export function hashToS3State(hash: string, env: S3Env): ParsedS3State {
   const get = (k: string): string | undefined => {
     const value = q.get(k);
     if (value === null) return undefined;
-    if (value.length > MAX_FIELD) {
-      notices.push(warn('tooLong', { field: k, length: value.length }));
+    const limit = s3FieldLimit(k);
+    if (value.length > limit) {
+      notices.push(warn('tooLong', { field: k, length: value.length, max: limit }));
       return undefined;
     }
     return value;

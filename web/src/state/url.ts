@@ -13,7 +13,7 @@
  * number out of range is clamped) with a notice saying what was wrong; the valid fields are
  * kept. Nothing read from a URL is executed or inserted as HTML.
  */
-import { parseInteger, parseNumber, show } from './fields';
+import { FIELD_LIMITS, parseInteger, parseNumber, show } from './fields';
 import { familyRef, info, phrase, warn, type LinkNotice, type Phrase } from './notice';
 import type { Vec3 } from '../core/api';
 import type { FamilySpec, ParamSpec, Registry } from '../families';
@@ -34,8 +34,14 @@ import {
 
 const SET_FIELDS = ['g', 's', 'j', 'g1', 's1', 'j1', 'g2', 's2', 'j2', 'g3', 's3', 'j3'];
 const KNOWN = new Set(['v', 'family', 'n', 'pts', 'closed', 'active', 'sel', 'pt', 'all', 'samples', 'comb', 'cs', 'net', 'x', 'cam', ...SET_FIELDS]);
-/** Longest field value read (longer ones are refused, not parsed). */
-const MAX_FIELD = 1 << 20;
+/** Longest value read per field (a longer one is refused by its length, not parsed): the
+ * polygon and the per-segment and per-joint lists are long, global values and the camera a few
+ * numbers, everything else one number or word. */
+export function r3FieldLimit(key: string): number {
+  if (key === 'pts' || /^[sj][123]?$/.test(key)) return FIELD_LIMITS.long;
+  if (key === 'cam' || /^g[123]?$/.test(key)) return FIELD_LIMITS.short;
+  return FIELD_LIMITS.scalar;
+}
 
 const num = (x: number): string => String(quantize(x));
 const list = (v: readonly number[]): string => v.map(num).join(',');
@@ -107,8 +113,18 @@ export function hashToState(hash: string, registry: Registry): ParsedState {
     return { state: def, notices: [warn('unreadable')] };
   }
 
+  const get = (k: string): string | undefined => {
+    const value = q.get(k);
+    if (value === null) return undefined;
+    const limit = r3FieldLimit(k);
+    if (value.length > limit) {
+      notices.push(warn('tooLong', { field: k, length: value.length, max: limit }));
+      return undefined;
+    }
+    return value;
+  };
   // Version: links without one that use v1's `p` are v1; otherwise they are read as current.
-  const v = q.get('v');
+  const v = get('v') ?? null;
   let version = STATE_VERSION;
   if (v === null) {
     version = q.has('p') ? 1 : STATE_VERSION;
@@ -125,15 +141,6 @@ export function hashToState(hash: string, registry: Registry): ParsedState {
     notices.push(info('upgraded', { from: version, to: STATE_VERSION }));
   }
 
-  const get = (k: string): string | undefined => {
-    const value = q.get(k);
-    if (value === null) return undefined;
-    if (value.length > MAX_FIELD) {
-      notices.push(warn('tooLong', { field: k, length: value.length }));
-      return undefined;
-    }
-    return value;
-  };
   const flag = (k: string, fallback: boolean): boolean => {
     const t = get(k);
     if (t === undefined) return fallback;

@@ -2,7 +2,9 @@
  * The "Embed this figure" dialog (R³ and S³ apps): the `<iframe>` snippet for the current
  * state, with its width and height, checkboxes of the controls the current figure has, of
  * the views and plots it can show, and the figure's language. The snippet is rebuilt on every
- * change and can be copied. Keyboard: focus moves into the dialog on open, the page behind it is
+ * change and can be copied. The sandbox is chosen in the dialog (see `SANDBOX`): isolated when
+ * the site sends `Access-Control-Allow-Origin` (the dialog checks its own embed page), else the
+ * same-origin form with its cost said next to it. Keyboard: focus moves into the dialog on open, the page behind it is
  * inert (a modal `<dialog>`), Escape closes it and focus returns to where it was.
  */
 import { lang, LANGS, t, type Lang, type UiKey } from '../i18n';
@@ -16,6 +18,36 @@ export interface EmbedOptions {
   plots: string[];
   /** The figure's language ('en' adds nothing to the URL). */
   lang?: Lang;
+  /** The iframe's sandbox (default 'isolated'). */
+  sandbox?: SandboxKind;
+}
+
+/**
+ * The iframe sandboxes the dialog offers.
+ * - `isolated`: the embed runs in an opaque origin and can never touch its host page, whatever
+ *   the host's origin. Its scripts, styles and wasm are then cross-origin requests, so the site
+ *   serving `embed.html` must send `Access-Control-Allow-Origin` (GitHub Pages and most CDNs
+ *   do; `npm run preview` does).
+ * - `same-origin`: adds `allow-same-origin`, which works on any static host but, on a host page
+ *   of the same origin as the embed, lets the embed read and rewrite the host page (the
+ *   sandbox is then void: browsers warn about this combination). Use it only on a host of
+ *   another origin.
+ */
+export type SandboxKind = 'isolated' | 'same-origin';
+export const SANDBOX: Record<SandboxKind, string> = {
+  isolated: 'allow-scripts allow-popups allow-popups-to-escape-sandbox',
+  'same-origin': 'allow-scripts allow-same-origin allow-popups allow-popups-to-escape-sandbox',
+};
+
+/** Whether the site serving `url` sends `Access-Control-Allow-Origin` (an isolated embed's
+ * requests need it); false when it cannot tell. */
+export async function servesCors(url: string): Promise<boolean> {
+  try {
+    const r = await fetch(url, { method: 'HEAD', cache: 'no-store' });
+    return r.headers.has('access-control-allow-origin');
+  } catch {
+    return false;
+  }
 }
 
 /** One checkbox of the dialog: a control (or view) id and its label. */
@@ -59,7 +91,7 @@ export function embedSnippet(base: string, hash: string, o: EmbedOptions): strin
   const title = t('embed.frameTitle');
   return (
     `<iframe src="${attr(embedUrl(base, hash, o))}" width="${o.width}" height="${o.height}" style="border:0" title="${attr(title)}" ` +
-    'loading="lazy" sandbox="allow-scripts allow-same-origin allow-popups allow-popups-to-escape-sandbox"></iframe>'
+    `loading="lazy" sandbox="${SANDBOX[o.sandbox ?? 'isolated']}"></iframe>`
   );
 }
 
@@ -134,6 +166,31 @@ export function openEmbedDialog(spec: EmbedDialogSpec): HTMLDialogElement {
   langSel.value = spec.defaults.lang ?? lang();
   sizes.append(field('embed.width', width), field('embed.height', height), field('embed.lang', langSel));
 
+  // The sandbox: isolated by default when this site sends the CORS header, which is checked
+  // once the dialog is open (a user's own choice is kept).
+  const sandboxSel = document.createElement('select');
+  sandboxSel.name = 'sandbox';
+  for (const k of Object.keys(SANDBOX) as SandboxKind[]) {
+    const o = document.createElement('option');
+    o.value = k;
+    o.textContent = t(k === 'isolated' ? 'embed.sandboxIsolated' : 'embed.sandboxSameOrigin');
+    sandboxSel.append(o);
+  }
+  sandboxSel.value = spec.defaults.sandbox ?? 'isolated';
+  const sandboxNote = el('p', 'embed-sandbox-note');
+  const sandboxBox = el('div', 'embed-sandbox');
+  sandboxBox.append(field('embed.sandbox', sandboxSel), sandboxNote);
+  let sandboxTouched = false;
+  sandboxSel.addEventListener('change', () => (sandboxTouched = true));
+  if (spec.defaults.sandbox === undefined) {
+    void servesCors(spec.base).then((cors) => {
+      if (sandboxTouched || !dialog.isConnected) return;
+      sandboxSel.value = cors ? 'isolated' : 'same-origin';
+      dialog.dataset.cors = cors ? '1' : '0';
+      refresh();
+    });
+  }
+
   /** A fieldset of checkboxes; returns it and a reader of the checked ids. */
   const checks = (legend: UiKey, name: string, choices: readonly EmbedChoice[], chosen: readonly string[], bulk: boolean): [HTMLFieldSetElement, () => string[], HTMLInputElement[]] => {
     const fs = el('fieldset', `embed-${name}`);
@@ -196,9 +253,11 @@ export function openEmbedDialog(spec: EmbedDialogSpec): HTMLDialogElement {
     const w = readSize(width, spec.defaults.width);
     const hh = readSize(height, spec.defaults.height);
     status.textContent = w.message || hh.message;
-    out.value = embedSnippet(spec.base, spec.hash(), { width: w.value, height: hh.value, controls: controls(), plots: plots(), lang: langSel.value === 'zh' ? 'zh' : 'en' });
+    const sandbox: SandboxKind = sandboxSel.value === 'same-origin' ? 'same-origin' : 'isolated';
+    sandboxNote.textContent = t(sandbox === 'isolated' ? 'embed.sandboxIsolatedNote' : 'embed.sandboxSameOriginNote');
+    out.value = embedSnippet(spec.base, spec.hash(), { width: w.value, height: hh.value, controls: controls(), plots: plots(), lang: langSel.value === 'zh' ? 'zh' : 'en', sandbox });
   }
-  for (const i of [width, height, langSel, ...controlBoxes, ...plotBoxes]) {
+  for (const i of [width, height, langSel, sandboxSel, ...controlBoxes, ...plotBoxes]) {
     i.addEventListener('input', refresh);
     i.addEventListener('change', refresh);
   }
@@ -214,7 +273,7 @@ export function openEmbedDialog(spec: EmbedDialogSpec): HTMLDialogElement {
     dialog.remove();
     if (opener?.isConnected) opener.focus();
   });
-  dialog.append(h, intro, sizes, controlsFs, plotsFs, out, buttons);
+  dialog.append(h, intro, sizes, sandboxBox, controlsFs, plotsFs, out, buttons);
   if (spec.plots.length === 0) plotsFs.hidden = true;
   document.body.appendChild(dialog);
   refresh();

@@ -67,7 +67,7 @@ export class Panel {
     private readonly registry: Registry,
     private readonly events: PanelEvents,
   ) {
-    this.gui = new GUI({ container, title: t('panel.title') });
+    this.gui = new GUI({ container, title: t('panel.title'), injectStyles: false });
     // Fill the side panel instead of lil-gui's fixed default width.
     this.gui.domElement.style.setProperty('--width', '100%');
     this.gui.domElement.style.width = '100%';

@@ -108,7 +108,7 @@ export class S3Panel {
     presets: readonly S3Preset[],
     private readonly events: S3PanelEvents,
   ) {
-    this.gui = new GUI({ container, title: t('s3.panel.title') });
+    this.gui = new GUI({ container, title: t('s3.panel.title'), injectStyles: false });
     this.gui.domElement.style.setProperty('--width', '100%');
     this.gui.domElement.style.width = '100%';
     const m = this.model;
