@@ -16,6 +16,8 @@
 //!   Frenet and rotation-minimizing frames, arc length, per-joint continuity, sampling.
 //! - [`registry`] — the table of curve families and their parameters (names, ranges,
 //!   defaults, thesis sections) from which validation, the UI panel and the URL schema come.
+//! - [`display`] — f64 → f32 for the viewer's display buffers (saturating; no zero-length
+//!   segment), shared by R³ and S³.
 //! - [`error`] — typed errors; nothing in the core panics on user input.
 //! - [`text`] — how numbers are written into messages and JSON (no float formatting in wasm).
 //! - [`js`] — the thin wasm-bindgen facade: validation, typed errors, typed arrays.
@@ -27,6 +29,7 @@
 pub mod analysis;
 pub mod basis;
 pub mod curve;
+pub mod display;
 pub mod error;
 pub mod js;
 pub mod registry;

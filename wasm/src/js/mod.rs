@@ -6,6 +6,32 @@
 //! [`sampler::Sampler`] is the allocation-free path the viewer uses: inputs and outputs live
 //! in buffers inside wasm memory that JS reads and writes through typed-array views.
 
+/// The pointer/length getters of a sampler's output buffers, which JS reads as typed-array
+/// views into wasm memory (no copy). Each entry `"doc" field: T => ptr jsPtr, len jsLen;`
+/// makes `ptr(&self) -> *const T` (`self.field.as_ptr()`, documented by "doc") and
+/// `len(&self) -> usize` (`self.field.len()`, in values of T), exported as `jsPtr` and `jsLen`.
+/// (The docs are plain string literals: wasm-bindgen copies them into the `.d.ts`.)
+macro_rules! buffer_views {
+    ($ty:ty { $( $doc:literal $field:ident : $elem:ty => $ptr:ident $ptr_js:ident, $len:ident $len_js:ident; )* }) => {
+        #[wasm_bindgen]
+        impl $ty {
+            $(
+                #[doc = $doc]
+                #[wasm_bindgen(js_name = $ptr_js)]
+                pub fn $ptr(&self) -> *const $elem {
+                    self.$field.as_ptr()
+                }
+
+                #[doc = "The number of values at the pointer of the same name (in values of its type, not bytes)."]
+                #[wasm_bindgen(js_name = $len_js)]
+                pub fn $len(&self) -> usize {
+                    self.$field.len()
+                }
+            )*
+        }
+    };
+}
+
 #[cfg(feature = "r3")]
 pub mod api;
 pub mod error;

@@ -19,6 +19,7 @@ use crate::analysis::continuity::{piecewise_continuity, Tolerances};
 use crate::analysis::{curvature_vector, ParamCurve3};
 use crate::basis::{Basis, FamilyBasis};
 use crate::curve::Piecewise;
+use crate::display::{f32s, push_segment};
 use crate::error::CurveError;
 use crate::registry::{self, FamilySpec, Inputs, Scope};
 
@@ -66,29 +67,6 @@ pub struct Sampler {
     max_curvature: f64,
     undefined_curvature: usize,
     warning_count: usize,
-}
-
-/// f64 → f32 for display buffers, saturating at ±f32::MAX (a finite f64 beyond the f32
-/// range must not become ∞ in a GPU buffer).
-fn f32s(x: f64) -> f32 {
-    x.clamp(-(f32::MAX as f64), f32::MAX as f64) as f32
-}
-
-/// Appends one line segment. A segment whose f32 end points coincide (consecutive samples
-/// at a cusp, a zero-length comb tooth) gets its end moved by one ulp: the line shader
-/// normalises the segment's direction, and a zero direction gives NaN vertices that software
-/// rasterizers (SwiftShader) can turn into screen-filling triangles — seconds per frame.
-fn push_segment(out: &mut Vec<f32>, a: DVec3, b: DVec3) {
-    let a = [f32s(a.x), f32s(a.y), f32s(a.z)];
-    let mut b = [f32s(b.x), f32s(b.y), f32s(b.z)];
-    if a == b {
-        b[0] = if b[0] < f32::MAX {
-            b[0].next_up()
-        } else {
-            b[0].next_down()
-        };
-    }
-    out.extend_from_slice(&[a[0], a[1], a[2], b[0], b[1], b[2]]);
 }
 
 /// Points of a λμ-B segment at t = i·step into `out` (xyz per point), with the basis in
@@ -674,97 +652,10 @@ impl Sampler {
         fields.iter().flat_map(|w| [w.1, w.2, w.3]).collect()
     }
 
-    /// Pointer to the sampled points: f64 xyz, segment after segment (`pointsLen` values).
-    #[wasm_bindgen(js_name = pointsPtr)]
-    pub fn points_ptr(&self) -> *const f64 {
-        self.samples.as_ptr()
-    }
-
-    /// Number of f64 values at `pointsPtr`.
-    #[wasm_bindgen(js_name = pointsLen)]
-    pub fn points_len(&self) -> usize {
-        self.samples.len()
-    }
-
-    /// Pointer to the curve polyline in segment layout (f32, `lineLen` values).
-    #[wasm_bindgen(js_name = linePtr)]
-    pub fn line_ptr(&self) -> *const f32 {
-        self.line.as_ptr()
-    }
-
-    /// Number of f32 values at `linePtr` (6 per line segment).
-    #[wasm_bindgen(js_name = lineLen)]
-    pub fn line_len(&self) -> usize {
-        self.line.len()
-    }
-
-    /// Pointer to the control polygon in segment layout.
-    #[wasm_bindgen(js_name = polygonPtr)]
-    pub fn polygon_ptr(&self) -> *const f32 {
-        self.polygon.as_ptr()
-    }
-
-    /// Number of f32 values at `polygonPtr`.
-    #[wasm_bindgen(js_name = polygonLen)]
-    pub fn polygon_len(&self) -> usize {
-        self.polygon.len()
-    }
-
-    /// Pointer to the segments' control nets (for Gamma/Beta: the Bézier points) in segment layout.
-    #[wasm_bindgen(js_name = netPtr)]
-    pub fn net_ptr(&self) -> *const f32 {
-        self.net.as_ptr()
-    }
-
-    /// Number of f32 values at `netPtr`.
-    #[wasm_bindgen(js_name = netLen)]
-    pub fn net_len(&self) -> usize {
-        self.net.len()
-    }
-
-    /// Pointer to the curvature comb (teeth and envelope) in segment layout.
-    #[wasm_bindgen(js_name = combPtr)]
-    pub fn comb_ptr(&self) -> *const f32 {
-        self.comb.as_ptr()
-    }
-
-    /// Number of f32 values at `combPtr`.
-    #[wasm_bindgen(js_name = combLen)]
-    pub fn comb_len(&self) -> usize {
-        self.comb.len()
-    }
-
-    /// Pointer to the curvature at each sample (f32; 0 where undefined).
-    #[wasm_bindgen(js_name = curvaturePtr)]
-    pub fn curvature_ptr(&self) -> *const f32 {
-        self.curvature.as_ptr()
-    }
-
-    /// Number of curvature values (one per sample).
-    #[wasm_bindgen(js_name = curvatureLen)]
-    pub fn curvature_len(&self) -> usize {
-        self.curvature.len()
-    }
-
     /// Pointer to the torsion at each sample (f32; 0 where undefined).
     #[wasm_bindgen(js_name = torsionPtr)]
     pub fn torsion_ptr(&self) -> *const f32 {
         self.torsion.as_ptr()
-    }
-
-    /// Pointer to the joint analysis: per joint 11 f64 — x, y, z, position gap (relative),
-    /// tangent angle (rad), |ΔS′| and |ΔS″| in the global parameter and the curvature-vector
-    /// difference (relative; −1 where undefined), C level, G level (−1: not even C0/G0 or
-    /// undefined), incoming segment index.
-    #[wasm_bindgen(js_name = jointsPtr)]
-    pub fn joints_ptr(&self) -> *const f64 {
-        self.joints.as_ptr()
-    }
-
-    /// Number of f64 values at `jointsPtr`.
-    #[wasm_bindgen(js_name = jointsLen)]
-    pub fn joints_len(&self) -> usize {
-        self.joints.len()
     }
 
     /// Pointer to the cumulative arc length (polyline) at each sample (f32).
@@ -785,19 +676,6 @@ impl Sampler {
         self.undefined_curvature
     }
 
-    /// Pointer to the basis plot: for each function i = 0..n and then their sum, a row of
-    /// `plot_samples` f32 values over t ∈ [0, 1].
-    #[wasm_bindgen(js_name = basisPtr)]
-    pub fn basis_ptr(&self) -> *const f32 {
-        self.basis_plot.as_ptr()
-    }
-
-    /// Number of f32 values at `basisPtr`.
-    #[wasm_bindgen(js_name = basisLen)]
-    pub fn basis_len(&self) -> usize {
-        self.basis_plot.len()
-    }
-
     /// Number of functions of the plotted basis.
     #[wasm_bindgen(js_name = basisFunctions)]
     pub fn basis_functions(&self) -> usize {
@@ -808,6 +686,25 @@ impl Sampler {
             .unwrap_or(0)
     }
 }
+
+buffer_views!(Sampler {
+    "Pointer to the sampled points: f64 xyz, segment after segment (`pointsLen` values)."
+    samples: f64 => points_ptr pointsPtr, points_len pointsLen;
+    "Pointer to the curve polyline in segment layout (f32, `lineLen` values)."
+    line: f32 => line_ptr linePtr, line_len lineLen;
+    "Pointer to the control polygon in segment layout."
+    polygon: f32 => polygon_ptr polygonPtr, polygon_len polygonLen;
+    "Pointer to the segments' control nets (for Gamma/Beta: the Bézier points) in segment layout."
+    net: f32 => net_ptr netPtr, net_len netLen;
+    "Pointer to the curvature comb (teeth and envelope) in segment layout."
+    comb: f32 => comb_ptr combPtr, comb_len combLen;
+    "Pointer to the curvature at each sample (f32; 0 where undefined)."
+    curvature: f32 => curvature_ptr curvaturePtr, curvature_len curvatureLen;
+    "Pointer to the joint analysis: per joint 11 f64 — x, y, z, position gap (relative), tangent angle (rad), |ΔS′| and |ΔS″| in the global parameter and the curvature-vector difference (relative; −1 where undefined), C level, G level (−1: not even C0/G0 or undefined), incoming segment index."
+    joints: f64 => joints_ptr jointsPtr, joints_len jointsLen;
+    "Pointer to the basis plot: for each function i = 0..n and then their sum, a row of `plot_samples` f32 values over t ∈ [0, 1]."
+    basis_plot: f32 => basis_ptr basisPtr, basis_len basisLen;
+});
 
 impl Default for Sampler {
     fn default() -> Self {

@@ -38,6 +38,7 @@ use wasm_bindgen::prelude::*;
 use super::error::to_js;
 use crate::basis::gen_bernstein::{range as gb_range, MAX_DEGREE};
 use crate::basis::GenBernstein;
+use crate::display::{f32s, push_segment};
 use crate::error::CurveError;
 use crate::sphere::bezier::SphereBezier;
 use crate::sphere::cumulative::CumulativeCurve;
@@ -542,12 +543,6 @@ struct Pt {
     p: Option<DVec3>,
 }
 
-fn push_segment(out: &mut Vec<f32>, a: DVec3, b: DVec3) {
-    out.extend_from_slice(&[
-        a.x as f32, a.y as f32, a.z as f32, b.x as f32, b.y as f32, b.z as f32,
-    ]);
-}
-
 struct Walk<'a, C: SphereCurve + ?Sized> {
     curve: &'a C,
     projector: &'a Projector,
@@ -929,7 +924,7 @@ impl S3Sampler {
             self.quats.extend_from_slice(&to_wxyz(q));
             let omega = mul(conj(q), d);
             let w = DVec3::new(omega.x, omega.y, omega.z).length();
-            self.omega.push(w as f32);
+            self.omega.push(f32s(w));
             self.max_omega = self.max_omega.max(w);
             self.norm_error = self.norm_error.max((q.length() - 1.0).abs());
         }
@@ -989,7 +984,7 @@ impl S3Sampler {
             match self.projector.view(*q) {
                 Some(p) => self
                     .control
-                    .extend_from_slice(&[p.x as f32, p.y as f32, p.z as f32, 1.0]),
+                    .extend_from_slice(&[f32s(p.x), f32s(p.y), f32s(p.z), 1.0]),
                 None => self.control.extend_from_slice(&[0.0, 0.0, 0.0, 0.0]),
             }
         }
@@ -1406,133 +1401,30 @@ impl S3Sampler {
         }
         out
     }
-
-    /// Pointer to the projected curve in segment layout (f32, 6 per segment).
-    #[wasm_bindgen(js_name = linePtr)]
-    pub fn line_ptr(&self) -> *const f32 {
-        self.line.as_ptr()
-    }
-
-    /// Number of f32 values at `linePtr`.
-    #[wasm_bindgen(js_name = lineLen)]
-    pub fn line_len(&self) -> usize {
-        self.line.len()
-    }
-
-    /// Pointer to the control polygon (great arcs between consecutive points), segment layout.
-    #[wasm_bindgen(js_name = polygonPtr)]
-    pub fn polygon_ptr(&self) -> *const f32 {
-        self.polygon.as_ptr()
-    }
-
-    /// Number of f32 values at `polygonPtr`.
-    #[wasm_bindgen(js_name = polygonLen)]
-    pub fn polygon_len(&self) -> usize {
-        self.polygon.len()
-    }
-
-    /// Pointer to the nets (segment layout): Algorithm 1's elevated points Q⁰_0..Q⁰_{n+1}, or
-    /// each spline segment's [q_i, v_i, ω_{i+1}, q_{i+1}]; empty for the cumulative curve.
-    #[wasm_bindgen(js_name = netPtr)]
-    pub fn net_ptr(&self) -> *const f32 {
-        self.net.as_ptr()
-    }
-
-    /// Number of f32 values at `netPtr`.
-    #[wasm_bindgen(js_name = netLen)]
-    pub fn net_len(&self) -> usize {
-        self.net.len()
-    }
-
-    /// Pointer to the reference grid (segment layout): the unit sphere S² for `w0`, six
-    /// rotated projected great circles for the stereographic projections.
-    #[wasm_bindgen(js_name = gridPtr)]
-    pub fn grid_ptr(&self) -> *const f32 {
-        self.grid.as_ptr()
-    }
-
-    /// Number of f32 values at `gridPtr`.
-    #[wasm_bindgen(js_name = gridLen)]
-    pub fn grid_len(&self) -> usize {
-        self.grid.len()
-    }
-
-    /// Pointer to the projected points: 4 f32 each, x, y, z, visible (0: at the pole or
-    /// beyond the clip radius, then x = y = z = 0).
-    #[wasm_bindgen(js_name = controlPtr)]
-    pub fn control_ptr(&self) -> *const f32 {
-        self.control.as_ptr()
-    }
-
-    /// Number of f32 values at `controlPtr`.
-    #[wasm_bindgen(js_name = controlLen)]
-    pub fn control_len(&self) -> usize {
-        self.control.len()
-    }
-
-    /// Pointer to the sampled quaternions q(t_k), wxyz f64, at the uniform parameters
-    /// t_k = t_0 + (t_end − t_0)·k/(samples − 1) (not rotated: the curve itself).
-    #[wasm_bindgen(js_name = quatsPtr)]
-    pub fn quats_ptr(&self) -> *const f64 {
-        self.quats.as_ptr()
-    }
-
-    /// Number of f64 values at `quatsPtr` (4 per sample).
-    #[wasm_bindgen(js_name = quatsLen)]
-    pub fn quats_len(&self) -> usize {
-        self.quats.len()
-    }
-
-    /// Pointer to |ω(t_k)| (f32, one per sample), ω = q⁻¹q′ (the body turns at 2|ω|).
-    #[wasm_bindgen(js_name = omegaPtr)]
-    pub fn omega_ptr(&self) -> *const f32 {
-        self.omega.as_ptr()
-    }
-
-    /// Number of f32 values at `omegaPtr`.
-    #[wasm_bindgen(js_name = omegaLen)]
-    pub fn omega_len(&self) -> usize {
-        self.omega.len()
-    }
-
-    /// Pointer to the spline's chord-length knots t_0..t_m (f64; empty for other kinds).
-    #[wasm_bindgen(js_name = knotsPtr)]
-    pub fn knots_ptr(&self) -> *const f64 {
-        self.knots.as_ptr()
-    }
-
-    /// Number of f64 values at `knotsPtr`.
-    #[wasm_bindgen(js_name = knotsLen)]
-    pub fn knots_len(&self) -> usize {
-        self.knots.len()
-    }
-
-    /// Pointer to the keyframe times as fractions of the domain (f64, one per point): the
-    /// knots t_i/t_m for a spline; i/(count − 1) for the other kinds.
-    #[wasm_bindgen(js_name = keyTimesPtr)]
-    pub fn key_times_ptr(&self) -> *const f64 {
-        self.key_times.as_ptr()
-    }
-
-    /// Number of f64 values at `keyTimesPtr`.
-    #[wasm_bindgen(js_name = keyTimesLen)]
-    pub fn key_times_len(&self) -> usize {
-        self.key_times.len()
-    }
-
-    /// Pointer to the G¹ residual (radians) at each interior spline joint (f64; −1 where a
-    /// tangent vanishes and the angle is undefined).
-    #[wasm_bindgen(js_name = g1Ptr)]
-    pub fn g1_ptr(&self) -> *const f64 {
-        self.g1.as_ptr()
-    }
-
-    /// Number of f64 values at `g1Ptr`.
-    #[wasm_bindgen(js_name = g1Len)]
-    pub fn g1_len(&self) -> usize {
-        self.g1.len()
-    }
 }
+
+buffer_views!(S3Sampler {
+    "Pointer to the projected curve in segment layout (f32, 6 per segment)."
+    line: f32 => line_ptr linePtr, line_len lineLen;
+    "Pointer to the control polygon (great arcs between consecutive points), segment layout."
+    polygon: f32 => polygon_ptr polygonPtr, polygon_len polygonLen;
+    "Pointer to the nets (segment layout): Algorithm 1's elevated points Q⁰_0..Q⁰_{n+1}, or each spline segment's [q_i, v_i, ω_{i+1}, q_{i+1}]; empty for the cumulative curve."
+    net: f32 => net_ptr netPtr, net_len netLen;
+    "Pointer to the reference grid (segment layout): the unit sphere S² for `w0`, six rotated projected great circles for the stereographic projections."
+    grid: f32 => grid_ptr gridPtr, grid_len gridLen;
+    "Pointer to the projected points: 4 f32 each, x, y, z, visible (0: at the pole or beyond the clip radius, then x = y = z = 0)."
+    control: f32 => control_ptr controlPtr, control_len controlLen;
+    "Pointer to the sampled quaternions q(t_k), wxyz f64, at the uniform parameters t_k = t_0 + (t_end − t_0)·k/(samples − 1) (not rotated: the curve itself)."
+    quats: f64 => quats_ptr quatsPtr, quats_len quatsLen;
+    "Pointer to |ω(t_k)| (f32, one per sample), ω = q⁻¹q′ (the body turns at 2|ω|)."
+    omega: f32 => omega_ptr omegaPtr, omega_len omegaLen;
+    "Pointer to the spline's chord-length knots t_0..t_m (f64; empty for other kinds)."
+    knots: f64 => knots_ptr knotsPtr, knots_len knotsLen;
+    "Pointer to the keyframe times as fractions of the domain (f64, one per point): the knots t_i/t_m for a spline; i/(count − 1) for the other kinds."
+    key_times: f64 => key_times_ptr keyTimesPtr, key_times_len keyTimesLen;
+    "Pointer to the G¹ residual (radians) at each interior spline joint (f64; −1 where a tangent vanishes and the angle is undefined)."
+    g1: f64 => g1_ptr g1Ptr, g1_len g1Len;
+});
 
 // ---------------------------------------------------------------------------------------
 // Stateless functions
