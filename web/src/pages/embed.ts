@@ -12,10 +12,14 @@
  * - `plots` — views and plots to show (default none). R³: basis, curvature, torsion.
  *   S³: body (the orientation view), omega (the |ω(t)| plot).
  * - `lang` — `zh` for Chinese chrome (also read from the hash, like the app).
+ *
+ * In a frame, the embed speaks the `postMessage` protocol of `embedMessages.ts` with its
+ * parent (ready, content height, every state change; getState and setState).
  */
 import { applyDocumentLang, pageLink, stripHashLang, t } from '../i18n';
 import { packHash, unpackHash } from '../state/link';
-import { langNotice } from '../state/notice';
+import { langNotice, noticeText, type LinkNotice } from '../state/notice';
+import { connectParent, type Connection } from './embedMessages';
 import { isS3Hash } from '../state/s3';
 import type { R3Figure } from '../figure/r3figure';
 import type { S3Figure } from '../figure/s3figure';
@@ -76,18 +80,33 @@ async function mountR3(host: HTMLElement, unpacked: Unpacked, controls: string[]
   const family = registry.familyOrDefault(parsed.state.family);
   const defaults = [...registry.scoped(family, parsed.state.degree, 'global'), ...registry.scoped(family, parsed.state.degree, 'segment')].map((p) => p.key);
   const plots = plotIds.filter((p): p is (typeof R3_PLOTS)[number] => (R3_PLOTS as readonly string[]).includes(p));
+  let connection: Connection | undefined;
   const figure = await mountR3Figure(host, {
     initial: parsed.state,
     notices: parsed.notices,
     controls: controls ?? defaults,
     plots,
     frameCamera: !new URLSearchParams(unpacked.hash).has('cam'),
-    onChange: (s) => setLink(stateToHash(s)),
+    onChange: (s, final) => {
+      setLink(stateToHash(s));
+      connection?.changed(final);
+    },
   });
   figure.root.classList.add('embedded');
   if (plots.length === 0) figure.root.classList.add('no-plots');
   if (controls?.length === 0) figure.root.classList.add('no-controls');
   setLink(stateToHash(figure.state()));
+  connection = connectParent({
+    space: 'r3',
+    getState: () => stateToHash(figure.state()),
+    setState: (hash) => {
+      const u = unpackHash(hash);
+      const p = hashToState(u.hash, registry);
+      figure.setState(p.state, !new URLSearchParams(u.hash).has('cam'));
+      setLink(stateToHash(figure.state()));
+      return shown(figure, u.notice ? [u.notice, ...p.notices] : p.notices);
+    },
+  });
   return figure;
 }
 
@@ -99,7 +118,8 @@ async function mountS3(host: HTMLElement, unpacked: Unpacked, controls: string[]
     import('../state/s3'),
   ]);
   const api = await loadS3();
-  const parsed = hashToS3State(unpacked.hash, s3Env(api));
+  const env = s3Env(api);
+  const parsed = hashToS3State(unpacked.hash, env);
   if (unpacked.notice) parsed.notices.unshift(unpacked.notice);
   const lang = langNotice(location.hash);
   if (lang) parsed.notices.unshift(lang);
@@ -107,6 +127,7 @@ async function mountS3(host: HTMLElement, unpacked: Unpacked, controls: string[]
   const specs = api.params(s.kind, s.kind === 'spline' ? 2 : s.points.length);
   const defaults = [...specs.map((p) => (s.kind === 'spline' ? `seg-${p.key}` : p.key)), 'play', 't'];
   const showOmega = plotIds.includes('omega');
+  let connection: Connection | undefined;
   const figure = await mountS3Figure(host, {
     initial: s,
     notices: parsed.notices,
@@ -114,11 +135,32 @@ async function mountS3(host: HTMLElement, unpacked: Unpacked, controls: string[]
     plots: showOmega ? ['omega'] : [],
     body: plotIds.includes('body'),
     frameCamera: !new URLSearchParams(unpacked.hash).has('cam'),
-    onChange: (st) => setLink(s3StateToHash(st)),
+    onChange: (st, final) => {
+      setLink(s3StateToHash(st));
+      connection?.changed(final);
+    },
   });
   figure.root.classList.add('embedded');
   if (!showOmega) figure.root.classList.add('no-plots');
   if (controls?.length === 0) figure.root.classList.add('no-controls');
   setLink(s3StateToHash(figure.state()));
+  connection = connectParent({
+    space: 's3',
+    getState: () => s3StateToHash(figure.state()),
+    setState: (hash) => {
+      const u = unpackHash(hash);
+      const p = hashToS3State(u.hash, env);
+      figure.setState(p.state, !new URLSearchParams(u.hash).has('cam'));
+      setLink(s3StateToHash(figure.state()));
+      return shown(figure, u.notice ? [u.notice, ...p.notices] : p.notices);
+    },
+  });
   return figure;
+}
+
+/** Shows a state's notices in the figure (as a link's are) and returns their text. */
+function shown(figure: { notify(message: string, kind?: 'error' | 'info' | 'warning'): void }, notices: readonly LinkNotice[]): string[] {
+  const texts = notices.map(noticeText);
+  notices.forEach((n, i) => figure.notify(texts[i]!, n.kind));
+  return texts;
 }
