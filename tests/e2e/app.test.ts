@@ -8,7 +8,7 @@ import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { ROOT, launch, openPage, serveDist, type Served } from './harness';
+import { ROOT, launch, openPage, serveDist, settle, urlWritten, type Served } from './harness';
 import { analyse, pixelStats } from './pixels';
 
 let served: Served;
@@ -36,8 +36,7 @@ async function setNumber(page: Page, key: string, value: number): Promise<void> 
 
 /** Waits until the debounced URL write has happened and returns the hash. */
 async function settledHash(page: Page, previous: string): Promise<string> {
-  await page.waitForFunction((prev) => location.hash !== prev, previous, { timeout: 5000 });
-  await page.waitForTimeout(400);
+  await urlWritten(page, previous);
   return hash(page);
 }
 
@@ -45,7 +44,7 @@ describe('app', () => {
   it('loads with no console errors, draws the curve, and saves the README screenshot', async () => {
     const { page, errors } = await openPage(browser, served.url);
     expect(await page.evaluate(() => document.body.dataset.ready)).toBe('true');
-    await page.waitForTimeout(300);
+    await settle(page);
     const viewport = page.locator('.viewport');
     const shot = await viewport.screenshot();
     const stats = await analyse(shot);
@@ -130,7 +129,7 @@ describe('app', () => {
       await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: x0 + 5 * k, y: y0 + 6 * k }] });
     }
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
-    await page.waitForTimeout(400);
+    await settle(page);
     const after = await page.evaluate(() => window.shapeSplines!.state().points[2]!);
     expect(after[0]).toBeGreaterThan(before[0]);
     expect(after[1]).toBeLessThan(before[1]);
@@ -169,7 +168,7 @@ describe('app', () => {
       await input.click({ clickCount: 3 });
       await input.pressSequentially(text);
       await input.press('Enter');
-      await page.waitForTimeout(100);
+      await settle(page);
     };
     await type('1e9');
     expect(await page.locator('.messages').innerText()).toContain('λ = 1000000000 is outside the allowed range [-7, 5]');
@@ -209,7 +208,7 @@ describe('app', () => {
     await input.click({ clickCount: 3 });
     await input.pressSequentially('1e9');
     await input.press('Enter');
-    await page.waitForTimeout(150);
+    await settle(page);
     expect(await page.locator('.messages').innerText()).toMatch(/λ1.* = 1000000000 is outside the allowed range \[-11, 9\]/);
     const after = await s3state();
     expect(after.sets.map((x) => x.params)).toEqual(before.sets.map((x) => x.params));
@@ -231,7 +230,7 @@ describe('app', () => {
     await page.mouse.move(box.x + (box.width * 7) / 12, y);
     await page.mouse.down();
     await page.mouse.move(box.x + box.width * 0.7, y, { steps: 6 });
-    await page.waitForTimeout(150);
+    await settle(page);
     // Still pressed: the curve and the basis plot already show the new λ; the URL does not yet.
     const lambda = (await page.evaluate(() => window.shapeSplines!.state())).sets[0]!.global[0]!;
     expect(lambda).toBeGreaterThan(1);
@@ -275,16 +274,16 @@ describe('app', () => {
   it('switches to the generalized Bernstein family and a preset with a warning; no NaN reaches a GPU buffer', async () => {
     const { page, errors } = await openPage(browser, served.url);
     await page.locator('[data-control="family"] select').selectOption({ label: 'Generalized Bernstein Bézier (3.1.1)' });
-    await page.waitForTimeout(100);
+    await settle(page);
     await setNumber(page, 'degree', 6);
-    await page.waitForTimeout(100);
+    await settle(page);
     let state = await page.evaluate(() => window.shapeSplines!.state());
     expect(state.family).toBe('gen_bernstein');
     expect(state.points.length).toBe(7);
     expect(state.sets[0]!.global.length).toBe(6);
     const preset = page.locator('[data-control="preset"] select');
     await preset.selectOption({ label: 'Fig. 2-6: λ = 0, 1, 3 (μ = 0), planar' });
-    await page.waitForTimeout(200);
+    await settle(page);
     state = await page.evaluate(() => window.shapeSplines!.state());
     expect(state.family).toBe('lambda_mu');
     expect(state.sets.map((s) => s.global)).toEqual([[0, 0], [1, 0], [3, 0]]);

@@ -10,7 +10,7 @@
 import type { Browser } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { rng } from '../unit/rng';
-import { launch, openPage, serveDist, type Served } from './harness';
+import { launch, openPage, serveDist, settle, type Served } from './harness';
 
 let served: Served;
 let browser: Browser;
@@ -42,7 +42,9 @@ describe('hardening', () => {
         return (window as unknown as { __inline?: number }).__inline === 1;
       });
       expect(ran).toBe(false);
-      await page.waitForTimeout(300);
+      // The refused inline script's violation is reported (so every earlier one is too).
+      await expect.poll(() => errors.some((e) => /CSP violation: script-src(-elem)? inline/.test(e)), { timeout: 30_000 }).toBe(true);
+      await settle(page);
       // Only the inline script injected above may be refused: any other violation (an inline
       // style from lil-gui, say, now that style-src has no 'unsafe-inline') is an error.
       expect(errors.filter((e) => !e.includes("script-src 'self' 'wasm-unsafe-eval'") && !/CSP violation: script-src(-elem)? inline/.test(e)), path).toEqual([]);
@@ -65,7 +67,7 @@ describe('hardening', () => {
       parts[i] = r() < 0.5 ? `${key}=${encodeURIComponent(hostile)}` : parts[i]!.slice(0, Math.floor(r() * parts[i]!.length));
       if (r() < 0.3) parts.push(`${encodeURIComponent(hostile)}=1`);
       await page.evaluate((h) => (location.hash = h), parts.join('&'));
-      await page.waitForTimeout(20);
+      await settle(page);
       const check = await page.evaluate(() => ({
         pwned: (window as unknown as { __pwned?: number }).__pwned ?? 0,
         injected: document.querySelectorAll('.messages img, .messages script, .messages svg, .set-legend img').length,

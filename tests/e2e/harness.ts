@@ -125,3 +125,28 @@ export async function openPage(browser: Browser, url: string, viewport = { width
   await page.waitForFunction(() => document.body.dataset.ready !== undefined, null, { timeout: 30_000 });
   return { page, errors };
 }
+
+/**
+ * Waits until the page has drawn what the last action asked of it: two animation frames of the
+ * page's own clock. A drawing is coalesced to the next frame (web/src/ui/frameTask.ts), and
+ * rAF callbacks run in the order they were requested, so everything scheduled before this call
+ * has run when the first frame ends, and what that scheduled when the second does. A
+ * condition on the page's frames, not a delay: it is as long as two frames, however busy the
+ * machine (a running player keeps scheduling new frames; they are not waited for).
+ */
+export async function settle(page: Page | import('playwright-core').Frame): Promise<void> {
+  await page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
+}
+
+/** Waits until no URL write is due (`<html data-url-pending>` unset, see pages/urlSync.ts) and,
+ * with `previous`, until the hash differs from it; returns the hash. */
+export async function urlWritten(page: Page, previous?: string, timeout = 30_000): Promise<string> {
+  await page.waitForFunction((prev) => document.documentElement.dataset.urlPending !== '1' && (prev === null || location.hash !== prev), previous ?? null, { timeout });
+  return page.evaluate(() => location.hash);
+}
+
+/** Waits until the element `selector` (default: the figure's messages) shows text matching `re`. */
+export async function waitForText(page: Page | import('playwright-core').Frame, re: RegExp | string, selector = '.messages', timeout = 30_000): Promise<void> {
+  const source = typeof re === 'string' ? re.replace(/[.*+?^${}()|[\]\\]/g, '\\$&') : re.source;
+  await page.waitForFunction(([sel, src]) => [...document.querySelectorAll(sel)].some((e) => new RegExp(src).test(e.textContent ?? '')), [selector, source] as const, { timeout });
+}

@@ -10,7 +10,7 @@ import { readFileSync } from 'node:fs';
 import type { Browser, Download, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { S3_CSV_COLUMNS, parseS3Csv } from '../../web/src/export/s3csv';
-import { launch, openPage, serveDist, type Served } from './harness';
+import { launch, openPage, serveDist, settle, urlWritten, waitForText, type Served } from './harness';
 import { analyse } from './pixels';
 
 let served: Served;
@@ -41,7 +41,7 @@ async function open(url = S3): Promise<{ page: Page; errors: string[] }> {
 async function preset(page: Page, id: string): Promise<void> {
   const label = await page.evaluate((x) => window.shapeSplinesS3!.presets.find((p) => p.id === x)!.label, id);
   await page.locator('[data-control="preset"] select').selectOption({ label });
-  await page.waitForTimeout(300);
+  await settle(page);
 }
 
 async function exportFile(page: Page, kind: string): Promise<{ name: string; text: string; bytes: Buffer }> {
@@ -66,15 +66,13 @@ describe('S³ state files', () => {
 
     await preset(page, 'pole');
     expect((await state(page)).kind).toBe('spline');
-    await page.waitForTimeout(400); // the preset's own (debounced) link written
-    const poleHash = await page.evaluate(() => location.hash);
+    const poleHash = await urlWritten(page); // the preset's own (debounced) link written
     await pick(page, 'state.json', json.text);
-    await page.waitForTimeout(300);
+    await waitForText(page, 'Opened state.json.');
     expect(await state(page)).toEqual(s0);
     expect(await messages(page)).toContain('Opened state.json.');
     // The URL follows (debounced; polled, the machine may be slow): a fresh page on it shows the same state.
-    await page.waitForFunction((prev) => location.hash !== prev, poleHash, { timeout: 5000 });
-    await page.waitForTimeout(400);
+    await urlWritten(page, poleHash);
     const again = await open(await page.evaluate(() => location.hash));
     expect(await state(again.page)).toEqual(s0);
     await again.page.context().close();
@@ -92,7 +90,7 @@ describe('S³ state files', () => {
     }, json.text);
     // Both default actions prevented: the browser does not navigate to the file.
     expect(accepted).toEqual({ over: false, drop: false });
-    await page.waitForTimeout(300);
+    await waitForText(page, 'Opened dropped.json.');
     expect(await state(page)).toEqual(s0);
     expect(await messages(page)).toContain('Opened dropped.json.');
     expect(errors).toEqual([]);
@@ -104,15 +102,15 @@ describe('S³ state files', () => {
     await preset(page, 'ex2-text');
     const s0 = await state(page);
     await pick(page, 'broken.json', '{"format":"shape-splines","space":"s3","state":{"points":[[1,0');
-    await page.waitForTimeout(200);
+    await waitForText(page, 'broken.json:');
     expect(await state(page)).toEqual(s0);
     expect(await messages(page)).toMatch(/broken\.json: The file is not valid JSON/);
     await pick(page, 'other.json', '{"hello":1}');
-    await page.waitForTimeout(200);
+    await waitForText(page, 'other.json:');
     expect(await state(page)).toEqual(s0);
     expect(await messages(page)).toContain('other.json: The file is not a Shape Splines state');
     await pick(page, 'r3.json', JSON.stringify({ format: 'shape-splines', version: 2, space: 'r3', state: { family: 'lambda_mu' } }));
-    await page.waitForTimeout(200);
+    await waitForText(page, 'r3.json:');
     expect(await state(page)).toEqual(s0);
     expect(await messages(page)).toContain('r3.json: The file holds a state of the other tab (R³ curves)');
     // A dropped broken file: refused the same way.
@@ -121,13 +119,13 @@ describe('S³ state files', () => {
       dt.items.add(new File(['not json at all'], 'dropped-broken.json', { type: 'application/json' }));
       document.querySelector('.s3-viewport canvas')!.dispatchEvent(new DragEvent('drop', { dataTransfer: dt, bubbles: true, cancelable: true }));
     });
-    await page.waitForTimeout(200);
+    await waitForText(page, 'dropped-broken.json:');
     expect(await state(page)).toEqual(s0);
     expect(await messages(page)).toMatch(/dropped-broken\.json: The file is not valid JSON/);
     // One bad field: it falls back with a notice, the rest of the file is used.
     const doc = { format: 'shape-splines', version: 1, space: 's3', state: { ...s0, samples: 'many', t: 0.25 } };
     await pick(page, 'partial.json', JSON.stringify(doc));
-    await page.waitForTimeout(300);
+    await waitForText(page, 'Opened partial.json.');
     const s1 = await state(page);
     expect(s1.points).toEqual(s0.points);
     expect(s1.sets).toEqual(s0.sets);
@@ -263,7 +261,7 @@ describe('S³ keyboard', () => {
 
     // While a keyframe is edited, N moves to the next keyframe (and the body shows it).
     await page.locator('[data-control="key"] select').selectOption({ index: 2 });
-    await page.waitForTimeout(100);
+    await settle(page);
     expect((await state(page)).keyframe).toBe(1);
     await canvas.focus();
     await page.keyboard.press('n');

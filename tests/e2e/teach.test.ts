@@ -9,7 +9,7 @@ import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { BASE_PATH, ROOT, launch, openPage, serveDist, type Served } from './harness';
+import { BASE_PATH, ROOT, launch, openPage, serveDist, settle, type Served } from './harness';
 import { analyse, pixelStats } from './pixels';
 
 let served: Served;
@@ -35,7 +35,7 @@ async function mountFigure(page: Page, id: string): Promise<void> {
   await page.locator(`#${id}`).scrollIntoViewIfNeeded();
   await page.waitForFunction((i) => ['ready', 'error'].includes(document.getElementById(i)!.dataset.state!), id, { timeout: 30_000 });
   expect(await page.locator(`#${id}`).getAttribute('data-state'), `${id} did not start`).toBe('ready');
-  await page.waitForTimeout(250);
+  await settle(page);
 }
 
 /** The figure's curve view (the first viewport: R³ view, or the projected S³ view). */
@@ -47,7 +47,7 @@ async function drawn(page: Page, id: string): Promise<string> {
   for (let attempt = 0; attempt < 8; attempt++) {
     verdict = pixelStats(await analyse(await curveView(page, id).screenshot()));
     if (verdict === 'ok') break;
-    await page.waitForTimeout(400);
+    await settle(page);
   }
   return verdict;
 }

@@ -6,7 +6,7 @@
  */
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launch, serveDist, type Served } from './harness';
+import { launch, serveDist, settle, type Served } from './harness';
 
 let served: Served;
 let browser: Browser;
@@ -40,7 +40,7 @@ async function pinch(page: Page, selector: string, from: number, to: number): Pr
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: fingers(from + ((to - from) * k) / 12) });
   }
   await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
-  await page.waitForTimeout(150);
+  await settle(page);
 }
 
 /** A page on a touch screen, with its console errors collected. */

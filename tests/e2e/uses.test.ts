@@ -7,7 +7,7 @@ import { readFileSync } from 'node:fs';
 import type { Browser, Download, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
 import { parseSampledCsv } from '../../web/src/export/csv';
-import { launch, openPage, serveDist, type Served } from './harness';
+import { launch, openPage, serveDist, settle, waitForText, type Served } from './harness';
 import { analyse } from './pixels';
 
 let served: Served;
@@ -47,8 +47,7 @@ describe('embeds', () => {
     const fa = page.frameLocator('#a');
     const fb = page.frameLocator('#b');
     for (const f of [fa, fb]) await f.locator('body[data-ready="true"]').waitFor({ timeout: 30_000 });
-    await page.waitForTimeout(300);
-    for (const id of ['#a', '#b']) expect((await analyse(await page.locator(id).screenshot())).curvePixels).toBeGreaterThan(300);
+    for (const id of ['#a', '#b']) await expect.poll(async () => (await analyse(await page.locator(id).screenshot())).curvePixels, { timeout: 30_000 }).toBeGreaterThan(300);
     expect(await fb.locator('body').getAttribute('data-space')).toBe('s3');
     // Only the listed controls are shown; the S³ embed shows its orientation view.
     expect(await fa.locator('[data-control="lambda"]').isVisible()).toBe(true);
@@ -105,7 +104,9 @@ describe('embeds', () => {
         f.height = String(h);
       }
     });
-    await page.waitForTimeout(500);
+    // The figures follow their frames' resizes (a ResizeObserver in each).
+    await frameA.waitForFunction(() => window.shapeSplinesEmbed!.view.renderer.domElement.clientWidth <= 420, null, { timeout: 30_000 });
+    await settle(frameA);
     const wa = await frameA.evaluate(() => window.shapeSplinesEmbed!.view.renderer.domElement.clientWidth);
     expect(wa).toBeLessThanOrEqual(420);
     expect(wa).toBeGreaterThan(300);
@@ -211,7 +212,7 @@ describe('exports and imports', () => {
   it('JSON and CSV round-trip; PNG and SVG are real files', async () => {
     const { page, errors } = await openPage(browser, `${served.url}#v=2&family=gamma&comb=1`);
     await page.locator('[data-control="preset"] select').selectOption({ label: 'Gamma-spline: λ of segments 1–2 = 0, 1, 3' });
-    await page.waitForTimeout(300);
+    await settle(page);
     const s0 = await state(page);
     const json = await exportFile(page, 'json');
     expect(json.name).toBe('shape-splines-state.json');
@@ -229,9 +230,9 @@ describe('exports and imports', () => {
     expect((svg.text.match(/<polyline/g) ?? []).length).toBeGreaterThanOrEqual(5 + 3 + 3);
     // Change the state, then import the saved JSON: the saved state comes back exactly.
     await page.locator('[data-control="preset"] select').selectOption({ label: 'Fig. 2-6: λ = 0, 1, 3 (μ = 0), planar' });
-    await page.waitForTimeout(200);
+    await settle(page);
     await page.locator('.r3-figure input[type="file"]').setInputFiles({ name: 'state.json', mimeType: 'application/json', buffer: Buffer.from(json.text) });
-    await page.waitForTimeout(300);
+    await waitForText(page, 'Opened state.json.');
     expect(await state(page)).toEqual(s0);
     expect(await page.locator('.messages').innerText()).toContain('Opened state.json.');
     expect(errors).toEqual([]);
@@ -242,17 +243,17 @@ describe('exports and imports', () => {
     const { page, errors } = await openPage(browser, `${served.url}#v=2&family=beta`);
     const s0 = await state(page);
     await page.locator('.r3-figure input[type="file"]').setInputFiles({ name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from('{"format":"shape-splines","state":{"points":[[1,2') });
-    await page.waitForTimeout(200);
+    await waitForText(page, 'broken.json:');
     expect(await state(page)).toEqual(s0);
     expect(await page.locator('.messages').innerText()).toMatch(/broken\.json: The file is not valid JSON/);
     await page.locator('.r3-figure input[type="file"]').setInputFiles({ name: 'other.json', mimeType: 'application/json', buffer: Buffer.from('{"hello":1}') });
-    await page.waitForTimeout(200);
+    await waitForText(page, 'other.json:');
     expect(await state(page)).toEqual(s0);
     expect(await page.locator('.messages').innerText()).toContain('other.json: The file is not a Shape Splines state');
     // A valid file with one bad field: the rest is kept, the field falls back with a notice.
     const doc = { format: 'shape-splines', version: 2, space: 'r3', state: { ...s0, samples: 'many' } };
     await page.locator('.r3-figure input[type="file"]').setInputFiles({ name: 'partial.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(doc)) });
-    await page.waitForTimeout(200);
+    await waitForText(page, 'Opened partial.json.');
     const s1 = await state(page);
     expect(s1.points).toEqual(s0.points);
     expect(s1.samples).toBe(256);
@@ -292,7 +293,7 @@ describe('links and keyboard', () => {
     await page.keyboard.press('ArrowUp');
     await page.keyboard.press('ArrowUp');
     await page.keyboard.press('Enter');
-    await page.waitForTimeout(150);
+    await settle(page);
     const afterSlider = await state(page);
     expect(afterSlider.sets[0]!.global[0]).toBeGreaterThan(before.sets[0]!.global[0]!);
     // Shift+Tab back to the canvas (it is in the tab order), select the next point with N, nudge it.
@@ -304,7 +305,7 @@ describe('links and keyboard', () => {
     expect(onCanvas).toBe(true);
     await page.keyboard.press('n');
     await page.keyboard.press('ArrowUp');
-    await page.waitForTimeout(100);
+    await settle(page);
     const moved = await state(page);
     expect(moved.points[0]![1]).toBeCloseTo(before.points[0]![1] + 0.1, 9);
     // N again: point 1 is selected, and the link carries the selection (pt=1) into a fresh page.

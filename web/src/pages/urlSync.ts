@@ -63,13 +63,18 @@ export class UrlSync<S> {
   changed(s: S, final: boolean): void {
     this.latest = s;
     clearTimeout(this.timer);
-    if (final) this.timer = window.setTimeout(() => this.write(), URL_DEBOUNCE_MS);
+    if (final) {
+      this.timer = window.setTimeout(() => this.write(), URL_DEBOUNCE_MS);
+      // Says that a write is due (tests wait on it: `<html data-url-pending>`).
+      document.documentElement.dataset.urlPending = '1';
+    }
   }
 
   /** Writes the latest state now. */
   write(): void {
     clearTimeout(this.timer);
     this.timer = 0;
+    delete document.documentElement.dataset.urlPending;
     if (this.latest === undefined) return;
     const hash = this.hashOf(this.latest);
     if (location.hash !== hash) history.replaceState(null, '', hash);
