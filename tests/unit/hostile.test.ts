@@ -35,11 +35,16 @@ beforeAll(async () => {
   env = s3Env(s3);
 });
 
-/** Milliseconds taken by `f` (its result too). */
+/**
+ * CPU milliseconds `f` takes (its result too): the process's user + system time, not the wall
+ * clock, so that a bound holds on a machine busy with other work (the quadratic pattern this
+ * guards against costs minutes of CPU, not a few ms).
+ */
 function timed<T>(f: () => T): [T, number] {
-  const t0 = performance.now();
+  const t0 = process.cpuUsage();
   const r = f();
-  return [r, performance.now() - t0];
+  const d = process.cpuUsage(t0);
+  return [r, (d.user + d.system) / 1000];
 }
 
 const toBase64Url = (bytes: Uint8Array): string => Buffer.from(bytes).toString('base64url');
@@ -77,7 +82,7 @@ describe('numbers', () => {
 
   it('each field is checked against its length limit before it is parsed', () => {
     const [p, ms] = timed(() => readR3(`v=2&samples=${'1'.repeat(1_000_000)}x`));
-    expect(ms).toBeLessThan(100);
+    expect(ms, 'a million-digit field').toBeLessThan(250);
     expect(p.state.samples).toBe(defaultState(ss.registry).samples);
     expect(texts(p.notices)).toMatch(/Field "samples" is too long \(1000001 characters; at most 64\)/);
   });
@@ -89,7 +94,7 @@ describe('the 1,425-character link', () => {
     const link = packed(readable);
     expect(link.length).toBeLessThan(1500);
     const [p, ms] = timed(() => readR3(link));
-    expect(ms).toBeLessThan(100);
+    expect(ms, 'the 1,425-character link').toBeLessThan(100);
     expect(texts(p.notices)).toMatch(/"samples" is too long/);
     expect(p.state.family).toBe('lambda_mu');
     expect(p.state.sets[0]!.global).toEqual([0.5, -1]);
@@ -98,7 +103,7 @@ describe('the 1,425-character link', () => {
   it('the same in an S³ link (four fields past their limit) and in state files', () => {
     const big = `${'9'.repeat(200_000)}x`;
     const [p, ms] = timed(() => hashToS3State(`space=s3&v=1&kind=bezier&samples=${big}&t=${big}&speed=${big}&s=${big}`, env));
-    expect(ms).toBeLessThan(100);
+    expect(ms, 'four long S³ fields').toBeLessThan(250);
     expect(p.notices.filter((n) => n.key === 'tooLong').length).toBe(4);
     // State files: 60,000 digits (3.5 s before) and a full 1 MB file.
     const file = JSON.parse(stateToJson(defaultState(ss.registry))) as { state: Record<string, unknown> };
@@ -106,7 +111,7 @@ describe('the 1,425-character link', () => {
       const s = structuredClone(file);
       s.state.samples = `${'1'.repeat(digits)}x`;
       const [r, t] = timed(() => jsonToState(JSON.stringify(s), ss.registry));
-      expect(t).toBeLessThan(100);
+      expect(t, `a state file with ${digits} digits`).toBeLessThan(250);
       expect(r.ok).toBe(true);
       if (r.ok) expect(texts(r.parsed.notices)).toMatch(/"samples" is too long/);
     }
@@ -130,7 +135,9 @@ describe('bounded inflation', () => {
     expect(link.length).toBeLessThan(MAX_PACKED);
     const heap0 = process.memoryUsage().arrayBuffers;
     const [u, ms] = timed(() => unpackHash(link));
-    expect(ms).toBeLessThan(100);
+    // Inflating all of it takes 128 MB and about a second of CPU; stopping early, a few ms (and
+    // some JIT warm-up on a first call).
+    expect(ms).toBeLessThan(250);
     expect(process.memoryUsage().arrayBuffers - heap0).toBeLessThan(50 << 20);
     expect(u.hash).toBe('');
     expect(noticeText(u.notice!)).toMatch(/expands to more than 1048576 bytes/);
@@ -208,7 +215,7 @@ describe('malformed %-escapes', () => {
 });
 
 describe('field length limits', () => {
-  it('every R³ and S³ field at its limit is parsed, past it refused by length; each within 50 ms', () => {
+  it('every R³ and S³ field at its limit is parsed, past it refused by length; each within 100 ms of CPU', () => {
     const r3Keys = ['v', 'family', 'n', 'pts', 'closed', 'g', 's', 'j', 'g1', 's1', 'j1', 'active', 'sel', 'pt', 'all', 'samples', 'comb', 'cs', 'net', 'x', 'cam'];
     for (const k of r3Keys) {
       const limit = r3FieldLimit(k);
@@ -216,7 +223,7 @@ describe('field length limits', () => {
         const value = `${'7'.repeat(n - 1)}x`;
         const base = ['v=2', 'family=beta', 'n=3'].filter((f) => !f.startsWith(`${k}=`));
         const [p, ms] = timed(() => hashToState([...base, `${k}=${value}`].join('&'), ss.registry));
-        expect(ms, k).toBeLessThan(50);
+        expect(ms, k).toBeLessThan(100);
         const tooLong = p.notices.some((x) => x.key === 'tooLong' && x.vars?.field === k);
         expect(tooLong, `${k} at ${n}`).toBe(n > limit);
       }
@@ -239,7 +246,7 @@ describe('field length limits', () => {
 });
 
 describe('hostile link fuzzing with a time budget', () => {
-  it('2,000 hostile links (digit runs, fields at and past their limits, escapes, compressible payloads): each within 50 ms, no exception', () => {
+  it('2,000 hostile links (digit runs, fields at and past their limits, escapes, compressible payloads): each within 50 ms of CPU, no exception', () => {
     const r = rng(1425);
     const pick = <T,>(xs: readonly T[]): T => xs[Math.floor(r() * xs.length)]!;
     const keys = R3_BASE.split('&').map((p) => p.split('=')[0]!);

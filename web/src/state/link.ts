@@ -8,7 +8,7 @@
  * more than `MAX_INFLATED` characters and a compressed payload of more than `MAX_PACKED`
  * characters are refused by their length, before anything decodes them; a payload is inflated
  * in small chunks and inflation stops as soon as the output passes `MAX_INFLATED` (a
- * decompression bomb costs at most a few megabytes, not the gigabyte it would inflate to).
+ * decompression bomb costs at most about two megabytes, not the gigabyte it would inflate to).
  * A page unpacks its link once: the last result is kept.
  */
 import { Inflate, deflateSync, strFromU8, strToU8 } from 'fflate';
@@ -23,8 +23,8 @@ export const MAX_INFLATED = 1 << 20;
  * `MAX_INFLATED` characters deflates to well under half its size). */
 export const MAX_PACKED = 768 * 1024;
 /** Input chunk of the streaming inflation: deflate expands at most ~1032×, so one chunk
- * produces at most about 4 MB before the limit is checked again. */
-const INFLATE_CHUNK = 4096;
+ * produces at most about 1 MB before the limit is checked again. */
+const INFLATE_CHUNK = 1024;
 
 function toBase64Url(bytes: Uint8Array): string {
   let s = '';
