@@ -5,7 +5,7 @@ use std::f64::consts::TAU;
 use glam::DVec3;
 
 use super::ParamCurve3;
-use crate::basis::{FamilyBasis, LambdaMu};
+use crate::basis::LambdaMu;
 use crate::curve::{BasisBezier, Piecewise};
 
 /// The helix r(t) = (a cos ωt, a sin ωt, b ωt) on t ∈ [0, 1], ω = 2π·turns: a unit-speed-in-
@@ -118,7 +118,7 @@ pub fn cubic_bezier(p: [DVec3; 4]) -> BasisBezier {
 
 /// A λμ-B segment.
 pub fn lambda_mu(p: [DVec3; 4], l: f64, m: f64) -> BasisBezier {
-    BasisBezier::new(FamilyBasis::LambdaMu(LambdaMu::new(l, m)), &p)
+    BasisBezier::new(LambdaMu::new(l, m), &p)
 }
 
 /// |a − b| / |b| (or |a − b| when b = 0).

@@ -82,7 +82,7 @@ fn weights(s: f64) -> [f64; 5] {
 mod tests {
     use super::*;
     use crate::analysis::test_curves::{cubic_bezier, rel_err, Helix, NumericHelix};
-    use crate::basis::{FamilyBasis, GenBernstein, LambdaMu};
+    use crate::basis::{GenBernstein, LambdaMu};
     use crate::curve::{elevate, BasisBezier};
     use proptest::prelude::*;
 
@@ -126,7 +126,7 @@ mod tests {
             let q = elevate(&GenBernstein::new(3, &[l, 0.0, m]), &p);
             let d3q = |i: usize| q[i + 3] - 3.0 * q[i + 2] + 3.0 * q[i + 1] - q[i];
             let exact = 24.0 * ((1.0 - t) * d3q(0) + t * d3q(1));
-            let c = BasisBezier::new(FamilyBasis::LambdaMu(LambdaMu::new(l, m)), &p);
+            let c = BasisBezier::new(LambdaMu::new(l, m), &p);
             let num = c.d3(t).unwrap();
             let scale = p.iter().map(|q| q.length()).fold(1.0, f64::max);
             prop_assert!((num - exact).length() <= 1e-10 * scale, "{num} vs {exact}");

@@ -14,8 +14,68 @@
 //!
 //! It is the generalized Bernstein basis of degree 3 (3.1.1) with λ1 = λ, λ2 = 0, λ3 = μ;
 //! the derivatives below are written out by hand and tested against that identity.
+//!
+//! The values are written once, in [`values`], for any [`Lanes`]: one f64 (the basis's
+//! [`LambdaMu::eval4`]) or two in a wasm `simd128` register — the curve-sampling kernel
+//! [`sample_curve`] the viewer's lean path runs. Both do the same IEEE operations in the same
+//! order, so the kernel's points equal Σ P_i b_i(t) from [`LambdaMu::eval4`] bit for bit.
+
+use core::ops::Range;
+
+use glam::DVec3;
 
 use super::Basis;
+use crate::sphere::lanes::{Lanes, Register};
+
+/// b0..b3 at t (lane by lane), in the factored form of the module doc:
+/// b0 = (1 − λt)·s³, b1 = (3 + λs)·s²t, b2 = (3 + μt)·st², b3 = (1 − μs)·t³, s = 1 − t.
+/// The linear factors are written so that b0(0) and b3(1) are exactly 1 (1 − μ + μt would
+/// round to 0.9999999999999998 at t = 1), and the curve interpolates its end points exactly.
+#[inline(always)]
+pub fn values<L: Lanes>(lambda: L, mu: L, t: L) -> [L; 4] {
+    let (one, three) = (L::splat(1.0), L::splat(3.0));
+    let s = one - t;
+    [
+        (one - lambda * t) * (s * s * s),
+        (three + lambda * s) * (s * s * t),
+        (three + mu * t) * (s * t * t),
+        (one - mu * s) * (t * t * t),
+    ]
+}
+
+/// The points Σ_i P_i b_i(t) of the λμ-B curve on `p` (4 points) at t = i·`step` into `out`
+/// (x, y, z per point): [`values`] with the control points hoisted, two parameters per step
+/// in a `simd128` register when the crate is built with it, the odd last one (and every one
+/// without SIMD) on one lane. The sums run in index order, as in [`super::combine`].
+pub fn sample_curve(lambda: f64, mu: f64, p: &[DVec3], step: f64, out: &mut [f64]) {
+    let n = out.len() / 3;
+    let wide = n / Register::LANES * Register::LANES;
+    sample_range::<Register>(lambda, mu, p, step, 0..wide, out);
+    sample_range::<f64>(lambda, mu, p, step, wide..n, out);
+}
+
+/// [`sample_curve`] for the points `range` (its length a multiple of `L::LANES`).
+#[inline(always)]
+fn sample_range<L: Lanes>(
+    lambda: f64,
+    mu: f64,
+    p: &[DVec3],
+    step: f64,
+    range: Range<usize>,
+    out: &mut [f64],
+) {
+    let (l, m) = (L::splat(lambda), L::splat(mu));
+    let coords = |f: fn(&DVec3) -> f64| [0, 1, 2, 3].map(|i| L::splat(f(&p[i])));
+    let (px, py, pz) = (coords(|q| q.x), coords(|q| q.y), coords(|q| q.z));
+    for i in range.step_by(L::LANES) {
+        let b = values(l, m, L::from_fn(|k| (i + k) as f64 * step));
+        let dot = |q: &[L; 4]| b[0] * q[0] + b[1] * q[1] + b[2] * q[2] + b[3] * q[3];
+        let (x, y, z) = (dot(&px), dot(&py), dot(&pz));
+        for k in 0..L::LANES {
+            out[3 * (i + k)..3 * (i + k) + 3].copy_from_slice(&[x.lane(k), y.lane(k), z.lane(k)]);
+        }
+    }
+}
 
 /// The cubic λμ-B basis with its two shape parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -35,6 +95,9 @@ impl LambdaMu {
     /// Values, first or second derivatives of b0..b3 at t (product rule on the factored form).
     pub fn eval4(&self, t: f64, order: usize) -> [f64; 4] {
         let (l, m) = (self.lambda, self.mu);
+        if order == 0 {
+            return values(l, m, t);
+        }
         let s = 1.0 - t;
         // Each function is e(t)·g(t) with e linear: (e g)' = e' g + e g', (e g)'' = 2e' g' + e g''.
         // e is written so that e(0) of b0 and e(1) of b3 are exactly 1: the curve interpolates
@@ -52,7 +115,6 @@ impl LambdaMu {
         let mut out = [0.0; 4];
         for i in 0..4 {
             out[i] = match order {
-                0 => e[i] * g[i],
                 1 => de[i] * g[i] + e[i] * dg[i],
                 2 => 2.0 * de[i] * dg[i] + e[i] * ddg[i],
                 _ => 0.0,
@@ -69,6 +131,10 @@ impl Basis for LambdaMu {
 
     fn eval(&self, t: f64, order: usize, out: &mut [f64]) {
         out[..4].copy_from_slice(&self.eval4(t, order));
+    }
+
+    fn sample_curve(&self, points: &[DVec3], step: f64, out: &mut [f64]) {
+        sample_curve(self.lambda, self.mu, points, step, out);
     }
 }
 

@@ -2,6 +2,9 @@
 //!
 //! A [`Basis`] of degree n has n + 1 functions b_0..b_n on t ∈ [0, 1]; [`Basis::eval`] writes
 //! the values (order 0) or the first or second derivatives (orders 1, 2) of all of them.
+//! Curves hold any basis as a [`SharedBasis`] (`Rc<dyn Basis>`), so a new family is one new
+//! module here and one registry entry that constructs it (README, "Adding a family"): nothing
+//! in this file or in the curve code lists the families.
 
 pub mod bernstein;
 pub mod gen_bernstein;
@@ -10,6 +13,10 @@ pub mod liu_tan;
 pub mod wu;
 pub mod wu_xia;
 pub mod xu_wang;
+
+use std::rc::Rc;
+
+use glam::DVec3;
 
 pub use gen_bernstein::GenBernstein;
 pub use lambda_mu::LambdaMu;
@@ -26,7 +33,7 @@ pub const MAX_FUNCTIONS: usize = 11;
 pub const MAX_ORDER: usize = 2;
 
 /// A finite family of blending functions on t ∈ [0, 1].
-pub trait Basis {
+pub trait Basis: core::fmt::Debug {
     /// The number of functions (degree + 1), at most [`MAX_FUNCTIONS`].
     fn count(&self) -> usize;
 
@@ -40,57 +47,33 @@ pub trait Basis {
         self.eval(t, order, &mut out);
         out
     }
-}
 
-/// The basis of a curve family, as one value the curve code can hold.
-#[derive(Clone, Debug, PartialEq)]
-pub enum FamilyBasis {
-    /// Cubic λμ-B basis (1.1).
-    LambdaMu(LambdaMu),
-    /// Generalized Bernstein basis of degree n (3.1.1).
-    GenBernstein(GenBernstein),
-    /// Wu et al.'s type-1 quartic extension, degree 5 (1.2.1).
-    WuB(WuB),
-    /// Wu et al.'s type-2 quartic extension, degree 5 (1.2.1).
-    WuU(WuU),
-    /// Wu–Xia blending functions of degree n with λ_i, μ_i (1.2.2).
-    WuXia(WuXia),
-    /// Liu–Tan cubic, 3 functions per B-spline-like segment (1.2.3).
-    LiuTanCubic(LiuTanCubic),
-    /// Liu–Tan quartic, 3 functions per B-spline-like segment (1.2.3).
-    LiuTanQuartic(LiuTanQuartic),
-    /// Xu–Wang cubic, 4 functions per B-spline-like segment (1.2.4).
-    XuWangCubic(XuWangCubic),
-    /// Xu–Wang quartic, 4 functions per B-spline-like segment (1.2.4).
-    XuWangQuartic(XuWangQuartic),
-}
-
-impl Basis for FamilyBasis {
-    fn count(&self) -> usize {
-        match self {
-            FamilyBasis::LambdaMu(b) => b.count(),
-            FamilyBasis::GenBernstein(b) => b.count(),
-            FamilyBasis::WuB(b) => b.count(),
-            FamilyBasis::WuU(b) => b.count(),
-            FamilyBasis::WuXia(b) => b.count(),
-            FamilyBasis::LiuTanCubic(b) => b.count(),
-            FamilyBasis::LiuTanQuartic(b) => b.count(),
-            FamilyBasis::XuWangCubic(b) => b.count(),
-            FamilyBasis::XuWangQuartic(b) => b.count(),
+    /// The points P(t) = Σ_i P_i b_i(t) of the curve on `points` at t = i·`step`, i = 0, 1, …,
+    /// into `out` (x, y, z per point, `out.len() / 3` points). The default evaluates the basis
+    /// at each t and sums by [`combine`]; a basis with a faster kernel of the same rounding
+    /// overrides it (the λμ-B basis, [`lambda_mu::sample_curve`]).
+    fn sample_curve(&self, points: &[DVec3], step: f64, out: &mut [f64]) {
+        for (i, o) in out.chunks_exact_mut(3).enumerate() {
+            let p = combine(points, &self.eval_array(i as f64 * step, 0));
+            o.copy_from_slice(&p.to_array());
         }
     }
+}
 
-    fn eval(&self, t: f64, order: usize, out: &mut [f64]) {
-        match self {
-            FamilyBasis::LambdaMu(b) => b.eval(t, order, out),
-            FamilyBasis::GenBernstein(b) => b.eval(t, order, out),
-            FamilyBasis::WuB(b) => b.eval(t, order, out),
-            FamilyBasis::WuU(b) => b.eval(t, order, out),
-            FamilyBasis::WuXia(b) => b.eval(t, order, out),
-            FamilyBasis::LiuTanCubic(b) => b.eval(t, order, out),
-            FamilyBasis::LiuTanQuartic(b) => b.eval(t, order, out),
-            FamilyBasis::XuWangCubic(b) => b.eval(t, order, out),
-            FamilyBasis::XuWangQuartic(b) => b.eval(t, order, out),
-        }
-    }
+/// A basis as curves hold it: any [`Basis`], shared between clones of a curve.
+pub type SharedBasis = Rc<dyn Basis>;
+
+/// `basis` as a [`SharedBasis`].
+pub fn shared(basis: impl Basis + 'static) -> SharedBasis {
+    Rc::new(basis)
+}
+
+/// Σ_i P_i w_i, summed in index order from P_0: the one combination of control points and
+/// basis values (or derivatives) every curve evaluation uses.
+#[inline]
+pub fn combine(points: &[DVec3], w: &[f64]) -> DVec3 {
+    points
+        .iter()
+        .zip(w)
+        .fold(DVec3::ZERO, |acc, (p, w)| acc + *p * *w)
 }

@@ -9,10 +9,10 @@
 //! ```
 //! use glam::DVec3;
 //! use shape_splines::analysis::ParamCurve3;
-//! use shape_splines::basis::{FamilyBasis, LambdaMu};
+//! use shape_splines::basis::LambdaMu;
 //! use shape_splines::curve::BasisBezier;
 //! let pts = [DVec3::ZERO, DVec3::Y, DVec3::new(1.0, 1.0, 0.0), DVec3::X];
-//! let c = BasisBezier::new(FamilyBasis::LambdaMu(LambdaMu::new(1.0, 0.0)), &pts);
+//! let c = BasisBezier::new(LambdaMu::new(1.0, 0.0), &pts);
 //! assert_eq!(c.point(1.0), DVec3::X);
 //! assert!((c.d1(0.0) - 4.0 * DVec3::Y).length() < 1e-12);
 //! ```
@@ -20,19 +20,24 @@
 use glam::DVec3;
 
 use crate::analysis::ParamCurve3;
-use crate::basis::{Basis, FamilyBasis, MAX_FUNCTIONS};
+use crate::basis::{combine, shared, Basis, SharedBasis, MAX_FUNCTIONS};
 
 /// A curve Σ P_i b_i(t) over one basis of at most [`MAX_FUNCTIONS`] functions.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct BasisBezier {
-    basis: FamilyBasis,
+    basis: SharedBasis,
     points: [DVec3; MAX_FUNCTIONS],
 }
 
 impl BasisBezier {
     /// The curve of `basis` on control points `points` (the caller checks that there are
     /// exactly `basis.count()` of them; missing ones read as the origin).
-    pub fn new(basis: FamilyBasis, points: &[DVec3]) -> Self {
+    pub fn new(basis: impl Basis + 'static, points: &[DVec3]) -> Self {
+        Self::with_shared(shared(basis), points)
+    }
+
+    /// [`BasisBezier::new`] for a basis already shared (as the registry constructs it).
+    pub fn with_shared(basis: SharedBasis, points: &[DVec3]) -> Self {
         let mut p = [DVec3::ZERO; MAX_FUNCTIONS];
         for (dst, src) in p.iter_mut().zip(points.iter().take(basis.count())) {
             *dst = *src;
@@ -41,8 +46,14 @@ impl BasisBezier {
     }
 
     /// The basis.
-    pub fn basis(&self) -> &FamilyBasis {
-        &self.basis
+    pub fn basis(&self) -> &dyn Basis {
+        &*self.basis
+    }
+
+    /// The points at t = i·`step`, i = 0, 1, …, into `out` (x, y, z per point): the basis's
+    /// sampling kernel ([`Basis::sample_curve`]), equal to [`ParamCurve3::point`] there.
+    pub fn sample_points(&self, step: f64, out: &mut [f64]) {
+        self.basis.sample_curve(self.points(), step, out);
     }
 
     /// The control points P_0..P_n.
@@ -60,11 +71,7 @@ impl BasisBezier {
 
 impl ParamCurve3 for BasisBezier {
     fn eval(&self, t: f64, order: usize) -> DVec3 {
-        let b = self.basis.eval_array(t, order);
-        self.points()
-            .iter()
-            .zip(b.iter())
-            .fold(DVec3::ZERO, |acc, (p, w)| acc + *p * *w)
+        combine(self.points(), &self.basis.eval_array(t, order))
     }
 }
 
@@ -86,7 +93,7 @@ mod tests {
     proptest! {
         #[test]
         fn lambda_mu_end_conditions_eq_2_6(p in prop::array::uniform4(point()), l in -3.0..=1.0f64, m in -3.0..=1.0f64) {
-            let c = BasisBezier::new(FamilyBasis::LambdaMu(LambdaMu::new(l, m)), &p);
+            let c = BasisBezier::new(LambdaMu::new(l, m), &p);
             prop_assert_eq!(c.point(0.0), p[0]);
             prop_assert_eq!(c.point(1.0), p[3]);
             prop_assert!(close(c.d1(0.0), (3.0 + l) * (p[1] - p[0]), 1e-12));
@@ -97,7 +104,7 @@ mod tests {
 
         #[test]
         fn lambda_mu_derivatives_match_central_differences(p in prop::array::uniform4(point()), l in -3.0..=1.0f64, m in -3.0..=1.0f64, t in 0.01..0.99f64) {
-            let c = BasisBezier::new(FamilyBasis::LambdaMu(LambdaMu::new(l, m)), &p);
+            let c = BasisBezier::new(LambdaMu::new(l, m), &p);
             let h = 1e-5;
             let fd1 = (c.point(t + h) - c.point(t - h)) / (2.0 * h);
             let fd2 = (c.d1(t + h) - c.d1(t - h)) / (2.0 * h);
@@ -107,7 +114,7 @@ mod tests {
 
         #[test]
         fn lambda_mu_curve_stays_in_bounding_box(p in prop::array::uniform4(point()), l in -3.0..=1.0f64, m in -3.0..=1.0f64, t in 0.0..=1.0f64) {
-            let c = BasisBezier::new(FamilyBasis::LambdaMu(LambdaMu::new(l, m)), &p);
+            let c = BasisBezier::new(LambdaMu::new(l, m), &p);
             let q = c.point(t);
             let lo = p.iter().fold(DVec3::splat(f64::INFINITY), |a, b| a.min(*b));
             let hi = p.iter().fold(DVec3::splat(f64::NEG_INFINITY), |a, b| a.max(*b));
@@ -116,7 +123,7 @@ mod tests {
 
         #[test]
         fn gen_bernstein_end_tangents(n in 1usize..=10, seed in prop::collection::vec(point(), 11), lam in prop::collection::vec(-1.0..1.0f64, 10)) {
-            let c = BasisBezier::new(FamilyBasis::GenBernstein(GenBernstein::new(n, &lam)), &seed[..=n]);
+            let c = BasisBezier::new(GenBernstein::new(n, &lam), &seed[..=n]);
             let p = &seed[..=n];
             prop_assert_eq!(c.point(0.0), p[0]);
             prop_assert_eq!(c.point(1.0), p[n]);

@@ -46,7 +46,6 @@ mod tests {
     use super::*;
     use crate::analysis::ParamCurve3;
     use crate::basis::gen_bernstein::range;
-    use crate::basis::FamilyBasis;
     use crate::curve::BasisBezier;
     use proptest::prelude::*;
 
@@ -62,7 +61,7 @@ mod tests {
             let basis = GenBernstein::new(n, &lam);
             let q = elevate(&basis, &pts[..=n]);
             prop_assert_eq!(q.len(), n + 2);
-            let c = BasisBezier::new(FamilyBasis::GenBernstein(basis), &pts[..=n]);
+            let c = BasisBezier::new(basis, &pts[..=n]);
             let (a, b) = (c.point(t), de_casteljau(&q, t));
             prop_assert!((a - b).length() <= 1e-12 * (1.0 + a.length()), "{a} vs {b}");
         }
@@ -82,7 +81,7 @@ mod tests {
             let lam: Vec<f64> = (1..=n).map(|i| { let (lo, hi) = range(n, i); lo + (hi - lo) * u[i - 1] }).collect();
             let basis = GenBernstein::new(n, &lam);
             let q = elevate(&basis, &pts[..=n]);
-            let c = BasisBezier::new(FamilyBasis::GenBernstein(basis), &pts[..=n]);
+            let c = BasisBezier::new(basis, &pts[..=n]);
             let (a, b) = (c.point(t), de_casteljau(&q, t));
             prop_assert!((a - b).length() <= 1e-12, "{a} vs {b}: {:e}", (a - b).length());
         }

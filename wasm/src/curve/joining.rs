@@ -48,7 +48,7 @@
 use glam::DVec3;
 
 use super::{BasisBezier, Piecewise};
-use crate::basis::{FamilyBasis, LambdaMu};
+use crate::basis::LambdaMu;
 use crate::error::CurveError;
 
 /// Smallest λ or μ the spline constructions accept: below it 3 + λ < 0 reverses the end
@@ -186,7 +186,7 @@ pub(crate) fn lambda_mu_piecewise(
     let segments = bases
         .iter()
         .enumerate()
-        .map(|(j, b)| BasisBezier::new(FamilyBasis::LambdaMu(*b), &points[3 * j..3 * j + 4]))
+        .map(|(j, b)| BasisBezier::new(*b, &points[3 * j..3 * j + 4]))
         .collect();
     Piecewise {
         segments,
@@ -335,7 +335,7 @@ pub fn join_chain(
     let mut seg = [points[0], points[1], points[2], points[3]];
     let mut next_free = 4;
     let mut segments = Vec::with_capacity(bases.len());
-    segments.push(BasisBezier::new(FamilyBasis::LambdaMu(bases[0]), &seg));
+    segments.push(BasisBezier::new(bases[0], &seg));
     for (i, joint) in joints.iter().enumerate() {
         let (prev_basis, next) = (bases[i], bases[i + 1]);
         seg = match *joint {
@@ -354,7 +354,7 @@ pub fn join_chain(
         }
         .map_err(|e| at_joint(e, i))?;
         next_free += joint.free_points();
-        segments.push(BasisBezier::new(FamilyBasis::LambdaMu(next), &seg));
+        segments.push(BasisBezier::new(next, &seg));
     }
     Ok(Piecewise::uniform(segments, false))
 }
@@ -389,7 +389,7 @@ mod tests {
     }
 
     fn seg(p: &[DVec3; 4], b: LambdaMu) -> BasisBezier {
-        BasisBezier::new(FamilyBasis::LambdaMu(b), p)
+        BasisBezier::new(b, p)
     }
 
     /// |a − b| relative to `scale` (the sum of the magnitudes the residual is made of).

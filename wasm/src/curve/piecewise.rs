@@ -10,7 +10,7 @@ use super::BasisBezier;
 use crate::analysis::ParamCurve3;
 
 /// Segments with knot spans; `closed` when the last segment ends where the first begins.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug)]
 pub struct Piecewise {
     /// The segments, in order.
     pub segments: Vec<BasisBezier>,

@@ -6,7 +6,7 @@ use wasm_bindgen::prelude::*;
 
 use super::error::to_js;
 use crate::analysis::ParamCurve3;
-use crate::basis::{Basis, FamilyBasis, GenBernstein, MAX_ORDER};
+use crate::basis::{GenBernstein, MAX_ORDER};
 use crate::curve::{elevate, BasisBezier};
 use crate::error::CurveError;
 use crate::registry::{self, control_points};
@@ -20,7 +20,7 @@ fn curve(
     let spec = registry::family(family)?;
     let basis = spec.basis(degree as i64, params)?;
     let pts = control_points(control, basis.count())?;
-    Ok(BasisBezier::new(basis, &pts))
+    Ok(BasisBezier::with_shared(basis, &pts))
 }
 
 /// Every t must be finite and lie in the local parameter range [0, 1] (beyond it the
@@ -119,7 +119,7 @@ pub fn basis_values(
     order: u32,
 ) -> Result<Vec<f64>, JsValue> {
     let run = || -> Result<Vec<f64>, CurveError> {
-        let basis: FamilyBasis = registry::family(family)?.basis(degree as i64, params)?;
+        let basis = registry::family(family)?.basis(degree as i64, params)?;
         let order = check_order(order)?;
         check_ts(ts)?;
         let k = basis.count();

@@ -17,7 +17,6 @@ use wasm_bindgen::prelude::*;
 use super::error::to_js;
 use crate::analysis::continuity::{piecewise_continuity, Tolerances};
 use crate::analysis::{curvature_vector, ParamCurve3};
-use crate::basis::{Basis, FamilyBasis};
 use crate::curve::Piecewise;
 use crate::display::{f32s, push_segment};
 use crate::error::CurveError;
@@ -67,85 +66,6 @@ pub struct Sampler {
     max_curvature: f64,
     undefined_curvature: usize,
     warning_count: usize,
-}
-
-/// Points of a λμ-B segment at t = i·step into `out` (xyz per point), with the basis in
-/// the factored form of [`crate::basis::LambdaMu`] and the control points hoisted. With
-/// `simd128` two parameters are evaluated per step in f64x2 lanes (same operations, same
-/// rounding as the scalar loop, which remains the fallback and handles an odd last sample).
-#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-fn sample_lambda_mu(lambda: f64, mu: f64, p: &[DVec3], step: f64, out: &mut [f64]) {
-    use core::arch::wasm32::*;
-    let n = out.len() / 3;
-    let pairs = n / 2;
-    let (one, three) = (f64x2_splat(1.0), f64x2_splat(3.0));
-    let (l, m) = (f64x2_splat(lambda), f64x2_splat(mu));
-    let c = |v: f64| f64x2_splat(v);
-    let px = [c(p[0].x), c(p[1].x), c(p[2].x), c(p[3].x)];
-    let py = [c(p[0].y), c(p[1].y), c(p[2].y), c(p[3].y)];
-    let pz = [c(p[0].z), c(p[1].z), c(p[2].z), c(p[3].z)];
-    for k in 0..pairs {
-        let i = 2 * k;
-        let t = f64x2(i as f64 * step, (i + 1) as f64 * step);
-        let s = f64x2_sub(one, t);
-        let ss = f64x2_mul(s, s);
-        let tt = f64x2_mul(t, t);
-        let b0 = f64x2_mul(f64x2_sub(one, f64x2_mul(l, t)), f64x2_mul(ss, s));
-        let b1 = f64x2_mul(f64x2_add(three, f64x2_mul(l, s)), f64x2_mul(ss, t));
-        let b2 = f64x2_mul(f64x2_add(three, f64x2_mul(m, t)), f64x2_mul(s, tt));
-        let b3 = f64x2_mul(f64x2_sub(one, f64x2_mul(m, s)), f64x2_mul(tt, t));
-        let dot = |q: &[v128; 4]| {
-            f64x2_add(
-                f64x2_add(
-                    f64x2_add(f64x2_mul(b0, q[0]), f64x2_mul(b1, q[1])),
-                    f64x2_mul(b2, q[2]),
-                ),
-                f64x2_mul(b3, q[3]),
-            )
-        };
-        let (x, y, z) = (dot(&px), dot(&py), dot(&pz));
-        let o = &mut out[3 * i..3 * i + 6];
-        o[0] = f64x2_extract_lane::<0>(x);
-        o[1] = f64x2_extract_lane::<0>(y);
-        o[2] = f64x2_extract_lane::<0>(z);
-        o[3] = f64x2_extract_lane::<1>(x);
-        o[4] = f64x2_extract_lane::<1>(y);
-        o[5] = f64x2_extract_lane::<1>(z);
-    }
-    if n % 2 == 1 {
-        let i = n - 1;
-        sample_lambda_mu_scalar(lambda, mu, p, i as f64 * step, &mut out[3 * i..3 * i + 3]);
-    }
-}
-
-#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-fn sample_lambda_mu_scalar(lambda: f64, mu: f64, p: &[DVec3], t: f64, o: &mut [f64]) {
-    let s = 1.0 - t;
-    let b0 = (1.0 - lambda * t) * (s * s * s);
-    let b1 = (3.0 + lambda * s) * (s * s * t);
-    let b2 = (3.0 + mu * t) * (s * t * t);
-    let b3 = (1.0 - mu * s) * (t * t * t);
-    o[0] = b0 * p[0].x + b1 * p[1].x + b2 * p[2].x + b3 * p[3].x;
-    o[1] = b0 * p[0].y + b1 * p[1].y + b2 * p[2].y + b3 * p[3].y;
-    o[2] = b0 * p[0].z + b1 * p[1].z + b2 * p[2].z + b3 * p[3].z;
-}
-
-/// The scalar path (no `simd128`).
-#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
-fn sample_lambda_mu(lambda: f64, mu: f64, p: &[DVec3], step: f64, out: &mut [f64]) {
-    let [p0, p1, p2, p3] = [p[0], p[1], p[2], p[3]];
-    for (i, o) in out.chunks_exact_mut(3).enumerate() {
-        let t = i as f64 * step;
-        let s = 1.0 - t;
-        let (ss, tt) = (s * s, t * t);
-        let b0 = (1.0 - lambda * t) * (ss * s);
-        let b1 = (3.0 + lambda * s) * (ss * t);
-        let b2 = (3.0 + mu * t) * (s * tt);
-        let b3 = (1.0 - mu * s) * (tt * t);
-        o[0] = b0 * p0.x + b1 * p1.x + b2 * p2.x + b3 * p3.x;
-        o[1] = b0 * p0.y + b1 * p1.y + b2 * p2.y + b3 * p3.y;
-        o[2] = b0 * p0.z + b1 * p1.z + b2 * p2.z + b3 * p3.z;
-    }
 }
 
 fn check_count(what: &'static str, v: u32, min: usize, max: usize) -> Result<usize, CurveError> {
@@ -606,18 +526,7 @@ impl Sampler {
             .iter()
             .zip(self.samples.chunks_exact_mut(3 * per))
         {
-            match seg.basis() {
-                // The cubic λμ-B basis inline, in the core's factored form (same rounding).
-                FamilyBasis::LambdaMu(b) => {
-                    sample_lambda_mu(b.lambda, b.mu, seg.points(), step, out)
-                }
-                _ => {
-                    for (i, o) in out.chunks_exact_mut(3).enumerate() {
-                        let p = seg.point(i as f64 * step);
-                        o.copy_from_slice(&[p.x, p.y, p.z]);
-                    }
-                }
-            }
+            seg.sample_points(step, out);
         }
         Ok(())
     }

@@ -1,13 +1,13 @@
-//! Builders: from a family's validated [`Inputs`] to the shared [`Piecewise`] representation.
-//! Each registry entry names its builder; a builder reuses the allocations of `out`.
+//! How a family's curve is made: each registry entry carries a [`Construction`] — a
+//! constructor of its basis from the parameters, or a builder of its whole piecewise curve —
+//! and the builders here turn validated [`Inputs`] into the shared [`Piecewise`]
+//! representation (reusing the allocations of `out` where they can). Nothing here names a
+//! family: a new one brings its own constructor in its registry entry.
 
 use super::{FamilySpec, Inputs};
 use glam::DVec3;
 
-use crate::basis::{
-    FamilyBasis, GenBernstein, LambdaMu, LiuTanCubic, LiuTanQuartic, WuB, WuU, WuXia, XuWangCubic,
-    XuWangQuartic, MAX_FUNCTIONS,
-};
+use crate::basis::{LambdaMu, SharedBasis, MAX_FUNCTIONS};
 use crate::curve::joining::{join_chain, Joint};
 use crate::curve::{beta_spline, gamma_spline, BasisBezier, BetaJoint, Piecewise};
 use crate::error::CurveError;
@@ -15,44 +15,48 @@ use crate::error::CurveError;
 /// A builder: fills `out` from inputs the registry has already validated.
 pub type Builder = fn(&FamilySpec, &Inputs, &mut Piecewise) -> Result<(), CurveError>;
 
-/// The basis of a single-curve family from its global parameters (already validated).
-pub fn single_basis(f: &FamilySpec, n: usize, global: &[f64]) -> Result<FamilyBasis, CurveError> {
-    match f.id {
-        "lambda_mu" => Ok(FamilyBasis::LambdaMu(LambdaMu::new(global[0], global[1]))),
-        "gen_bernstein" => Ok(FamilyBasis::GenBernstein(GenBernstein::new(n, global))),
-        "wu_b" => Ok(FamilyBasis::WuB(WuB::new(global[0]))),
-        "wu_u" => Ok(FamilyBasis::WuU(WuU::new(global[0]))),
-        "wu_xia" => Ok(FamilyBasis::WuXia(WuXia::from_params(n, global))),
-        _ => Err(CurveError::NotSingle { family: f.id }),
+/// How a registry entry makes its curve.
+#[derive(Clone, Copy, Debug)]
+pub enum Construction {
+    /// One curve on all n + 1 control points; its basis from the degree n and the global
+    /// parameters (in registry order, already validated).
+    Single(fn(usize, &[f64]) -> SharedBasis),
+    /// A B-spline-like spline (topology [`super::Topology::Spline`]): segment i is
+    /// Σ_j b_j(t) d_{i+j} over the `window` points from d_i, its basis from segment i's
+    /// parameters.
+    Segments(fn(&[f64]) -> SharedBasis),
+    /// Any other piecewise curve, built from the inputs.
+    Curve(Builder),
+}
+
+/// Builds the curve of `f` by its construction.
+pub fn build(f: &FamilySpec, inputs: &Inputs, out: &mut Piecewise) -> Result<(), CurveError> {
+    match f.construction {
+        Construction::Single(basis) => {
+            single(basis(inputs.degree, inputs.global), inputs, out);
+            Ok(())
+        }
+        Construction::Segments(basis) => b_spline_like(f, basis, inputs, out),
+        Construction::Curve(builder) => builder(f, inputs, out),
     }
 }
 
 /// Single-curve families: one segment on all the control points.
-pub fn single(f: &FamilySpec, inputs: &Inputs, out: &mut Piecewise) -> Result<(), CurveError> {
-    let basis = single_basis(f, inputs.degree, inputs.global)?;
+fn single(basis: SharedBasis, inputs: &Inputs, out: &mut Piecewise) {
     out.segments.clear();
     out.spans.clear();
-    out.segments.push(BasisBezier::new(basis, inputs.points));
+    out.segments
+        .push(BasisBezier::with_shared(basis, inputs.points));
     out.spans.push(1.0);
     out.closed = false;
-    Ok(())
 }
 
-/// The per-segment basis of a B-spline-like family (1.2.3, 1.2.4) for segment parameter λ.
-fn segment_basis(f: &FamilySpec, lambda: f64) -> Result<FamilyBasis, CurveError> {
-    match f.id {
-        "liu_tan_cubic" => Ok(FamilyBasis::LiuTanCubic(LiuTanCubic::new(lambda))),
-        "liu_tan_quartic" => Ok(FamilyBasis::LiuTanQuartic(LiuTanQuartic::new(lambda))),
-        "xu_wang_cubic" => Ok(FamilyBasis::XuWangCubic(XuWangCubic::new(lambda))),
-        "xu_wang_quartic" => Ok(FamilyBasis::XuWangQuartic(XuWangQuartic::new(lambda))),
-        _ => Err(CurveError::NotSingle { family: f.id }),
-    }
-}
-
-/// B-spline-like families: segment i is Σ_j b_j(t; λ_i) d_{i+j} over the `window`
-/// consecutive points from d_i (indices mod N for a closed polygon).
-pub fn b_spline_like(
+/// B-spline-like families: segment i is Σ_j b_j(t; p_i) d_{i+j} over the `window`
+/// consecutive points from d_i (indices mod N for a closed polygon), p_i the segment's
+/// parameters.
+fn b_spline_like(
     f: &FamilySpec,
+    basis: fn(&[f64]) -> SharedBasis,
     inputs: &Inputs,
     out: &mut Piecewise,
 ) -> Result<(), CurveError> {
@@ -62,6 +66,7 @@ pub fn b_spline_like(
     let pts = inputs.points;
     let n = pts.len();
     let segments = f.segments(inputs.degree, n, inputs.closed)?;
+    let k = inputs.segment.len() / segments.max(1);
     out.segments.clear();
     out.spans.clear();
     out.closed = inputs.closed;
@@ -70,8 +75,9 @@ pub fn b_spline_like(
         for (j, p) in local.iter_mut().enumerate().take(window) {
             *p = pts[(i + j) % n];
         }
-        let basis = segment_basis(f, inputs.segment[i])?;
-        out.segments.push(BasisBezier::new(basis, &local[..window]));
+        let b = basis(&inputs.segment[i * k..(i + 1) * k]);
+        out.segments
+            .push(BasisBezier::with_shared(b, &local[..window]));
         out.spans.push(1.0);
     }
     Ok(())

@@ -11,19 +11,24 @@
 //!
 //! Parameters have a *scope*: one value for the whole curve ([`Scope::Global`]), one per
 //! segment ([`Scope::Segment`]) or one per joint ([`Scope::Joint`]). A family's
-//! [`Topology`] says how its control polygon is cut into segments; its builder (in
-//! [`build`]) turns validated [`Inputs`] into the shared [`Piecewise`] representation.
+//! [`Topology`] says how its control polygon is cut into segments; its [`Construction`] (in
+//! [`build`]) — the constructor of its basis, or the builder of its curve, carried by the
+//! entry itself — turns validated [`Inputs`] into the shared [`Piecewise`] representation.
 
 pub mod build;
 mod json;
 
+pub use build::Construction;
 pub use json::to_json;
 
 use glam::DVec3;
 
 use crate::basis::gen_bernstein::{self, MAX_DEGREE};
-use crate::basis::FamilyBasis;
 use crate::basis::{liu_tan, wu, wu_xia, xu_wang};
+use crate::basis::{
+    shared, GenBernstein, LambdaMu, LiuTanCubic, LiuTanQuartic, SharedBasis, WuB, WuU, WuXia,
+    XuWangCubic, XuWangQuartic,
+};
 use crate::curve::Piecewise;
 use crate::error::CurveError;
 use crate::text::NumFmt;
@@ -180,7 +185,8 @@ pub struct FamilySpec {
     /// How the polygon is cut into segments.
     pub topology: Topology,
     params: fn(usize) -> Vec<ParamSpec>,
-    builder: build::Builder,
+    /// How its curve is made: the constructor of its basis, or the builder of its curve.
+    pub construction: Construction,
 }
 
 fn lambda_mu_params(_n: usize) -> Vec<ParamSpec> {
@@ -328,7 +334,7 @@ pub static FAMILIES: &[FamilySpec] = &[
         default_degree: 3,
         topology: Topology::Single,
         params: lambda_mu_params,
-        builder: build::single,
+        construction: Construction::Single(|_, g| shared(LambdaMu::new(g[0], g[1]))),
     },
     FamilySpec {
         id: "gen_bernstein",
@@ -340,7 +346,7 @@ pub static FAMILIES: &[FamilySpec] = &[
         default_degree: 3,
         topology: Topology::Single,
         params: gen_bernstein_params,
-        builder: build::single,
+        construction: Construction::Single(|n, g| shared(GenBernstein::new(n, g))),
     },
     FamilySpec {
         id: "wu_b",
@@ -352,7 +358,7 @@ pub static FAMILIES: &[FamilySpec] = &[
         default_degree: 4,
         topology: Topology::Single,
         params: wu_params,
-        builder: build::single,
+        construction: Construction::Single(|_, g| shared(WuB::new(g[0]))),
     },
     FamilySpec {
         id: "wu_u",
@@ -364,7 +370,7 @@ pub static FAMILIES: &[FamilySpec] = &[
         default_degree: 4,
         topology: Topology::Single,
         params: wu_params,
-        builder: build::single,
+        construction: Construction::Single(|_, g| shared(WuU::new(g[0]))),
     },
     FamilySpec {
         id: "wu_xia",
@@ -376,7 +382,7 @@ pub static FAMILIES: &[FamilySpec] = &[
         default_degree: 4,
         topology: Topology::Single,
         params: wu_xia_params,
-        builder: build::single,
+        construction: Construction::Single(|n, g| shared(WuXia::from_params(n, g))),
     },
     FamilySpec {
         id: "liu_tan_cubic",
@@ -388,7 +394,7 @@ pub static FAMILIES: &[FamilySpec] = &[
         default_degree: 3,
         topology: b_spline_like(liu_tan::SEGMENT_POINTS),
         params: liu_tan_cubic_params,
-        builder: build::b_spline_like,
+        construction: Construction::Segments(|p| shared(LiuTanCubic::new(p[0]))),
     },
     FamilySpec {
         id: "liu_tan_quartic",
@@ -400,7 +406,7 @@ pub static FAMILIES: &[FamilySpec] = &[
         default_degree: 4,
         topology: b_spline_like(liu_tan::SEGMENT_POINTS),
         params: liu_tan_quartic_params,
-        builder: build::b_spline_like,
+        construction: Construction::Segments(|p| shared(LiuTanQuartic::new(p[0]))),
     },
     FamilySpec {
         id: "xu_wang_cubic",
@@ -412,7 +418,7 @@ pub static FAMILIES: &[FamilySpec] = &[
         default_degree: 3,
         topology: b_spline_like(xu_wang::SEGMENT_POINTS),
         params: xu_wang_cubic_params,
-        builder: build::b_spline_like,
+        construction: Construction::Segments(|p| shared(XuWangCubic::new(p[0]))),
     },
     FamilySpec {
         id: "xu_wang_quartic",
@@ -424,7 +430,7 @@ pub static FAMILIES: &[FamilySpec] = &[
         default_degree: 4,
         topology: b_spline_like(xu_wang::SEGMENT_POINTS),
         params: xu_wang_quartic_params,
-        builder: build::b_spline_like,
+        construction: Construction::Segments(|p| shared(XuWangQuartic::new(p[0]))),
     },
     FamilySpec {
         id: "lambda_mu_g1",
@@ -441,7 +447,7 @@ pub static FAMILIES: &[FamilySpec] = &[
             default_points: 8,
         },
         params: chain_g1_params,
-        builder: build::chain,
+        construction: Construction::Curve(build::chain),
     },
     FamilySpec {
         id: "lambda_mu_g2",
@@ -458,7 +464,7 @@ pub static FAMILIES: &[FamilySpec] = &[
             default_points: 6,
         },
         params: chain_g2_params,
-        builder: build::chain,
+        construction: Construction::Curve(build::chain),
     },
     FamilySpec {
         id: "gamma",
@@ -475,7 +481,7 @@ pub static FAMILIES: &[FamilySpec] = &[
             default_points: 7,
         },
         params: gamma_params,
-        builder: build::gamma,
+        construction: Construction::Curve(build::gamma),
     },
     FamilySpec {
         id: "beta",
@@ -492,7 +498,7 @@ pub static FAMILIES: &[FamilySpec] = &[
             default_points: 7,
         },
         params: beta_params,
-        builder: build::beta,
+        construction: Construction::Curve(build::beta),
     },
 ];
 
@@ -675,7 +681,7 @@ impl FamilySpec {
     /// Validates `inputs` and builds the curve into `out` (reusing its allocations).
     pub fn build(&self, inputs: &Inputs, out: &mut Piecewise) -> Result<(), CurveError> {
         self.validate_inputs(inputs)?;
-        (self.builder)(self, inputs, out)
+        build::build(self, inputs, out)
     }
 
     /// One message per global parameter outside its non-negativity range (values valid),
@@ -767,11 +773,15 @@ impl FamilySpec {
         ]
     }
 
-    /// The validated basis of a single-curve family for degree `n` and parameter values.
-    pub fn basis(&self, n: i64, values: &[f64]) -> Result<FamilyBasis, CurveError> {
+    /// The validated basis of a single-curve family for degree `n` and parameter values
+    /// (an error for spline families, whose bases belong to their segments).
+    pub fn basis(&self, n: i64, values: &[f64]) -> Result<SharedBasis, CurveError> {
+        let Construction::Single(basis) = self.construction else {
+            return Err(CurveError::NotSingle { family: self.id });
+        };
         let n = self.check_degree(n)?;
         self.validate(n, values)?;
-        build::single_basis(self, n, values)
+        Ok(basis(n, values))
     }
 }
 
