@@ -61,11 +61,12 @@ async function preset(page: Page, label: string): Promise<void> {
 describe('R³ families and analysis', () => {
   it('every family of chapters 1–2 can be chosen and draws a finite curve without errors', async () => {
     const { page, errors } = await openPage(browser, served.url);
+    // The families come from the registry (what the core's families() publishes), so a family
+    // added there is tested here without being listed; the selector offers exactly those.
     const families = await page.evaluate(() => window.shapeSplines!.registry.families.map((f) => [f.id, `${f.name} (${f.section})`] as const));
-    expect(families.map((f) => f[0])).toEqual([
-      'lambda_mu', 'gen_bernstein', 'wu_b', 'wu_u', 'wu_xia', 'liu_tan_cubic', 'liu_tan_quartic',
-      'xu_wang_cubic', 'xu_wang_quartic', 'lambda_mu_g1', 'lambda_mu_g2', 'gamma', 'beta',
-    ]);
+    expect(families.length).toBeGreaterThan(0);
+    const offered = await page.locator('[data-control="family"] select option').allTextContents();
+    expect(offered).toEqual(families.map((f) => f[1]));
     for (const [id, label] of families) {
       await page.locator('[data-control="family"] select').selectOption({ label });
       await page.waitForTimeout(150);

@@ -10,6 +10,7 @@ use shape_splines::js::api::{
     basis_values, curvature_at, elevate_degree, evaluate, families, param_warnings,
 };
 use shape_splines::js::Sampler;
+use shape_splines::registry::{family as spec_of, Scope, FAMILIES};
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
 
@@ -70,22 +71,13 @@ impl Rng {
     }
 }
 
-const FAMILIES: [&str; 14] = [
-    "lambda_mu",
-    "gen_bernstein",
-    "wu_b",
-    "wu_u",
-    "wu_xia",
-    "liu_tan_cubic",
-    "liu_tan_quartic",
-    "xu_wang_cubic",
-    "xu_wang_quartic",
-    "lambda_mu_g1",
-    "lambda_mu_g2",
-    "gamma",
-    "beta",
-    "no-such-family",
-];
+/// Every family of the registry (the table `families()` publishes), and an unknown id: a
+/// family added to the registry is fuzzed without being listed here.
+fn family_ids() -> Vec<&'static str> {
+    let mut ids: Vec<&'static str> = FAMILIES.iter().map(|f| f.id).collect();
+    ids.push("no-such-family");
+    ids
+}
 
 fn finite(v: &[f64]) -> bool {
     v.iter().all(|x| x.is_finite())
@@ -102,34 +94,28 @@ fn is_typed_error(e: &JsValue) -> bool {
 fn stateless_functions_never_panic_and_never_return_nan() {
     let mut r = Rng(0x9E37_79B9_7F4A_7C15);
     let (mut ok, mut err) = (0usize, 0usize);
+    let ids = family_ids();
     for _ in 0..cases() {
-        let family = FAMILIES[r.below(FAMILIES.len())];
-        // Half the cases have the right shape (degree, counts) with values from the mix;
-        // the other half are shapeless.
-        let shaped = r.below(2) == 0;
-        let degree = if shaped {
-            [3, 1 + r.below(10) as i32, 4, 4, 1 + r.below(10) as i32][r.below(5)]
-        } else {
-            r.below(13) as i32 - 1
+        let family = ids[r.below(ids.len())];
+        // Half the cases have the right shape (a degree of the family, its parameter and
+        // point counts) with values from the mix; the other half are shapeless.
+        let spec = spec_of(family).ok().filter(|_| r.below(2) == 0);
+        let degree = match spec {
+            Some(f) => (f.min_degree + r.below(f.max_degree - f.min_degree + 1)) as i32,
+            None => r.below(13) as i32 - 1,
         };
-        let nparams = if shaped {
-            match family {
-                "lambda_mu" => 2,
-                "wu_b" | "wu_u" => 1,
-                _ => degree.max(0) as usize,
-            }
-        } else {
-            r.below(12)
+        let nparams = match spec {
+            Some(f) => f.scoped(degree as usize, Scope::Global).len(),
+            None => r.below(12),
         };
-        let params: Vec<f64> = if shaped && r.below(2) == 0 {
+        let params: Vec<f64> = if spec.is_some() && r.below(2) == 0 {
             (0..nparams).map(|_| 2.0 * (r.unit() - 0.5)).collect()
         } else {
             r.values(nparams)
         };
-        let npts = if shaped {
-            degree.max(0) as usize + 1
-        } else {
-            r.below(13)
+        let npts = match spec {
+            Some(f) => f.control_points(degree as usize),
+            None => r.below(13),
         };
         let pts = r.points(npts);
         let ts: Vec<f64> = (0..r.below(6))
@@ -174,8 +160,11 @@ fn the_sampler_survives_hostile_inputs_and_keeps_its_buffers_finite() {
     let mut r = Rng(0xD1B5_4A32_D192_ED03);
     let mut s = Sampler::new();
     let mut updated = 0usize;
+    let ids = family_ids();
+    let mut updated_per_family = vec![0usize; ids.len()];
     for case in 0..cases() / 20 {
-        let family = FAMILIES[r.below(FAMILIES.len())];
+        let which = r.below(ids.len());
+        let family = ids[which];
         let _ = s.set_family(family, r.below(12) as i32);
         // Mostly the family's own point count (so updates are reached), sometimes hostile.
         let points = match r.below(10) {
@@ -234,6 +223,7 @@ fn the_sampler_survives_hostile_inputs_and_keeps_its_buffers_finite() {
         match result {
             Ok(()) => {
                 updated += 1;
+                updated_per_family[which] += 1;
                 assert!(
                     s.outputs_finite(),
                     "{family}: a non-finite value in an output buffer"
@@ -246,6 +236,10 @@ fn the_sampler_survives_hostile_inputs_and_keeps_its_buffers_finite() {
         updated > 100,
         "the fuzzer must reach valid updates: {updated}"
     );
+    // Every registry family reached valid updates, not only its errors.
+    for (id, n) in ids.iter().zip(&updated_per_family).take(FAMILIES.len()) {
+        assert!(*n > 0, "{id}: no valid update was fuzzed");
+    }
 }
 
 /// Unit quaternions (flat wxyz) from the hostile mix: random, identical, antipodal pairs,

@@ -11,7 +11,8 @@
 //! - [`arclength`](mod@arclength) — adaptive Gauss–Legendre arc length and its inverse.
 //! - [`continuity`] — C0/C1/C2 and G0/G1/G2 classification of the joints of a piecewise curve.
 //! - [`sampling`] — curvature, torsion and rotation-minimizing frames of a piecewise curve over
-//!   parameter or arc length, into caller-provided buffers.
+//!   parameter or arc length, into caller-provided buffers, and the viewer's per-segment walk
+//!   (point, curvature vector, τ, polyline length).
 
 pub mod arclength;
 #[cfg(all(test, not(target_arch = "wasm32")))]
@@ -35,8 +36,8 @@ pub use frames::{
     frenet_frame, rmf_along, rotation_minimizing_frames, Frame, RotationMinimizingFrames,
 };
 pub use sampling::{
-    sample_curvature_torsion, sample_locations, sample_rmf, CurvatureSummary, SampleLocation,
-    Spacing,
+    sample_curvature_torsion, sample_locations, sample_rmf, sample_segments, CurvatureSummary,
+    SampleLocation, SegmentSample, SegmentSummary, Spacing,
 };
 pub use third_derivative::numerical_d3;
 pub use torsion::{osculating_cross, torsion};

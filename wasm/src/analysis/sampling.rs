@@ -13,12 +13,17 @@
 //! sample, to |s(t) − s_j| ≤ [`SAMPLING_REL_TOL`]·L_i. A curve of zero (or non-finite) length
 //! falls back to parameter locations, with abscissa 0 (or NaN).
 //!
+//! *Per-segment spacing* ([`sample_segments`], the viewer's): every segment at its own
+//! t_i = i/(m−1), i = 0..m−1, both ends included (a joint is sampled by both its segments),
+//! with the curvature vector, torsion and the length of the polyline through the samples.
+//!
 //! κ and τ are invariants of the curve, so they are computed from each segment's local
 //! derivatives ([`ParamCurve3::curvature`], [`ParamCurve3::torsion`]).
 
 use glam::DVec3;
 
 use super::arclength::{arclength, solve_in_bracket};
+use super::curvature_vector;
 use super::frames::{Frame, RotationMinimizingFrames};
 use super::ParamCurve3;
 use crate::curve::Piecewise;
@@ -261,6 +266,84 @@ pub fn sample_rmf(
     n
 }
 
+/// One sample of [`sample_segments`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SegmentSample {
+    /// Segment index.
+    pub segment: usize,
+    /// Index of the sample in its segment (local t = index/(m−1)).
+    pub index: usize,
+    /// The point r(t).
+    pub point: DVec3,
+    /// The curvature vector (r″ − (r″·T)T)/|r′|² ([`curvature_vector`]); `None` where r′
+    /// vanishes.
+    pub curvature_vector: Option<DVec3>,
+    /// κ = |curvature vector|, where it is defined.
+    pub curvature: Option<f64>,
+    /// τ = (r′×r″)·r‴/|r′×r″|² ([`ParamCurve3::torsion`]), computed only where κ is defined;
+    /// `None` there too where r′×r″ vanishes (straight parts, inflections).
+    pub torsion: Option<f64>,
+    /// Length of the polyline through all samples so far, from the first sample of the curve
+    /// (the chord from a segment's last sample to the next one's first included).
+    pub polyline_length: f64,
+}
+
+/// What [`sample_segments`] visited.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct SegmentSummary {
+    /// Number of samples.
+    pub count: usize,
+    /// Samples where κ is undefined.
+    pub undefined_curvature: usize,
+    /// Largest defined κ (0 if none).
+    pub max_curvature: f64,
+}
+
+/// Calls `f` for `per_segment` samples of every segment in order, at local t = i/(m−1)
+/// (t = 0 alone when m = 1), with the point, curvature vector, κ, τ and the polyline length
+/// (see the module doc); allocates nothing.
+pub fn sample_segments(
+    curve: &Piecewise,
+    per_segment: usize,
+    mut f: impl FnMut(&SegmentSample),
+) -> SegmentSummary {
+    let step = if per_segment > 1 {
+        1.0 / (per_segment - 1) as f64
+    } else {
+        0.0
+    };
+    let mut sum = SegmentSummary::default();
+    let mut length = 0.0;
+    let mut prev: Option<DVec3> = None;
+    for (segment, seg) in curve.segments.iter().enumerate() {
+        for index in 0..per_segment {
+            let t = index as f64 * step;
+            let point = seg.point(t);
+            let kv = curvature_vector(seg.d1(t), seg.d2(t));
+            let curvature = kv.map(|v| v.length());
+            match curvature {
+                Some(k) => sum.max_curvature = sum.max_curvature.max(k),
+                None => sum.undefined_curvature += 1,
+            }
+            if let Some(q) = prev {
+                length += (point - q).length();
+            }
+            prev = Some(point);
+            f(&SegmentSample {
+                segment,
+                index,
+                point,
+                curvature_vector: kv,
+                curvature,
+                torsion: kv.and_then(|_| seg.torsion(t)),
+                polyline_length: length,
+            });
+            sum.count += 1;
+        }
+    }
+    sum
+}
+
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests {
     use super::*;
@@ -421,5 +504,67 @@ mod tests {
             );
             assert!(dn <= 1.001 * dt + 1e-12, "{dn} > {dt}");
         }
+    }
+
+    /// The per-segment walk: both ends of every segment, κ equal to the segment's own, no τ
+    /// on a planar curve, and a polyline length that grows, stays below the arc length and
+    /// converges to it as the samples get denser (chords of a smooth curve: error O(h²)).
+    #[test]
+    fn per_segment_samples_and_polyline_length() {
+        let pw = uniform_bspline(&space_polygon(), false);
+        let true_length: f64 = pw
+            .segments
+            .iter()
+            .map(|s| arclength(s, 0.0, 1.0, 1e-13))
+            .sum();
+        let mut errors = Vec::new();
+        for m in [17, 65, 257] {
+            let mut seen = Vec::new();
+            let sum = sample_segments(&pw, m, |s| seen.push(*s));
+            assert_eq!(sum.count, m * pw.len());
+            assert_eq!(seen.len(), sum.count);
+            for s in &seen {
+                let seg = &pw.segments[s.segment];
+                let t = s.index as f64 / (m - 1) as f64;
+                assert_eq!(s.point, seg.point(t));
+                let k = seg.curvature(t).unwrap();
+                assert!((s.curvature.unwrap() - k).abs() <= 1e-12 * (1.0 + k));
+                assert_eq!(s.torsion, seg.torsion(t));
+            }
+            assert!(seen
+                .windows(2)
+                .all(|w| w[1].polyline_length >= w[0].polyline_length));
+            let last = seen.last().unwrap().polyline_length;
+            assert!(last <= true_length * (1.0 + 1e-12));
+            errors.push(true_length - last);
+            let max = seen.iter().filter_map(|s| s.curvature).fold(0.0, f64::max);
+            assert_eq!((sum.max_curvature, sum.undefined_curvature), (max, 0));
+        }
+        // Four times the samples: about a sixteenth of the error.
+        assert!(
+            errors[1] < errors[0] / 10.0 && errors[2] < errors[1] / 10.0,
+            "{errors:?}"
+        );
+        let flat: Vec<DVec3> = space_polygon()
+            .iter()
+            .map(|p| DVec3::new(p.x, p.y, 0.0))
+            .collect();
+        let planar = uniform_bspline(&flat, true);
+        sample_segments(&planar, 33, |s| {
+            assert!(s.torsion.is_none_or(|t| t == 0.0), "{:?}", s.torsion)
+        });
+        // A point: κ undefined everywhere, no τ, zero length; one sample per segment at t = 0.
+        let dot = Piecewise::uniform(vec![cubic_bezier([DVec3::ONE; 4])], false);
+        let sum = sample_segments(&dot, 5, |s| {
+            assert_eq!((s.curvature, s.torsion), (None, None));
+            assert!(s.polyline_length < 1e-14);
+        });
+        assert_eq!((sum.count, sum.undefined_curvature), (5, 5));
+        let mut ts = Vec::new();
+        sample_segments(&pw, 1, |s| ts.push(s.point));
+        assert_eq!(
+            ts,
+            pw.segments.iter().map(|s| s.point(0.0)).collect::<Vec<_>>()
+        );
     }
 }

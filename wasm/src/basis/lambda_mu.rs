@@ -229,6 +229,38 @@ mod tests {
         }
     }
 
+    /// The sampling kernel: the end points exactly, the points of Σ P_i b_i(t) from
+    /// [`LambdaMu::eval4`] exactly (same operations, same order), and at λ = μ = 0 the
+    /// ordinary cubic Bézier curve (de Casteljau).
+    #[test]
+    fn sampling_kernel_is_the_curve() {
+        let p = [
+            glam::DVec3::new(-3.0, -1.0, 0.2),
+            glam::DVec3::new(-2.0, 2.0, 1.5),
+            glam::DVec3::new(2.0, 2.4, -1.5),
+            glam::DVec3::new(3.0, -1.0, 1.0),
+        ];
+        for (l, m) in [(0.0, 0.0), (1.0, -2.0), (3.0, -6.5), (-3.0, 5.0)] {
+            for n in [2usize, 3, 101] {
+                let step = 1.0 / (n - 1) as f64;
+                let mut out = vec![0.0; 3 * n];
+                sample_curve(l, m, &p, step, &mut out);
+                assert_eq!(&out[..3], &p[0].to_array());
+                assert_eq!(&out[3 * n - 3..], &p[3].to_array());
+                let b = LambdaMu::new(l, m);
+                for (i, o) in out.chunks_exact(3).enumerate() {
+                    let t = i as f64 * step;
+                    let q = crate::basis::combine(&p, &b.eval4(t, 0));
+                    assert_eq!(o, &q.to_array(), "λ {l} μ {m} t {t}");
+                    if l == 0.0 && m == 0.0 {
+                        let r = crate::curve::degree_elevation::de_casteljau(&p, t);
+                        assert!((q - r).length() < 1e-14, "{q} vs {r}");
+                    }
+                }
+            }
+        }
+    }
+
     #[test]
     fn negative_outside_range() {
         // λ = 3 (plotted in the thesis's figure 2-6) makes b0 negative near t = 1/2:

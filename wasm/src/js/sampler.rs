@@ -16,7 +16,7 @@ use wasm_bindgen::prelude::*;
 
 use super::error::to_js;
 use crate::analysis::continuity::{piecewise_continuity, Tolerances};
-use crate::analysis::{curvature_vector, ParamCurve3};
+use crate::analysis::{sample_segments, ParamCurve3};
 use crate::curve::Piecewise;
 use crate::display::{f32s, push_segment};
 use crate::error::CurveError;
@@ -122,18 +122,12 @@ impl Sampler {
         comb_scale: f64,
     ) {
         let curve = &self.curve;
-        let step = 1.0 / (per_segment - 1) as f64;
         self.samples.clear();
         self.curvature.clear();
         self.torsion.clear();
         self.arclen.clear();
         self.line.clear();
         self.comb.clear();
-        self.max_curvature = 0.0;
-        self.undefined_curvature = 0;
-        let mut length = 0.0;
-        let mut prev: Option<DVec3> = None;
-        let mut prev_tooth: Option<DVec3> = None;
         // Teeth are capped at the polygon's diagonal: near a cusp κ grows without bound, and a
         // tooth thousands of polygons long is unreadable and very slow to rasterize.
         let (lo, hi) = self.scratch[..self.point_count].iter().fold(
@@ -141,60 +135,34 @@ impl Sampler {
             |(a, b), p| (a.min(*p), b.max(*p)),
         );
         let max_tooth = (hi - lo).length().max(1e-12);
-        for seg in &curve.segments {
-            let mut seg_prev: Option<DVec3> = None;
-            for i in 0..per_segment {
-                let t = i as f64 * step;
-                let p = seg.point(t);
-                let (d1, d2) = (seg.d1(t), seg.d2(t));
-                let kv = curvature_vector(d1, d2);
-                let k = match kv {
-                    Some(v) => v.length(),
-                    None => {
-                        self.undefined_curvature += 1;
-                        0.0
-                    }
-                };
-                if let Some(q) = prev {
-                    length += (p - q).length();
-                }
-                prev = Some(p);
-                self.samples.extend_from_slice(&[p.x, p.y, p.z]);
-                self.curvature.push(f32s(k));
-                // Torsion (r‴ by the analysis layer's stencil); 0 where the osculating plane is
-                // undefined (straight parts, inflections).
-                let tau = if kv.is_some() {
-                    seg.torsion(t).unwrap_or(0.0)
-                } else {
-                    0.0
-                };
-                self.torsion
-                    .push(if tau.is_finite() { f32s(tau) } else { 0.0 });
-                self.arclen.push(if length.is_finite() {
-                    f32s(length)
-                } else {
-                    f32::MAX
-                });
-                self.max_curvature = self.max_curvature.max(k);
-                if let Some(q) = seg_prev {
-                    push_segment(&mut self.line, q, p);
-                }
-                seg_prev = Some(p);
-                // Curvature comb: a tooth from the curve against the curvature vector (drawn on
-                // the convex side), and the envelope through the tooth ends.
-                let mut tooth = kv.unwrap_or(DVec3::ZERO) * comb_scale;
-                let len = tooth.length();
-                if len > max_tooth {
-                    tooth *= max_tooth / len;
-                }
-                let tip = p - tooth;
-                push_segment(&mut self.comb, p, tip);
-                if let Some(q) = prev_tooth.filter(|_| i > 0) {
-                    push_segment(&mut self.comb, q, tip);
-                }
-                prev_tooth = Some(tip);
+        let (mut prev, mut prev_tip) = (DVec3::ZERO, DVec3::ZERO);
+        let summary = sample_segments(curve, per_segment, |s| {
+            let p = s.point;
+            self.samples.extend_from_slice(&[p.x, p.y, p.z]);
+            // 0 where κ or τ is undefined (cusps; straight parts and inflections for τ).
+            self.curvature.push(f32s(s.curvature.unwrap_or(0.0)));
+            let tau = s.torsion.filter(|t| t.is_finite()).unwrap_or(0.0);
+            self.torsion.push(f32s(tau));
+            let len = s.polyline_length;
+            self.arclen
+                .push(if len.is_finite() { f32s(len) } else { f32::MAX });
+            // Curvature comb: a tooth from the curve against the curvature vector (drawn on
+            // the convex side), and the envelope through the tooth ends (within a segment).
+            let mut tooth = s.curvature_vector.unwrap_or(DVec3::ZERO) * comb_scale;
+            let len = tooth.length();
+            if len > max_tooth {
+                tooth *= max_tooth / len;
             }
-        }
+            let tip = p - tooth;
+            push_segment(&mut self.comb, p, tip);
+            if s.index > 0 {
+                push_segment(&mut self.line, prev, p);
+                push_segment(&mut self.comb, prev_tip, tip);
+            }
+            (prev, prev_tip) = (p, tip);
+        });
+        self.max_curvature = summary.max_curvature;
+        self.undefined_curvature = summary.undefined_curvature;
         // The control polygon (closing edge when closed) and the segments' control nets.
         self.polygon.clear();
         let pts = &self.scratch[..self.point_count];
@@ -659,12 +627,37 @@ mod tests {
             )
         );
         assert!(s.curvature.iter().all(|k| k.is_finite() && *k > 0.0));
-        // The lean path gives the same points as the full one.
-        let full = s.samples.clone();
-        s.sample_points(64).unwrap();
-        for (a, b) in s.samples.iter().zip(&full) {
-            assert!((a - b).abs() <= 1e-14 * (1.0 + b.abs()));
-        }
         assert!(s.arclen.windows(2).all(|w| w[1] >= w[0]));
+    }
+
+    /// The lean path (each basis's sampling kernel; for λμ-B the lane kernel of
+    /// `basis::lambda_mu`, whose b2 is now s·t·t like the basis's own evaluation, not s·t²)
+    /// gives exactly the points of the full path (Σ P_i b_i(t) per sample), for every family
+    /// of a single curve and a spline.
+    #[test]
+    fn lean_path_points_equal_the_full_path() {
+        for (id, global) in [
+            ("lambda_mu", &[0.8, -2.5][..]),
+            ("lambda_mu", &[3.0, 4.5][..]),
+            ("gen_bernstein", &[0.5, -1.0, 0.25][..]),
+            ("xu_wang_cubic", &[][..]),
+        ] {
+            let mut s = Sampler::new();
+            s.set_family(id, 3).unwrap();
+            let n = s.point_count();
+            for i in 0..n {
+                let a = i as f64 * 0.7;
+                s.set_point(i as u32, a.cos() * 3.0, a.sin() * 2.0, 0.3 * a)
+                    .unwrap();
+            }
+            s.global_in[..global.len()].copy_from_slice(global);
+            s.segment_in.iter_mut().for_each(|v| *v = 0.5);
+            for per in [2, 63, 64] {
+                s.update(per as u32, 8, 0, 1.0).unwrap();
+                let full = s.samples.clone();
+                s.sample_points(per as u32).unwrap();
+                assert_eq!(s.samples, full, "{id} {per}");
+            }
+        }
     }
 }
