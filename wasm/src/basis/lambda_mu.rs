@@ -67,12 +67,14 @@ fn sample_range<L: Lanes>(
     let (l, m) = (L::splat(lambda), L::splat(mu));
     let coords = |f: fn(&DVec3) -> f64| [0, 1, 2, 3].map(|i| L::splat(f(&p[i])));
     let (px, py, pz) = (coords(|q| q.x), coords(|q| q.y), coords(|q| q.z));
-    for i in range.step_by(L::LANES) {
+    let block = &mut out[3 * range.start..3 * range.end];
+    for (j, o) in block.chunks_exact_mut(3 * L::LANES).enumerate() {
+        let i = range.start + j * L::LANES;
         let b = values(l, m, L::from_fn(|k| (i + k) as f64 * step));
         let dot = |q: &[L; 4]| b[0] * q[0] + b[1] * q[1] + b[2] * q[2] + b[3] * q[3];
         let (x, y, z) = (dot(&px), dot(&py), dot(&pz));
-        for k in 0..L::LANES {
-            out[3 * (i + k)..3 * (i + k) + 3].copy_from_slice(&[x.lane(k), y.lane(k), z.lane(k)]);
+        for (k, xyz) in o.chunks_exact_mut(3).enumerate() {
+            xyz.copy_from_slice(&[x.lane(k), y.lane(k), z.lane(k)]);
         }
     }
 }
@@ -133,8 +135,9 @@ impl Basis for LambdaMu {
         out[..4].copy_from_slice(&self.eval4(t, order));
     }
 
-    fn sample_curve(&self, points: &[DVec3], step: f64, out: &mut [f64]) {
+    fn sample_curve(&self, points: &[DVec3], step: f64, out: &mut [f64]) -> bool {
         sample_curve(self.lambda, self.mu, points, step, out);
+        true
     }
 }
 

@@ -33,7 +33,7 @@ pub const MAX_FUNCTIONS: usize = 11;
 pub const MAX_ORDER: usize = 2;
 
 /// A finite family of blending functions on t ∈ [0, 1].
-pub trait Basis: core::fmt::Debug {
+pub trait Basis {
     /// The number of functions (degree + 1), at most [`MAX_FUNCTIONS`].
     fn count(&self) -> usize;
 
@@ -48,15 +48,14 @@ pub trait Basis: core::fmt::Debug {
         out
     }
 
-    /// The points P(t) = Σ_i P_i b_i(t) of the curve on `points` at t = i·`step`, i = 0, 1, …,
-    /// into `out` (x, y, z per point, `out.len() / 3` points). The default evaluates the basis
-    /// at each t and sums by [`combine`]; a basis with a faster kernel of the same rounding
-    /// overrides it (the λμ-B basis, [`lambda_mu::sample_curve`]).
-    fn sample_curve(&self, points: &[DVec3], step: f64, out: &mut [f64]) {
-        for (i, o) in out.chunks_exact_mut(3).enumerate() {
-            let p = combine(points, &self.eval_array(i as f64 * step, 0));
-            o.copy_from_slice(&p.to_array());
-        }
+    /// Writes the points P(t) = Σ_i P_i b_i(t) of the curve on `points` at t = i·`step`,
+    /// i = 0, 1, …, into `out` (x, y, z per point, `out.len() / 3` points) by a kernel of the
+    /// basis's own, with the rounding of [`combine`] over [`Basis::eval`], and returns true;
+    /// or returns false (the default: no kernel) — then the caller evaluates point by point
+    /// ([`crate::curve::BasisBezier::sample_points`]). The λμ-B basis has one
+    /// ([`lambda_mu::sample_curve`]).
+    fn sample_curve(&self, _points: &[DVec3], _step: f64, _out: &mut [f64]) -> bool {
+        false
     }
 }
 

@@ -23,7 +23,7 @@ use crate::analysis::ParamCurve3;
 use crate::basis::{combine, shared, Basis, SharedBasis, MAX_FUNCTIONS};
 
 /// A curve Σ P_i b_i(t) over one basis of at most [`MAX_FUNCTIONS`] functions.
-#[derive(Clone, Debug)]
+#[derive(Clone)]
 pub struct BasisBezier {
     basis: SharedBasis,
     points: [DVec3; MAX_FUNCTIONS],
@@ -51,9 +51,15 @@ impl BasisBezier {
     }
 
     /// The points at t = i·`step`, i = 0, 1, …, into `out` (x, y, z per point): the basis's
-    /// sampling kernel ([`Basis::sample_curve`]), equal to [`ParamCurve3::point`] there.
+    /// sampling kernel where it has one ([`Basis::sample_curve`]), else [`ParamCurve3::point`]
+    /// at each t — the same values either way.
     pub fn sample_points(&self, step: f64, out: &mut [f64]) {
-        self.basis.sample_curve(self.points(), step, out);
+        if self.basis.sample_curve(self.points(), step, out) {
+            return;
+        }
+        for (i, o) in out.chunks_exact_mut(3).enumerate() {
+            o.copy_from_slice(&self.point(i as f64 * step).to_array());
+        }
     }
 
     /// The control points P_0..P_n.
@@ -66,6 +72,17 @@ impl BasisBezier {
         if i < self.basis.count() {
             self.points[i] = p;
         }
+    }
+}
+
+/// The control points and the number of functions. (A [`Basis`] is not `Debug`: its vtable
+/// would link f64 formatting into every wasm module, see [`crate::text`].)
+impl core::fmt::Debug for BasisBezier {
+    fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
+        f.debug_struct("BasisBezier")
+            .field("functions", &self.basis.count())
+            .field("points", &self.points())
+            .finish()
     }
 }
 

@@ -630,6 +630,26 @@ mod tests {
         assert!(s.arclen.windows(2).all(|w| w[1] >= w[0]));
     }
 
+    /// Every registry family fits the sampler's fixed input slots at every degree (a new
+    /// family with more parameters needs larger slots, not a silent truncation).
+    #[test]
+    fn every_family_fits_the_input_slots() {
+        for f in registry::FAMILIES {
+            for n in f.min_degree..=f.max_degree {
+                let [g, s, j] = [Scope::Global, Scope::Segment, Scope::Joint]
+                    .map(|scope| f.scoped(n, scope).len());
+                assert!(
+                    g <= MAX_GLOBAL && s <= MAX_SCOPED && j <= MAX_SCOPED,
+                    "{}",
+                    f.id
+                );
+                let mut sampler = Sampler::new();
+                sampler.set_family(f.id, n as i32).unwrap();
+                assert_eq!(sampler.point_count(), f.control_points(n), "{}", f.id);
+            }
+        }
+    }
+
     /// The lean path (each basis's sampling kernel; for λμ-B the lane kernel of
     /// `basis::lambda_mu`, whose b2 is now s·t·t like the basis's own evaluation, not s·t²)
     /// gives exactly the points of the full path (Σ P_i b_i(t) per sample), for every family

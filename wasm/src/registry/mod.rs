@@ -537,8 +537,15 @@ mod tests {
         );
         let e = f.validate(3, &[f64::NAN, 0.0]).unwrap_err();
         assert!(e.to_string().contains("not a finite number"));
-        let e = family("gen_bernstein").unwrap().basis(11, &[]).unwrap_err();
+        let e = family("gen_bernstein")
+            .unwrap()
+            .basis(11, &[])
+            .err()
+            .unwrap();
         assert_eq!(e.code(), "degree-out-of-range");
+        // A spline's bases belong to its segments: no single basis.
+        let e = family("beta").unwrap().basis(3, &[]).err().unwrap();
+        assert_eq!(e.code(), "not-single");
         assert!(family("nope").is_err());
         assert!(control_points(&[0.0, 1.0], 1).is_err());
         assert!(control_points(&[0.0, f64::INFINITY, 1.0], 1).is_err());
