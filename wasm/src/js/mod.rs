@@ -3,8 +3,8 @@
 //! It validates every input through the [`crate::registry`], turns a [`crate::error::CurveError`]
 //! into a JS `Error` carrying `code`, `param`, `value`, `min`, `max` (see [`error`]), and hands
 //! back typed arrays. [`api`] holds the stateless functions of the documented JS API;
-//! [`sampler::Sampler`] is the allocation-free path the viewer uses: inputs and outputs live
-//! in buffers inside wasm memory that JS reads and writes through typed-array views.
+//! [`sampler::Sampler`] is the copy-free path the viewer uses: inputs and outputs live in
+//! reused buffers inside wasm memory that JS reads and writes through typed-array views.
 
 /// The pointer/length getters of a sampler's output buffers, which JS reads as typed-array
 /// views into wasm memory (no copy). Each entry `"doc" field: T => ptr jsPtr, len jsLen;`

@@ -1,12 +1,20 @@
-//! The viewer's allocation-free sampling path.
+//! The viewer's copy-free sampling path.
 //!
 //! A [`Sampler`] owns its input buffers (control polygon, global / per-segment / per-joint
 //! shape parameters) and output buffers (curve polyline, control polygon, segment control
 //! nets, curvature comb, curvature and arc length per sample, basis plot) inside wasm memory.
 //! JS writes the inputs and reads the outputs through typed-array views on `memory.buffer` at
-//! the pointers below — no copies across the boundary, and no allocation per update once the
-//! buffers have reached their size (they grow only when the sample or segment count grows).
-//! Views must be re-acquired after wasm memory grows (their `buffer` is then detached).
+//! the pointers below — no copies across the boundary, and no reallocation of these buffers per
+//! update once they have reached their size (they grow only when the sample or segment count
+//! grows; building the curve itself allocates its segments' shared bases, and the chapter-2
+//! splines their construction). Views must be re-acquired after wasm memory grows (their
+//! `buffer` is then detached).
+//!
+//! Everything computed here comes from the core — the curve from the registry entry's
+//! construction, the samples with κ, τ and polyline length from
+//! [`crate::analysis::sample_segments`], the lean path's points from each basis's kernel
+//! ([`crate::curve::BasisBezier::sample_points`]), the joints from
+//! [`crate::analysis::piecewise_continuity`]; the sampler checks counts and writes the views.
 //!
 //! Line outputs are in the segment layout three.js's `LineSegmentsGeometry` (used by `Line2`)
 //! reads: start xyz, end xyz per line segment, f32.
@@ -95,7 +103,8 @@ impl Sampler {
         }
     }
 
-    /// Reads the polygon from the input buffer and builds the curve (no allocation).
+    /// Reads the polygon from the input buffer and builds the curve (into the reused
+    /// piecewise curve).
     fn rebuild(&mut self) -> Result<(), CurveError> {
         self.scratch.clear();
         for c in self.points_in[..3 * self.point_count].chunks_exact(3) {
