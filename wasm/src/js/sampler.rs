@@ -90,6 +90,20 @@ fn check_count(what: &'static str, v: u32, min: usize, max: usize) -> Result<usi
 }
 
 impl Sampler {
+    /// `samples` per segment, checked: 2..=`max` each, at most [`MAX_TOTAL_SAMPLES`] in all.
+    fn per_segment(&self, samples: u32, max: usize) -> Result<usize, CurveError> {
+        let per = check_count("samples", samples, 2, max)?;
+        if per * self.segments > MAX_TOTAL_SAMPLES {
+            return Err(CurveError::CountOutOfRange {
+                what: "samples in all segments",
+                value: (per * self.segments) as i64,
+                min: 2,
+                max: MAX_TOTAL_SAMPLES,
+            });
+        }
+        Ok(per)
+    }
+
     fn inputs(&self) -> Inputs<'_> {
         let [kg, ks, kj] = self.counts;
         let joints = self.family.joints(self.segments, self.closed);
@@ -394,16 +408,8 @@ impl Sampler {
         basis_segment: u32,
         comb_scale: f64,
     ) -> Result<(), JsValue> {
-        let per = check_count("samples", samples, 2, MAX_SAMPLES).map_err(to_js)?;
+        let per = self.per_segment(samples, MAX_SAMPLES).map_err(to_js)?;
         let ps = check_count("plot samples", plot_samples, 2, MAX_PLOT_SAMPLES).map_err(to_js)?;
-        if per * self.segments > MAX_TOTAL_SAMPLES {
-            return Err(to_js(CurveError::CountOutOfRange {
-                what: "samples in all segments",
-                value: (per * self.segments) as i64,
-                min: 2,
-                max: MAX_TOTAL_SAMPLES,
-            }));
-        }
         let comb = if comb_scale.is_finite() {
             comb_scale
         } else {
@@ -483,15 +489,9 @@ impl Sampler {
     /// the lean path for scripting and benchmarks (no analysis, no display buffers).
     #[wasm_bindgen(js_name = samplePoints)]
     pub fn sample_points(&mut self, samples: u32) -> Result<(), JsValue> {
-        let per = check_count("samples", samples, 2, MAX_TOTAL_SAMPLES).map_err(to_js)?;
-        if per * self.segments > MAX_TOTAL_SAMPLES {
-            return Err(to_js(CurveError::CountOutOfRange {
-                what: "samples in all segments",
-                value: (per * self.segments) as i64,
-                min: 2,
-                max: MAX_TOTAL_SAMPLES,
-            }));
-        }
+        let per = self
+            .per_segment(samples, MAX_TOTAL_SAMPLES)
+            .map_err(to_js)?;
         self.rebuild().map_err(to_js)?;
         let step = 1.0 / (per - 1) as f64;
         self.samples.clear();
