@@ -253,7 +253,10 @@ describe('R³ families and analysis', () => {
     const { page, errors } = await openPage(browser, served.url);
     const labels = await page.locator('[data-control="preset"] option').allTextContents();
     for (const label of labels.filter((l) => !l.startsWith('—'))) {
+      const before = await page.evaluate(() => location.hash);
       await preset(page, label);
+      // The preset's (debounced) link written — polled, the machine may be slow.
+      await page.waitForFunction((prev) => location.hash !== prev, before, { timeout: 5000 });
       await page.waitForTimeout(300);
       const link = page.url();
       const points = await page.evaluate(() => window.shapeSplines!.samplers.slice(0, window.shapeSplines!.state().sets.length).map((s) => Array.from(s.points)));
