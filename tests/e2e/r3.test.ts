@@ -61,11 +61,12 @@ async function preset(page: Page, label: string): Promise<void> {
 describe('R³ families and analysis', () => {
   it('every family of chapters 1–2 can be chosen and draws a finite curve without errors', async () => {
     const { page, errors } = await openPage(browser, served.url);
+    // The families come from the registry (what the core's families() publishes), so a family
+    // added there is tested here without being listed; the selector offers exactly those.
     const families = await page.evaluate(() => window.shapeSplines!.registry.families.map((f) => [f.id, `${f.name} (${f.section})`] as const));
-    expect(families.map((f) => f[0])).toEqual([
-      'lambda_mu', 'gen_bernstein', 'wu_b', 'wu_u', 'wu_xia', 'liu_tan_cubic', 'liu_tan_quartic',
-      'xu_wang_cubic', 'xu_wang_quartic', 'lambda_mu_g1', 'lambda_mu_g2', 'gamma', 'beta',
-    ]);
+    expect(families.length).toBeGreaterThan(0);
+    const offered = await page.locator('[data-control="family"] select option').allTextContents();
+    expect(offered).toEqual(families.map((f) => f[1]));
     for (const [id, label] of families) {
       await page.locator('[data-control="family"] select').selectOption({ label });
       await page.waitForTimeout(150);
@@ -252,7 +253,10 @@ describe('R³ families and analysis', () => {
     const { page, errors } = await openPage(browser, served.url);
     const labels = await page.locator('[data-control="preset"] option').allTextContents();
     for (const label of labels.filter((l) => !l.startsWith('—'))) {
+      const before = await page.evaluate(() => location.hash);
       await preset(page, label);
+      // The preset's (debounced) link written — polled, the machine may be slow.
+      await page.waitForFunction((prev) => location.hash !== prev, before, { timeout: 5000 });
       await page.waitForTimeout(300);
       const link = page.url();
       const points = await page.evaluate(() => window.shapeSplines!.samplers.slice(0, window.shapeSplines!.state().sets.length).map((s) => Array.from(s.points)));

@@ -1,12 +1,20 @@
-//! The viewer's allocation-free sampling path.
+//! The viewer's copy-free sampling path.
 //!
 //! A [`Sampler`] owns its input buffers (control polygon, global / per-segment / per-joint
 //! shape parameters) and output buffers (curve polyline, control polygon, segment control
 //! nets, curvature comb, curvature and arc length per sample, basis plot) inside wasm memory.
 //! JS writes the inputs and reads the outputs through typed-array views on `memory.buffer` at
-//! the pointers below — no copies across the boundary, and no allocation per update once the
-//! buffers have reached their size (they grow only when the sample or segment count grows).
-//! Views must be re-acquired after wasm memory grows (their `buffer` is then detached).
+//! the pointers below — no copies across the boundary, and no reallocation of these buffers per
+//! update once they have reached their size (they grow only when the sample or segment count
+//! grows; building the curve itself allocates its segments' shared bases, and the chapter-2
+//! splines their construction). Views must be re-acquired after wasm memory grows (their
+//! `buffer` is then detached).
+//!
+//! Everything computed here comes from the core — the curve from the registry entry's
+//! construction, the samples with κ, τ and polyline length from
+//! [`crate::analysis::sample_segments`], the lean path's points from each basis's kernel
+//! ([`crate::curve::BasisBezier::sample_points`]), the joints from
+//! [`crate::analysis::piecewise_continuity`]; the sampler checks counts and writes the views.
 //!
 //! Line outputs are in the segment layout three.js's `LineSegmentsGeometry` (used by `Line2`)
 //! reads: start xyz, end xyz per line segment, f32.
@@ -16,8 +24,7 @@ use wasm_bindgen::prelude::*;
 
 use super::error::to_js;
 use crate::analysis::continuity::{piecewise_continuity, Tolerances};
-use crate::analysis::{curvature_vector, ParamCurve3};
-use crate::basis::{Basis, FamilyBasis};
+use crate::analysis::{sample_segments, ParamCurve3};
 use crate::curve::Piecewise;
 use crate::display::{f32s, push_segment};
 use crate::error::CurveError;
@@ -69,85 +76,6 @@ pub struct Sampler {
     warning_count: usize,
 }
 
-/// Points of a λμ-B segment at t = i·step into `out` (xyz per point), with the basis in
-/// the factored form of [`crate::basis::LambdaMu`] and the control points hoisted. With
-/// `simd128` two parameters are evaluated per step in f64x2 lanes (same operations, same
-/// rounding as the scalar loop, which remains the fallback and handles an odd last sample).
-#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-fn sample_lambda_mu(lambda: f64, mu: f64, p: &[DVec3], step: f64, out: &mut [f64]) {
-    use core::arch::wasm32::*;
-    let n = out.len() / 3;
-    let pairs = n / 2;
-    let (one, three) = (f64x2_splat(1.0), f64x2_splat(3.0));
-    let (l, m) = (f64x2_splat(lambda), f64x2_splat(mu));
-    let c = |v: f64| f64x2_splat(v);
-    let px = [c(p[0].x), c(p[1].x), c(p[2].x), c(p[3].x)];
-    let py = [c(p[0].y), c(p[1].y), c(p[2].y), c(p[3].y)];
-    let pz = [c(p[0].z), c(p[1].z), c(p[2].z), c(p[3].z)];
-    for k in 0..pairs {
-        let i = 2 * k;
-        let t = f64x2(i as f64 * step, (i + 1) as f64 * step);
-        let s = f64x2_sub(one, t);
-        let ss = f64x2_mul(s, s);
-        let tt = f64x2_mul(t, t);
-        let b0 = f64x2_mul(f64x2_sub(one, f64x2_mul(l, t)), f64x2_mul(ss, s));
-        let b1 = f64x2_mul(f64x2_add(three, f64x2_mul(l, s)), f64x2_mul(ss, t));
-        let b2 = f64x2_mul(f64x2_add(three, f64x2_mul(m, t)), f64x2_mul(s, tt));
-        let b3 = f64x2_mul(f64x2_sub(one, f64x2_mul(m, s)), f64x2_mul(tt, t));
-        let dot = |q: &[v128; 4]| {
-            f64x2_add(
-                f64x2_add(
-                    f64x2_add(f64x2_mul(b0, q[0]), f64x2_mul(b1, q[1])),
-                    f64x2_mul(b2, q[2]),
-                ),
-                f64x2_mul(b3, q[3]),
-            )
-        };
-        let (x, y, z) = (dot(&px), dot(&py), dot(&pz));
-        let o = &mut out[3 * i..3 * i + 6];
-        o[0] = f64x2_extract_lane::<0>(x);
-        o[1] = f64x2_extract_lane::<0>(y);
-        o[2] = f64x2_extract_lane::<0>(z);
-        o[3] = f64x2_extract_lane::<1>(x);
-        o[4] = f64x2_extract_lane::<1>(y);
-        o[5] = f64x2_extract_lane::<1>(z);
-    }
-    if n % 2 == 1 {
-        let i = n - 1;
-        sample_lambda_mu_scalar(lambda, mu, p, i as f64 * step, &mut out[3 * i..3 * i + 3]);
-    }
-}
-
-#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-fn sample_lambda_mu_scalar(lambda: f64, mu: f64, p: &[DVec3], t: f64, o: &mut [f64]) {
-    let s = 1.0 - t;
-    let b0 = (1.0 - lambda * t) * (s * s * s);
-    let b1 = (3.0 + lambda * s) * (s * s * t);
-    let b2 = (3.0 + mu * t) * (s * t * t);
-    let b3 = (1.0 - mu * s) * (t * t * t);
-    o[0] = b0 * p[0].x + b1 * p[1].x + b2 * p[2].x + b3 * p[3].x;
-    o[1] = b0 * p[0].y + b1 * p[1].y + b2 * p[2].y + b3 * p[3].y;
-    o[2] = b0 * p[0].z + b1 * p[1].z + b2 * p[2].z + b3 * p[3].z;
-}
-
-/// The scalar path (no `simd128`).
-#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
-fn sample_lambda_mu(lambda: f64, mu: f64, p: &[DVec3], step: f64, out: &mut [f64]) {
-    let [p0, p1, p2, p3] = [p[0], p[1], p[2], p[3]];
-    for (i, o) in out.chunks_exact_mut(3).enumerate() {
-        let t = i as f64 * step;
-        let s = 1.0 - t;
-        let (ss, tt) = (s * s, t * t);
-        let b0 = (1.0 - lambda * t) * (ss * s);
-        let b1 = (3.0 + lambda * s) * (ss * t);
-        let b2 = (3.0 + mu * t) * (s * tt);
-        let b3 = (1.0 - mu * s) * (tt * t);
-        o[0] = b0 * p0.x + b1 * p1.x + b2 * p2.x + b3 * p3.x;
-        o[1] = b0 * p0.y + b1 * p1.y + b2 * p2.y + b3 * p3.y;
-        o[2] = b0 * p0.z + b1 * p1.z + b2 * p2.z + b3 * p3.z;
-    }
-}
-
 fn check_count(what: &'static str, v: u32, min: usize, max: usize) -> Result<usize, CurveError> {
     if (v as usize) < min || v as usize > max {
         Err(CurveError::CountOutOfRange {
@@ -162,6 +90,20 @@ fn check_count(what: &'static str, v: u32, min: usize, max: usize) -> Result<usi
 }
 
 impl Sampler {
+    /// `samples` per segment, checked: 2..=`max` each, at most [`MAX_TOTAL_SAMPLES`] in all.
+    fn per_segment(&self, samples: u32, max: usize) -> Result<usize, CurveError> {
+        let per = check_count("samples", samples, 2, max)?;
+        if per * self.segments > MAX_TOTAL_SAMPLES {
+            return Err(CurveError::CountOutOfRange {
+                what: "samples in all segments",
+                value: (per * self.segments) as i64,
+                min: 2,
+                max: MAX_TOTAL_SAMPLES,
+            });
+        }
+        Ok(per)
+    }
+
     fn inputs(&self) -> Inputs<'_> {
         let [kg, ks, kj] = self.counts;
         let joints = self.family.joints(self.segments, self.closed);
@@ -175,7 +117,8 @@ impl Sampler {
         }
     }
 
-    /// Reads the polygon from the input buffer and builds the curve (no allocation).
+    /// Reads the polygon from the input buffer and builds the curve (into the reused
+    /// piecewise curve).
     fn rebuild(&mut self) -> Result<(), CurveError> {
         self.scratch.clear();
         for c in self.points_in[..3 * self.point_count].chunks_exact(3) {
@@ -202,18 +145,12 @@ impl Sampler {
         comb_scale: f64,
     ) {
         let curve = &self.curve;
-        let step = 1.0 / (per_segment - 1) as f64;
         self.samples.clear();
         self.curvature.clear();
         self.torsion.clear();
         self.arclen.clear();
         self.line.clear();
         self.comb.clear();
-        self.max_curvature = 0.0;
-        self.undefined_curvature = 0;
-        let mut length = 0.0;
-        let mut prev: Option<DVec3> = None;
-        let mut prev_tooth: Option<DVec3> = None;
         // Teeth are capped at the polygon's diagonal: near a cusp κ grows without bound, and a
         // tooth thousands of polygons long is unreadable and very slow to rasterize.
         let (lo, hi) = self.scratch[..self.point_count].iter().fold(
@@ -221,60 +158,34 @@ impl Sampler {
             |(a, b), p| (a.min(*p), b.max(*p)),
         );
         let max_tooth = (hi - lo).length().max(1e-12);
-        for seg in &curve.segments {
-            let mut seg_prev: Option<DVec3> = None;
-            for i in 0..per_segment {
-                let t = i as f64 * step;
-                let p = seg.point(t);
-                let (d1, d2) = (seg.d1(t), seg.d2(t));
-                let kv = curvature_vector(d1, d2);
-                let k = match kv {
-                    Some(v) => v.length(),
-                    None => {
-                        self.undefined_curvature += 1;
-                        0.0
-                    }
-                };
-                if let Some(q) = prev {
-                    length += (p - q).length();
-                }
-                prev = Some(p);
-                self.samples.extend_from_slice(&[p.x, p.y, p.z]);
-                self.curvature.push(f32s(k));
-                // Torsion (r‴ by the analysis layer's stencil); 0 where the osculating plane is
-                // undefined (straight parts, inflections).
-                let tau = if kv.is_some() {
-                    seg.torsion(t).unwrap_or(0.0)
-                } else {
-                    0.0
-                };
-                self.torsion
-                    .push(if tau.is_finite() { f32s(tau) } else { 0.0 });
-                self.arclen.push(if length.is_finite() {
-                    f32s(length)
-                } else {
-                    f32::MAX
-                });
-                self.max_curvature = self.max_curvature.max(k);
-                if let Some(q) = seg_prev {
-                    push_segment(&mut self.line, q, p);
-                }
-                seg_prev = Some(p);
-                // Curvature comb: a tooth from the curve against the curvature vector (drawn on
-                // the convex side), and the envelope through the tooth ends.
-                let mut tooth = kv.unwrap_or(DVec3::ZERO) * comb_scale;
-                let len = tooth.length();
-                if len > max_tooth {
-                    tooth *= max_tooth / len;
-                }
-                let tip = p - tooth;
-                push_segment(&mut self.comb, p, tip);
-                if let Some(q) = prev_tooth.filter(|_| i > 0) {
-                    push_segment(&mut self.comb, q, tip);
-                }
-                prev_tooth = Some(tip);
+        let (mut prev, mut prev_tip) = (DVec3::ZERO, DVec3::ZERO);
+        let summary = sample_segments(curve, per_segment, |s| {
+            let p = s.point;
+            self.samples.extend_from_slice(&[p.x, p.y, p.z]);
+            // 0 where κ or τ is undefined (cusps; straight parts and inflections for τ).
+            self.curvature.push(f32s(s.curvature.unwrap_or(0.0)));
+            let tau = s.torsion.filter(|t| t.is_finite()).unwrap_or(0.0);
+            self.torsion.push(f32s(tau));
+            let len = s.polyline_length;
+            self.arclen
+                .push(if len.is_finite() { f32s(len) } else { f32::MAX });
+            // Curvature comb: a tooth from the curve against the curvature vector (drawn on
+            // the convex side), and the envelope through the tooth ends (within a segment).
+            let mut tooth = s.curvature_vector.unwrap_or(DVec3::ZERO) * comb_scale;
+            let len = tooth.length();
+            if len > max_tooth {
+                tooth *= max_tooth / len;
             }
-        }
+            let tip = p - tooth;
+            push_segment(&mut self.comb, p, tip);
+            if s.index > 0 {
+                push_segment(&mut self.line, prev, p);
+                push_segment(&mut self.comb, prev_tip, tip);
+            }
+            (prev, prev_tip) = (p, tip);
+        });
+        self.max_curvature = summary.max_curvature;
+        self.undefined_curvature = summary.undefined_curvature;
         // The control polygon (closing edge when closed) and the segments' control nets.
         self.polygon.clear();
         let pts = &self.scratch[..self.point_count];
@@ -497,16 +408,8 @@ impl Sampler {
         basis_segment: u32,
         comb_scale: f64,
     ) -> Result<(), JsValue> {
-        let per = check_count("samples", samples, 2, MAX_SAMPLES).map_err(to_js)?;
+        let per = self.per_segment(samples, MAX_SAMPLES).map_err(to_js)?;
         let ps = check_count("plot samples", plot_samples, 2, MAX_PLOT_SAMPLES).map_err(to_js)?;
-        if per * self.segments > MAX_TOTAL_SAMPLES {
-            return Err(to_js(CurveError::CountOutOfRange {
-                what: "samples in all segments",
-                value: (per * self.segments) as i64,
-                min: 2,
-                max: MAX_TOTAL_SAMPLES,
-            }));
-        }
         let comb = if comb_scale.is_finite() {
             comb_scale
         } else {
@@ -586,15 +489,9 @@ impl Sampler {
     /// the lean path for scripting and benchmarks (no analysis, no display buffers).
     #[wasm_bindgen(js_name = samplePoints)]
     pub fn sample_points(&mut self, samples: u32) -> Result<(), JsValue> {
-        let per = check_count("samples", samples, 2, MAX_TOTAL_SAMPLES).map_err(to_js)?;
-        if per * self.segments > MAX_TOTAL_SAMPLES {
-            return Err(to_js(CurveError::CountOutOfRange {
-                what: "samples in all segments",
-                value: (per * self.segments) as i64,
-                min: 2,
-                max: MAX_TOTAL_SAMPLES,
-            }));
-        }
+        let per = self
+            .per_segment(samples, MAX_TOTAL_SAMPLES)
+            .map_err(to_js)?;
         self.rebuild().map_err(to_js)?;
         let step = 1.0 / (per - 1) as f64;
         self.samples.clear();
@@ -606,18 +503,7 @@ impl Sampler {
             .iter()
             .zip(self.samples.chunks_exact_mut(3 * per))
         {
-            match seg.basis() {
-                // The cubic λμ-B basis inline, in the core's factored form (same rounding).
-                FamilyBasis::LambdaMu(b) => {
-                    sample_lambda_mu(b.lambda, b.mu, seg.points(), step, out)
-                }
-                _ => {
-                    for (i, o) in out.chunks_exact_mut(3).enumerate() {
-                        let p = seg.point(i as f64 * step);
-                        o.copy_from_slice(&[p.x, p.y, p.z]);
-                    }
-                }
-            }
+            seg.sample_points(step, out);
         }
         Ok(())
     }
@@ -750,12 +636,57 @@ mod tests {
             )
         );
         assert!(s.curvature.iter().all(|k| k.is_finite() && *k > 0.0));
-        // The lean path gives the same points as the full one.
-        let full = s.samples.clone();
-        s.sample_points(64).unwrap();
-        for (a, b) in s.samples.iter().zip(&full) {
-            assert!((a - b).abs() <= 1e-14 * (1.0 + b.abs()));
-        }
         assert!(s.arclen.windows(2).all(|w| w[1] >= w[0]));
+    }
+
+    /// Every registry family fits the sampler's fixed input slots at every degree (a new
+    /// family with more parameters needs larger slots, not a silent truncation).
+    #[test]
+    fn every_family_fits_the_input_slots() {
+        for f in registry::FAMILIES {
+            for n in f.min_degree..=f.max_degree {
+                let [g, s, j] = [Scope::Global, Scope::Segment, Scope::Joint]
+                    .map(|scope| f.scoped(n, scope).len());
+                assert!(
+                    g <= MAX_GLOBAL && s <= MAX_SCOPED && j <= MAX_SCOPED,
+                    "{}",
+                    f.id
+                );
+                let mut sampler = Sampler::new();
+                sampler.set_family(f.id, n as i32).unwrap();
+                assert_eq!(sampler.point_count(), f.control_points(n), "{}", f.id);
+            }
+        }
+    }
+
+    /// The lean path (each basis's sampling kernel; for λμ-B the lane kernel of
+    /// `basis::lambda_mu`, whose b2 is now s·t·t like the basis's own evaluation, not s·t²)
+    /// gives exactly the points of the full path (Σ P_i b_i(t) per sample), for every family
+    /// of a single curve and a spline.
+    #[test]
+    fn lean_path_points_equal_the_full_path() {
+        for (id, global) in [
+            ("lambda_mu", &[0.8, -2.5][..]),
+            ("lambda_mu", &[3.0, 4.5][..]),
+            ("gen_bernstein", &[0.5, -1.0, 0.25][..]),
+            ("xu_wang_cubic", &[][..]),
+        ] {
+            let mut s = Sampler::new();
+            s.set_family(id, 3).unwrap();
+            let n = s.point_count();
+            for i in 0..n {
+                let a = i as f64 * 0.7;
+                s.set_point(i as u32, a.cos() * 3.0, a.sin() * 2.0, 0.3 * a)
+                    .unwrap();
+            }
+            s.global_in[..global.len()].copy_from_slice(global);
+            s.segment_in.iter_mut().for_each(|v| *v = 0.5);
+            for per in [2, 63, 64] {
+                s.update(per as u32, 8, 0, 1.0).unwrap();
+                let full = s.samples.clone();
+                s.sample_points(per as u32).unwrap();
+                assert_eq!(s.samples, full, "{id} {per}");
+            }
+        }
     }
 }
