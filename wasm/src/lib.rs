@@ -5,15 +5,16 @@
 //! Everything is computed in `f64`; only the display buffers of [`js::Sampler`] are `f32`.
 //!
 //! ## Module map
-//! - [`basis`] — blending functions, one file per family: the cubic λμ-B basis (1.1) and the
-//!   generalized Bernstein basis of degree n with n parameters (3.1.1), over the classical
-//!   Bernstein polynomials.
-//! - [`curve`] — curves built on a basis: the Bézier curve of any basis and the degree
-//!   elevation of a generalized Bernstein curve to an ordinary Bézier curve.
+//! - [`basis`] — blending functions, one file per family (1.1, 1.2.1–1.2.4, 3.1.1), each
+//!   supplying its Bernstein coefficients to the one evaluator of [`basis::form`].
+//! - [`curve`] — the curve trait [`curve::ParamCurve3`] (point, derivatives, curvature,
+//!   torsion) and the curves built on a basis: the Bézier curve of any basis, degree
+//!   elevation, joined λμ-B segments, Gamma- and Beta-splines, piecewise curves.
 //! - [`sphere`] — curves on S³ (chapter 3): quaternion algebra, slerp, Algorithm 1 of any
 //!   degree, the G¹ interpolating spline, the cumulative-basis curve, projections to R³.
-//! - [`analysis`] — written once against [`analysis::ParamCurve3`]: curvature, torsion,
-//!   Frenet and rotation-minimizing frames, arc length, per-joint continuity, sampling.
+//! - [`analysis`] — written once against [`curve::ParamCurve3`] (it depends on [`curve`],
+//!   never the reverse): Frenet and rotation-minimizing frames, arc length, per-joint
+//!   continuity, sampling.
 //! - [`registry`] — the table of curve families and their parameters (names, ranges,
 //!   defaults, thesis sections) from which validation, the UI panel and the URL schema come.
 //! - [`display`] — f64 → f32 for the viewer's display buffers (saturating; no zero-length

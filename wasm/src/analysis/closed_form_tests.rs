@@ -8,7 +8,7 @@ use std::f64::consts::TAU;
 use glam::DVec3;
 
 use super::test_curves::Circle;
-use super::{sample_curvature_torsion, ParamCurve3, Spacing};
+use super::{sample_curvature_torsion, CurveAnalysis, ParamCurve3, Spacing};
 use crate::basis::LambdaMu;
 use crate::curve::beta_spline::{BetaJoint, BetaSpline};
 

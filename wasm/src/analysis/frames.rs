@@ -204,6 +204,7 @@ pub fn rmf_along<C: ParamCurve3 + ?Sized>(
 mod tests {
     use super::*;
     use crate::analysis::test_curves::{cubic_bezier, lambda_mu, Helix};
+    use crate::analysis::CurveAnalysis;
     use proptest::prelude::*;
 
     /// Largest deviation from orthonormality and right-handedness.

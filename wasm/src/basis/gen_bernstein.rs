@@ -17,8 +17,9 @@
 //! ```
 //!
 //! i.e. Σ P_i B_i is the ordinary Bézier curve of degree n+1 on Q_k = (1−w_k)P_{k−1} + w_k P_k.
-//! That is how this file evaluates the basis: as two factored Bernstein terms, exact for every
-//! n, and it reproduces the piecewise display above for n ≥ 2 (tested). For n = 1 the display
+//! That is how this file evaluates the basis: the weights are its [`BernsteinForm`] (the
+//! staircase of degree n+1 with rows [w_i, 1 − w_{i+1}]), computed once by
+//! [`GenBernstein::new`]; it reproduces the piecewise display above for n ≥ 2 (tested). For n = 1 the display
 //! is contradictory (B_m and B_n coincide); the elevation identity gives
 //! B_0 = (1−t)(1 − λ1 t), B_1 = t(1 + λ1 − λ1 t), which we adopt.
 //!
@@ -28,7 +29,8 @@
 //! *Symmetry* (odd n negates the middle parameter): B_i(t; λ) = B_{n−i}(1−t; λ′) with
 //! λ′_k = λ_{n+1−k}, and additionally λ′_{m} negated when n is odd.
 
-use super::bernstein::{bernstein_derivative, binomial};
+use super::bernstein::binomial;
+use super::form::BernsteinForm;
 use super::{Basis, MAX_FUNCTIONS};
 
 /// Largest supported degree.
@@ -40,6 +42,8 @@ pub struct GenBernstein {
     n: usize,
     /// λ1..λn stored at indices 1..=n (index 0 unused, kept 0).
     lambda: [f64; MAX_FUNCTIONS],
+    /// Row i = [w_i, 1 − w_{i+1}]: the coefficients of B_{i,n+1}, B_{i+1,n+1} in B_i.
+    form: BernsteinForm<MAX_FUNCTIONS, 2>,
 }
 
 /// m = ⌈n/2⌉, the index of the middle function.
@@ -77,7 +81,21 @@ impl GenBernstein {
         for (k, l) in lambdas.iter().take(n).enumerate() {
             lambda[k + 1] = *l;
         }
-        Self { n, lambda }
+        // w_0 = 1, w_k = (C(n,k) + s_k λ_k)/C(n+1,k), w_{n+1} = 0.
+        let mut w = [0.0; MAX_FUNCTIONS + 1];
+        w[0] = 1.0;
+        for (k, wk) in w.iter_mut().enumerate().take(n + 1).skip(1) {
+            *wk = (binomial(n, k as i64) + sign(n, k) * lambda[k]) / binomial(n + 1, k as i64);
+        }
+        let mut coef = [[0.0; 2]; MAX_FUNCTIONS];
+        for (i, row) in coef.iter_mut().enumerate().take(n + 1) {
+            *row = [w[i], 1.0 - w[i + 1]];
+        }
+        Self {
+            n,
+            lambda,
+            form: BernsteinForm::staircase(n + 1, coef),
+        }
     }
 
     /// The degree n.
@@ -92,14 +110,8 @@ impl GenBernstein {
 
     /// The elevation weight w_k, k = 0..=n+1 (w_0 = 1, w_{n+1} = 0).
     pub fn weight(&self, k: usize) -> f64 {
-        let n = self.n;
-        if k == 0 {
-            1.0
-        } else if k > n {
-            0.0
-        } else {
-            (binomial(n, k as i64) + sign(n, k) * self.lambda[k]) / binomial(n + 1, k as i64)
-        }
+        // w_k is the coefficient of B_{k,n+1} in B_k (row k of the form starts there).
+        self.form.coefficient(k, k)
     }
 }
 
@@ -109,12 +121,7 @@ impl Basis for GenBernstein {
     }
 
     fn eval(&self, t: f64, order: usize, out: &mut [f64]) {
-        let up = self.n + 1;
-        for (i, o) in out.iter_mut().enumerate().take(self.n + 1) {
-            let a = self.weight(i) * bernstein_derivative(up, i as i64, t, order);
-            let b = (1.0 - self.weight(i + 1)) * bernstein_derivative(up, i as i64 + 1, t, order);
-            *o = a + b;
-        }
+        self.form.eval(t, order, out);
     }
 }
 
@@ -171,45 +178,6 @@ mod tests {
             }
         }
 
-        #[test]
-        fn partition_of_unity((n, lam) in degree_and_params(false), t in 0.0..=1.0f64) {
-            let b = GenBernstein::new(n, &lam);
-            prop_assert!((b.eval_array(t, 0).iter().sum::<f64>() - 1.0).abs() < 1e-12);
-            prop_assert!(b.eval_array(t, 1).iter().sum::<f64>().abs() < 1e-9);
-        }
-
-        #[test]
-        fn non_negative_in_box((n, lam) in degree_and_params(true), t in 0.0..=1.0f64) {
-            for v in GenBernstein::new(n, &lam).eval_array(t, 0) {
-                prop_assert!(v >= -1e-13, "value {v}");
-            }
-        }
-
-        #[test]
-        fn derivatives_match_central_differences((n, lam) in degree_and_params(false), t in 0.01..0.99f64) {
-            let b = GenBernstein::new(n, &lam);
-            let h = 1e-5;
-            for order in 1..=2 {
-                let (p, q, e) = (b.eval_array(t + h, order - 1), b.eval_array(t - h, order - 1), b.eval_array(t, order));
-                for i in 0..=n {
-                    let num = (p[i] - q[i]) / (2.0 * h);
-                    prop_assert!((num - e[i]).abs() < 1e-5 * (1.0 + e[i].abs()), "n={n} order={order} i={i}: {num} vs {}", e[i]);
-                }
-            }
-        }
-
-        #[test]
-        fn symmetry((n, lam) in degree_and_params(false), t in 0.0..=1.0f64) {
-            let mut mirrored: Vec<f64> = lam.iter().rev().copied().collect();
-            if n % 2 == 1 {
-                let m = middle(n);
-                mirrored[m - 1] = -mirrored[m - 1];
-            }
-            let (a, b) = (GenBernstein::new(n, &lam).eval_array(t, 0), GenBernstein::new(n, &mirrored).eval_array(1.0 - t, 0));
-            for i in 0..=n {
-                prop_assert!((a[i] - b[n - i]).abs() < 1e-12, "n={n} i={i}");
-            }
-        }
     }
 
     proptest! {

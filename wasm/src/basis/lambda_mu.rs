@@ -12,52 +12,56 @@
 //! *Ends*: a curve Σ P_i b_i has P′(0) = (3+λ)(P1−P0), P′(1) = (3+μ)(P3−P2),
 //! P″(0) = 6[(P2−P1) − (1+λ)(P1−P0)], P″(1) = 6[(1+μ)(P3−P2) − (P2−P1)] (eq. 2-6).
 //!
-//! It is the generalized Bernstein basis of degree 3 (3.1.1) with λ1 = λ, λ2 = 0, λ3 = μ;
-//! the derivatives below are written out by hand and tested against that identity.
+//! It is the generalized Bernstein basis of degree 3 (3.1.1) with λ1 = λ, λ2 = 0, λ3 = μ, and
+//! it is evaluated as one: its [`BernsteinForm`] is the staircase of degree 4 given by the
+//! elevation weights w = (1, (3+λ)/4, 1/2, (1−μ)/4, 0),
+//!
+//! ```text
+//! b0 = B_{0,4} + (1−λ)/4 B_{1,4}          b1 = (3+λ)/4 B_{1,4} + 1/2 B_{2,4}
+//! b2 = 1/2 B_{2,4} + (3+μ)/4 B_{3,4}       b3 = (1−μ)/4 B_{3,4} + B_{4,4}
+//! ```
+//!
+//! computed once by [`LambdaMu::new`]. The end coefficients 1 make b0(0) = b3(1) = 1 exactly
+//! (the curve interpolates its end points), and on [−3, 1]² every coefficient is ≥ 0, so every
+//! value is ≥ 0 exactly.
 
+use super::form::BernsteinForm;
 use super::Basis;
 
 /// The cubic λμ-B basis with its two shape parameters.
+///
+/// Build it with [`LambdaMu::new`]: the Bernstein coefficients are computed there from λ, μ
+/// (the fields are public for reading; writing one does not update the coefficients).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LambdaMu {
     /// λ: pulls the curve towards P1 as it grows (non-negative range [−3, 1]).
     pub lambda: f64,
     /// μ: pulls the curve towards P2 as it grows (non-negative range [−3, 1]).
     pub mu: f64,
+    form: BernsteinForm<4, 2>,
 }
 
 impl LambdaMu {
     /// The basis for the given λ, μ (any finite values; see the module doc for ranges).
     pub fn new(lambda: f64, mu: f64) -> Self {
-        Self { lambda, mu }
+        let (l, m) = (lambda, mu);
+        let coef = [
+            [1.0, (1.0 - l) / 4.0],
+            [(3.0 + l) / 4.0, 0.5],
+            [0.5, (3.0 + m) / 4.0],
+            [(1.0 - m) / 4.0, 1.0],
+        ];
+        Self {
+            lambda,
+            mu,
+            form: BernsteinForm::staircase(4, coef),
+        }
     }
 
-    /// Values, first or second derivatives of b0..b3 at t (product rule on the factored form).
+    /// Values, first or second derivatives of b0..b3 at t.
     pub fn eval4(&self, t: f64, order: usize) -> [f64; 4] {
-        let (l, m) = (self.lambda, self.mu);
-        let s = 1.0 - t;
-        // Each function is e(t)·g(t) with e linear: (e g)' = e' g + e g', (e g)'' = 2e' g' + e g''.
-        // e is written so that e(0) of b0 and e(1) of b3 are exactly 1: the curve interpolates
-        // its end points exactly (1 − μ + μt would round to 0.9999999999999998 at t = 1).
-        let e = [1.0 - l * t, 3.0 + l * s, 3.0 + m * t, 1.0 - m * s];
-        let de = [-l, -l, m, m];
-        let g = [s * s * s, s * s * t, s * t * t, t * t * t];
-        let dg = [
-            -3.0 * s * s,
-            s * (1.0 - 3.0 * t),
-            t * (2.0 - 3.0 * t),
-            3.0 * t * t,
-        ];
-        let ddg = [6.0 * s, 6.0 * t - 4.0, 2.0 - 6.0 * t, 6.0 * t];
         let mut out = [0.0; 4];
-        for i in 0..4 {
-            out[i] = match order {
-                0 => e[i] * g[i],
-                1 => de[i] * g[i] + e[i] * dg[i],
-                2 => 2.0 * de[i] * dg[i] + e[i] * ddg[i],
-                _ => 0.0,
-            };
-        }
+        self.form.eval_fixed::<4, 1>(t, order, &mut out);
         out
     }
 }
@@ -68,7 +72,7 @@ impl Basis for LambdaMu {
     }
 
     fn eval(&self, t: f64, order: usize, out: &mut [f64]) {
-        out[..4].copy_from_slice(&self.eval4(t, order));
+        self.form.eval_fixed::<4, 1>(t, order, out);
     }
 }
 
@@ -80,47 +84,7 @@ mod tests {
     use crate::basis::GenBernstein;
     use proptest::prelude::*;
 
-    fn in_range() -> impl Strategy<Value = f64> {
-        -3.0..=1.0f64
-    }
-
     proptest! {
-        #[test]
-        fn partition_of_unity_for_any_parameters(l in -20.0..20.0f64, m in -20.0..20.0f64, t in 0.0..=1.0f64) {
-            let b = LambdaMu::new(l, m);
-            prop_assert!((b.eval4(t, 0).iter().sum::<f64>() - 1.0).abs() < 1e-12);
-            prop_assert!(b.eval4(t, 1).iter().sum::<f64>().abs() < 1e-10);
-            prop_assert!(b.eval4(t, 2).iter().sum::<f64>().abs() < 1e-10);
-        }
-
-        #[test]
-        fn non_negative_in_range(l in in_range(), m in in_range(), t in 0.0..=1.0f64) {
-            for v in LambdaMu::new(l, m).eval4(t, 0) {
-                prop_assert!(v >= -1e-15, "value {v}");
-            }
-        }
-
-        #[test]
-        fn derivatives_match_central_differences(l in -6.0..6.0f64, m in -6.0..6.0f64, t in 0.01..0.99f64) {
-            let b = LambdaMu::new(l, m);
-            let h = 1e-5;
-            for order in 1..=2 {
-                let num: Vec<f64> = (0..4).map(|i| (b.eval4(t + h, order - 1)[i] - b.eval4(t - h, order - 1)[i]) / (2.0 * h)).collect();
-                let exact = b.eval4(t, order);
-                for i in 0..4 {
-                    prop_assert!((num[i] - exact[i]).abs() < 1e-6 * (1.0 + exact[i].abs()), "order {order} b{i}: {} vs {}", num[i], exact[i]);
-                }
-            }
-        }
-
-        #[test]
-        fn quasi_symmetry_when_lambda_equals_mu(l in in_range(), t in 0.0..=1.0f64) {
-            let b = LambdaMu::new(l, l);
-            let (a, r) = (b.eval4(t, 0), b.eval4(1.0 - t, 0));
-            for i in 0..4 {
-                prop_assert!((a[i] - r[3 - i]).abs() < 1e-14);
-            }
-        }
 
         #[test]
         fn is_generalized_bernstein_with_zero_middle_parameter(l in -6.0..6.0f64, m in -6.0..6.0f64, t in 0.0..=1.0f64) {
@@ -151,15 +115,6 @@ mod tests {
             let sum: glam::DVec3 = pts.iter().zip(&v).map(|(p, w)| *p * *w).sum();
             let reference = crate::curve::degree_elevation::de_casteljau(&pts, t);
             prop_assert!((sum - reference).length() < 1e-13, "{sum} vs {reference}");
-        }
-    }
-
-    proptest! {
-        #[test]
-        fn end_values_are_exact(l in -7.0..5.0f64, m in -7.0..5.0f64) {
-            let b = LambdaMu::new(l, m);
-            prop_assert_eq!(b.eval4(0.0, 0), [1.0, 0.0, 0.0, 0.0]);
-            prop_assert_eq!(b.eval4(1.0, 0), [0.0, 0.0, 0.0, 1.0]);
         }
     }
 

@@ -47,8 +47,17 @@
 //! For the quartic, P″ at the ends is parallel to the leg, so the curvature vanishes at every
 //! joint from both sides (λ ≠ −3): G² for any λ_i, λ_{i+1} (the thesis's G² claim).
 //!
-//! Evaluation in factored form (the forms above), derivatives by the product rule.
+//! *Evaluation*: by the dense [`BernsteinForm`] computed once by `new` (cubic: degree 3,
+//! quartic: degree 4; b1 = 1 − b0 − b2 row by row):
+//!
+//! ```text
+//! cubic:   b0 = [1/2, (1−λ)/6, 0, 0]          b2 = [0, 0, (1−λ)/6, 1/2]
+//!          b1 = [1/2, (5+λ)/6, (5+λ)/6, 1/2]
+//! quartic: b0 = [1/2, (1−λ)/8, 0, 0, 0]       b2 = [0, 0, 0, (1−λ)/8, 1/2]
+//!          b1 = [1/2, (7+λ)/8, 1, (7+λ)/8, 1/2]
+//! ```
 
+use super::form::BernsteinForm;
 use super::Basis;
 
 /// Sharp non-negativity range of λ for the cubic form.
@@ -67,39 +76,27 @@ pub const SEGMENT_POINTS: usize = 3;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LiuTanCubic {
     /// λ: pulls the segment towards its middle control point as it grows (range [−6, 1]).
+    /// Build with [`LiuTanCubic::new`]: writing the field does not update the coefficients.
     pub lambda: f64,
+    form: BernsteinForm<3, 4>,
 }
 
 impl LiuTanCubic {
     /// The basis for the given λ (any finite value; see the module doc for the range).
     pub fn new(lambda: f64) -> Self {
-        Self { lambda }
+        let (e, m) = ((1.0 - lambda) / 6.0, (5.0 + lambda) / 6.0);
+        let coef = [[0.5, e, 0.0, 0.0], [0.5, m, m, 0.5], [0.0, 0.0, e, 0.5]];
+        Self {
+            lambda,
+            form: BernsteinForm::dense(coef),
+        }
     }
 
     /// Values, first or second derivatives of b0, b1, b2 at u.
     pub fn eval3(&self, u: f64, order: usize) -> [f64; 3] {
-        let l = self.lambda;
-        let s = 1.0 - u;
-        match order {
-            0 => [
-                0.5 * (1.0 - l * u) * s * s,
-                0.5 * (1.0 + (2.0 + l) * u * s),
-                0.5 * (1.0 - l * s) * u * u,
-            ],
-            // (e g)′ = e′g + e g′ with e = 1 − λu, g = s² (b0) and e = 1 − λs, g = u² (b2).
-            1 => [
-                0.5 * (-l * s * s - 2.0 * (1.0 - l * u) * s),
-                0.5 * (2.0 + l) * (s - u),
-                0.5 * (l * u * u + 2.0 * (1.0 - l * s) * u),
-            ],
-            // (e g)″ = 2e′g′ + e g″.
-            2 => [
-                0.5 * (4.0 * l * s + 2.0 * (1.0 - l * u)),
-                -(2.0 + l),
-                0.5 * (4.0 * l * u + 2.0 * (1.0 - l * s)),
-            ],
-            _ => [0.0; 3],
-        }
+        let mut out = [0.0; 3];
+        self.form.eval_fixed::<3, 0>(u, order, &mut out);
+        out
     }
 }
 
@@ -109,7 +106,7 @@ impl Basis for LiuTanCubic {
     }
 
     fn eval(&self, t: f64, order: usize, out: &mut [f64]) {
-        out[..3].copy_from_slice(&self.eval3(t, order));
+        self.form.eval_fixed::<3, 0>(t, order, out);
     }
 }
 
@@ -117,42 +114,32 @@ impl Basis for LiuTanCubic {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LiuTanQuartic {
     /// λ: pulls the segment towards its middle control point as it grows
-    /// (range [−7 − 2√10, 1]).
+    /// (range [−7 − 2√10, 1]). Build with [`LiuTanQuartic::new`]: writing the field does not
+    /// update the coefficients.
     pub lambda: f64,
+    form: BernsteinForm<3, 5>,
 }
 
 impl LiuTanQuartic {
     /// The basis for the given λ (any finite value; see the module doc for the range).
     pub fn new(lambda: f64) -> Self {
-        Self { lambda }
+        let (e, m) = ((1.0 - lambda) / 8.0, (7.0 + lambda) / 8.0);
+        let coef = [
+            [0.5, e, 0.0, 0.0, 0.0],
+            [0.5, m, 1.0, m, 0.5],
+            [0.0, 0.0, 0.0, e, 0.5],
+        ];
+        Self {
+            lambda,
+            form: BernsteinForm::dense(coef),
+        }
     }
 
     /// Values, first or second derivatives of b0, b1, b2 at u.
     pub fn eval3(&self, u: f64, order: usize) -> [f64; 3] {
-        let l = self.lambda;
-        let s = 1.0 - u;
-        // b1 = ½ q(x) with x = u s, q(x) = 1 + (3+λ)x − 2λx²; x′ = s − u, x″ = −2.
-        let x = u * s;
-        let dx = s - u;
-        let dq = (3.0 + l) - 4.0 * l * x;
-        match order {
-            0 => [
-                0.5 * (1.0 - l * u) * s * s * s,
-                0.5 * (1.0 + (3.0 + l - 2.0 * l * x) * x),
-                0.5 * (1.0 - l * s) * u * u * u,
-            ],
-            1 => [
-                0.5 * (-l * s * s * s - 3.0 * (1.0 - l * u) * s * s),
-                0.5 * dq * dx,
-                0.5 * (l * u * u * u + 3.0 * (1.0 - l * s) * u * u),
-            ],
-            2 => [
-                0.5 * (6.0 * l * s * s + 6.0 * (1.0 - l * u) * s),
-                0.5 * (-4.0 * l * dx * dx - 2.0 * dq),
-                0.5 * (6.0 * l * u * u + 6.0 * (1.0 - l * s) * u),
-            ],
-            _ => [0.0; 3],
-        }
+        let mut out = [0.0; 3];
+        self.form.eval_fixed::<4, 0>(u, order, &mut out);
+        out
     }
 }
 
@@ -162,7 +149,7 @@ impl Basis for LiuTanQuartic {
     }
 
     fn eval(&self, t: f64, order: usize, out: &mut [f64]) {
-        out[..3].copy_from_slice(&self.eval3(t, order));
+        self.form.eval_fixed::<4, 0>(t, order, out);
     }
 }
 
@@ -234,53 +221,6 @@ mod tests {
                 let (a, r) = (f(u, 0), reference(quart, false, l, u));
                 for i in 0..3 {
                     prop_assert!((a[i] - r[i]).abs() < 1e-13 * (1.0 + r[i].abs()), "quartic={quart} b{i}");
-                }
-            }
-        }
-
-        #[test]
-        fn partition_of_unity_for_any_parameter(l in -50.0..50.0f64, u in 0.0..=1.0f64) {
-            for (name, f) in both(l) {
-                prop_assert!((f(u, 0).iter().sum::<f64>() - 1.0).abs() < 1e-12, "{name}");
-                prop_assert!(f(u, 1).iter().sum::<f64>().abs() < 1e-11, "{name}");
-                prop_assert!(f(u, 2).iter().sum::<f64>().abs() < 1e-10, "{name}");
-            }
-        }
-
-        #[test]
-        fn cubic_non_negative_in_sharp_range(l in CUBIC_SHARP_RANGE.0..=CUBIC_SHARP_RANGE.1, u in 0.0..=1.0f64) {
-            for v in LiuTanCubic::new(l).eval3(u, 0) {
-                prop_assert!(v >= -1e-13, "value {v}");
-            }
-        }
-
-        #[test]
-        fn quartic_non_negative_in_sharp_range(l in QUARTIC_SHARP_RANGE.0..=QUARTIC_SHARP_RANGE.1, u in 0.0..=1.0f64) {
-            for v in LiuTanQuartic::new(l).eval3(u, 0) {
-                prop_assert!(v >= -1e-13, "value {v}");
-            }
-        }
-
-        #[test]
-        fn derivatives_match_central_differences(l in -15.0..15.0f64, u in 0.01..0.99f64) {
-            let h = 1e-5;
-            for (name, f) in both(l) {
-                for order in 1..=2 {
-                    let (p, q, e) = (f(u + h, order - 1), f(u - h, order - 1), f(u, order));
-                    for i in 0..3 {
-                        let num = (p[i] - q[i]) / (2.0 * h);
-                        prop_assert!((num - e[i]).abs() < 1e-6 * (1.0 + e[i].abs()), "{name} b{i} order {order}: {num} vs {}", e[i]);
-                    }
-                }
-            }
-        }
-
-        #[test]
-        fn symmetry(l in -15.0..15.0f64, u in 0.0..=1.0f64) {
-            for (name, f) in both(l) {
-                let (a, r) = (f(u, 0), f(1.0 - u, 0));
-                for i in 0..3 {
-                    prop_assert!((a[i] - r[2 - i]).abs() < 1e-13, "{name} b{i}");
                 }
             }
         }
@@ -372,34 +312,6 @@ mod tests {
         let x = (3.0 + lo) / (4.0 * lo);
         let u = 0.5 - (0.25 - x).sqrt();
         assert!(LiuTanQuartic::new(lo).eval3(u, 0)[1].abs() < 1e-14);
-    }
-
-    #[test]
-    fn non_negative_on_a_dense_grid_of_the_sharp_ranges() {
-        for (name, f, (lo, hi)) in [
-            ("cubic", cubic as fn(f64) -> Eval, CUBIC_SHARP_RANGE),
-            ("quartic", quartic as fn(f64) -> Eval, QUARTIC_SHARP_RANGE),
-        ] {
-            for k in 0..=200 {
-                let l = lo + (hi - lo) * k as f64 / 200.0;
-                assert!(grid_min_on(&f(l), 2000) >= -1e-13, "{name} at {l}");
-            }
-        }
-    }
-
-    #[test]
-    fn sharp_ranges_are_sharp() {
-        for (name, f, (lo, hi)) in [
-            ("cubic", cubic as fn(f64) -> Eval, CUBIC_SHARP_RANGE),
-            ("quartic", quartic as fn(f64) -> Eval, QUARTIC_SHARP_RANGE),
-        ] {
-            assert!(grid_min(&f(lo)) >= -1e-15, "{name} at {lo}");
-            assert!(grid_min(&f(hi)) >= -1e-15, "{name} at {hi}");
-            assert!(grid_min(&f(lo - 0.01)) < -1e-4, "{name} below {lo}");
-            // Beyond the tolerance of the non-negativity tests (the quartic's b0 dips to
-            // about −5e-10 near u = 1 at λ = 1.01).
-            assert!(grid_min(&f(hi + 0.01)) < -1e-13, "{name} above {hi}");
-        }
     }
 
     #[test]

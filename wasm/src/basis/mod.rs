@@ -4,9 +4,12 @@
 //! the values (order 0) or the first or second derivatives (orders 1, 2) of all of them.
 
 pub mod bernstein;
+pub mod form;
 pub mod gen_bernstein;
 pub mod lambda_mu;
 pub mod liu_tan;
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod old_tmp;
 pub mod wu;
 pub mod wu_xia;
 pub mod xu_wang;

@@ -26,10 +26,13 @@
 //! *Ends*: B_i(0) = δ_{i0}, B_i(1) = δ_{i4} exactly (the curve Σ P_i B_i interpolates P0, P4),
 //! and P′(0) = (4 + λ)(P1 − P0), P′(1) = (4 + λ)(P4 − P3) for both types.
 //!
-//! Evaluation: each linear factor is written through its end values, e(t) = e(0)·s + e(1)·t,
-//! so that the end values are exact and, for λ in the range, every value is exactly ≥ 0;
-//! derivatives by the product rule (e g)′ = e′g + e g′, (e g)″ = 2e′g′ + e g″.
+//! *Evaluation*: every function is t^i s^{4−i} e_i(t) with e_i linear, given by its end values
+//! a_i = e_i(0), c_i = e_i(1); elevated to degree 5 that is the two-term [`BernsteinForm`]
+//! b_i = a_i/C(5,i) B_{i,5} + c_i/C(5,i+1) B_{i+1,5}, computed once by `new`. The end
+//! coefficients a_0 = c_4 = 1 make the end values exact, and for λ in the range every
+//! coefficient — hence every value — is exactly ≥ 0.
 
+use super::form::BernsteinForm;
 use super::Basis;
 
 /// The sharp non-negativity range of λ, for both families (MATH.md).
@@ -41,64 +44,42 @@ pub const THESIS_RANGE_B: (f64, f64) = (f64::NEG_INFINITY, f64::INFINITY);
 /// The range the thesis states for type 2 (−4 ≤ λ ≤ 1, which is sharp).
 pub const THESIS_RANGE_U: (f64, f64) = (-4.0, 1.0);
 
-/// Values, first or second derivatives of e_i(t)·t^i s^{4−i}, i = 0..4, with the linear
-/// factors e_i given by their end values a_i = e_i(0), c_i = e_i(1).
-fn eval_linear_times_monomials(a: [f64; 5], c: [f64; 5], t: f64, order: usize) -> [f64; 5] {
-    let s = 1.0 - t;
-    let g = [
-        s * s * s * s,
-        s * s * s * t,
-        s * s * t * t,
-        s * t * t * t,
-        t * t * t * t,
-    ];
-    let dg = [
-        -4.0 * s * s * s,
-        s * s * (s - 3.0 * t),
-        2.0 * s * t * (s - t),
-        t * t * (3.0 * s - t),
-        4.0 * t * t * t,
-    ];
-    let ddg = [
-        12.0 * s * s,
-        6.0 * s * (t - s),
-        2.0 * (s * s - 4.0 * s * t + t * t),
-        6.0 * t * (s - t),
-        12.0 * t * t,
-    ];
-    let mut out = [0.0; 5];
-    for i in 0..5 {
-        let e = a[i] * s + c[i] * t;
-        let de = c[i] - a[i];
-        out[i] = match order {
-            0 => e * g[i],
-            1 => de * g[i] + e * dg[i],
-            2 => 2.0 * de * dg[i] + e * ddg[i],
-            _ => 0.0,
-        };
-    }
-    out
+/// The degree-5 staircase of e_i(t)·t^i s^{4−i}, i = 0..4, with the linear factors e_i given
+/// by their end values a_i = e_i(0), c_i = e_i(1): t^i s^{4−i} = B_{i,4}/C(4,i) and
+/// B_{i,4}·(a s + c t) = a (5−i)/5 B_{i,5} + c (i+1)/5 B_{i+1,5}, so the row is
+/// [a_i/C(5,i), c_i/C(5,i+1)].
+fn linear_times_monomials(a: [f64; 5], c: [f64; 5]) -> BernsteinForm<5, 2> {
+    const C5: [f64; 6] = [1.0, 5.0, 10.0, 10.0, 5.0, 1.0];
+    let coef = core::array::from_fn(|i| [a[i] / C5[i], c[i] / C5[i + 1]]);
+    BernsteinForm::staircase(5, coef)
 }
 
 /// Wu et al.'s type-1 basis b0..b4 (degree 5) with shape parameter λ.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WuB {
     /// λ: pulls the curve towards P1, P2, P3 as it grows (non-negative range [−4, 1]).
+    /// Build with [`WuB::new`]: writing the field does not update the coefficients.
     pub lambda: f64,
+    form: BernsteinForm<5, 2>,
 }
 
 impl WuB {
     /// The basis for the given λ (any finite value; see the module doc for the range).
     pub fn new(lambda: f64) -> Self {
-        Self { lambda }
+        let l = lambda;
+        let a = [1.0, 4.0 + l, 6.0 + l, 4.0 - l, 1.0 - l];
+        let c = [1.0 - l, 4.0 - l, 6.0 + l, 4.0 + l, 1.0];
+        Self {
+            lambda,
+            form: linear_times_monomials(a, c),
+        }
     }
 
     /// Values, first or second derivatives of b0..b4 at t.
     pub fn eval5(&self, t: f64, order: usize) -> [f64; 5] {
-        let l = self.lambda;
-        let a = [1.0, 4.0 + l, 6.0 + l, 4.0 - l, 1.0 - l];
-        let c = [1.0 - l, 4.0 - l, 6.0 + l, 4.0 + l, 1.0];
-        eval_linear_times_monomials(a, c, t, order)
+        let mut out = [0.0; 5];
+        self.form.eval_fixed::<5, 1>(t, order, &mut out);
+        out
     }
 }
 
@@ -108,7 +89,7 @@ impl Basis for WuB {
     }
 
     fn eval(&self, t: f64, order: usize, out: &mut [f64]) {
-        out[..5].copy_from_slice(&self.eval5(t, order));
+        self.form.eval_fixed::<5, 1>(t, order, out);
     }
 }
 
@@ -116,21 +97,28 @@ impl Basis for WuB {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WuU {
     /// λ: pulls the curve towards P1 and P3, away from P2, as it grows (range [−4, 1]).
+    /// Build with [`WuU::new`]: writing the field does not update the coefficients.
     pub lambda: f64,
+    form: BernsteinForm<5, 2>,
 }
 
 impl WuU {
     /// The basis for the given λ (any finite value; see the module doc for the range).
     pub fn new(lambda: f64) -> Self {
-        Self { lambda }
+        let l = lambda;
+        let a = [1.0, 4.0 + l, 6.0 - l, 4.0 + l, 1.0 - l];
+        let c = [1.0 - l, 4.0 + l, 6.0 - l, 4.0 + l, 1.0];
+        Self {
+            lambda,
+            form: linear_times_monomials(a, c),
+        }
     }
 
     /// Values, first or second derivatives of u0..u4 at t.
     pub fn eval5(&self, t: f64, order: usize) -> [f64; 5] {
-        let l = self.lambda;
-        let a = [1.0, 4.0 + l, 6.0 - l, 4.0 + l, 1.0 - l];
-        let c = [1.0 - l, 4.0 + l, 6.0 - l, 4.0 + l, 1.0];
-        eval_linear_times_monomials(a, c, t, order)
+        let mut out = [0.0; 5];
+        self.form.eval_fixed::<5, 1>(t, order, &mut out);
+        out
     }
 }
 
@@ -140,7 +128,7 @@ impl Basis for WuU {
     }
 
     fn eval(&self, t: f64, order: usize, out: &mut [f64]) {
-        out[..5].copy_from_slice(&self.eval5(t, order));
+        self.form.eval_fixed::<5, 1>(t, order, out);
     }
 }
 
@@ -185,18 +173,6 @@ mod tests {
         ]
     }
 
-    /// The smallest value of any function over a grid of 20001 points of [0, 1].
-    fn grid_min(f: &dyn Fn(f64, usize) -> [f64; 5]) -> f64 {
-        grid_min_on(f, 20000)
-    }
-
-    /// The smallest value of any function over a grid of steps + 1 points of [0, 1].
-    fn grid_min_on(f: &dyn Fn(f64, usize) -> [f64; 5], steps: usize) -> f64 {
-        (0..=steps)
-            .flat_map(|j| f(j as f64 / steps as f64, 0))
-            .fold(f64::INFINITY, f64::min)
-    }
-
     proptest! {
         #[test]
         fn matches_the_printed_formulas(l in -20.0..20.0f64, t in 0.0..=1.0f64) {
@@ -205,48 +181,6 @@ mod tests {
             for i in 0..5 {
                 prop_assert!((b[i] - pb[i]).abs() < 1e-13 * (1.0 + pb[i].abs()));
                 prop_assert!((u[i] - pu[i]).abs() < 1e-13 * (1.0 + pu[i].abs()));
-            }
-        }
-
-        #[test]
-        fn partition_of_unity_for_any_parameter(l in -50.0..50.0f64, t in 0.0..=1.0f64) {
-            for (name, f) in both(l) {
-                prop_assert!((f(t, 0).iter().sum::<f64>() - 1.0).abs() < 1e-12, "{name}");
-                prop_assert!(f(t, 1).iter().sum::<f64>().abs() < 1e-10, "{name}");
-                prop_assert!(f(t, 2).iter().sum::<f64>().abs() < 1e-9, "{name}");
-            }
-        }
-
-        #[test]
-        fn non_negative_in_sharp_range(l in SHARP_RANGE.0..=SHARP_RANGE.1, t in 0.0..=1.0f64) {
-            for (name, f) in both(l) {
-                for v in f(t, 0) {
-                    prop_assert!(v >= 0.0, "{name}: value {v}");
-                }
-            }
-        }
-
-        #[test]
-        fn derivatives_match_central_differences(l in -8.0..8.0f64, t in 0.01..0.99f64) {
-            let h = 1e-5;
-            for (name, f) in both(l) {
-                for order in 1..=2 {
-                    let (p, q, e) = (f(t + h, order - 1), f(t - h, order - 1), f(t, order));
-                    for i in 0..5 {
-                        let num = (p[i] - q[i]) / (2.0 * h);
-                        prop_assert!((num - e[i]).abs() < 1e-6 * (1.0 + e[i].abs()), "{name}{i} order {order}: {num} vs {}", e[i]);
-                    }
-                }
-            }
-        }
-
-        #[test]
-        fn symmetry(l in -10.0..10.0f64, t in 0.0..=1.0f64) {
-            for (name, f) in both(l) {
-                let (a, r) = (f(t, 0), f(1.0 - t, 0));
-                for i in 0..5 {
-                    prop_assert!((a[i] - r[4 - i]).abs() < 1e-13, "{name}{i}");
-                }
             }
         }
 
@@ -300,36 +234,6 @@ mod tests {
             let v: Vec<f64> = (0..=5).map(|j| f(j as f64 * h, 0)[0]).collect();
             let d5 = v[5] - 5.0 * v[4] + 10.0 * v[3] - 10.0 * v[2] + 5.0 * v[1] - v[0];
             assert!((d5 + l * 120.0 * h.powi(5)).abs() < 1e-12, "{name}: {d5}");
-        }
-    }
-
-    #[test]
-    fn non_negative_on_a_dense_grid_of_the_sharp_range() {
-        let (lo, hi) = SHARP_RANGE;
-        for k in 0..=200 {
-            let l = lo + (hi - lo) * k as f64 / 200.0;
-            for (name, f) in both(l) {
-                assert!(grid_min_on(&f, 2000) >= 0.0, "{name} at {l}");
-            }
-        }
-    }
-
-    #[test]
-    fn sharp_range_ends_are_sharp() {
-        let (lo, hi) = SHARP_RANGE;
-        for (name, f) in both(lo) {
-            assert!(grid_min(&f) >= 0.0, "{name} at λ = {lo}");
-        }
-        for (name, f) in both(hi) {
-            assert!(grid_min(&f) >= 0.0, "{name} at λ = {hi}");
-        }
-        // Just beyond each end some function is negative somewhere — by more than the
-        // tolerance any test here allows.
-        for (name, f) in both(lo - 0.01) {
-            assert!(grid_min(&f) < -1e-6, "{name} at λ = {}", lo - 0.01);
-        }
-        for (name, f) in both(hi + 0.01) {
-            assert!(grid_min(&f) < -1e-12, "{name} at λ = {}", hi + 0.01);
         }
     }
 

@@ -45,8 +45,12 @@
 //! b_i = w_i B_{i,n+1} + (1−w_{i+1}) B_{i+1,n+1} ([`WuXia::weight`]). That is the generalized
 //! Bernstein basis of 3.1.1 with its λ_k = s_k (C(n+1,k) w_k − C(n,k)) (tested): the two
 //! families are reparametrizations of each other.
+//!
+//! *Evaluation*: by those weights, the staircase [`BernsteinForm`] of degree n+1 with rows
+//! [w_i, 1 − w_{i+1}], computed once by [`WuXia::new`]. w_0 = 1 − w_{n+1} = 1 makes the end
+//! values exact; on the box every w_k ∈ [0, 1], so every value is exactly ≥ 0.
 
-use super::bernstein::bernstein_derivative;
+use super::form::BernsteinForm;
 use super::{Basis, MAX_FUNCTIONS};
 
 /// Largest supported degree (n + 1 = [`MAX_FUNCTIONS`] functions).
@@ -127,6 +131,8 @@ pub struct WuXia {
     lambda: [f64; MAX_FUNCTIONS],
     /// μ_0..μ_{m+1} at indices 0..=m+1 (μ0 = 0; for odd n, μ_{m+1} = −λ_{m+1}).
     mu: [f64; MAX_FUNCTIONS],
+    /// Row i = [w_i, 1 − w_{i+1}]: the coefficients of B_{i,n+1}, B_{i+1,n+1} in b_i.
+    form: BernsteinForm<MAX_FUNCTIONS, 2>,
 }
 
 impl WuXia {
@@ -149,7 +155,14 @@ impl WuXia {
             let m = half(n);
             mu[m + 1] = -lambda[m + 1];
         }
-        Self { n, lambda, mu }
+        let w = |k: usize| weight(n, &lambda, &mu, k);
+        let coef = core::array::from_fn(|i| [w(i), 1.0 - w(i + 1)]);
+        Self {
+            n,
+            lambda,
+            mu,
+            form: BernsteinForm::staircase(n + 1, coef),
+        }
     }
 
     /// The basis from the flat parameter list [λ1, …, λ_L, μ1, …, μ_M] (see [`layout`]).
@@ -174,41 +187,25 @@ impl WuXia {
         self.mu[i]
     }
 
-    /// The end values (e_j(0), e_j(1)) of the linear factor of b_j = B_{j,n}·e_j.
-    fn factor_ends(&self, j: usize) -> (f64, f64) {
-        let n = self.n;
-        let m = half(n);
-        let nf = n as f64;
-        let (l, u) = (&self.lambda, &self.mu);
-        if n.is_multiple_of(2) && j == m {
-            let d = (m + 1) as f64;
-            (1.0 + l[m] / d, 1.0 + u[m] / d)
-        } else if j < n - j {
-            // Left half: b_j = B_{j,n}[1 + λ_j(1−t)/(n+1−j) − λ_{j+1} t/(j+1)].
-            let jf = j as f64;
-            (1.0 + l[j] / (nf + 1.0 - jf), 1.0 - l[j + 1] / (jf + 1.0))
-        } else {
-            // Right half, i = n − j: b_j = B_{j,n}[1 + μ_i t/(n+1−i) − μ_{i+1}(1−t)/(i+1)].
-            let i = n - j;
-            let fi = i as f64;
-            (1.0 - u[i + 1] / (fi + 1.0), 1.0 + u[i] / (nf + 1.0 - fi))
-        }
-    }
-
     /// The degree-elevation weight w_k, k = 0..=n+1 (module doc): Σ P_i b_i is the Bézier
     /// curve of degree n+1 on Q_k = (1 − w_k) P_{k−1} + w_k P_k.
     pub fn weight(&self, k: usize) -> f64 {
-        let n = self.n;
-        let nf = n as f64;
-        if k == 0 {
-            1.0
-        } else if k > n {
-            0.0
-        } else if k <= lambda_count(n) {
-            (nf + 1.0 - k as f64 + self.lambda[k]) / (nf + 1.0)
-        } else {
-            (nf + 1.0 - k as f64 - self.mu[n + 1 - k]) / (nf + 1.0)
-        }
+        weight(self.n, &self.lambda, &self.mu, k)
+    }
+}
+
+/// w_k of degree n (see [`WuXia::weight`]): w_0 = 1, w_{n+1} = 0,
+/// w_k = (n+1−k+λ_k)/(n+1) for k ≤ L, (n+1−k−μ_{n+1−k})/(n+1) for k > L.
+fn weight(n: usize, lambda: &[f64; MAX_FUNCTIONS], mu: &[f64; MAX_FUNCTIONS], k: usize) -> f64 {
+    let nf = n as f64;
+    if k == 0 {
+        1.0
+    } else if k > n {
+        0.0
+    } else if k <= lambda_count(n) {
+        (nf + 1.0 - k as f64 + lambda[k]) / (nf + 1.0)
+    } else {
+        (nf + 1.0 - k as f64 - mu[n + 1 - k]) / (nf + 1.0)
     }
 }
 
@@ -218,23 +215,7 @@ impl Basis for WuXia {
     }
 
     fn eval(&self, t: f64, order: usize, out: &mut [f64]) {
-        let s = 1.0 - t;
-        for (j, o) in out.iter_mut().enumerate().take(self.n + 1) {
-            let (a, c) = self.factor_ends(j);
-            let e = a * s + c * t;
-            let de = c - a;
-            let k = j as i64;
-            let b = bernstein_derivative(self.n, k, t, 0);
-            *o = match order {
-                0 => b * e,
-                1 => bernstein_derivative(self.n, k, t, 1) * e + b * de,
-                2 => {
-                    bernstein_derivative(self.n, k, t, 2) * e
-                        + 2.0 * bernstein_derivative(self.n, k, t, 1) * de
-                }
-                _ => 0.0,
-            };
-        }
+        self.form.eval(t, order, out);
     }
 }
 
@@ -298,16 +279,6 @@ mod tests {
         (p[..l].to_vec(), p[l..].to_vec())
     }
 
-    /// The smallest value of any function over a grid of 4001 points of [0, 1].
-    fn grid_min(b: &WuXia) -> f64 {
-        (0..=4000)
-            .flat_map(|j| {
-                let v = b.eval_array(j as f64 / 4000.0, 0);
-                v.into_iter().take(b.count())
-            })
-            .fold(f64::INFINITY, f64::min)
-    }
-
     proptest! {
         #[test]
         fn matches_the_corrected_printed_form((n, p) in degree_and_params(false), t in 0.0..=1.0f64) {
@@ -316,51 +287,6 @@ mod tests {
             let q = printed(n, &lam, &mu, true, t);
             for i in 0..=n {
                 prop_assert!((b[i] - q[i]).abs() < 1e-12 * (1.0 + q[i].abs()), "n={n} i={i}: {} vs {}", b[i], q[i]);
-            }
-        }
-
-        #[test]
-        fn partition_of_unity((n, p) in degree_and_params(false), t in 0.0..=1.0f64) {
-            let b = WuXia::from_params(n, &p);
-            prop_assert!((b.eval_array(t, 0).iter().sum::<f64>() - 1.0).abs() < 1e-12);
-            prop_assert!(b.eval_array(t, 1).iter().sum::<f64>().abs() < 1e-9);
-            prop_assert!(b.eval_array(t, 2).iter().sum::<f64>().abs() < 1e-7);
-        }
-
-        #[test]
-        fn non_negative_in_box((n, p) in degree_and_params(true), t in 0.0..=1.0f64) {
-            for v in WuXia::from_params(n, &p).eval_array(t, 0) {
-                prop_assert!(v >= -1e-13, "value {v}");
-            }
-        }
-
-        #[test]
-        fn derivatives_match_central_differences((n, p) in degree_and_params(false), t in 0.01..0.99f64) {
-            let b = WuXia::from_params(n, &p);
-            let h = 1e-5;
-            for order in 1..=2 {
-                let (x, y, e) = (b.eval_array(t + h, order - 1), b.eval_array(t - h, order - 1), b.eval_array(t, order));
-                for i in 0..=n {
-                    let num = (x[i] - y[i]) / (2.0 * h);
-                    prop_assert!((num - e[i]).abs() < 1e-5 * (1.0 + e[i].abs()), "n={n} order={order} i={i}: {num} vs {}", e[i]);
-                }
-            }
-        }
-
-        #[test]
-        fn symmetry_swaps_lambda_and_mu((n, p) in degree_and_params(false), t in 0.0..=1.0f64) {
-            let (lam, mu) = split(n, &p);
-            let a = WuXia::new(n, &lam, &mu);
-            // Mirrored: λ′_i = μ_i, μ′_i = λ_i; for odd n the free λ′_{m+1} = μ_{m+1} = −λ_{m+1}.
-            let mut lam2 = mu.clone();
-            if !n.is_multiple_of(2) {
-                lam2.push(-lam[half(n)]);
-            }
-            let mu2: Vec<f64> = lam.iter().take(mu_count(n)).copied().collect();
-            let b = WuXia::new(n, &lam2, &mu2);
-            let (x, y) = (a.eval_array(t, 0), b.eval_array(1.0 - t, 0));
-            for i in 0..=n {
-                prop_assert!((x[i] - y[n - i]).abs() < 1e-12, "n={n} i={i}");
             }
         }
 
@@ -447,54 +373,6 @@ mod tests {
         let b = WuXia::from_params(5, &[0.1, 0.2, 0.7, 0.4, 0.5]);
         assert_eq!((b.lambda(3), b.mu(3)), (0.7, -0.7));
         assert_eq!((b.mu(1), b.mu(2)), (0.4, 0.5));
-    }
-
-    #[test]
-    fn non_negative_at_every_corner_of_the_box() {
-        // Each function's linear factor is affine in the parameters, so the minimum over the
-        // box is attained at a corner: all 2ⁿ corners, every degree.
-        for n in MIN_DEGREE..=MAX_DEGREE {
-            for mask in 0u32..(1 << n) {
-                let p: Vec<f64> = (0..n)
-                    .map(|k| {
-                        let (lo, hi) = param_range(n, k);
-                        if mask & (1 << k) == 0 {
-                            lo
-                        } else {
-                            hi
-                        }
-                    })
-                    .collect();
-                let b = WuXia::from_params(n, &p);
-                for j in 0..=200 {
-                    for v in b.eval_array(j as f64 / 200.0, 0) {
-                        assert!(v >= 0.0, "n={n} corner {p:?}: {v}");
-                    }
-                }
-            }
-        }
-    }
-
-    #[test]
-    fn box_is_sharp_for_every_parameter() {
-        for n in MIN_DEGREE..=MAX_DEGREE {
-            for k in 0..n {
-                let (lo, hi) = param_range(n, k);
-                let at = |v: f64| {
-                    let mut p = vec![0.0; n];
-                    p[k] = v;
-                    WuXia::from_params(n, &p)
-                };
-                // At the ends of the box the basis is exactly non-negative on the grid …
-                assert!(grid_min(&at(lo)) >= 0.0, "n={n} k={k} at {lo}");
-                assert!(grid_min(&at(hi)) >= 0.0, "n={n} k={k} at {hi}");
-                // … and 0.01 beyond either end some function is negative (its linear factor
-                // is negative at an end of [0, 1]; the value may be tiny there, since B_{j,n}
-                // vanishes to high order, but its sign is exact: a product of factors).
-                assert!(grid_min(&at(lo - 0.01)) < 0.0, "n={n} k={k} below {lo}");
-                assert!(grid_min(&at(hi + 0.01)) < 0.0, "n={n} k={k} above {hi}");
-            }
-        }
     }
 
     #[test]

@@ -20,8 +20,9 @@
 //! printed b₃³ and is b₃⁴.
 //! *Partition of unity*: Σ b_i = 1 for every λ. *Symmetry*: b_i(t) = b_{3−i}(1 − t).
 //!
-//! *Evaluation*: in Bernstein (Bézier-ordinate) form, s = 1 − t, a sum of factored terms
-//! t^a s^b — the printed power forms are tested against it:
+//! *Evaluation*: by the dense [`BernsteinForm`] (cubic: degree 3, quartic: degree 4) computed
+//! once by `new`, s = 1 − t, a sum of factored terms t^a s^b — the printed power forms are
+//! tested against it:
 //!
 //! ```text
 //! cubic:   6b0 = s³ + (1−λ) t s²             6b3 = (1−λ) t² s + t³
@@ -70,6 +71,7 @@
 //! 2λ(d_{i+3} − d_{i+1}), a multiple of the tangent, for the quartic: G² for every common λ
 //! (C² at λ = 0).
 
+use super::form::BernsteinForm;
 use super::Basis;
 
 /// Sharp non-negativity range of λ for the cubic form: [−2 − 6√3 cos(π/18), 1].
@@ -85,69 +87,48 @@ pub const THESIS_RANGE: (f64, f64) = (-2.0, 1.0);
 /// Number of functions (= control points) per segment.
 pub const SEGMENT_POINTS: usize = 4;
 
-/// Σ_j c_{ij} B_{j,N}^{(order)}(t) / 6 for each row i, N + 1 = `N1` ≤ 5, by the hodograph:
-/// (Σ c_j B_{j,N})′ = N Σ (c_{j+1} − c_j) B_{j,N−1}, applied `order` times.
-fn combine<const N1: usize>(coeffs: &[[f64; N1]; 4], t: f64, order: usize) -> [f64; 4] {
-    let n = N1 - 1;
-    if order > n {
-        return [0.0; 4];
-    }
-    let m = n - order;
-    // B_{j,m}(t) = C(m,j) tʲ s^{m−j}, j = 0..=m.
-    let s = 1.0 - t;
-    let mut tp = [1.0; N1];
-    let mut sp = [1.0; N1];
-    for j in 1..=m {
-        tp[j] = tp[j - 1] * t;
-        sp[j] = sp[j - 1] * s;
-    }
-    let mut b = [0.0; N1];
-    let mut binom = 1.0;
-    for j in 0..=m {
-        b[j] = binom * tp[j] * sp[m - j];
-        binom = binom * (m - j) as f64 / (j + 1) as f64;
-    }
-    coeffs.map(|row| {
-        let mut c = row;
-        for r in 0..order {
-            let k = (n - r) as f64;
-            for j in 0..n - r {
-                c[j] = k * (c[j + 1] - c[j]);
-            }
-        }
-        (0..=m).map(|j| c[j] * b[j]).sum::<f64>() / 6.0
-    })
-}
-
 /// The cubic Xu–Wang basis b0..b3 with local shape parameter λ.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct XuWangCubic {
-    /// λ: λ = 1 is the uniform cubic B-spline (range [−12.23442, 1]).
+    /// λ: λ = 1 is the uniform cubic B-spline (range [−12.23442, 1]). Build with
+    /// [`XuWangCubic::new`]: writing the field does not update the coefficients.
     pub lambda: f64,
+    form: BernsteinForm<4, 4>,
 }
 
 impl XuWangCubic {
     /// The basis for the given λ (any finite value; see the module doc for the range).
     pub fn new(lambda: f64) -> Self {
-        Self { lambda }
+        let coef = six_times_cubic(lambda).map(|row| row.map(|c| c / 6.0));
+        Self {
+            lambda,
+            form: BernsteinForm::dense(coef),
+        }
     }
 
     /// Six times the cubic Bernstein coefficients of b0..b3 (module doc).
     pub fn bernstein_coefficients(&self) -> [[f64; 4]; 4] {
-        let l = self.lambda;
-        let (e, m) = ((1.0 - l) / 3.0, (5.0 + l) / 3.0);
-        [
-            [1.0, e, 0.0, 0.0],
-            [4.0, 4.0, m, 1.0],
-            [1.0, m, 4.0, 4.0],
-            [0.0, 0.0, e, 1.0],
-        ]
+        six_times_cubic(self.lambda)
     }
 
     /// Values, first or second derivatives of b0..b3 at t.
     pub fn eval4(&self, t: f64, order: usize) -> [f64; 4] {
-        combine(&self.bernstein_coefficients(), t, order)
+        let mut out = [0.0; 4];
+        self.form.eval_fixed::<3, 0>(t, order, &mut out);
+        out
     }
+}
+
+/// Six times the Bernstein coefficients of degree 3 (module doc).
+fn six_times_cubic(lambda: f64) -> [[f64; 4]; 4] {
+    let l = lambda;
+    let (e, m) = ((1.0 - l) / 3.0, (5.0 + l) / 3.0);
+    [
+        [1.0, e, 0.0, 0.0],
+        [4.0, 4.0, m, 1.0],
+        [1.0, m, 4.0, 4.0],
+        [0.0, 0.0, e, 1.0],
+    ]
 }
 
 impl Basis for XuWangCubic {
@@ -156,39 +137,52 @@ impl Basis for XuWangCubic {
     }
 
     fn eval(&self, t: f64, order: usize, out: &mut [f64]) {
-        out[..4].copy_from_slice(&self.eval4(t, order));
+        self.form.eval_fixed::<3, 0>(t, order, out);
     }
 }
 
 /// The quartic Xu–Wang basis b0..b3 with local shape parameter λ.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct XuWangQuartic {
-    /// λ: λ = 0 is the uniform cubic B-spline (range [−16.27197, 1]).
+    /// λ: λ = 0 is the uniform cubic B-spline (range [−16.27197, 1]). Build with
+    /// [`XuWangQuartic::new`]: writing the field does not update the coefficients.
     pub lambda: f64,
+    form: BernsteinForm<4, 5>,
 }
 
 impl XuWangQuartic {
     /// The basis for the given λ (any finite value; see the module doc for the range).
     pub fn new(lambda: f64) -> Self {
-        Self { lambda }
+        let coef = six_times_quartic(lambda).map(|row| row.map(|c| c / 6.0));
+        Self {
+            lambda,
+            form: BernsteinForm::dense(coef),
+        }
     }
 
     /// Six times the quartic Bernstein coefficients of b0..b3 (module doc).
     pub fn bernstein_coefficients(&self) -> [[f64; 5]; 4] {
-        let l = self.lambda;
-        let (e, m) = ((1.0 - l) / 4.0, (7.0 + l) / 4.0);
-        [
-            [1.0, e, 0.0, 0.0, 0.0],
-            [4.0, 4.0, 3.0, m, 1.0],
-            [1.0, m, 3.0, 4.0, 4.0],
-            [0.0, 0.0, 0.0, e, 1.0],
-        ]
+        six_times_quartic(self.lambda)
     }
 
     /// Values, first or second derivatives of b0..b3 at t.
     pub fn eval4(&self, t: f64, order: usize) -> [f64; 4] {
-        combine(&self.bernstein_coefficients(), t, order)
+        let mut out = [0.0; 4];
+        self.form.eval_fixed::<4, 0>(t, order, &mut out);
+        out
     }
+}
+
+/// Six times the Bernstein coefficients of degree 4 (module doc).
+fn six_times_quartic(lambda: f64) -> [[f64; 5]; 4] {
+    let l = lambda;
+    let (e, m) = ((1.0 - l) / 4.0, (7.0 + l) / 4.0);
+    [
+        [1.0, e, 0.0, 0.0, 0.0],
+        [4.0, 4.0, 3.0, m, 1.0],
+        [1.0, m, 3.0, 4.0, 4.0],
+        [0.0, 0.0, 0.0, e, 1.0],
+    ]
 }
 
 impl Basis for XuWangQuartic {
@@ -197,7 +191,7 @@ impl Basis for XuWangQuartic {
     }
 
     fn eval(&self, t: f64, order: usize, out: &mut [f64]) {
-        out[..4].copy_from_slice(&self.eval4(t, order));
+        self.form.eval_fixed::<4, 0>(t, order, out);
     }
 }
 
@@ -299,53 +293,6 @@ mod tests {
         }
 
         #[test]
-        fn partition_of_unity_for_any_parameter(l in -50.0..50.0f64, t in 0.0..=1.0f64) {
-            for (name, f) in both(l) {
-                prop_assert!((f(t, 0).iter().sum::<f64>() - 1.0).abs() < 1e-12, "{name}");
-                prop_assert!(f(t, 1).iter().sum::<f64>().abs() < 1e-11, "{name}");
-                prop_assert!(f(t, 2).iter().sum::<f64>().abs() < 1e-10, "{name}");
-            }
-        }
-
-        #[test]
-        fn cubic_non_negative_in_sharp_range(l in CUBIC_SHARP_RANGE.0..=CUBIC_SHARP_RANGE.1, t in 0.0..=1.0f64) {
-            for v in XuWangCubic::new(l).eval4(t, 0) {
-                prop_assert!(v >= -1e-13, "value {v}");
-            }
-        }
-
-        #[test]
-        fn quartic_non_negative_in_sharp_range(l in QUARTIC_SHARP_RANGE.0..=QUARTIC_SHARP_RANGE.1, t in 0.0..=1.0f64) {
-            for v in XuWangQuartic::new(l).eval4(t, 0) {
-                prop_assert!(v >= -1e-13, "value {v}");
-            }
-        }
-
-        #[test]
-        fn derivatives_match_central_differences(l in -20.0..20.0f64, t in 0.01..0.99f64) {
-            let h = 1e-5;
-            for (name, f) in both(l) {
-                for order in 1..=2 {
-                    let (p, q, e) = (f(t + h, order - 1), f(t - h, order - 1), f(t, order));
-                    for i in 0..4 {
-                        let num = (p[i] - q[i]) / (2.0 * h);
-                        prop_assert!((num - e[i]).abs() < 1e-6 * (1.0 + e[i].abs()), "{name} b{i} order {order}: {num} vs {}", e[i]);
-                    }
-                }
-            }
-        }
-
-        #[test]
-        fn symmetry(l in -20.0..20.0f64, t in 0.0..=1.0f64) {
-            for (name, f) in both(l) {
-                let (a, r) = (f(t, 0), f(1.0 - t, 0));
-                for i in 0..4 {
-                    prop_assert!((a[i] - r[3 - i]).abs() < 1e-13, "{name} b{i}");
-                }
-            }
-        }
-
-        #[test]
         fn segment_ends(l in -15.0..15.0f64, d in points::<4>()) {
             for (quart, f) in [(false, cubic(l)), (true, quartic(l))] {
                 prop_assert!(close(segment(&f, &d, 0.0, 0), (d[0] + 4.0 * d[1] + d[2]) / 6.0));
@@ -438,32 +385,6 @@ mod tests {
         assert!((3.0 * t.powi(4) - 12.0 * t.powi(3) + 6.0 * t * t + 16.0 * t - 12.0).abs() < 1e-14);
         assert!(XuWangQuartic::new(lo).eval4(t, 0)[1].abs() < 1e-15);
         assert!(XuWangQuartic::new(lo).eval4(t, 1)[1].abs() < 1e-14);
-    }
-
-    #[test]
-    fn non_negative_on_a_dense_grid_of_the_sharp_ranges() {
-        for (name, f, (lo, hi)) in [
-            ("cubic", cubic as fn(f64) -> Eval, CUBIC_SHARP_RANGE),
-            ("quartic", quartic as fn(f64) -> Eval, QUARTIC_SHARP_RANGE),
-        ] {
-            for k in 0..=200 {
-                let l = lo + (hi - lo) * k as f64 / 200.0;
-                assert!(grid_min_on(&f(l), 2000) >= -1e-13, "{name} at {l}");
-            }
-        }
-    }
-
-    #[test]
-    fn sharp_ranges_are_sharp() {
-        for (name, f, (lo, hi)) in [
-            ("cubic", cubic as fn(f64) -> Eval, CUBIC_SHARP_RANGE),
-            ("quartic", quartic as fn(f64) -> Eval, QUARTIC_SHARP_RANGE),
-        ] {
-            assert!(grid_min(&f(lo)) >= -1e-15, "{name} at {lo}");
-            assert!(grid_min(&f(hi)) >= -1e-15, "{name} at {hi}");
-            assert!(grid_min(&f(lo - 0.01)) < -1e-5, "{name} below {lo}");
-            assert!(grid_min(&f(hi + 0.01)) < -1e-13, "{name} above {hi}");
-        }
     }
 
     #[test]

@@ -305,8 +305,9 @@ fn validate(
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests {
     use super::*;
-    use crate::analysis::{curvature_vector, ParamCurve3};
+    use crate::curve::curvature::curvature_vector;
     use crate::curve::joining::{g2_points, SHAPE_MAX, SHAPE_MIN};
+    use crate::curve::ParamCurve3;
     use proptest::prelude::*;
 
     fn point() -> impl Strategy<Value = DVec3> {

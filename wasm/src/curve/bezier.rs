@@ -19,8 +19,8 @@
 
 use glam::DVec3;
 
-use crate::analysis::ParamCurve3;
 use crate::basis::{Basis, FamilyBasis, MAX_FUNCTIONS};
+use crate::curve::ParamCurve3;
 
 /// A curve Σ P_i b_i(t) over one basis of at most [`MAX_FUNCTIONS`] functions.
 #[derive(Clone, Debug, PartialEq)]

@@ -44,10 +44,10 @@ pub fn de_casteljau(points: &[DVec3], t: f64) -> DVec3 {
 #[allow(clippy::needless_range_loop)]
 mod tests {
     use super::*;
-    use crate::analysis::ParamCurve3;
     use crate::basis::gen_bernstein::range;
     use crate::basis::FamilyBasis;
     use crate::curve::BasisBezier;
+    use crate::curve::ParamCurve3;
     use proptest::prelude::*;
 
     fn point() -> impl Strategy<Value = DVec3> {

@@ -260,7 +260,8 @@ fn validate(
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests {
     use super::*;
-    use crate::analysis::{curvature_vector, ParamCurve3};
+    use crate::curve::curvature::curvature_vector;
+    use crate::curve::ParamCurve3;
     use proptest::prelude::*;
 
     fn point() -> impl Strategy<Value = DVec3> {

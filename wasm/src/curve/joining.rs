@@ -377,7 +377,8 @@ fn at_joint(e: CurveError, joint: usize) -> CurveError {
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests {
     use super::*;
-    use crate::analysis::{curvature_vector, ParamCurve3};
+    use crate::curve::curvature::curvature_vector;
+    use crate::curve::ParamCurve3;
     use proptest::prelude::*;
 
     fn point() -> impl Strategy<Value = DVec3> {

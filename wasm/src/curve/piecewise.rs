@@ -7,7 +7,7 @@
 use glam::DVec3;
 
 use super::BasisBezier;
-use crate::analysis::ParamCurve3;
+use crate::curve::ParamCurve3;
 
 /// Segments with knot spans; `closed` when the last segment ends where the first begins.
 #[derive(Clone, Debug, PartialEq)]
