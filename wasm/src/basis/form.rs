@@ -27,6 +27,14 @@
 //!   λμ-B (1.1), the generalized Bernstein basis (3.1.1), Wu et al. (1.2.1) and Wu–Xia (1.2.2)
 //!   are all of this shape; c_{i,0} = w_i and c_{i,1} = 1 − w_{i+1} are the elevation weights.
 //! - **dense** — every b_i is a full row of degree D: Liu–Tan (1.2.3), Xu–Wang (1.2.4).
+//!
+//! No family here needs its own evaluation: for fixed shape parameters every one of them is a
+//! polynomial in t (none has trigonometric or rational functions).
+//!
+//! *Laws*: partition of unity, derivatives, end values, symmetry, non-negativity on the box
+//! and the tightness of its faces are checked once, for every registry entry, by
+//! `wasm/tests/basis_laws.rs`; the family files keep their closed forms and the thesis's
+//! examples and corrections.
 
 use super::MAX_FUNCTIONS;
 
@@ -90,20 +98,21 @@ impl<const F: usize, const W: usize> BernsteinForm<F, W> {
     }
 
     /// Writes b_i⁽ᵒʳᵈᵉʳ⁾(t), order 0, 1 or 2 (higher orders give 0), into `out[..count]`.
-    #[inline]
     pub fn eval(&self, t: f64, order: usize, out: &mut [f64]) {
-        let (d, count, step) = (self.degree, self.count, self.step);
-        match order {
-            0 => eval_rows::<F, W, 0>(&self.coef, d, count, step, t, out),
-            1 => eval_rows::<F, W, 1>(&self.coef, d, count, step, t, out),
-            2 => eval_rows::<F, W, 2>(&self.coef, d, count, step, t, out),
-            _ => out.iter_mut().take(count).for_each(|o| *o = 0.0),
-        }
+        eval_rows(
+            &self.coef,
+            self.degree,
+            self.count,
+            self.step,
+            t,
+            order,
+            out,
+        );
     }
 
     /// [`BernsteinForm::eval`] for a form whose degree `D`, count `F` and row step `STEP` are
-    /// known where it is called (the families of fixed degree): the same evaluator, with the
-    /// loop bounds constant, so that it unrolls.
+    /// known where it is called (the families of fixed degree): the same evaluator with every
+    /// loop bound a constant, so that it unrolls (the λμ-B basis is on the viewer's hot path).
     #[inline(always)]
     pub fn eval_fixed<const D: usize, const STEP: usize>(
         &self,
@@ -113,70 +122,63 @@ impl<const F: usize, const W: usize> BernsteinForm<F, W> {
     ) {
         debug_assert!(self.degree == D && self.count == F && self.step == STEP);
         match order {
-            0 => eval_rows::<F, W, 0>(&self.coef, D, F, STEP, t, out),
-            1 => eval_rows::<F, W, 1>(&self.coef, D, F, STEP, t, out),
-            2 => eval_rows::<F, W, 2>(&self.coef, D, F, STEP, t, out),
-            _ => out.iter_mut().take(F).for_each(|o| *o = 0.0),
+            0 => eval_rows(&self.coef, D, F, STEP, t, 0, out),
+            1 => eval_rows(&self.coef, D, F, STEP, t, 1, out),
+            2 => eval_rows(&self.coef, D, F, STEP, t, 2, out),
+            _ => out[..F].iter_mut().for_each(|o| *o = 0.0),
         }
     }
 }
 
-/// C(m, j) for m ≤ [`MAX_FORM_DEGREE`] (Pascal's triangle, exact in f64).
-const BINOMIAL: [[f64; MAX_FORM_DEGREE + 1]; MAX_FORM_DEGREE + 1] = {
-    let mut c = [[0.0; MAX_FORM_DEGREE + 1]; MAX_FORM_DEGREE + 1];
-    let mut m = 0;
-    while m <= MAX_FORM_DEGREE {
-        c[m][0] = 1.0;
-        let mut j = 1;
-        while j <= m {
-            c[m][j] = c[m - 1][j - 1] + c[m - 1][j];
-            j += 1;
-        }
-        m += 1;
-    }
-    c
-};
-
-/// The evaluator: b_i⁽ᴼᴿᴰᴱᴿ⁾(t) = Σ_k c_{ik} B⁽ᴼᴿᴰᴱᴿ⁾_{first(i)+k, d}(t) for i < count, with
-/// first(i) = step·i and B⁽ʳ⁾_{j,d} from the Bernstein polynomials of degree m = d − r in
-/// factored form, C(m,j) tʲ (1−t)ᵐ⁻ʲ (module doc). ORDER > d gives 0.
+/// The evaluator: b_i⁽ʳ⁾(t) = Σ_k c_{ik} B⁽ʳ⁾_{first(i)+k, d}(t) for i < count, r = `order`,
+/// with first(i) = step·i and B⁽ʳ⁾_{j,d} from the Bernstein polynomials of degree m = d − r
+/// in factored form, C(m,j) tʲ (1−t)ᵐ⁻ʲ (module doc). Orders above 2 or above d give 0.
 #[inline(always)]
-fn eval_rows<const F: usize, const W: usize, const ORDER: usize>(
+fn eval_rows<const F: usize, const W: usize>(
     coef: &[[f64; W]; F],
     d: usize,
     count: usize,
     step: usize,
     t: f64,
+    order: usize,
     out: &mut [f64],
 ) {
-    if ORDER > d {
-        out.iter_mut().take(count).for_each(|o| *o = 0.0);
+    // `out[..count]`: the loop bound is `count` (a constant for the fixed-degree families).
+    let out = &mut out[..count];
+    if order > 2 || order > d {
+        out.iter_mut().for_each(|o| *o = 0.0);
         return;
     }
-    let m = d - ORDER;
+    let m = d - order;
     let s = 1.0 - t;
-    let mut tp = [1.0; MAX_FORM_DEGREE + 1];
-    let mut sp = [1.0; MAX_FORM_DEGREE + 1];
-    for j in 1..=m {
-        tp[j] = tp[j - 1] * t;
-        sp[j] = sp[j - 1] * s;
+    // b[j + 2] = B_{j,m}(t) = C(m,j) tʲ sᵐ⁻ʲ; the zeros on either side stand for B_{−2,m},
+    // B_{−1,m}, B_{m+1,m}, … . tʲ ascending, then sᵐ⁻ʲ and C(m,j) descending
+    // (C(m, j−1) = C(m, j)·j/(m−j+1): integers, exact in f64).
+    let mut b = [0.0; MAX_FORM_DEGREE + 5];
+    let mut tj = 1.0;
+    for bj in b[2..m + 3].iter_mut() {
+        *bj = tj;
+        tj *= t;
     }
-    // b[j + ORDER] = B_{j,m}(t); the ORDER zeros on either side stand for B_{−1,m}, B_{m+1,m}, ….
-    let mut b = [0.0; MAX_FORM_DEGREE + 3];
-    for j in 0..=m {
-        b[j + ORDER] = BINOMIAL[m][j] * tp[j] * sp[m - j];
+    let (mut sj, mut binom) = (1.0, 1.0);
+    for r in 0..m + 1 {
+        let j = m - r;
+        b[j + 2] *= binom * sj;
+        sj *= s;
+        binom = binom * j as f64 / (m - j + 1) as f64;
     }
-    // B⁽ʳ⁾_{j,d} = d!/(d−r)! Σ_k (−1)^{r−k} C(r,k) B_{j−k,m} … in the shifted indexing:
+    // B⁽ʳ⁾_{j,d}: B′_{j,d} = d (B_{j−1,m} − B_{j,m}),
+    // B″_{j,d} = d(d−1) (B_{j−2,m} − 2B_{j−1,m} + B_{j,m}).
     let df = d as f64;
     let mut db = [0.0; MAX_FORM_DEGREE + 1];
     for (j, o) in db.iter_mut().enumerate().take(d + 1) {
-        *o = match ORDER {
-            0 => b[j],
-            1 => df * (b[j] - b[j + 1]),
+        *o = match order {
+            0 => b[j + 2],
+            1 => df * (b[j + 1] - b[j + 2]),
             _ => df * (df - 1.0) * (b[j] - 2.0 * b[j + 1] + b[j + 2]),
         };
     }
-    for (i, (o, row)) in out.iter_mut().zip(coef).take(count).enumerate() {
+    for (i, (o, row)) in out.iter_mut().zip(coef).enumerate() {
         let first = step * i;
         let mut v = 0.0;
         for (k, c) in row.iter().enumerate() {

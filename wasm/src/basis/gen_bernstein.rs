@@ -17,9 +17,11 @@
 //! ```
 //!
 //! i.e. Σ P_i B_i is the ordinary Bézier curve of degree n+1 on Q_k = (1−w_k)P_{k−1} + w_k P_k.
-//! That is how this file evaluates the basis: the weights are its [`BernsteinForm`] (the
-//! staircase of degree n+1 with rows [w_i, 1 − w_{i+1}]), computed once by
-//! [`GenBernstein::new`]; it reproduces the piecewise display above for n ≥ 2 (tested). For n = 1 the display
+//! That is how this file evaluates the basis: the weights, computed once by
+//! [`GenBernstein::new`], are the coefficients of its [`BernsteinForm`] — the staircase of
+//! degree n+1 with rows [w_i, 1 − w_{i+1}] — and it reproduces the piecewise display above
+//! for n ≥ 2 (tested). (The rows are laid out from the weights when the basis is evaluated,
+//! not stored: the S³ module builds this basis for its weights only, and its size is capped.) For n = 1 the display
 //! is contradictory (B_m and B_n coincide); the elevation identity gives
 //! B_0 = (1−t)(1 − λ1 t), B_1 = t(1 + λ1 − λ1 t), which we adopt.
 //!
@@ -42,8 +44,8 @@ pub struct GenBernstein {
     n: usize,
     /// λ1..λn stored at indices 1..=n (index 0 unused, kept 0).
     lambda: [f64; MAX_FUNCTIONS],
-    /// Row i = [w_i, 1 − w_{i+1}]: the coefficients of B_{i,n+1}, B_{i+1,n+1} in B_i.
-    form: BernsteinForm<MAX_FUNCTIONS, 2>,
+    /// The elevation weights w_0..w_{n+1} (w_0 = 1, w_{n+1} = 0, zeros beyond).
+    w: [f64; MAX_FUNCTIONS + 1],
 }
 
 /// m = ⌈n/2⌉, the index of the middle function.
@@ -82,20 +84,17 @@ impl GenBernstein {
             lambda[k + 1] = *l;
         }
         // w_0 = 1, w_k = (C(n,k) + s_k λ_k)/C(n+1,k), w_{n+1} = 0.
+        // C(n, k) and C(n+1, k) by C(·, k) = C(·, k−1)(· − k + 1)/k: integers, exact in f64.
         let mut w = [0.0; MAX_FUNCTIONS + 1];
         w[0] = 1.0;
-        for (k, wk) in w.iter_mut().enumerate().take(n + 1).skip(1) {
-            *wk = (binomial(n, k as i64) + sign(n, k) * lambda[k]) / binomial(n + 1, k as i64);
+        let (mut cn, mut cn1) = (1.0, 1.0);
+        for k in 1..=n {
+            let kf = k as f64;
+            cn = cn * (n + 1 - k) as f64 / kf;
+            cn1 = cn1 * (n + 2 - k) as f64 / kf;
+            w[k] = (cn + sign(n, k) * lambda[k]) / cn1;
         }
-        let mut coef = [[0.0; 2]; MAX_FUNCTIONS];
-        for (i, row) in coef.iter_mut().enumerate().take(n + 1) {
-            *row = [w[i], 1.0 - w[i + 1]];
-        }
-        Self {
-            n,
-            lambda,
-            form: BernsteinForm::staircase(n + 1, coef),
-        }
+        Self { n, lambda, w }
     }
 
     /// The degree n.
@@ -110,8 +109,13 @@ impl GenBernstein {
 
     /// The elevation weight w_k, k = 0..=n+1 (w_0 = 1, w_{n+1} = 0).
     pub fn weight(&self, k: usize) -> f64 {
-        // w_k is the coefficient of B_{k,n+1} in B_k (row k of the form starts there).
-        self.form.coefficient(k, k)
+        self.w.get(k).copied().unwrap_or(0.0)
+    }
+
+    /// The basis as its [`BernsteinForm`]: B_i = w_i B_{i,n+1} + (1 − w_{i+1}) B_{i+1,n+1}.
+    pub fn form(&self) -> BernsteinForm<MAX_FUNCTIONS, 2> {
+        let coef = core::array::from_fn(|i| [self.w[i], 1.0 - self.w[i + 1]]);
+        BernsteinForm::staircase(self.n + 1, coef)
     }
 }
 
@@ -121,7 +125,7 @@ impl Basis for GenBernstein {
     }
 
     fn eval(&self, t: f64, order: usize, out: &mut [f64]) {
-        self.form.eval(t, order, out);
+        self.form().eval(t, order, out);
     }
 }
 

@@ -8,7 +8,7 @@
 //! *Range*: non-negative on [0, 1] exactly for λ, μ ∈ [−3, 1] (MATH.md, chapter 1 bases);
 //! the functions sum to 1 for every λ, μ.
 //! *Reduction*: λ = μ = 0 gives the cubic Bernstein basis.
-//! *Symmetry*: for λ = μ, b_i(t) = b_{3−i}(1 − t).
+//! *Symmetry*: b_i(t; λ, μ) = b_{3−i}(1 − t; μ, λ) (so for λ = μ, b_i(t) = b_{3−i}(1 − t)).
 //! *Ends*: a curve Σ P_i b_i has P′(0) = (3+λ)(P1−P0), P′(1) = (3+μ)(P3−P2),
 //! P″(0) = 6[(P2−P1) − (1+λ)(P1−P0)], P″(1) = 6[(1+μ)(P3−P2) − (P2−P1)] (eq. 2-6).
 //!
@@ -60,8 +60,10 @@ impl LambdaMu {
 
     /// Values, first or second derivatives of b0..b3 at t.
     pub fn eval4(&self, t: f64, order: usize) -> [f64; 4] {
+        // The compact path (loops, not unrolled): the S³ cumulative curve calls this, and the
+        // S³ module's size is capped; [`Basis::eval`], the R³ hot path, is unrolled.
         let mut out = [0.0; 4];
-        self.form.eval_fixed::<4, 1>(t, order, &mut out);
+        self.form.eval(t, order, &mut out);
         out
     }
 }

@@ -8,8 +8,6 @@ pub mod form;
 pub mod gen_bernstein;
 pub mod lambda_mu;
 pub mod liu_tan;
-#[cfg(all(test, not(target_arch = "wasm32")))]
-mod old_tmp;
 pub mod wu;
 pub mod wu_xia;
 pub mod xu_wang;
