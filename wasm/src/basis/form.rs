@@ -6,8 +6,9 @@
 //! b_i(t) = Σ_j c_{ij} B_{j,D}(t),     B_{j,D}(t) = C(D,j) tʲ (1−t)ᴰ⁻ʲ,
 //! ```
 //!
-//! and [`BernsteinForm::eval`] — the only evaluator — gives the values and the first and
-//! second derivatives, through
+//! and one evaluator gives the values and the first and second derivatives (entered through
+//! [`BernsteinForm::eval`], or [`BernsteinForm::eval_fixed`] where the degree is a constant and
+//! the loops unroll), through
 //!
 //! ```text
 //! B′_{j,D}  = D (B_{j−1,D−1} − B_{j,D−1}),
