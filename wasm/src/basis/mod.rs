@@ -7,6 +7,7 @@
 //! in this file or in the curve code lists the families.
 
 pub mod bernstein;
+pub mod form;
 pub mod gen_bernstein;
 pub mod lambda_mu;
 pub mod liu_tan;

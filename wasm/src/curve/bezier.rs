@@ -19,8 +19,8 @@
 
 use glam::DVec3;
 
-use crate::analysis::ParamCurve3;
 use crate::basis::{combine, shared, Basis, SharedBasis, MAX_FUNCTIONS};
+use crate::curve::ParamCurve3;
 
 /// A curve Σ P_i b_i(t) over one basis of at most [`MAX_FUNCTIONS`] functions.
 #[derive(Clone)]
@@ -48,6 +48,11 @@ impl BasisBezier {
     /// The basis.
     pub fn basis(&self) -> &dyn Basis {
         &*self.basis
+    }
+
+    /// The basis as the shared handle the segment holds (segments of one spline may share it).
+    pub fn shared_basis(&self) -> &SharedBasis {
+        &self.basis
     }
 
     /// The points at t = i·`step`, i = 0, 1, …, into `out` (x, y, z per point): the basis's
