@@ -2,6 +2,7 @@
 //! elevation of a generalized Bernstein curve to an ordinary Bézier curve, the G¹/G² joining
 //! of λμ-B segments (2.2.1) and the Gamma- (2.1) and Beta-splines (2.2) built from them.
 
+pub mod batch;
 pub mod beta_spline;
 pub mod bezier;
 pub mod degree_elevation;

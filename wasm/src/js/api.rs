@@ -11,7 +11,7 @@ use crate::curve::{elevate, BasisBezier};
 use crate::error::CurveError;
 use crate::registry::{self, control_points};
 
-fn curve(
+pub(crate) fn curve(
     family: &str,
     degree: i32,
     params: &[f64],
@@ -25,7 +25,7 @@ fn curve(
 
 /// Every t must be finite and lie in the local parameter range [0, 1] (beyond it the
 /// polynomials extrapolate and overflow for huge t).
-fn check_ts(ts: &[f64]) -> Result<(), CurveError> {
+pub(crate) fn check_ts(ts: &[f64]) -> Result<(), CurveError> {
     if let Some(index) = ts.iter().position(|t| !t.is_finite()) {
         return Err(CurveError::NotFinite {
             what: "parameter values t",
@@ -43,7 +43,7 @@ fn check_ts(ts: &[f64]) -> Result<(), CurveError> {
     }
 }
 
-fn check_order(order: u32) -> Result<usize, CurveError> {
+pub(crate) fn check_order(order: u32) -> Result<usize, CurveError> {
     if order as usize > MAX_ORDER {
         return Err(CurveError::CountOutOfRange {
             what: "derivative order",
@@ -66,7 +66,8 @@ pub fn families() -> String {
 }
 
 /// Points (order 0) or first/second derivatives (order 1, 2) of a family's curve at each t:
-/// 3 values per t.
+/// 3 values per t, in one batch ([`BasisBezier::values_at`]: the λμ-B points by their own
+/// kernel, two t per `simd128` register).
 #[wasm_bindgen]
 pub fn evaluate(
     family: &str,
@@ -80,10 +81,8 @@ pub fn evaluate(
         let c = curve(family, degree, params, control)?;
         let order = check_order(order)?;
         check_ts(ts)?;
-        let mut out = Vec::with_capacity(3 * ts.len());
-        for &t in ts {
-            push(&mut out, c.eval(t, order));
-        }
+        let mut out = vec![0.0; 3 * ts.len()];
+        c.values_at(ts, order, &mut out);
         Ok(out)
     };
     run().map_err(to_js)

@@ -34,7 +34,11 @@ macro_rules! buffer_views {
 
 #[cfg(feature = "r3")]
 pub mod api;
+#[cfg(feature = "api")]
+pub mod batch;
 pub mod error;
+#[cfg(feature = "api")]
+pub mod s3batch;
 #[cfg(feature = "r3")]
 pub mod sampler;
 #[cfg(feature = "s3")]

@@ -1437,12 +1437,12 @@ const MAX_ABS_T: f64 = 1e3;
 
 /// The bound on |t| for a curve: 10³, or twice the end of its domain where that is larger
 /// (a spline's chord-length domain grows with its keyframes: ≈ 10⁴ for 4096 of them).
-fn t_bound(c: &S3Curve) -> f64 {
+pub(crate) fn t_bound(c: &S3Curve) -> f64 {
     let (a, b) = c.domain();
     MAX_ABS_T.max(2.0 * a.abs().max(b.abs()))
 }
 
-fn check_ts(ts: &[f64], bound: f64) -> Result<(), CurveError> {
+pub(crate) fn check_ts(ts: &[f64], bound: f64) -> Result<(), CurveError> {
     if let Some(index) = ts.iter().position(|t| !t.is_finite()) {
         return Err(CurveError::NotFinite {
             what: "parameter values t",

@@ -21,10 +21,13 @@
 //! - [`projection`] — S³ → R³ (drop-the-fourth-component "w=0" view of the thesis's figures,
 //!   stereographic from either pole), a 4D rotation applied first, and adaptive sampling into
 //!   polylines that break where the curve nears the projection pole.
+//! - [`batch`] — evaluation at many caller-given t on the fast kernels (points) and the
+//!   hoisted exact formulas (derivatives, the cumulative curve).
 //! - [`examples`] — the data of the thesis's examples 1–3 (3.3).
 //!
 //! Every curve implements [`SphereCurve`], against which sampling is written once.
 
+pub mod batch;
 pub mod bezier;
 pub mod cumulative;
 pub mod examples;

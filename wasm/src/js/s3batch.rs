@@ -1,0 +1,175 @@
+//! The S³ curves (chapter 3) at caller-given t in one batch: [`s3_evaluate_batch`], the
+//! copying call, and [`S3Batch`], its zero-copy form (issue 12). Both run
+//! [`values_at`]: Algorithm 1 (3.1.2) and the G¹ spline (3.2) points on the fast kernels of
+//! [`crate::sphere::batch`], derivatives and the cumulative curve (3.4) by the exact formulas
+//! with the per-curve work hoisted. The values agree with `s3Evaluate` to 1e-13.
+//!
+//! [`S3Batch`]: JS writes the points and parameters through views of
+//! [`S3Batch::points_ptr`] / [`S3Batch::params_ptr`], calls [`S3Batch::set_curve`] (validated
+//! and built once), writes t through the view of [`S3Batch::ts_ptr`], calls
+//! [`S3Batch::evaluate`] and reads wxyz through [`S3Batch::out_ptr`]. Nothing is copied or
+//! allocated per `evaluate` once the buffers have their size.
+
+use wasm_bindgen::prelude::*;
+
+use super::error::to_js;
+use super::sphere::{check_ts, curve_from_flat, t_bound, Kind, S3Curve};
+use crate::error::CurveError;
+use crate::sphere::spline::MAX_DATA_POINTS;
+
+/// Points (0), first (1) or second (2, cumulative only) derivatives of `c` at each t of
+/// `ts` (already checked), wxyz into `out` (4 per t).
+pub fn values_at(c: &S3Curve, ts: &[f64], order: u32, out: &mut [f64]) -> Result<(), CurveError> {
+    match (c, order) {
+        (S3Curve::Bezier(b), 0) => b.points_at(ts, out),
+        (S3Curve::Bezier(b), 1) => b.derivatives_at(ts, out),
+        (S3Curve::Spline(s), 0) => s.points_at(ts, out),
+        (S3Curve::Spline(s), 1) => s.derivatives_at(ts, out),
+        (S3Curve::Cumulative(q), 0..=2) => q.values_at(ts, order as usize, out),
+        _ => Err(CurveError::CountOutOfRange {
+            what: "derivative order (2 is available for the cumulative curve only)",
+            value: order as i64,
+            min: 0,
+            max: if matches!(c, S3Curve::Cumulative(_)) {
+                2
+            } else {
+                1
+            },
+        }),
+    }
+}
+
+/// `s3Evaluate` in one batch on the fast kernels: the same arguments, the same values (to
+/// 1e-13), the same errors; for a spline t is the chord-length u ∈ [0, t_m] (sorted t are
+/// fastest: the segment is found once per run).
+#[wasm_bindgen(js_name = s3EvaluateBatch)]
+pub fn s3_evaluate_batch(
+    kind: &str,
+    points: &[f64],
+    params: &[f64],
+    tangent_scale: f64,
+    ts: &[f64],
+    order: u32,
+) -> Result<Vec<f64>, JsValue> {
+    let run = || -> Result<Vec<f64>, CurveError> {
+        let c = curve_from_flat(kind, points, params, tangent_scale)?;
+        check_ts(ts, t_bound(&c))?;
+        let mut out = vec![0.0; 4 * ts.len()];
+        values_at(&c, ts, order, &mut out)?;
+        Ok(out)
+    };
+    run().map_err(to_js)
+}
+
+/// Evaluates one S³ curve at many t through buffers in wasm memory.
+#[wasm_bindgen]
+pub struct S3Batch {
+    points: Vec<f64>,
+    params: Vec<f64>,
+    ts: Vec<f64>,
+    out: Vec<f64>,
+    curve: Option<S3Curve>,
+}
+
+impl Default for S3Batch {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl S3Batch {
+    fn set_inner(&mut self, kind: &str, count: usize, s: f64) -> Result<(), CurveError> {
+        self.curve = None;
+        let k = Kind::from_id(kind)?;
+        k.check_points(count, MAX_DATA_POINTS)?;
+        let pc = k.param_count(count);
+        let c = curve_from_flat(kind, &self.points[..4 * count], &self.params[..pc], s)?;
+        self.curve = Some(c);
+        Ok(())
+    }
+
+    fn eval_inner(&mut self, order: u32, count: usize) -> Result<usize, CurveError> {
+        let c = self.curve.as_ref().ok_or(CurveError::CountOutOfRange {
+            what: "curves set (call setCurve first)",
+            value: 0,
+            min: 1,
+            max: 1,
+        })?;
+        let ts = self.ts.get(..count).ok_or(CurveError::WrongLength {
+            what: "parameter values t (reserve them with tsPtr first)",
+            expected: self.ts.len(),
+            given: count,
+        })?;
+        check_ts(ts, t_bound(c))?;
+        if self.out.len() < 4 * count {
+            self.out.resize(4 * count, 0.0);
+        }
+        values_at(c, ts, order, &mut self.out[..4 * count])?;
+        Ok(4 * count)
+    }
+}
+
+#[wasm_bindgen]
+impl S3Batch {
+    /// An empty batch (no curve yet); room for 4096 points and their parameters.
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> S3Batch {
+        S3Batch {
+            points: vec![0.0; 4 * MAX_DATA_POINTS],
+            params: vec![0.0; 3 * MAX_DATA_POINTS],
+            ts: Vec::new(),
+            out: Vec::new(),
+            curve: None,
+        }
+    }
+
+    /// Pointer to the points: wxyz per point (normalised when read), room for 4096.
+    #[wasm_bindgen(js_name = pointsPtr)]
+    pub fn points_ptr(&self) -> *const f64 {
+        self.points.as_ptr()
+    }
+
+    /// Pointer to the flat parameters (bezier λ1..λn; spline λ1..λ3 per segment; λ, μ).
+    #[wasm_bindgen(js_name = paramsPtr)]
+    pub fn params_ptr(&self) -> *const f64 {
+        self.params.as_ptr()
+    }
+
+    /// Validates and builds the curve of `kind` on the first `count` points and their
+    /// parameters (tangent scale `tangent_scale` for a spline). Errors as `s3Evaluate`.
+    #[wasm_bindgen(js_name = setCurve)]
+    pub fn set_curve(
+        &mut self,
+        kind: &str,
+        count: usize,
+        tangent_scale: f64,
+    ) -> Result<(), JsValue> {
+        self.set_inner(kind, count, tangent_scale).map_err(to_js)
+    }
+
+    /// Room for `count` parameter values t; returns the pointer to write them at (valid until
+    /// the next call that may allocate: `tsPtr` with a larger count or `evaluate`).
+    #[wasm_bindgen(js_name = tsPtr)]
+    pub fn ts_ptr(&mut self, count: usize) -> *const f64 {
+        if self.ts.len() < count {
+            self.ts.resize(count, 0.0);
+        }
+        self.ts.as_ptr()
+    }
+
+    /// Points (`order` 0), first (1) or second (2, cumulative only) derivatives at the first
+    /// `count` t into the output buffer (wxyz per t); returns the number of f64 written.
+    pub fn evaluate(&mut self, order: u32, count: usize) -> Result<usize, JsValue> {
+        self.eval_inner(order, count).map_err(to_js)
+    }
+
+    /// Pointer to the output (wxyz per t), valid until the next `evaluate`.
+    #[wasm_bindgen(js_name = outPtr)]
+    pub fn out_ptr(&self) -> *const f64 {
+        self.out.as_ptr()
+    }
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+#[path = "s3batch_tests.rs"]
+mod tests;
