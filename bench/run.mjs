@@ -6,10 +6,17 @@ import os from 'node:os';
 import { loadWasm } from './common.mjs';
 import { runR3 } from './r3.mjs';
 import { runS3 } from './s3.mjs';
+import { runGeneral } from './general.mjs';
 
 console.log(`Shape Splines benchmark — ${new Date().toISOString()}`);
 console.log(`machine: ${os.cpus()[0]?.model ?? 'unknown CPU'} × ${os.cpus().length}, ${Math.round(os.totalmem() / 2 ** 30)} GiB, Node ${process.version}, ${os.platform()} ${os.release()}`);
-runS3(await loadWasm('s3'));
-runR3(await loadWasm('r3'));
-const { runBrowser } = await import('./browser.mjs');
-await runBrowser();
+// BENCH=general,s3,r3,browser (any subset) runs only those parts; all by default.
+const only = new Set((process.env.BENCH ?? 'general,s3,r3,browser').split(','));
+const s3 = await loadWasm('s3');
+if (only.has('general')) runGeneral(await loadWasm('lib'), s3);
+if (only.has('s3')) runS3(s3);
+if (only.has('r3')) runR3(await loadWasm('r3'));
+if (only.has('browser')) {
+  const { runBrowser } = await import('./browser.mjs');
+  await runBrowser();
+}

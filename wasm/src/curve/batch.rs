@@ -24,13 +24,10 @@ type Batch = Chains<Register, 2>;
 /// P(t_i) of the λμ-B curve on `p` with (λ, μ) at each t of `ts`, xyz into `out`
 /// (`out.len() ≥ 3·ts.len()`).
 pub fn lambda_mu_points_at(p: &[DVec3; 4], lambda: f64, mu: f64, ts: &[f64], out: &mut [f64]) {
-    let n = ts.len();
     let (one, three) = (Batch::splat(1.0), Batch::splat(3.0));
     let (l, m) = (Batch::splat(lambda), Batch::splat(mu));
     let c: [[Batch; 3]; 4] = core::array::from_fn(|i| p[i].to_array().map(Batch::splat));
-    for start in (0..n).step_by(Batch::LANES) {
-        // Lanes past the end repeat the last t (computed, never written).
-        let t = Batch::from_fn(|k| ts[(start + k).min(n - 1)]);
+    let point = |t: Batch| -> [Batch; 3] {
         let s = one - t;
         let (ss, tt) = (s * s, t * t);
         let b = [
@@ -39,11 +36,24 @@ pub fn lambda_mu_points_at(p: &[DVec3; 4], lambda: f64, mu: f64, ts: &[f64], out
             (three + m * t) * (s * tt),
             (one - m * s) * (tt * t),
         ];
-        for d in 0..3 {
-            let v = (b[0] * c[0][d] + b[1] * c[1][d]) + (b[2] * c[2][d] + b[3] * c[3][d]);
-            for k in 0..Batch::LANES.min(n - start) {
-                out[3 * (start + k) + d] = v.lane(k);
-            }
+        core::array::from_fn(|d| {
+            (b[0] * c[0][d] + b[1] * c[1][d]) + (b[2] * c[2][d] + b[3] * c[3][d])
+        })
+    };
+    const W: usize = Batch::LANES;
+    let full = ts.len() / W * W;
+    for (tc, oc) in ts[..full].chunks_exact(W).zip(out.chunks_exact_mut(3 * W)) {
+        let v = point(Batch::from_fn(|k| tc[k]));
+        for (k, o) in oc.chunks_exact_mut(3).enumerate() {
+            o.copy_from_slice(&[v[0].lane(k), v[1].lane(k), v[2].lane(k)]);
+        }
+    }
+    // The last partial group: its missing lanes repeat the last t (computed, never written).
+    if let Some(&last) = ts.last() {
+        let rest = &ts[full..];
+        let v = point(Batch::from_fn(|k| rest.get(k).copied().unwrap_or(last)));
+        for (k, o) in out[3 * full..3 * ts.len()].chunks_exact_mut(3).enumerate() {
+            o.copy_from_slice(&[v[0].lane(k), v[1].lane(k), v[2].lane(k)]);
         }
     }
 }

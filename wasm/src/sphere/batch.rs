@@ -127,7 +127,7 @@ impl SphereBezier {
     /// 4·ts.len()`), on the fast kernel for t ∈ [0, 1] and by [`SphereBezier::point`] beyond
     /// (extrapolation along the great circles). Errors as [`SphereBezier::point`].
     pub fn points_at(&self, ts: &[f64], out: &mut [f64]) -> Result<(), CurveError> {
-        self.points_mapped(ts, |t| t.max(0.0).min(1.0), out)?;
+        self.points_mapped(ts, |t| t.clamp(0.0, 1.0), out)?;
         for (i, &t) in ts.iter().enumerate() {
             if !(0.0..=1.0).contains(&t) {
                 write(out, i, self.point(t)?);
@@ -183,7 +183,7 @@ impl SphereSpline {
         let end = self.knots()[self.segment_count()];
         self.runs(us, |seg, r, lo, span| {
             let inv = if span > 0.0 { 1.0 / span } else { 0.0 };
-            let tau = move |u: f64| ((u.max(0.0).min(end) - lo) * inv).max(0.0).min(1.0);
+            let tau = move |u: f64| ((u.max(0.0).min(end) - lo) * inv).clamp(0.0, 1.0);
             self.segments()[seg].points_mapped(&us[r.clone()], tau, &mut out[4 * r.start..])
         })
     }

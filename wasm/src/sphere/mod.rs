@@ -22,11 +22,13 @@
 //!   stereographic from either pole), a 4D rotation applied first, and adaptive sampling into
 //!   polylines that break where the curve nears the projection pole.
 //! - [`batch`] — evaluation at many caller-given t on the fast kernels (points) and the
-//!   hoisted exact formulas (derivatives, the cumulative curve).
+//!   hoisted exact formulas (derivatives, the cumulative curve); compiled with the cargo
+//!   feature `api` only (the library module), so that the S³ viewer module stays in budget.
 //! - [`examples`] — the data of the thesis's examples 1–3 (3.3).
 //!
 //! Every curve implements [`SphereCurve`], against which sampling is written once.
 
+#[cfg(feature = "api")]
 pub mod batch;
 pub mod bezier;
 pub mod cumulative;

@@ -47,7 +47,7 @@ export interface ShapeSplines {
   warnings(family: string, degree: number, params: readonly number[]): string[];
 }
 
-function flat(points: CurveSpec['points']): Float64Array {
+export function flat(points: CurveSpec['points']): Float64Array {
   if (points instanceof Float64Array) return points;
   const out = new Float64Array(points.length * 3);
   points.forEach((p, i) => out.set(p, 3 * i));
@@ -58,19 +58,30 @@ function f64(a: ArrayLike<number>): Float64Array {
   return a instanceof Float64Array ? a : Float64Array.from(a);
 }
 
-/** Loads the wasm core (once) and returns the API. In Node pass the wasm bytes. */
-export async function loadShapeSplines(wasmBytes?: BufferSource): Promise<ShapeSplines> {
-  await r3Wasm.load(wasmBytes);
-  const registry = Registry.fromJson(core.families());
-  const degreeOf = (c: CurveSpec): number => c.degree ?? registry.family(c.family)?.defaultDegree ?? 3;
+/** The functions of the R³ facade the API needs: the viewer module's, or the library's (`web/pkg/lib`). */
+export type R3Core = Pick<typeof core, 'families' | 'evaluate' | 'curvatureAt' | 'basisValues' | 'elevateDegree' | 'paramWarnings'>;
+
+/**
+ * The API over an instantiated facade. `evaluate` and `derivative` run in one batch in the core
+ * (the λμ-B points on their own kernel, two t per SIMD register; see docs/PERFORMANCE.md).
+ */
+export function shapeSplinesOn(c: R3Core): ShapeSplines {
+  const registry = Registry.fromJson(c.families());
+  const degreeOf = (s: CurveSpec): number => s.degree ?? registry.family(s.family)?.defaultDegree ?? 3;
   const params = (p: readonly number[]): Float64Array => Float64Array.from(p);
   return {
     registry,
-    evaluate: (c, t) => core.evaluate(c.family, degreeOf(c), params(c.params), flat(c.points), f64(t), 0),
-    derivative: (c, t, order) => core.evaluate(c.family, degreeOf(c), params(c.params), flat(c.points), f64(t), order),
-    curvature: (c, t) => core.curvatureAt(c.family, degreeOf(c), params(c.params), flat(c.points), f64(t)),
-    basis: (family, degree, p, t, order = 0) => core.basisValues(family, degree, params(p), f64(t), order),
-    elevate: (degree, p, points) => core.elevateDegree(degree, params(p), flat(points)),
-    warnings: (family, degree, p) => core.paramWarnings(family, degree, params(p)),
+    evaluate: (s, t) => c.evaluate(s.family, degreeOf(s), params(s.params), flat(s.points), f64(t), 0),
+    derivative: (s, t, order) => c.evaluate(s.family, degreeOf(s), params(s.params), flat(s.points), f64(t), order),
+    curvature: (s, t) => c.curvatureAt(s.family, degreeOf(s), params(s.params), flat(s.points), f64(t)),
+    basis: (family, degree, p, t, order = 0) => c.basisValues(family, degree, params(p), f64(t), order),
+    elevate: (degree, p, points) => c.elevateDegree(degree, params(p), flat(points)),
+    warnings: (family, degree, p) => c.paramWarnings(family, degree, params(p)),
   };
+}
+
+/** Loads the wasm core (once) and returns the API. In Node pass the wasm bytes. */
+export async function loadShapeSplines(wasmBytes?: BufferSource): Promise<ShapeSplines> {
+  await r3Wasm.load(wasmBytes);
+  return shapeSplinesOn(core);
 }

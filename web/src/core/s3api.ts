@@ -144,9 +144,15 @@ function paramNames(kind: S3Kind, count: number): { key: string; label: string }
   return Array.from({ length: 3 * (count - 1) }, (_, k) => ({ key: `lambda${(k % 3) + 1}`, label: `λ${(k % 3) + 1}` }));
 }
 
-/** Parameter specs from the core's ranges (4 values per parameter). */
-export function paramSpecs(kind: S3Kind, count: number): S3ParamSpec[] {
-  const r = core.s3ParamRanges(kind, count);
+/** The functions of the S³ facade the API needs: the viewer module's, or the library's (`web/pkg/lib`). */
+export type S3Core = Pick<
+  typeof core,
+  | 's3ParamRanges' | 's3Examples' | 's3SampleBezier' | 's3Evaluate' | 's3AngularVelocity' | 's3EndTangents' | 's3Knots'
+  | 's3G1Residuals' | 's3SlerpPoints' | 's3SlerpOrientations' | 's3Project' | 's3Unproject' | 's3Rotation' | 's3ParamWarnings'
+>;
+
+function paramSpecsOn(c: S3Core, kind: S3Kind, count: number): S3ParamSpec[] {
+  const r = c.s3ParamRanges(kind, count);
   return paramNames(kind, count).map((n, k) => ({
     ...n,
     min: r[4 * k]!,
@@ -156,41 +162,55 @@ export function paramSpecs(kind: S3Kind, count: number): S3ParamSpec[] {
   }));
 }
 
+/** Parameter specs from the core's ranges (4 values per parameter). */
+export function paramSpecs(kind: S3Kind, count: number): S3ParamSpec[] {
+  return paramSpecsOn(core, kind, count);
+}
+
 let cachedExamples: S3Examples | undefined;
+
+/**
+ * The S³ API over an instantiated facade. `evaluate` (same arguments and values as
+ * `s3Evaluate`) is the core's evaluator at given t: the library module passes its batch
+ * evaluator `s3EvaluateBatch` (fast kernels, docs/PERFORMANCE.md).
+ */
+export function s3ApiOn(c: S3Core, evaluate: S3Core['s3Evaluate'] = c.s3Evaluate): S3Api {
+  cachedExamples ??= JSON.parse(c.s3Examples()) as S3Examples;
+  const examples = cachedExamples;
+  const args = (s: S3CurveSpec): [string, Float64Array, Float64Array, number] => [s.kind, flatQuats(s.points), flatParams(s), tangentScale(s)];
+  return {
+    sampleUniform: (s, n) => c.s3SampleBezier(flatQuats(s.points), flatParams(s), n),
+    evaluate: (s, t) => evaluate(...args(s), f64(t), 0),
+    derivative: (s, t, order) => evaluate(...args(s), f64(t), order),
+    angularVelocity: (s, t) => c.s3AngularVelocity(...args(s), f64(t)),
+    endTangents(s) {
+      const e = c.s3EndTangents(...args(s));
+      return { start: e.slice(0, 4), end: e.slice(4, 8) };
+    },
+    knots: (s) => c.s3Knots(flatQuats(s.points), flatParams(s), tangentScale(s)),
+    g1Residuals: (s) => c.s3G1Residuals(flatQuats(s.points), flatParams(s), tangentScale(s)),
+    slerpPoints: (a, b, t) => c.s3SlerpPoints(Float64Array.from(a), Float64Array.from(b), f64(t)),
+    slerpOrientations: (a, b, t) => c.s3SlerpOrientations(Float64Array.from(a), Float64Array.from(b), f64(t)),
+    project(q, projection = 'stereo-neg', r, pole) {
+      const v = coreView(projection, rot(r), pole);
+      return c.s3Project(v.projection, v.rotation, flatQuats(q));
+    },
+    unproject(p, projection = 'stereo-neg', r, pole) {
+      const v = coreView(projection, rot(r), pole);
+      return c.s3Unproject(v.projection, v.rotation, f64(p));
+    },
+    rotation(angles) {
+      const v = c.s3Rotation(Float64Array.from(angles));
+      return { left: [v[0]!, v[1]!, v[2]!, v[3]!], right: [v[4]!, v[5]!, v[6]!, v[7]!] };
+    },
+    params: (kind, count) => paramSpecsOn(c, kind, count),
+    warnings: (s) => c.s3ParamWarnings(s.kind, pointCount(s), flatParams(s)),
+    examples,
+  };
+}
 
 /** Loads the wasm core (once) and returns the S³ API. In Node pass the wasm bytes. */
 export async function loadS3(wasmBytes?: BufferSource): Promise<S3Api> {
   await s3Wasm.load(wasmBytes);
-  cachedExamples ??= JSON.parse(core.s3Examples()) as S3Examples;
-  const examples = cachedExamples;
-  const args = (c: S3CurveSpec): [string, Float64Array, Float64Array, number] => [c.kind, flatQuats(c.points), flatParams(c), tangentScale(c)];
-  return {
-    sampleUniform: (c, n) => core.s3SampleBezier(flatQuats(c.points), flatParams(c), n),
-    evaluate: (c, t) => core.s3Evaluate(...args(c), f64(t), 0),
-    derivative: (c, t, order) => core.s3Evaluate(...args(c), f64(t), order),
-    angularVelocity: (c, t) => core.s3AngularVelocity(...args(c), f64(t)),
-    endTangents(c) {
-      const e = core.s3EndTangents(...args(c));
-      return { start: e.slice(0, 4), end: e.slice(4, 8) };
-    },
-    knots: (c) => core.s3Knots(flatQuats(c.points), flatParams(c), tangentScale(c)),
-    g1Residuals: (c) => core.s3G1Residuals(flatQuats(c.points), flatParams(c), tangentScale(c)),
-    slerpPoints: (a, b, t) => core.s3SlerpPoints(Float64Array.from(a), Float64Array.from(b), f64(t)),
-    slerpOrientations: (a, b, t) => core.s3SlerpOrientations(Float64Array.from(a), Float64Array.from(b), f64(t)),
-    project(q, projection = 'stereo-neg', r, pole) {
-      const v = coreView(projection, rot(r), pole);
-      return core.s3Project(v.projection, v.rotation, flatQuats(q));
-    },
-    unproject(p, projection = 'stereo-neg', r, pole) {
-      const v = coreView(projection, rot(r), pole);
-      return core.s3Unproject(v.projection, v.rotation, f64(p));
-    },
-    rotation(angles) {
-      const v = core.s3Rotation(Float64Array.from(angles));
-      return { left: [v[0]!, v[1]!, v[2]!, v[3]!], right: [v[4]!, v[5]!, v[6]!, v[7]!] };
-    },
-    params: (kind, count) => paramSpecs(kind, count),
-    warnings: (c) => core.s3ParamWarnings(c.kind, pointCount(c), flatParams(c)),
-    examples,
-  };
+  return s3ApiOn(core);
 }
