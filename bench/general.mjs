@@ -1,15 +1,35 @@
 /**
  * (f) The general entry points of issue 12 at 10⁵ random sorted t, each against its peer in
  * the same run, with the agreement (max |Δ|, target ≤ 1e-12) and the targets printed:
- * R³ λμ-B (`R3Batch` zero copy, `evaluate` copied) against the same formula in plain JS;
- * S³ Algorithm 1 of degree 3 and 6 and the G¹ spline of 64 keyframes (`S3Batch` zero copy,
- * `s3EvaluateBatch` = the library's `S3Api.evaluate`, copied) against the same construction
- * written with three.js `slerpQuaternions`; and `S3UniformSampler` against three.js for every
- * degree 1..10. Control points: a random walk on S³ with 0.5 rad steps (seeded), so that
- * three.js's hemisphere flip never triggers and both compute the same curve.
+ * R³ λμ-B (`R3Batching` zero copy, the library's `ShapeSplines.evaluate` copied) against the
+ * same formula in plain JS; S³ Algorithm 1 of degree 3 and 6 and the G¹ spline of 64
+ * keyframes (`S3Batching` zero copy, the library's `S3Api.evaluate` copied) against the same
+ * construction written with three.js `slerpQuaternions`; and `S3UniformSampler` against
+ * three.js for every degree 1..10. Control points: a random walk on S³ with 0.5 rad steps
+ * (seeded), so that three.js's hemisphere flip never triggers. Agreement is measured against
+ * the exact path (`s3Evaluate` of the viewer module); three.js's own deviation is printed
+ * beside it (three.js 0.187, the version here, lerps and normalises below 0.0316 rad instead
+ * of slerping, which the spline's short tangent legs meet: ≈ 1e-6 there).
  */
+import { readFileSync, unlinkSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join } from 'node:path';
+import { pathToFileURL } from 'node:url';
+import { build } from 'rolldown';
 import { Quaternion } from 'three';
-import { fmt, table, time, verdict } from './common.mjs';
+import { ROOT, fmt, table, time, verdict } from './common.mjs';
+
+/**
+ * The library API as users call it: web/src/core/batch.ts bundled for Node (rolldown, the
+ * bundler vite uses), loaded on the bytes of web/pkg/lib.
+ */
+async function loadLibraryApi() {
+  const file = join(tmpdir(), `shape-splines-bench-${process.pid}.mjs`);
+  await build({ input: `${ROOT}web/src/core/batch.ts`, platform: 'node', logLevel: 'silent', output: { file, format: 'esm' } });
+  const m = await import(pathToFileURL(file).href);
+  unlinkSync(file);
+  return m.loadLibrary(readFileSync(`${ROOT}web/pkg/lib/shape_splines_lib_bg.wasm`));
+}
 
 const N = 100_000;
 
@@ -122,18 +142,12 @@ export function threeSplineAt(data, lam, ts, out) {
 const maxDiff = (a, b) => a.reduce((m, x, i) => Math.max(m, Math.abs(x - b[i])), 0);
 const sortedT = (r, end) => Float64Array.from({ length: N }, () => end * r()).sort();
 
-/** The zero-copy batch: points, parameters and t written once, each call evaluates in place. */
-function s3ZeroCopy({ mod, memory }, kind, flat, params, ts) {
-  const b = new mod.S3Batch();
-  new Float64Array(memory.buffer, b.pointsPtr(), flat.length).set(flat);
-  new Float64Array(memory.buffer, b.paramsPtr(), params.length).set(params);
-  b.setCurve(kind, flat.length / 4, 1);
-  const tsPtr = b.tsPtr(ts.length); // may grow wasm memory: take the buffer after it
-  new Float64Array(memory.buffer, tsPtr, ts.length).set(ts);
-  return () => {
-    const len = b.evaluate(0, ts.length);
-    return new Float64Array(memory.buffer, b.outPtr(), len);
-  };
+/** The zero-copy batch (`S3Batching`): the curve and t written once, each call evaluates in place. */
+function s3ZeroCopy(api, spec, ts) {
+  const b = api.s3Batch();
+  b.setCurve(spec);
+  b.t(ts.length).set(ts);
+  return () => b.evaluate(0, ts.length);
 }
 
 function lambdaMuJsAt(p, l, m, ts, out) {
@@ -152,46 +166,39 @@ function lambdaMuJsAt(p, l, m, ts, out) {
   return out;
 }
 
-function r3Rows({ mod, memory }, r) {
+function r3Rows(api, r) {
   const P = [[-3, -1, 0.2], [-2, 2, 1.5], [2, 2.4, -1.5], [3, -1, 1]];
   const [l, m] = [1, -2];
   const ts = sortedT(r, 1);
-  const flat = Float64Array.from(P.flat());
-  const params = Float64Array.of(l, m);
-  const b = new mod.R3Batch();
-  new Float64Array(memory.buffer, b.controlPtr(), 12).set(flat);
-  new Float64Array(memory.buffer, b.paramsPtr(), 2).set(params);
-  b.setCurve('lambda_mu', 3, 2);
-  const tsPtr = b.tsPtr(N); // may grow wasm memory: take the buffer after it
-  new Float64Array(memory.buffer, tsPtr, N).set(ts);
-  const zc = () => {
-    const len = b.evaluate(0, N);
-    return new Float64Array(memory.buffer, b.outPtr(), len);
-  };
-  const copy = () => mod.evaluate('lambda_mu', 3, params, flat, ts, 0);
+  const spec = { family: 'lambda_mu', degree: 3, params: [l, m], points: P };
+  const b = api.r3Batch();
+  b.setCurve(spec);
+  b.t(N).set(ts);
+  const zc = () => b.evaluate(0, N);
+  const copy = () => api.r3.evaluate(spec, ts);
   const out = new Float64Array(3 * N);
   const js = () => lambdaMuJsAt(P, l, m, ts, out);
   const ref = Float64Array.from(js());
   const e = Math.max(maxDiff(zc(), ref), maxDiff(copy(), ref));
-  const e3 = 0;
   const [tz, tc, tj] = [time(zc), time(copy), time(js)].map((x) => x / N);
-  return { label: 'R³ λμ-B (λ = 1, μ = −2)', peer: 'plain JS f64', rows: [['zero copy (R3Batch)', tz, 2], ['copied (evaluate)', tc, 1]], tp: tj, e, e3 };
+  return { label: 'R³ λμ-B (λ = 1, μ = −2)', peer: 'plain JS f64 (same formula)', rows: [['zero copy (R3Batching)', tz, 2], ['copied (library ShapeSplines.evaluate)', tc, 1]], tp: tj, e, e3: 0 };
 }
 
-function s3Rows(lib, r, kind, count) {
+function s3Rows(api, viewer, r, kind, count) {
   const pts = walk(r, count);
   const flat = Float64Array.from(pts.flat());
   const n = count - 1;
   const lam = kind === 'bezier' ? lambdas(r, n) : Array.from({ length: n }, () => lambdas(r, 3)).flat();
   const params = Float64Array.from(lam);
-  const end = kind === 'bezier' ? 1 : lib.mod.s3Knots(flat, params, 1).at(-1);
+  const spec = kind === 'bezier' ? { kind, points: pts, lambdas: lam } : { kind, points: pts, lambdas: Array.from({ length: n }, (_, i) => lam.slice(3 * i, 3 * i + 3)) };
+  const end = kind === 'bezier' ? 1 : api.s3.knots(spec).at(-1);
   const ts = sortedT(r, end);
   const out = new Float64Array(4 * N);
   const three = kind === 'bezier' ? () => threeBezierAt(pts, lam, ts, out) : () => threeSplineAt(pts, lam, ts, out);
-  const ref = lib.mod.s3Evaluate(kind, flat, params, 1, ts, 0);
-  const zc = s3ZeroCopy(lib, kind, flat, params, ts);
-  const copy = () => lib.mod.s3EvaluateBatch(kind, flat, params, 1, ts, 0);
-  const exact = () => lib.mod.s3Evaluate(kind, flat, params, 1, ts, 0);
+  const exact = () => viewer.mod.s3Evaluate(kind, flat, params, 1, ts, 0);
+  const ref = exact();
+  const zc = s3ZeroCopy(api, spec, ts);
+  const copy = () => api.s3.evaluate(spec, ts);
   const e = Math.max(maxDiff(zc(), ref), maxDiff(copy(), ref));
   const e3 = maxDiff(three(), ref);
   const opts = { minMs: 800 };
@@ -199,8 +206,8 @@ function s3Rows(lib, r, kind, count) {
   const label = kind === 'bezier' ? `S³ Algorithm 1, degree ${n}` : `S³ G¹ spline, ${count} keyframes`;
   const rows =
     kind === 'bezier'
-      ? [['zero copy (S3Batch)', tz, 4], ['copied (s3EvaluateBatch = library S3Api.evaluate)', tc, 3], ['exact path (s3Evaluate, viewer module)', tx, null]]
-      : [['zero copy (S3Batch)', tz, 3], ['copied (s3EvaluateBatch = library S3Api.evaluate)', tc, 3], ['exact path (s3Evaluate, viewer module)', tx, null]];
+      ? [['zero copy (S3Batching)', tz, 4], ['copied (library S3Api.evaluate)', tc, 3], ['exact path (s3Evaluate, viewer module)', tx, null]]
+      : [['zero copy (S3Batching)', tz, 3], ['copied (library S3Api.evaluate)', tc, 3], ['exact path (s3Evaluate, viewer module)', tx, null]];
   return { label, peer: 'three.js slerpQuaternions', rows, tp: tt, e, e3 };
 }
 
@@ -220,8 +227,9 @@ function uniformRows({ mod, memory }, r) {
       return new Float64Array(memory.buffer, s.outPtr(), len);
     };
     const three = () => threeBezierAt(pts, lam, ts, out);
-    const e = maxDiff(zc(), mod.s3Evaluate('bezier', Float64Array.from(pts.flat()), Float64Array.from(lam), 1, ts, 0));
-    const e3 = maxDiff(three(), mod.s3Evaluate('bezier', Float64Array.from(pts.flat()), Float64Array.from(lam), 1, ts, 0));
+    const ref = mod.s3Evaluate('bezier', Float64Array.from(pts.flat()), Float64Array.from(lam), 1, ts, 0);
+    const e3 = maxDiff(three(), ref);
+    const e = maxDiff(zc(), ref);
     const tz = time(zc, { minMs: 500 }) / N;
     const tt = time(three, { minMs: 500 }) / N;
     rows.push({ n, tz, tt, e, e3 });
@@ -229,9 +237,10 @@ function uniformRows({ mod, memory }, r) {
   return rows;
 }
 
-export function runGeneral(lib, s3) {
+export async function runGeneral(s3) {
+  const api = await loadLibraryApi();
   const r = rng(0x2545f4914f6cdd1d);
-  const cases = [r3Rows(lib, r), s3Rows(lib, r, 'bezier', 4), s3Rows(lib, r, 'bezier', 7), s3Rows(lib, r, 'spline', 64)];
+  const cases = [r3Rows(api, r), s3Rows(api, s3, r, 'bezier', 4), s3Rows(api, s3, r, 'bezier', 7), s3Rows(api, s3, r, 'spline', 64)];
   const rows = [];
   const verdicts = [];
   for (const c of cases) {
@@ -243,7 +252,7 @@ export function runGeneral(lib, s3) {
     }
     rows.push([c.label, c.peer, fmt(c.tp), '1', '', fmt(c.e3, 2), '']);
   }
-  table('(f) general entry points at 10⁵ random sorted t (ns per t; library module web/pkg/lib)', ['curve', 'implementation', 'ns / t', 'peer / this', 'target', 'max |Δ| vs exact', 'met'], rows);
+  table('(f) general entry points at 10⁵ random sorted t (ns per t; library API web/src/core/batch.ts on web/pkg/lib)', ['curve', 'implementation', 'ns / t', 'peer / this', 'target', 'max |Δ| vs exact', 'met'], rows);
   const uni = uniformRows(s3, r);
   table('(f) S3UniformSampler (viewer module) against three.js at 10⁵ uniform t, random-walk points, every degree', ['degree', 'zero copy ns / point', 'three.js ns / point', 'three.js / this', 'max |Δ| vs exact', 'three.js max |Δ|', 'target ≥ 5×'], uni.map((u) => [u.n, fmt(u.tz), fmt(u.tt), fmt(u.tt / u.tz), fmt(u.e, 2), fmt(u.e3, 2), verdict(u.tt / u.tz >= 5 && u.e <= 1e-12)]));
   const allUni = uni.every((u) => u.tt / u.tz >= 5 && u.e <= 1e-12);

@@ -13,7 +13,7 @@ console.log(`machine: ${os.cpus()[0]?.model ?? 'unknown CPU'} × ${os.cpus().len
 // BENCH=general,s3,r3,browser (any subset) runs only those parts; all by default.
 const only = new Set((process.env.BENCH ?? 'general,s3,r3,browser').split(','));
 const s3 = await loadWasm('s3');
-if (only.has('general')) runGeneral(await loadWasm('lib'), s3);
+if (only.has('general')) await runGeneral(s3);
 if (only.has('s3')) runS3(s3);
 if (only.has('r3')) runR3(await loadWasm('r3'));
 if (only.has('browser')) {

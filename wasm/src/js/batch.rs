@@ -34,8 +34,23 @@ impl Default for R3Batch {
 }
 
 impl R3Batch {
-    fn set_inner(&mut self, family: &str, degree: i32, params: usize) -> Result<usize, CurveError> {
+    fn set_inner(
+        &mut self,
+        family: &str,
+        degree: i32,
+        params: usize,
+        points: usize,
+    ) -> Result<usize, CurveError> {
         self.curve = None;
+        let control = self
+            .control
+            .get(..3 * points)
+            .ok_or(CurveError::CountOutOfRange {
+                what: "control points",
+                value: points as i64,
+                min: 0,
+                max: MAX_FUNCTIONS,
+            })?;
         let p = self
             .params
             .get(..params)
@@ -45,11 +60,9 @@ impl R3Batch {
                 min: 0,
                 max: MAX_R3_PARAMS,
             })?;
-        let count =
-            crate::basis::Basis::count(&crate::registry::family(family)?.basis(degree as i64, p)?);
-        let c = curve(family, degree, p, &self.control[..3 * count])?;
+        let c = curve(family, degree, p, control)?;
         self.curve = Some(c);
-        Ok(count)
+        Ok(points)
     }
 
     fn eval_inner(&mut self, order: u32, count: usize) -> Result<usize, CurveError> {
@@ -100,16 +113,31 @@ impl R3Batch {
         self.params.as_ptr()
     }
 
-    /// Validates and builds the curve of `family`, `degree` on the control points and the
-    /// first `params` parameters; returns its control point count. Errors as `evaluate`.
+    /// Validates and builds the curve of `family`, `degree` on the first `points` control
+    /// points and the first `params` parameters (the counts the caller wrote; a count the
+    /// family does not take is a `wrong-length` error); returns `points`. Errors as `evaluate`.
     #[wasm_bindgen(js_name = setCurve)]
     pub fn set_curve(
         &mut self,
         family: &str,
         degree: i32,
         params: usize,
+        points: usize,
     ) -> Result<usize, JsValue> {
-        self.set_inner(family, degree, params).map_err(to_js)
+        self.set_inner(family, degree, params, points)
+            .map_err(to_js)
+    }
+
+    /// Capacity of the control point input, in points.
+    #[wasm_bindgen(js_name = maxPoints)]
+    pub fn max_points(&self) -> usize {
+        MAX_FUNCTIONS
+    }
+
+    /// Capacity of the parameter input, in values.
+    #[wasm_bindgen(js_name = maxParams)]
+    pub fn max_params(&self) -> usize {
+        MAX_R3_PARAMS
     }
 
     /// Room for `count` parameter values t; returns the pointer to write them at (valid until
@@ -149,7 +177,7 @@ mod tests {
         b.control[..12].copy_from_slice(&p);
         b.params[..2].copy_from_slice(&[1.0, -2.0]);
         assert!(b.eval_inner(0, 0).is_err(), "no curve yet");
-        assert_eq!(b.set_inner("lambda_mu", 3, 2).unwrap(), 4);
+        assert_eq!(b.set_inner("lambda_mu", 3, 2, 4).unwrap(), 4);
         b.ts_ptr(101);
         for (i, t) in b.ts.iter_mut().enumerate() {
             *t = i as f64 / 100.0;
@@ -181,11 +209,21 @@ mod tests {
         assert_eq!(b.eval_inner(0, 10).unwrap_err().code(), "not-finite");
         b.params[0] = 99.0;
         assert_eq!(
-            b.set_inner("lambda_mu", 3, 2).unwrap_err().code(),
+            b.set_inner("lambda_mu", 3, 2, 4).unwrap_err().code(),
             "param-out-of-range"
         );
         assert!(b.eval_inner(0, 1).is_err(), "a refused curve is not kept");
-        assert!(b.set_inner("nope", 3, 2).is_err());
-        assert!(b.set_inner("lambda_mu", 3, MAX_R3_PARAMS + 1).is_err());
+        assert!(b.set_inner("nope", 3, 2, 4).is_err());
+        assert!(b.set_inner("lambda_mu", 3, MAX_R3_PARAMS + 1, 4).is_err());
+        b.params[0] = 1.0;
+        assert_eq!(
+            b.set_inner("lambda_mu", 3, 1, 4).unwrap_err().code(),
+            "wrong-length"
+        );
+        assert_eq!(
+            b.set_inner("lambda_mu", 3, 2, 3).unwrap_err().code(),
+            "wrong-length"
+        );
+        assert!(b.set_inner("lambda_mu", 3, 2, MAX_FUNCTIONS + 1).is_err());
     }
 }

@@ -78,12 +78,25 @@ impl Default for S3Batch {
 }
 
 impl S3Batch {
-    fn set_inner(&mut self, kind: &str, count: usize, s: f64) -> Result<(), CurveError> {
+    fn set_inner(
+        &mut self,
+        kind: &str,
+        count: usize,
+        params: usize,
+        s: f64,
+    ) -> Result<(), CurveError> {
         self.curve = None;
-        let k = Kind::from_id(kind)?;
-        k.check_points(count, MAX_DATA_POINTS)?;
-        let pc = k.param_count(count);
-        let c = curve_from_flat(kind, &self.points[..4 * count], &self.params[..pc], s)?;
+        Kind::from_id(kind)?.check_points(count, MAX_DATA_POINTS)?;
+        let p = self
+            .params
+            .get(..params)
+            .ok_or(CurveError::CountOutOfRange {
+                what: "shape parameters",
+                value: params as i64,
+                min: 0,
+                max: 3 * MAX_DATA_POINTS,
+            })?;
+        let c = curve_from_flat(kind, &self.points[..4 * count], p, s)?;
         self.curve = Some(c);
         Ok(())
     }
@@ -135,16 +148,32 @@ impl S3Batch {
         self.params.as_ptr()
     }
 
-    /// Validates and builds the curve of `kind` on the first `count` points and their
-    /// parameters (tangent scale `tangent_scale` for a spline). Errors as `s3Evaluate`.
+    /// Validates and builds the curve of `kind` on the first `count` points and the first
+    /// `params` parameters (the counts the caller wrote; a parameter count the kind does not
+    /// take is a `wrong-length` error), tangent scale `tangent_scale` for a spline. Errors as
+    /// `s3Evaluate`.
     #[wasm_bindgen(js_name = setCurve)]
     pub fn set_curve(
         &mut self,
         kind: &str,
         count: usize,
+        params: usize,
         tangent_scale: f64,
     ) -> Result<(), JsValue> {
-        self.set_inner(kind, count, tangent_scale).map_err(to_js)
+        self.set_inner(kind, count, params, tangent_scale)
+            .map_err(to_js)
+    }
+
+    /// Capacity of the point input, in points (4096).
+    #[wasm_bindgen(js_name = maxPoints)]
+    pub fn max_points(&self) -> usize {
+        MAX_DATA_POINTS
+    }
+
+    /// Capacity of the parameter input, in values (3·4096).
+    #[wasm_bindgen(js_name = maxParams)]
+    pub fn max_params(&self) -> usize {
+        3 * MAX_DATA_POINTS
     }
 
     /// Room for `count` parameter values t; returns the pointer to write them at (valid until

@@ -173,7 +173,7 @@ fn the_copying_call_and_the_zero_copy_batch_agree_and_report_bad_input() {
     assert!(b.eval_inner(0, 0).is_err(), "no curve yet");
     b.points[..pts.len()].copy_from_slice(&pts);
     b.params[..params.len()].copy_from_slice(&params);
-    b.set_inner("spline", 64, 1.0).unwrap();
+    b.set_inner("spline", 64, 189, 1.0).unwrap();
     b.ts_ptr(ts.len());
     b.ts[..ts.len()].copy_from_slice(&ts);
     for order in [0, 1] {
@@ -192,20 +192,27 @@ fn the_copying_call_and_the_zero_copy_batch_agree_and_report_bad_input() {
     b.ts[3] = 1e9;
     assert_eq!(code(&mut b, 0, 10), "param-out-of-range");
     assert_eq!(
-        b.set_inner("bezier", 12, 1.0).unwrap_err().code(),
+        b.set_inner("bezier", 12, 11, 1.0).unwrap_err().code(),
         "point-count"
     );
-    assert!(b.set_inner("nope", 4, 1.0).is_err());
+    assert!(b.set_inner("nope", 4, 3, 1.0).is_err());
     b.params[0] = 99.0;
     assert_eq!(
-        b.set_inner("spline", 64, 1.0).unwrap_err().code(),
+        b.set_inner("spline", 64, 189, 1.0).unwrap_err().code(),
         "param-out-of-range"
     );
     assert!(b.eval_inner(0, 1).is_err(), "a refused curve is not kept");
     b.params[0] = 0.0;
+    assert_eq!(
+        b.set_inner("spline", 64, 188, 1.0).unwrap_err().code(),
+        "wrong-length"
+    );
+    assert!(b
+        .set_inner("spline", 64, 3 * MAX_DATA_POINTS + 1, 1.0)
+        .is_err());
     b.points[4..8].copy_from_slice(&[0.0; 4]);
     assert_eq!(
-        b.set_inner("spline", 64, 1.0).unwrap_err().code(),
+        b.set_inner("spline", 64, 189, 1.0).unwrap_err().code(),
         "zero-norm"
     );
     let bez = curve_from_flat("bezier", &pts[..16], &[0.0; 3], 1.0).unwrap();

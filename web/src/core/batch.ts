@@ -21,15 +21,13 @@ import { WasmModule } from './wasm';
 
 export const libWasm = new WasmModule('library', lib.default, lib.initSync);
 
-/** Most control points of an R³ curve (the largest family), most points of an S³ curve. */
-export const MAX_R3_POINTS = 11;
-export const MAX_S3_POINTS = 4096;
-
 /** The parts both batches share: t and the output in wasm memory, read and written through cached views. */
 interface Raw {
   tsPtr(count: number): number;
   evaluate(order: number, count: number): number;
   outPtr(): number;
+  maxPoints(): number;
+  maxParams(): number;
 }
 
 class Batch {
@@ -50,6 +48,18 @@ class Batch {
     const len = this.raw.evaluate(order, count);
     return this.outView.get(this.raw.outPtr(), len);
   }
+
+  /** `t` into wasm memory, evaluated there, the output copied out: the copying call. */
+  protected copyAt(t: ArrayLike<number>, order: number): Float64Array {
+    this.t(t.length).set(t);
+    return this.evaluate(order, t.length).slice();
+  }
+
+  /** Refuses inputs larger than the buffers in wasm memory (before anything is written). */
+  protected fits(points: number, params: number): void {
+    if (points > this.raw.maxPoints()) throw new RangeError(`at most ${this.raw.maxPoints()} points; got ${points}`);
+    if (params > this.raw.maxParams()) throw new RangeError(`at most ${this.raw.maxParams()} parameters; got ${params}`);
+  }
 }
 
 /** An R³ curve of any family evaluated at many t in wasm memory (xyz per t). */
@@ -66,10 +76,19 @@ export class R3Batching extends Batch {
   /** Writes the control points and parameters and builds the curve (validated in the core). */
   setCurve(c: CurveSpec): void {
     const pts = flat(c.points);
-    if (pts.length > 3 * MAX_R3_POINTS) throw new RangeError(`at most ${MAX_R3_POINTS} control points; got ${pts.length / 3}`);
+    const count = pts.length / 3;
+    // A broken coordinate list: the core's own error (the general path checks it).
+    if (!Number.isInteger(count)) lib.evaluate(c.family, this.degreeOf(c), Float64Array.from(c.params), pts, new Float64Array(0), 0);
+    this.fits(count, c.params.length);
     this.control.get(this.r.controlPtr(), pts.length).set(pts);
     this.params.get(this.r.paramsPtr(), c.params.length).set(c.params);
-    this.r.setCurve(c.family, this.degreeOf(c), c.params.length);
+    this.r.setCurve(c.family, this.degreeOf(c), c.params.length, count);
+  }
+
+  /** `evaluate` of the R³ API through this batch: points (order 0) or derivatives at each t, copied out. */
+  at(c: CurveSpec, t: ArrayLike<number>, order: 0 | 1 | 2): Float64Array {
+    this.setCurve(c);
+    return this.copyAt(t, order);
   }
 }
 
@@ -87,18 +106,26 @@ export class S3Batching extends Batch {
   /** Writes the points and parameters and builds the curve (validated in the core). */
   setCurve(c: S3CurveSpec): void {
     const q = flatQuats(c.points);
-    if (q.length > 4 * MAX_S3_POINTS) throw new RangeError(`at most ${MAX_S3_POINTS} points; got ${q.length / 4}`);
     const p = flatParams(c);
+    // A broken quaternion list: the core's own error (the general path checks it).
+    if (q.length % 4 !== 0) lib.s3EvaluateBatch(c.kind, q, p, 1, new Float64Array(0), 0);
+    this.fits(q.length / 4, p.length);
     this.points.get(this.s.pointsPtr(), q.length).set(q);
     this.params.get(this.s.paramsPtr(), p.length).set(p);
-    this.s.setCurve(c.kind, q.length / 4, c.kind === 'spline' ? (c.tangentScale ?? 1) : 1);
+    this.s.setCurve(c.kind, q.length / 4, p.length, c.kind === 'spline' ? (c.tangentScale ?? 1) : 1);
+  }
+
+  /** `evaluate` of the S³ API through this batch: points (order 0) or derivatives at each t, copied out. */
+  at(c: S3CurveSpec, t: ArrayLike<number>, order: 0 | 1 | 2): Float64Array {
+    this.setCurve(c);
+    return this.copyAt(t, order);
   }
 }
 
 export interface Library {
-  /** The R³ API (evaluate in one batch in the core). */
+  /** The R³ API; `evaluate` and `derivative` through one internal `R3Batching` (t in, the output out: two copies). */
   readonly r3: ShapeSplines;
-  /** The S³ API, with evaluate and derivative on the batch evaluator `s3EvaluateBatch`. */
+  /** The S³ API; `evaluate` and `derivative` through one internal `S3Batching` (the batch evaluators, two copies). */
   readonly s3: S3Api;
   /** A new zero-copy R³ batch. */
   r3Batch(): R3Batching;
@@ -109,11 +136,14 @@ export interface Library {
 /** Loads the library module (once) and returns its APIs. In Node pass the wasm bytes. */
 export async function loadLibrary(wasmBytes?: BufferSource): Promise<Library> {
   await libWasm.load(wasmBytes);
-  const r3 = shapeSplinesOn(lib);
-  const degreeOf = (c: CurveSpec): number => c.degree ?? r3.registry.family(c.family)?.defaultDegree ?? 3;
+  const base = shapeSplinesOn(lib);
+  const degreeOf = (c: CurveSpec): number => c.degree ?? base.registry.family(c.family)?.defaultDegree ?? 3;
+  const r3b = new R3Batching(degreeOf);
+  const s3b = new S3Batching();
+  const s3 = s3ApiOn(lib, lib.s3EvaluateBatch);
   return {
-    r3,
-    s3: s3ApiOn(lib, lib.s3EvaluateBatch),
+    r3: { ...base, evaluate: (c, t) => r3b.at(c, t, 0), derivative: (c, t, order) => r3b.at(c, t, order) },
+    s3: { ...s3, evaluate: (c, t) => s3b.at(c, t, 0), derivative: (c, t, order) => s3b.at(c, t, order) },
     r3Batch: () => new R3Batching(degreeOf),
     s3Batch: () => new S3Batching(),
   };
