@@ -32,6 +32,11 @@ async function loadLibraryApi() {
 }
 
 const N = 100_000;
+/**
+ * A longer warm-up than the default: the copying calls allocate a fresh output array per call
+ * and were measured 6× slower in the first 250 ms than after 1 s (V8's heap sizing and tier-up).
+ */
+const WARM = { warmMs: 1000 };
 
 /** xorshift64, seeded: the same inputs in every run. */
 export function rng(seed) {
@@ -180,7 +185,7 @@ function r3Rows(api, r) {
   const js = () => lambdaMuJsAt(P, l, m, ts, out);
   const ref = Float64Array.from(js());
   const e = Math.max(maxDiff(zc(), ref), maxDiff(copy(), ref));
-  const [tz, tc, tj] = [time(zc), time(copy), time(js)].map((x) => x / N);
+  const [tz, tc, tj] = [time(zc, WARM), time(copy, WARM), time(js, WARM)].map((x) => x / N);
   return { label: 'R³ λμ-B (λ = 1, μ = −2)', peer: 'plain JS f64 (same formula)', rows: [['zero copy (R3Batching)', tz, 2], ['copied (library ShapeSplines.evaluate)', tc, 1]], tp: tj, e, e3: 0 };
 }
 
@@ -201,7 +206,7 @@ function s3Rows(api, viewer, r, kind, count) {
   const copy = () => api.s3.evaluate(spec, ts);
   const e = Math.max(maxDiff(zc(), ref), maxDiff(copy(), ref));
   const e3 = maxDiff(three(), ref);
-  const opts = { minMs: 800 };
+  const opts = { ...WARM, minMs: 800 };
   const [tz, tc, tx, tt] = [time(zc, opts), time(copy, opts), time(exact, opts), time(three, opts)].map((x) => x / N);
   const label = kind === 'bezier' ? `S³ Algorithm 1, degree ${n}` : `S³ G¹ spline, ${count} keyframes`;
   const rows =

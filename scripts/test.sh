@@ -9,9 +9,9 @@ step "cargo fmt --check"
 (cd wasm && cargo fmt --check)
 step "cargo clippy -D warnings"
 (cd wasm && cargo clippy --all-targets -- -D warnings)
-# Each half of the facade alone (what scripts/build-wasm.sh builds), and the wasm32-only code
+# Each half of the facade alone and the library build (what scripts/build-wasm.sh builds), and the wasm32-only code
 # (the global allocator, js::num, the wasm-bindgen-test suites).
-(cd wasm && for half in r3 s3; do cargo clippy --lib --no-default-features --features "$half" -- -D warnings; done)
+(cd wasm && for half in r3 s3 api; do cargo clippy --lib --no-default-features --features "$half" -- -D warnings; done)
 (cd wasm && cargo clippy --all-targets --target wasm32-unknown-unknown -- -D warnings)
 step "cargo test"
 (cd wasm && cargo test)
