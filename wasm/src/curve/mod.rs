@@ -6,6 +6,7 @@
 //! "Conventions"), [`torsion`](mod@torsion) (τ = (r′×r″)·r‴ / |r′×r″|²) and
 //! [`third_derivative`] (the numerical r‴ behind [`ParamCurve3::d3`]).
 
+pub mod batch;
 pub mod beta_spline;
 pub mod bezier;
 pub mod curvature;
