@@ -37,7 +37,7 @@ use glam::DVec3;
 
 use super::form::BernsteinForm;
 use super::Basis;
-use crate::sphere::lanes::{Lanes, Register};
+use crate::sphere::lanes::{Chains, Lanes, Register};
 
 /// b0..b3 at t (lane by lane), in the factored form of the module doc:
 /// b0 = (1 − λt)·s³, b1 = (3 + λs)·s²t, b2 = (3 + μt)·st², b3 = (1 − μs)·t³, s = 1 − t.
@@ -87,6 +87,39 @@ fn sample_range<L: Lanes>(
         let (x, y, z) = (dot(&px), dot(&py), dot(&pz));
         for (k, xyz) in o.chunks_exact_mut(3).enumerate() {
             xyz.copy_from_slice(&[x.lane(k), y.lane(k), z.lane(k)]);
+        }
+    }
+}
+
+/// The points Σ_i P_i b_i(t) of the λμ-B curve on `p` (4 points) at every t of `ts` into
+/// `out` (x, y, z per t): [`values`] with the control points hoisted, over two independent
+/// chains of registers (instruction-level parallelism; two t per `simd128` register in the
+/// wasm build). The sums pair terms, (b0 P0 + b1 P1) + (b2 P2 + b3 P3), so a point may differ
+/// from [`sample_curve`]'s in the last bit; the ends are exact.
+pub fn points_at(lambda: f64, mu: f64, p: &[DVec3], ts: &[f64], out: &mut [f64]) {
+    type Batch = Chains<Register, 2>;
+    const W: usize = Batch::LANES;
+    let (l, m) = (Batch::splat(lambda), Batch::splat(mu));
+    let c: [[Batch; 3]; 4] = core::array::from_fn(|i| p[i].to_array().map(Batch::splat));
+    let point = |t: Batch| -> [Batch; 3] {
+        let b = values(l, m, t);
+        core::array::from_fn(|d| {
+            (b[0] * c[0][d] + b[1] * c[1][d]) + (b[2] * c[2][d] + b[3] * c[3][d])
+        })
+    };
+    let full = ts.len() / W * W;
+    for (tc, oc) in ts[..full].chunks_exact(W).zip(out.chunks_exact_mut(3 * W)) {
+        let v = point(Batch::from_fn(|k| tc[k]));
+        for (k, o) in oc.chunks_exact_mut(3).enumerate() {
+            o.copy_from_slice(&[v[0].lane(k), v[1].lane(k), v[2].lane(k)]);
+        }
+    }
+    // The last partial group: its missing lanes repeat the last t (computed, never written).
+    if let Some(&last) = ts.last() {
+        let rest = &ts[full..];
+        let v = point(Batch::from_fn(|k| rest.get(k).copied().unwrap_or(last)));
+        for (k, o) in out[3 * full..3 * ts.len()].chunks_exact_mut(3).enumerate() {
+            o.copy_from_slice(&[v[0].lane(k), v[1].lane(k), v[2].lane(k)]);
         }
     }
 }
@@ -150,6 +183,11 @@ impl Basis for LambdaMu {
 
     fn sample_curve(&self, points: &[DVec3], step: f64, out: &mut [f64]) -> bool {
         sample_curve(self.lambda, self.mu, points, step, out);
+        true
+    }
+
+    fn points_at(&self, points: &[DVec3], ts: &[f64], out: &mut [f64]) -> bool {
+        points_at(self.lambda, self.mu, points, ts, out);
         true
     }
 }

@@ -58,6 +58,15 @@ pub trait Basis {
     fn sample_curve(&self, _points: &[DVec3], _step: f64, _out: &mut [f64]) -> bool {
         false
     }
+
+    /// Writes the points Σ P_i b_i(t) of the curve on `points` at every t of `ts` into `out`
+    /// (x, y, z per t) with a kernel of the basis's own and returns true, or returns false
+    /// (the default: no kernel) — then the caller evaluates point by point
+    /// ([`crate::curve::BasisBezier::values_at`]). The λμ-B basis has one
+    /// ([`lambda_mu::points_at`]).
+    fn points_at(&self, _points: &[DVec3], _ts: &[f64], _out: &mut [f64]) -> bool {
+        false
+    }
 }
 
 /// A basis as curves hold it: any [`Basis`], shared between clones of a curve.
