@@ -12,6 +12,8 @@
 //! Example 3 lists no parameter values ("A, B, C 三段曲线采用不同的参数"); the sets given here are
 //! ours, chosen inside the range box to show the effect, and labelled as such.
 
+use crate::text::NumFmt;
+
 /// One named parameter set (λ1, λ2, λ3) of an example.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ParamSet {
@@ -133,3 +135,89 @@ pub const EXAMPLE3_C: [[f64; 3]; 5] = [
     [-1.0, 0.0, -2.5],
     [0.8, 1.5, 0.2],
 ];
+
+fn json_quats(out: &mut String, points: &[[f64; 4]], num: NumFmt) {
+    out.push('[');
+    for (i, p) in points.iter().enumerate() {
+        if i > 0 {
+            out.push(',');
+        }
+        json_list(out, p, num);
+    }
+    out.push(']');
+}
+
+fn json_list(out: &mut String, v: &[f64], num: NumFmt) {
+    out.push('[');
+    for (i, x) in v.iter().enumerate() {
+        if i > 0 {
+            out.push(',');
+        }
+        out.push_str(&num(*x));
+    }
+    out.push(']');
+}
+
+/// The data of the thesis's examples 1–3 (3.3) as JSON, scalar-first and *as printed* (not
+/// normalised): `{"example1": {"points": [[w,x,y,z],…], "sets": [{"name": "A", "lambdas":
+/// [λ1,λ2,λ3]}, …]}, "example2": …, "example3": {"points": …, "sets": [{"name": "A",
+/// "segments": [[λ1,λ2,λ3], …]}, …]}}` (both readings of 1 B and 2 B; Example 3's sets are
+/// ours, the thesis gives none), numbers written by `num`.
+pub fn to_json(num: NumFmt) -> String {
+    let mut s = String::from("{");
+    for (key, points, sets) in [
+        ("example1", &EXAMPLE1_POINTS, &EXAMPLE1_SETS),
+        ("example2", &EXAMPLE2_POINTS, &EXAMPLE2_SETS),
+    ] {
+        s.push_str(&format!("\"{key}\":{{\"points\":"));
+        json_quats(&mut s, points, num);
+        s.push_str(",\"sets\":[");
+        for (i, set) in sets.iter().enumerate() {
+            if i > 0 {
+                s.push(',');
+            }
+            s.push_str(&format!("{{\"name\":\"{}\",\"lambdas\":", set.name));
+            json_list(&mut s, &set.lambdas, num);
+            s.push('}');
+        }
+        s.push_str("]},");
+    }
+    s.push_str("\"example3\":{\"points\":");
+    json_quats(&mut s, &EXAMPLE3_POINTS, num);
+    s.push_str(",\"sets\":[");
+    for (i, (name, segs)) in [("A", &EXAMPLE3_A), ("B", &EXAMPLE3_B), ("C", &EXAMPLE3_C)]
+        .into_iter()
+        .enumerate()
+    {
+        if i > 0 {
+            s.push(',');
+        }
+        s.push_str(&format!("{{\"name\":\"{name}\",\"segments\":["));
+        for (k, l) in segs.iter().enumerate() {
+            if k > 0 {
+                s.push(',');
+            }
+            json_list(&mut s, l, num);
+        }
+        s.push_str("]}");
+    }
+    s.push_str("]}}");
+    s
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_json_holds_the_printed_data() {
+        let j = to_json(crate::text::rust_num);
+        assert!(
+            j.starts_with("{\"example1\":{\"points\":[[12,3,1,0],[4,2,4,0],[-1,1,1,0],[-2,5,1,0]]")
+        );
+        assert!(j.contains("{\"name\":\"B (caption)\",\"lambdas\":[-1.2,-1,6]}"));
+        assert!(j.contains("{\"name\":\"B (text)\",\"lambdas\":[1,-2,1]}"));
+        assert!(j.contains("[-1.7320508075688772,1,-1,0]"));
+        assert!(j.ends_with("[0.8,1.5,0.2]]}]}}"));
+    }
+}

@@ -21,20 +21,35 @@
 //! - [`projection`] — S³ → R³ (drop-the-fourth-component "w=0" view of the thesis's figures,
 //!   stereographic from either pole), a 4D rotation applied first, and adaptive sampling into
 //!   polylines that break where the curve nears the projection pole.
+//! - [`sampling`] — the one adaptive sampler of projected curves, writing into a sink
+//!   (polylines for the API, f32 segments for the viewer).
+//! - [`kinds`] — the table of S³ curve kinds: ids, labels, point counts, parameter labels,
+//!   boxes and hard ranges, validation; [`warnings`] — what is said of parameters outside
+//!   their box.
+//! - [`curve`] — [`curve::S3Curve`], one curve of any kind, with the spline's chain rule.
+//! - [`drag`] — the point of S³ under a dragged pointer; [`grid`] — arcs and reference grid.
+//! - [`viewer`] — the viewer's allocation-free sampler of one curve and its outputs.
 //! - [`examples`] — the data of the thesis's examples 1–3 (3.3).
 //!
 //! Every curve implements [`SphereCurve`], against which sampling is written once.
 
 pub mod bezier;
 pub mod cumulative;
+pub mod curve;
+pub mod drag;
 pub mod examples;
 pub mod fast_slerp;
 pub mod fast_trig;
+pub mod grid;
+pub mod kinds;
 pub mod lanes;
 pub mod projection;
 pub mod quat;
+pub mod sampling;
 pub mod slerp;
 pub mod spline;
+pub mod viewer;
+pub mod warnings;
 
 use glam::{DQuat, DVec3};
 

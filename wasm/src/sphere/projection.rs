@@ -31,17 +31,13 @@
 //! [`Rotation4::plane`] builds the rotation in one coordinate plane, [`Rotation4::matrix`]
 //! gives the 4×4 matrix in scalar-first coordinates.
 //!
-//! *Sampling* ([`sample_projected`]): starting from uniform samples, an interval is halved
-//! while its projected chord exceeds `max_chord`; a point is visible when it projects within
-//! `clip_radius` of the origin. The polyline is split into separate runs at invisible points
-//! and wherever the chord is still too long at the depth limit — so a curve through (or near)
-//! the pole is never joined by a line across infinity. Every emitted segment is shorter than
-//! `max_chord` and every emitted point lies within `clip_radius`.
+//! *Sampling* of a projected curve into polylines that break where it nears the projection
+//! pole: [`super::sampling`] (re-exported here: [`sample_projected`], [`SampleOptions`]).
 
 use glam::{DQuat, DVec3};
 
 use super::quat::{conj, from_wxyz, mul, normalize, to_wxyz, try_normalize, vector_part};
-use super::SphereCurve;
+pub use super::sampling::{sample_projected, SampleOptions};
 use crate::error::CurveError;
 
 /// A map from S³ to R³ (see the module doc).
@@ -285,169 +281,19 @@ impl Rotation4 {
     }
 }
 
-/// Options of [`sample_projected`].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct SampleOptions {
-    /// Uniform samples to start from (1..=100 000).
-    pub initial_samples: usize,
-    /// Longest allowed projected segment (> 0).
-    pub max_chord: f64,
-    /// Points projecting farther than this from the origin are not drawn (> 0).
-    pub clip_radius: f64,
-    /// Most halvings of an initial interval (0..=30).
-    pub max_depth: u32,
-    /// Most curve evaluations in all (≥ initial_samples + 1); past it no interval is halved
-    /// (long segments are then split, never drawn).
-    pub max_evaluations: usize,
-}
-
-impl Default for SampleOptions {
-    fn default() -> Self {
-        Self {
-            initial_samples: 64,
-            max_chord: 0.02,
-            clip_radius: 20.0,
-            max_depth: 14,
-            max_evaluations: 200_000,
-        }
-    }
-}
-
-/// Invisible intervals are halved while their ends are farther apart than this on S³ (so a
-/// visible excursion between two hidden samples is not missed).
-const HIDDEN_STEP: f64 = 0.05;
-
-struct Sample {
-    t: f64,
-    q: DQuat,
-    p: Option<DVec3>,
-}
-
-struct Sampler<'a, C: SphereCurve + ?Sized> {
-    curve: &'a C,
-    projection: Projection,
-    rotation: Rotation4,
-    options: SampleOptions,
-    evaluations: usize,
-    runs: Vec<Vec<DVec3>>,
-    current: Vec<DVec3>,
-}
-
-impl<C: SphereCurve + ?Sized> Sampler<'_, C> {
-    fn view(&mut self, t: f64) -> Result<Sample, CurveError> {
-        self.evaluations += 1;
-        let q = self.rotation.apply(self.curve.point(t)?);
-        let r = self.options.clip_radius;
-        let p = self.projection.project(q).filter(|p| p.length() <= r);
-        Ok(Sample { t, q, p })
-    }
-
-    fn flush(&mut self) {
-        let run = std::mem::take(&mut self.current);
-        if run.len() >= 2 {
-            self.runs.push(run);
-        }
-    }
-
-    /// Emits the part of (a, b] of the curve; invariant: if a is visible it is the last
-    /// point of the current run.
-    fn refine(&mut self, a: &Sample, b: &Sample, depth: u32) -> Result<(), CurveError> {
-        if let (Some(pa), Some(pb)) = (a.p, b.p) {
-            if (pb - pa).length() <= self.options.max_chord {
-                self.current.push(pb);
-                return Ok(());
-            }
-        }
-        let exhausted =
-            depth >= self.options.max_depth || self.evaluations >= self.options.max_evaluations;
-        if a.p.is_none() && b.p.is_none() && ((a.q - b.q).length() <= HIDDEN_STEP || exhausted) {
-            return Ok(());
-        }
-        if exhausted {
-            // A jump (through or near the pole, or out of the clip ball): split the run.
-            self.flush();
-            if let Some(pb) = b.p {
-                self.current.push(pb);
-            }
-            return Ok(());
-        }
-        let mid = self.view(0.5 * (a.t + b.t))?;
-        self.refine(a, &mid, depth + 1)?;
-        self.refine(&mid, b, depth + 1)
-    }
-}
-
-/// The curve, rotated by `rotation` and projected by `projection`, as polylines (runs) in
-/// R³ — see the module doc. Errors: invalid options ([`CurveError::CountOutOfRange`],
-/// [`CurveError::ParamOutOfRange`]) and any error of evaluating the curve.
-pub fn sample_projected<C: SphereCurve + ?Sized>(
-    curve: &C,
-    projection: Projection,
-    rotation: &Rotation4,
-    options: &SampleOptions,
-) -> Result<Vec<Vec<DVec3>>, CurveError> {
-    let o = *options;
-    if !(1..=100_000).contains(&o.initial_samples) {
-        return Err(CurveError::CountOutOfRange {
-            what: "initial samples",
-            value: o.initial_samples as i64,
-            min: 1,
-            max: 100_000,
-        });
-    }
-    if o.max_depth > 30 {
-        return Err(CurveError::CountOutOfRange {
-            what: "maximal subdivision depth",
-            value: o.max_depth as i64,
-            min: 0,
-            max: 30,
-        });
-    }
-    if o.max_evaluations <= o.initial_samples {
-        return Err(CurveError::CountOutOfRange {
-            what: "maximal curve evaluations",
-            value: o.max_evaluations as i64,
-            min: o.initial_samples + 1,
-            max: usize::MAX,
-        });
-    }
-    for (param, value) in [("max chord", o.max_chord), ("clip radius", o.clip_radius)] {
-        if !(value > 0.0 && value.is_finite()) {
-            return Err(CurveError::ParamOutOfRange {
-                param: param.to_owned(),
-                value,
-                min: f64::MIN_POSITIVE,
-                max: f64::MAX,
-            });
-        }
-    }
-    let (t0, t1) = curve.domain();
-    let mut s = Sampler {
-        curve,
-        projection,
-        rotation: *rotation,
-        options: o,
-        evaluations: 0,
-        runs: Vec::new(),
-        current: Vec::new(),
-    };
-    let mut prev = s.view(t0)?;
-    if let Some(p) = prev.p {
-        s.current.push(p);
-    }
-    let n = o.initial_samples;
-    for k in 1..=n {
-        let t = if k == n {
-            t1
+/// The rotation of R⁴ by angles (radians) in the coordinate planes wx, wy, wz, xy, xz, yz,
+/// applied in that order (wx first): R = R_yz ∘ … ∘ R_wx, each [`Rotation4::plane`].
+pub fn rotation_from_angles(angles: &[f64; 6]) -> Result<Rotation4, CurveError> {
+    const PLANES: [(usize, usize); 6] = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
+    let mut r = Rotation4::IDENTITY;
+    for (&(a, b), &angle) in PLANES.iter().zip(angles) {
+        if angle != 0.0 {
+            r = Rotation4::plane(a, b, angle)?.after(&r);
         } else {
-            t0 + (t1 - t0) * (k as f64 / n as f64)
-        };
-        let next = s.view(t)?;
-        s.refine(&prev, &next, 0)?;
-        prev = next;
+            Rotation4::plane(a, b, angle)?;
+        }
     }
-    s.flush();
-    Ok(s.runs)
+    Ok(r)
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
@@ -459,6 +305,7 @@ mod tests {
     use crate::sphere::cumulative::CumulativeCurve;
     use crate::sphere::examples::*;
     use crate::sphere::spline::SphereSpline;
+    use crate::sphere::SphereCurve;
     use proptest::prelude::*;
     use std::f64::consts::{FRAC_PI_2, PI};
 
