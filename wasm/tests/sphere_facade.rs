@@ -5,9 +5,9 @@
 
 use js_sys::Reflect;
 use shape_splines::js::sphere::{
-    s3_angular_velocity, s3_end_tangents, s3_evaluate, s3_examples, s3_g1_residuals, s3_knots,
-    s3_param_ranges, s3_param_warnings, s3_project, s3_rotation, s3_slerp_orientations,
-    s3_slerp_points, s3_unproject, S3Sampler,
+    s3_angular_velocity, s3_end_tangents, s3_evaluate, s3_examples, s3_g1_residuals, s3_kinds,
+    s3_knots, s3_param_warnings, s3_project, s3_rotation, s3_slerp_orientations, s3_slerp_points,
+    s3_unproject, S3Sampler,
 };
 use shape_splines::sphere::projection::Rotation4;
 use shape_splines::sphere::quat::{from_wxyz, to_wxyz};
@@ -175,12 +175,16 @@ fn projections_rotations_and_ranges() {
     let r = s3_rotation(&[0.0, 0.0, std::f64::consts::FRAC_PI_2, 0.0, 0.0, 0.0]).unwrap();
     let p = s3_project("stereo-neg", &r, &[1.0, 0.0, 0.0, 0.0]).unwrap();
     assert!((p[2] - 1.0).abs() < 1e-15 && p[0].abs() < 1e-15);
-    let r = s3_param_ranges("bezier", 4).unwrap();
+    // The kind table: Algorithm 1 of degree 3 has the boxes [−3, 1], [−3, 3], [−3, 1],
+    // widened by twice their widths; the viewer's spline takes up to 64 points.
+    let n = s3_kind_numbers();
+    let at = 3 + (1 + 4) + (1 + 8);
+    assert_eq!(n[at], 3.0);
     assert_eq!(
-        r,
-        vec![-3.0, 1.0, -11.0, 9.0, -3.0, 3.0, -15.0, 15.0, -3.0, 1.0, -11.0, 9.0]
+        n[at + 1..at + 13],
+        [-3.0, 1.0, -11.0, 9.0, -3.0, 3.0, -15.0, 15.0, -3.0, 1.0, -11.0, 9.0]
     );
-    assert_eq!(s3_param_ranges("spline", 3).unwrap().len(), 4 * 6);
+    assert!(s3_kind_text().contains("\nspline\tG¹ spherical spline\t3.2\tlambda,\tλ,\n"));
     let w = s3_param_warnings("bezier", 4, &[0.96, 0.0, 1.2]).unwrap();
     assert_eq!(w.len(), 1);
     assert!(s3_examples().contains("\"example3\""));

@@ -26,7 +26,6 @@ use wasm_bindgen::prelude::*;
 use super::error::to_js;
 use crate::error::CurveError;
 use crate::sphere::curve::{check_ts, g1_residual, S3Curve, MAX_ABS_T};
-use crate::sphere::kinds::param_range;
 /// Re-exported for the uniform sampler ([`super::uniform`]).
 pub use crate::sphere::kinds::{check_params, Kind};
 use crate::sphere::projection::{rotation_from_angles, Projection, Rotation4};
@@ -76,11 +75,6 @@ impl S3Sampler {
     pub fn configure(&mut self, kind: &str, points: u32) -> Result<usize, JsValue> {
         let kind = Kind::from_id(kind).map_err(to_js)?;
         self.0.configure(kind, points as usize).map_err(to_js)
-    }
-
-    /// The current kind's id.
-    pub fn kind(&self) -> String {
-        self.0.kind().id().to_owned()
     }
 
     /// Number of points (control or data points).
@@ -253,11 +247,6 @@ impl S3Sampler {
     #[wasm_bindgen(js_name = longestSegment)]
     pub fn longest_segment(&self) -> f64 {
         self.stats.longest
-    }
-
-    /// Curve evaluations of the projected curve (last update).
-    pub fn evaluations(&self) -> usize {
-        self.stats.evaluations
     }
 
     /// Number of parameters outside their non-negativity box (last successful update).
@@ -617,24 +606,6 @@ pub fn s3_rotation(angles: &[f64]) -> Result<Vec<f64>, JsValue> {
     run().map_err(to_js)
 }
 
-/// The ranges of the shape parameters of `kind` on `points` points: 4 values per parameter,
-/// [box min, box max, hard min, hard max].
-#[wasm_bindgen(js_name = s3ParamRanges)]
-pub fn s3_param_ranges(kind: &str, points: u32) -> Result<Vec<f64>, JsValue> {
-    let run = || -> Result<Vec<f64>, CurveError> {
-        let kind = Kind::from_id(kind)?;
-        let count = points as usize;
-        kind.check_points(count, MAX_DATA_POINTS)?;
-        let mut out = Vec::new();
-        for k in 0..kind.param_count(count) {
-            let r = param_range(kind, count, k);
-            out.extend_from_slice(&[r.min, r.max, r.hard_min, r.hard_max]);
-        }
-        Ok(out)
-    };
-    run().map_err(to_js)
-}
-
 /// Warnings for valid parameters outside their non-negativity box (empty when none).
 #[wasm_bindgen(js_name = s3ParamWarnings)]
 pub fn s3_param_warnings(kind: &str, points: u32, params: &[f64]) -> Result<Vec<String>, JsValue> {
@@ -646,6 +617,40 @@ pub fn s3_param_warnings(kind: &str, points: u32, params: &[f64]) -> Result<Vec<
         Ok(warnings(kind, count, params, super::num))
     };
     run().map_err(to_js)
+}
+
+/// `rotation` (l then r, 8 values; none: the identity) followed by the rotation sending the
+/// image of the unit `pole` (wxyz) to −1 ([`Rotation4::with_pole`]: p ↦ (−q̄ l) p r with
+/// q = l P̂ r): the 4D rotation after which `stereo-neg` is the stereographic projection from
+/// `pole`, P at infinity, −P at the origin. 8 values, l then r.
+#[wasm_bindgen(js_name = s3PoleRotation)]
+pub fn s3_pole_rotation(rotation: &[f64], pole: &[f64]) -> Result<Vec<f64>, JsValue> {
+    let run = || -> Result<Vec<f64>, CurveError> {
+        if pole.len() != 4 {
+            return Err(CurveError::WrongLength {
+                what: "projection pole (w, x, y, z)",
+                expected: 4,
+                given: pole.len(),
+            });
+        }
+        let r =
+            rotation_arg(rotation)?.with_pole(from_wxyz([pole[0], pole[1], pole[2], pole[3]]))?;
+        Ok([to_wxyz(r.left()), to_wxyz(r.right())].concat())
+    };
+    run().map_err(to_js)
+}
+
+/// The numbers of the table of S³ kinds ([`crate::sphere::kinds::table_numbers`]), the
+/// spline's maximum being the viewer's ([`MAX_S3_POINTS`]).
+#[wasm_bindgen(js_name = s3KindNumbers)]
+pub fn s3_kind_numbers() -> Vec<f64> {
+    crate::sphere::kinds::table_numbers(MAX_S3_POINTS)
+}
+
+/// The text of the table of S³ kinds ([`crate::sphere::kinds::TABLE_TEXT`]).
+#[wasm_bindgen(js_name = s3KindText)]
+pub fn s3_kind_text() -> String {
+    crate::sphere::kinds::TABLE_TEXT.to_owned()
 }
 
 /// The data of the thesis's examples 1–3 (3.3) as JSON, scalar-first and *as printed*

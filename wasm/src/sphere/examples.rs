@@ -136,6 +136,7 @@ pub const EXAMPLE3_C: [[f64; 3]; 5] = [
     [0.8, 1.5, 0.2],
 ];
 
+#[inline(never)]
 fn json_quats(out: &mut String, points: &[[f64; 4]], num: NumFmt) {
     out.push('[');
     for (i, p) in points.iter().enumerate() {
@@ -147,6 +148,7 @@ fn json_quats(out: &mut String, points: &[[f64; 4]], num: NumFmt) {
     out.push(']');
 }
 
+#[inline(never)]
 fn json_list(out: &mut String, v: &[f64], num: NumFmt) {
     out.push('[');
     for (i, x) in v.iter().enumerate() {
@@ -169,14 +171,18 @@ pub fn to_json(num: NumFmt) -> String {
         ("example1", &EXAMPLE1_POINTS, &EXAMPLE1_SETS),
         ("example2", &EXAMPLE2_POINTS, &EXAMPLE2_SETS),
     ] {
-        s.push_str(&format!("\"{key}\":{{\"points\":"));
+        for part in ["\"", key, "\":{\"points\":"] {
+            s.push_str(part);
+        }
         json_quats(&mut s, points, num);
         s.push_str(",\"sets\":[");
         for (i, set) in sets.iter().enumerate() {
             if i > 0 {
                 s.push(',');
             }
-            s.push_str(&format!("{{\"name\":\"{}\",\"lambdas\":", set.name));
+            for part in ["{\"name\":\"", set.name, "\",\"lambdas\":"] {
+                s.push_str(part);
+            }
             json_list(&mut s, &set.lambdas, num);
             s.push('}');
         }
@@ -192,7 +198,9 @@ pub fn to_json(num: NumFmt) -> String {
         if i > 0 {
             s.push(',');
         }
-        s.push_str(&format!("{{\"name\":\"{name}\",\"segments\":["));
+        for part in ["{\"name\":\"", name, "\",\"segments\":["] {
+            s.push_str(part);
+        }
         for (k, l) in segs.iter().enumerate() {
             if k > 0 {
                 s.push(',');

@@ -77,51 +77,61 @@ pub struct KindSpec {
     pub param_box: ParamBox,
 }
 
-/// The S³ kinds.
-pub const KINDS: [KindSpec; 3] = [
-    KindSpec {
-        kind: Kind::Bezier,
-        id: "bezier",
-        label: "Algorithm 1 spherical Bézier",
-        section: "3.1.2",
-        family: "sphere-bezier",
-        what: "control points",
-        min_points: 2,
-        max_points: Some(MAX_DEGREE + 1),
-        layout: Layout::Degree,
-        labels: &["λ"],
-        keys: &["lambda"],
-        param_box: ParamBox::GenBernstein,
-    },
-    KindSpec {
-        kind: Kind::Spline,
-        id: "spline",
-        label: "G¹ spherical spline",
-        section: "3.2",
-        family: "sphere-spline",
-        what: "spline data points",
-        min_points: 2,
-        max_points: None,
-        layout: Layout::PerSegment(3),
-        labels: &["λ"],
-        keys: &["lambda"],
-        param_box: ParamBox::GenBernstein,
-    },
-    KindSpec {
-        kind: Kind::Cumulative,
-        id: "cumulative",
-        label: "Cumulative-basis curve",
-        section: "3.4",
-        family: "sphere-cumulative",
-        what: "control points",
-        min_points: 4,
-        max_points: Some(4),
-        layout: Layout::Fixed(2),
-        labels: &["λ", "μ"],
-        keys: &["lambda", "mu"],
-        param_box: ParamBox::LambdaMu,
-    },
-];
+/// Defines [`KINDS`] and [`TABLE_TEXT`] from one list of rows.
+macro_rules! kind_table {
+    ($( $kind:ident {
+        id: $id:literal, label: $label:literal, section: $section:literal,
+        family: $family:literal, what: $what:literal,
+        points: $min:expr, $max:expr, layout: $layout:expr,
+        labels: [$($lab:literal),+], keys: [$($key:literal),+], param_box: $pbox:expr $(,)?
+    } )+) => {
+        /// The S³ kinds.
+        pub const KINDS: [KindSpec; [$($id),+].len()] = [$(KindSpec {
+            kind: Kind::$kind,
+            id: $id,
+            label: $label,
+            section: $section,
+            family: $family,
+            what: $what,
+            min_points: $min,
+            max_points: $max,
+            layout: $layout,
+            labels: &[$($lab),+],
+            keys: &[$($key),+],
+            param_box: $pbox,
+        }),+];
+
+        /// The table's text for the front end (web/src/core/s3kinds.ts; the numbers are
+        /// [`table_numbers`]): one line per kind in the order of [`KINDS`], fields separated
+        /// by tabs: id, label, section, keys, labels — the last two each name followed by
+        /// `,` (one name is numbered 1..=n, several name the entries one by one:
+        /// [`Kind::list_label`]). A constant: it costs the wasm module no code.
+        pub const TABLE_TEXT: &str = concat!($(
+            $id, "\t", $label, "\t", $section, "\t", $($key, ","),+, "\t", $($lab, ","),+, "\n"
+        ),+);
+    };
+}
+
+kind_table! {
+    Bezier {
+        id: "bezier", label: "Algorithm 1 spherical Bézier", section: "3.1.2",
+        family: "sphere-bezier", what: "control points",
+        points: 2, Some(MAX_DEGREE + 1), layout: Layout::Degree,
+        labels: ["λ"], keys: ["lambda"], param_box: ParamBox::GenBernstein,
+    }
+    Spline {
+        id: "spline", label: "G¹ spherical spline", section: "3.2",
+        family: "sphere-spline", what: "spline data points",
+        points: 2, None, layout: Layout::PerSegment(3),
+        labels: ["λ"], keys: ["lambda"], param_box: ParamBox::GenBernstein,
+    }
+    Cumulative {
+        id: "cumulative", label: "Cumulative-basis curve", section: "3.4",
+        family: "sphere-cumulative", what: "control points",
+        points: 4, Some(4), layout: Layout::Fixed(2),
+        labels: ["λ", "μ"], keys: ["lambda", "mu"], param_box: ParamBox::LambdaMu,
+    }
+}
 
 /// The ranges of one shape parameter: the non-negativity box and the hard range.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -218,6 +228,7 @@ impl Kind {
     }
 
     /// The box and hard range of entry `i` (0-based) of a list of `per` values.
+    #[inline(never)]
     pub fn list_range(self, per: usize, i: usize) -> ParamRange {
         hard_range(match self.spec().param_box {
             ParamBox::GenBernstein => gb_range(per.max(1), i + 1),
@@ -283,6 +294,35 @@ pub fn check_params(kind: Kind, count: usize, params: &[f64]) -> Result<(), Curv
     Ok(())
 }
 
+/// The table for the front end (web/src/core/s3kinds.ts), compactly, in two parts.
+///
+/// Numbers, per kind in the order of [`KINDS`]: min points, max points (`max_open` where the
+/// table leaves it to the caller), layout (0: one list of points − 1 values, 1: one list per
+/// segment, 2: one fixed list), then every list length the kind takes (Algorithm 1: 1..10;
+/// others one) as its length n followed by n × [box min, box max, hard min, hard max], then
+/// 0 (no further list length).
+pub fn table_numbers(max_open: usize) -> Vec<f64> {
+    let mut out = Vec::new();
+    for s in &KINDS {
+        let hi = s.kind.max_points(max_open);
+        let (layout, pers) = match s.layout {
+            Layout::Degree => (0.0, s.min_points - 1..hi),
+            Layout::PerSegment(n) => (1.0, n..n + 1),
+            Layout::Fixed(n) => (2.0, n..n + 1),
+        };
+        out.extend_from_slice(&[s.min_points as f64, hi as f64, layout]);
+        for per in pers {
+            out.push(per as f64);
+            for j in 0..per {
+                let r = s.kind.list_range(per, j);
+                out.extend_from_slice(&[r.min, r.max, r.hard_min, r.hard_max]);
+            }
+        }
+        out.push(0.0);
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -342,5 +382,33 @@ mod tests {
         assert_eq!(param_label(Kind::Cumulative, 4, 1), "μ");
         assert_eq!(Kind::Cumulative.list_key(1), "mu");
         assert_eq!(Kind::Spline.param_count(6), 15);
+    }
+
+    #[test]
+    fn the_published_table_holds_every_kind_and_list_length() {
+        let t = TABLE_TEXT;
+        let lines: Vec<&str> = t.lines().collect();
+        assert_eq!(lines.len(), KINDS.len());
+        assert_eq!(
+            lines[0],
+            "bezier\tAlgorithm 1 spherical Bézier\t3.1.2\tlambda,\tλ,"
+        );
+        assert_eq!(
+            lines[2],
+            "cumulative\tCumulative-basis curve\t3.4\tlambda,mu,\tλ,μ,"
+        );
+        let n = table_numbers(64);
+        // Algorithm 1: 2..11 points, degree layout, lists of 1..10 entries (4 numbers each).
+        assert_eq!(n[..5], [2.0, 11.0, 0.0, 1.0, -1.0]);
+        let bezier_len = 3 + (1..=10).map(|k| 1 + 4 * k).sum::<usize>() + 1;
+        assert_eq!(n[bezier_len - 1], 0.0);
+        let spline = &n[bezier_len..bezier_len + 3 + 1 + 12 + 1];
+        assert_eq!(spline[..4], [2.0, 64.0, 1.0, 3.0]);
+        assert_eq!(spline[8..12], [-3.0, 3.0, -15.0, 15.0]);
+        let cum = &n[bezier_len + 17..];
+        assert_eq!(
+            cum,
+            [4.0, 4.0, 2.0, 2.0, -3.0, 1.0, -11.0, 9.0, -3.0, 1.0, -11.0, 9.0, 0.0]
+        );
     }
 }
