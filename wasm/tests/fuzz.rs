@@ -284,9 +284,11 @@ fn the_s3_facade_never_panics_and_its_outputs_are_finite_and_unit() {
         s3_angular_velocity, s3_end_tangents, s3_evaluate, s3_g1_residuals, s3_project,
         s3_slerp_orientations, s3_slerp_points, s3_unproject,
     };
+    use shape_splines::sphere::kinds::{Kind, KINDS};
     let mut r = Rng(0xA076_1D64_78BD_642F);
     let (mut ok, mut err) = (0usize, 0usize);
-    let kinds = ["bezier", "spline", "cumulative", "nope"];
+    // Every kind of the table, and an unknown one.
+    let kinds: Vec<&str> = KINDS.iter().map(|k| k.id).chain(["nope"]).collect();
     let projections = ["stereo-neg", "stereo-pos", "w0", "bad"];
     for _ in 0..cases() / 10 {
         let kind = kinds[r.below(kinds.len())];
@@ -296,11 +298,7 @@ fn the_s3_facade_never_panics_and_its_outputs_are_finite_and_unit() {
             [2, 3, 4, 5, 6][r.below(5)]
         };
         let pts = quats(&mut r, n);
-        let nparams = match kind {
-            "spline" => 3 * n.saturating_sub(1),
-            "cumulative" => 2,
-            _ => n.saturating_sub(1),
-        };
+        let nparams = Kind::from_id(kind).map_or(n.saturating_sub(1), |k| k.param_count(n));
         let mild = r.below(2) == 0;
         let params: Vec<f64> = (0..if r.below(6) == 0 { r.below(8) } else { nparams })
             .map(|_| {

@@ -18,17 +18,19 @@
 import * as core from '../../pkg/s3/shape_splines_s3.js';
 import { s3Wasm } from './wasm_s3';
 import { coreView } from './s3pole';
+import { paramSpecs } from './s3kinds';
+
+export { S3_KINDS, paramSpecs } from './s3kinds';
 
 /** A quaternion [w, x, y, z]. */
 export type Quat = readonly [number, number, number, number];
+/**
+ * The id of a kind of the core's table (`wasm/src/sphere/kinds.rs`; labels, point counts and
+ * parameter ranges are read from it: ./s3kinds.ts). The union names them for the typed curve
+ * specs below; tests/unit/s3-kinds.test.ts checks it against the table.
+ */
 export type S3Kind = 'bezier' | 'spline' | 'cumulative';
 export type ProjectionId = 'stereo-neg' | 'stereo-pos' | 'stereo-pole' | 'w0';
-
-export const S3_KINDS: readonly { id: S3Kind; label: string; section: string }[] = [
-  { id: 'bezier', label: 'Algorithm 1 spherical Bézier', section: '3.1.2' },
-  { id: 'spline', label: 'G¹ spherical spline', section: '3.2' },
-  { id: 'cumulative', label: 'Cumulative-basis curve', section: '3.4' },
-];
 
 export const PROJECTIONS: readonly { id: ProjectionId; label: string }[] = [
   { id: 'stereo-neg', label: 'Stereographic from −1 (identity at the origin)' },
@@ -136,25 +138,6 @@ const tangentScale = (c: S3CurveSpec): number => (c.kind === 'spline' ? (c.tange
 const pointCount = (c: S3CurveSpec): number => (c.points instanceof Float64Array ? c.points.length / 4 : c.points.length);
 const f64 = (a: ArrayLike<number>): Float64Array => (a instanceof Float64Array ? a : Float64Array.from(a));
 const rot = (r: Rotation4 | undefined): Float64Array => (r ? Float64Array.from([...r.left, ...r.right]) : new Float64Array(0));
-
-/** Labels and keys of the flat parameters of `kind` with `count` points. */
-function paramNames(kind: S3Kind, count: number): { key: string; label: string }[] {
-  if (kind === 'cumulative') return [{ key: 'lambda', label: 'λ' }, { key: 'mu', label: 'μ' }];
-  if (kind === 'bezier') return Array.from({ length: count - 1 }, (_, k) => ({ key: `lambda${k + 1}`, label: `λ${k + 1}` }));
-  return Array.from({ length: 3 * (count - 1) }, (_, k) => ({ key: `lambda${(k % 3) + 1}`, label: `λ${(k % 3) + 1}` }));
-}
-
-/** Parameter specs from the core's ranges (4 values per parameter). */
-export function paramSpecs(kind: S3Kind, count: number): S3ParamSpec[] {
-  const r = core.s3ParamRanges(kind, count);
-  return paramNames(kind, count).map((n, k) => ({
-    ...n,
-    min: r[4 * k]!,
-    max: r[4 * k + 1]!,
-    hardMin: r[4 * k + 2]!,
-    hardMax: r[4 * k + 3]!,
-  }));
-}
 
 let cachedExamples: S3Examples | undefined;
 

@@ -18,6 +18,8 @@ export class WasmModule {
     private readonly name: string,
     private readonly init: Init,
     private readonly initSync: InitSync,
+    /** Runs once, right after instantiation (the S³ module reads its kind table). */
+    private readonly onLoad: () => void = () => {},
   ) {}
 
   /** Instantiates the module once (browser: fetches it; Node: pass its bytes). */
@@ -25,9 +27,14 @@ export class WasmModule {
     if (this.memory) return Promise.resolve(this.memory);
     if (bytes) {
       this.memory = this.initSync({ module: bytes }).memory;
+      this.onLoad();
       return Promise.resolve(this.memory);
     }
-    this.pending ??= this.init().then((out) => (this.memory = out.memory));
+    this.pending ??= this.init().then((out) => {
+      this.memory = out.memory;
+      this.onLoad();
+      return out.memory;
+    });
     return this.pending;
   }
 

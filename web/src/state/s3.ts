@@ -34,6 +34,10 @@ import { FIELD_LIMITS, parseInteger, parseNumber, show } from './fields';
 import { phrase, warn, type LinkNotice, type NoticeValue } from './notice';
 import type { ProjectionId, S3Kind, S3ParamSpec } from '../core/s3api';
 import { quantize, type CameraState } from './schema';
+import { KINDS, POINT_COUNTS, paramShape } from '../core/s3kinds';
+
+/** The kinds, their point counts (the viewer's) and parameter lists: the core's table. */
+export { KINDS, POINT_COUNTS, paramShape };
 
 export const S3_VERSION = 1;
 export const S3_MAX_SETS = 4;
@@ -43,14 +47,7 @@ export const SPEED = { min: 0.05, max: 4, default: 1 } as const;
 export const TANGENT_SCALE = { min: 0, max: 4, default: 1 } as const;
 export const ANGLE = { min: -180, max: 180 } as const;
 export const ROTATION_PLANES = ['wx', 'wy', 'wz', 'xy', 'xz', 'yz'] as const;
-export const KINDS: readonly S3Kind[] = ['bezier', 'spline', 'cumulative'];
 export const PROJECTION_IDS: readonly ProjectionId[] = ['stereo-neg', 'stereo-pos', 'w0', 'stereo-pole'];
-/** Point counts per kind (bezier: degree 1..10; the sampler holds 64 points). */
-export const POINT_COUNTS: Record<S3Kind, { min: number; max: number }> = {
-  bezier: { min: 2, max: 11 },
-  spline: { min: 2, max: 64 },
-  cumulative: { min: 4, max: 4 },
-};
 export const S3_DEFAULT_CAMERA: CameraState = { position: [2.2, 1.6, 3.4], target: [0, 0, 0] };
 /** The orientation view's camera, orbiting the body at the origin. */
 export const S3_DEFAULT_BODY_CAMERA: CameraState = { position: [4.4, 3.2, 5.8], target: [0, 0, 0] };
@@ -120,12 +117,6 @@ export interface S3Env {
   defaultState(): S3State;
 }
 
-/** Lists per set and values per list. */
-export function paramShape(kind: S3Kind, count: number): { lists: number; per: number } {
-  if (kind === 'spline') return { lists: Math.max(1, count - 1), per: 3 };
-  if (kind === 'cumulative') return { lists: 1, per: 2 };
-  return { lists: 1, per: Math.max(1, count - 1) };
-}
 
 export const defaultLabel = (i: number): string => S3_SET_NAMES[i] ?? `S${i}`;
 
