@@ -5,9 +5,9 @@
 
 use js_sys::Reflect;
 use shape_splines::js::sphere::{
-    s3_angular_velocity, s3_end_tangents, s3_evaluate, s3_examples, s3_g1_residuals, s3_kinds,
-    s3_knots, s3_param_warnings, s3_project, s3_rotation, s3_slerp_orientations, s3_slerp_points,
-    s3_unproject, S3Sampler,
+    s3_angular_velocity, s3_end_tangents, s3_evaluate, s3_examples, s3_g1_residuals,
+    s3_kind_numbers, s3_kind_text, s3_knots, s3_param_warnings, s3_project, s3_rotation,
+    s3_slerp_orientations, s3_slerp_points, s3_unproject, S3Sampler,
 };
 use shape_splines::sphere::projection::Rotation4;
 use shape_splines::sphere::quat::{from_wxyz, to_wxyz};
