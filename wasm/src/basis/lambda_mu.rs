@@ -24,12 +24,13 @@
 //! computed once by [`LambdaMu::new`]; on [−3, 1]² every coefficient is ≥ 0.
 //!
 //! The values are written once, in [`values`] (the factored form above), for any [`Lanes`]:
-//! one f64 (the basis's [`LambdaMu::eval4`] and [`Basis::eval`] at order 0) or two in a wasm
-//! `simd128` register — the curve-sampling kernel [`sample_curve`] the viewer's lean path
-//! runs. Both do the same IEEE operations in the same order, so the kernel's points equal
-//! Σ P_i b_i(t) from [`LambdaMu::eval4`] bit for bit, and b0(0) = b3(1) = 1 exactly (the
-//! curve interpolates its end points). Values are the viewer's hot path: the factored form
-//! takes fewer operations than the Bernstein form, which gives the derivatives.
+//! one f64 ([`Basis::eval`] at order 0) or two in a wasm `simd128` register — the
+//! curve-sampling kernel [`sample_curve`] the viewer's lean path runs. Both do the same IEEE
+//! operations in the same order, so the kernel's points equal Σ P_i b_i(t) from
+//! [`Basis::eval`] bit for bit, and b0(0) = b3(1) = 1 exactly (the curve interpolates its end
+//! points). Values are the viewer's hot path: the factored form takes fewer operations than
+//! the Bernstein form, which gives the derivatives (and [`LambdaMu::eval4`], the compact
+//! path of the size-capped S³ module, where the two agree to rounding).
 
 use core::ops::Range;
 
@@ -156,12 +157,9 @@ impl LambdaMu {
 
     /// Values, first or second derivatives of b0..b3 at t.
     pub fn eval4(&self, t: f64, order: usize) -> [f64; 4] {
-        if order == 0 {
-            return values(self.lambda, self.mu, t);
-        }
-        // Derivatives by the Bernstein form, on its compact path (loops, not unrolled): the S³
-        // cumulative curve calls this, and the S³ module's size is capped; [`Basis::eval`],
-        // the R³ hot path, is unrolled.
+        // The Bernstein form on its compact path (loops, not unrolled): the S³ cumulative curve
+        // calls this, and the S³ module's size is capped. [`Basis::eval`], the R³ hot path,
+        // gives the values by [`values`] and the derivatives by the unrolled form.
         let mut out = [0.0; 4];
         self.form.eval(t, order, &mut out);
         out
@@ -244,8 +242,8 @@ mod tests {
     }
 
     /// The sampling kernel: the end points exactly, the points of Σ P_i b_i(t) from
-    /// [`LambdaMu::eval4`] exactly (same operations, same order), and at λ = μ = 0 the
-    /// ordinary cubic Bézier curve (de Casteljau).
+    /// [`Basis::eval`] exactly (same operations, same order), and at λ = μ = 0 the ordinary
+    /// cubic Bézier curve (de Casteljau).
     #[test]
     fn sampling_kernel_is_the_curve() {
         let p = [
@@ -264,7 +262,7 @@ mod tests {
                 let b = LambdaMu::new(l, m);
                 for (i, o) in out.chunks_exact(3).enumerate() {
                     let t = i as f64 * step;
-                    let q = crate::basis::combine(&p, &b.eval4(t, 0));
+                    let q = crate::basis::combine(&p, &b.eval_array(t, 0)[..4]);
                     assert_eq!(o, &q.to_array(), "λ {l} μ {m} t {t}");
                     if l == 0.0 && m == 0.0 {
                         let r = crate::curve::degree_elevation::de_casteljau(&p, t);

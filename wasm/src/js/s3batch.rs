@@ -13,8 +13,9 @@
 use wasm_bindgen::prelude::*;
 
 use super::error::to_js;
-use super::sphere::{check_ts, curve_from_flat, t_bound, Kind, S3Curve};
 use crate::error::CurveError;
+use crate::sphere::curve::S3Curve;
+use crate::sphere::kinds::Kind;
 use crate::sphere::spline::MAX_DATA_POINTS;
 
 /// Points (0), first (1) or second (2, cumulative only) derivatives of `c` at each t of
@@ -52,8 +53,8 @@ pub fn s3_evaluate_batch(
     order: u32,
 ) -> Result<Vec<f64>, JsValue> {
     let run = || -> Result<Vec<f64>, CurveError> {
-        let c = curve_from_flat(kind, points, params, tangent_scale)?;
-        check_ts(ts, t_bound(&c))?;
+        let c = S3Curve::from_flat(kind, points, params, tangent_scale)?;
+        c.check_ts(ts)?;
         let mut out = vec![0.0; 4 * ts.len()];
         values_at(&c, ts, order, &mut out)?;
         Ok(out)
@@ -96,7 +97,7 @@ impl S3Batch {
                 min: 0,
                 max: 3 * MAX_DATA_POINTS,
             })?;
-        let c = curve_from_flat(kind, &self.points[..4 * count], p, s)?;
+        let c = S3Curve::from_flat(kind, &self.points[..4 * count], p, s)?;
         self.curve = Some(c);
         Ok(())
     }
@@ -113,7 +114,7 @@ impl S3Batch {
             expected: self.ts.len(),
             given: count,
         })?;
-        check_ts(ts, t_bound(c))?;
+        c.check_ts(ts)?;
         if self.out.len() < 4 * count {
             self.out.resize(4 * count, 0.0);
         }

@@ -84,7 +84,7 @@ fn algorithm_1_of_every_degree_matches_the_general_path() {
         for _ in 0..8 {
             let pts = r.walk(n + 1, 0.5);
             let params: Vec<f64> = (0..n).map(|_| -2.0 + 2.5 * r.next()).collect();
-            let c = curve_from_flat("bezier", &pts, &params, 1.0).unwrap();
+            let c = S3Curve::from_flat("bezier", &pts, &params, 1.0).unwrap();
             // Sorted, unsorted, the ends, odd counts and extrapolation beyond [0, 1].
             let mut ts = r.sorted(37 + n, 1.0);
             ts.extend([0.0, 1.0, 0.5, -0.25, 1.5, 0.999_999_999]);
@@ -100,7 +100,7 @@ fn the_spline_matches_the_general_path_sorted_or_not() {
     for (keys, s) in [(2, 1.0), (5, 1.0 / 3.0), (64, 1.0), (64, 2.0)] {
         let pts = r.walk(keys, 0.5);
         let params: Vec<f64> = (0..3 * (keys - 1)).map(|_| -2.0 + 2.5 * r.next()).collect();
-        let c = curve_from_flat("spline", &pts, &params, s).unwrap();
+        let c = S3Curve::from_flat("spline", &pts, &params, s).unwrap();
         let end = c.domain().1;
         let mut ts = r.sorted(1000, end);
         check(&c, &ts, &format!("{keys} keys, sorted"));
@@ -117,7 +117,7 @@ fn the_spline_matches_the_general_path_sorted_or_not() {
     let mut pts = r.walk(4, 0.5);
     let p1: Vec<f64> = pts[4..8].to_vec();
     pts.splice(8..8, p1);
-    let c = curve_from_flat("spline", &pts, &[0.0; 12], 1.0).unwrap();
+    let c = S3Curve::from_flat("spline", &pts, &[0.0; 12], 1.0).unwrap();
     let end = c.domain().1;
     let ts: Vec<f64> = (0..=100).map(|i| end * i as f64 / 100.0).collect();
     check(&c, &ts, "repeated point");
@@ -127,7 +127,7 @@ fn the_spline_matches_the_general_path_sorted_or_not() {
 fn the_cumulative_curve_matches_the_general_path_with_its_second_derivative() {
     let mut r = Rng(0x1234_5678_9abc_def0);
     let pts = r.walk(4, 0.5);
-    let c = curve_from_flat("cumulative", &pts, &[0.5, -1.5], 1.0).unwrap();
+    let c = S3Curve::from_flat("cumulative", &pts, &[0.5, -1.5], 1.0).unwrap();
     let ts = r.sorted(300, 1.0);
     check(&c, &ts, "cumulative");
     let dd = batch(&c, &ts, 2);
@@ -143,7 +143,7 @@ fn derivatives_match_central_differences() {
             "spline" => (r.walk(6, 0.5), vec![0.25; 15]),
             _ => (r.walk(4, 0.5), vec![0.5, -1.0]),
         };
-        let c = curve_from_flat(kind, &pts, &params, 1.0).unwrap();
+        let c = S3Curve::from_flat(kind, &pts, &params, 1.0).unwrap();
         let end = c.domain().1;
         let h = 1e-6 * end;
         // Interior t away from the spline's knots (one-sided there).
@@ -167,7 +167,7 @@ fn the_copying_call_and_the_zero_copy_batch_agree_and_report_bad_input() {
     let mut r = Rng(0x0bad_cafe_1234_5678);
     let pts = r.walk(64, 0.5);
     let params = vec![0.1; 3 * 63];
-    let c = curve_from_flat("spline", &pts, &params, 1.0).unwrap();
+    let c = S3Curve::from_flat("spline", &pts, &params, 1.0).unwrap();
     let ts = r.sorted(500, c.domain().1);
     let mut b = S3Batch::new();
     assert!(b.eval_inner(0, 0).is_err(), "no curve yet");
@@ -215,7 +215,7 @@ fn the_copying_call_and_the_zero_copy_batch_agree_and_report_bad_input() {
         b.set_inner("spline", 64, 189, 1.0).unwrap_err().code(),
         "zero-norm"
     );
-    let bez = curve_from_flat("bezier", &pts[..16], &[0.0; 3], 1.0).unwrap();
+    let bez = S3Curve::from_flat("bezier", &pts[..16], &[0.0; 3], 1.0).unwrap();
     let mut out = [0.0; 4];
     assert!(values_at(&bez, &[0.5], 2, &mut out).is_err());
 }

@@ -24,6 +24,14 @@
 //! - [`batch`] — evaluation at many caller-given t on the fast kernels (points) and the
 //!   hoisted exact formulas (derivatives, the cumulative curve); compiled with the cargo
 //!   feature `api` only (the library module), so that the S³ viewer module stays in budget.
+//! - [`sampling`] — the one adaptive sampler of projected curves, writing into a sink
+//!   (polylines for the API, f32 segments for the viewer).
+//! - [`kinds`] — the table of S³ curve kinds: ids, labels, point counts, parameter labels,
+//!   boxes and hard ranges, validation; [`warnings`] — what is said of parameters outside
+//!   their box.
+//! - [`curve`] — [`curve::S3Curve`], one curve of any kind, with the spline's chain rule.
+//! - [`drag`] — the point of S³ under a dragged pointer; [`grid`] — arcs and reference grid.
+//! - [`viewer`] — the viewer's allocation-free sampler of one curve and its outputs.
 //! - [`examples`] — the data of the thesis's examples 1–3 (3.3).
 //!
 //! Every curve implements [`SphereCurve`], against which sampling is written once.
@@ -32,14 +40,21 @@
 pub mod batch;
 pub mod bezier;
 pub mod cumulative;
+pub mod curve;
+pub mod drag;
 pub mod examples;
 pub mod fast_slerp;
 pub mod fast_trig;
+pub mod grid;
+pub mod kinds;
 pub mod lanes;
 pub mod projection;
 pub mod quat;
+pub mod sampling;
 pub mod slerp;
 pub mod spline;
+pub mod viewer;
+pub mod warnings;
 
 use glam::{DQuat, DVec3};
 

@@ -18,17 +18,19 @@
 import * as core from '../../pkg/s3/shape_splines_s3.js';
 import { s3Wasm } from './wasm_s3';
 import { coreView } from './s3pole';
+import { paramSpecs, readS3Kinds, S3_KIND_ROWS } from './s3kinds';
+
+export { S3_KINDS, paramSpecs } from './s3kinds';
 
 /** A quaternion [w, x, y, z]. */
 export type Quat = readonly [number, number, number, number];
+/**
+ * The id of a kind of the core's table (`wasm/src/sphere/kinds.rs`; labels, point counts and
+ * parameter ranges are read from it: ./s3kinds.ts). The union names them for the typed curve
+ * specs below; tests/unit/s3-kinds.test.ts checks it against the table.
+ */
 export type S3Kind = 'bezier' | 'spline' | 'cumulative';
 export type ProjectionId = 'stereo-neg' | 'stereo-pos' | 'stereo-pole' | 'w0';
-
-export const S3_KINDS: readonly { id: S3Kind; label: string; section: string }[] = [
-  { id: 'bezier', label: 'Algorithm 1 spherical Bézier', section: '3.1.2' },
-  { id: 'spline', label: 'G¹ spherical spline', section: '3.2' },
-  { id: 'cumulative', label: 'Cumulative-basis curve', section: '3.4' },
-];
 
 export const PROJECTIONS: readonly { id: ProjectionId; label: string }[] = [
   { id: 'stereo-neg', label: 'Stereographic from −1 (identity at the origin)' },
@@ -137,35 +139,12 @@ const pointCount = (c: S3CurveSpec): number => (c.points instanceof Float64Array
 const f64 = (a: ArrayLike<number>): Float64Array => (a instanceof Float64Array ? a : Float64Array.from(a));
 const rot = (r: Rotation4 | undefined): Float64Array => (r ? Float64Array.from([...r.left, ...r.right]) : new Float64Array(0));
 
-/** Labels and keys of the flat parameters of `kind` with `count` points. */
-function paramNames(kind: S3Kind, count: number): { key: string; label: string }[] {
-  if (kind === 'cumulative') return [{ key: 'lambda', label: 'λ' }, { key: 'mu', label: 'μ' }];
-  if (kind === 'bezier') return Array.from({ length: count - 1 }, (_, k) => ({ key: `lambda${k + 1}`, label: `λ${k + 1}` }));
-  return Array.from({ length: 3 * (count - 1) }, (_, k) => ({ key: `lambda${(k % 3) + 1}`, label: `λ${(k % 3) + 1}` }));
-}
-
 /** The functions of the S³ facade the API needs: the viewer module's, or the library's (`web/pkg/lib`). */
 export type S3Core = Pick<
   typeof core,
-  | 's3ParamRanges' | 's3Examples' | 's3SampleBezier' | 's3Evaluate' | 's3AngularVelocity' | 's3EndTangents' | 's3Knots'
-  | 's3G1Residuals' | 's3SlerpPoints' | 's3SlerpOrientations' | 's3Project' | 's3Unproject' | 's3Rotation' | 's3ParamWarnings'
+  | 's3KindNumbers' | 's3KindText' | 's3PoleRotation' | 's3Examples' | 's3SampleBezier' | 's3Evaluate' | 's3AngularVelocity' | 's3EndTangents'
+  | 's3Knots' | 's3G1Residuals' | 's3SlerpPoints' | 's3SlerpOrientations' | 's3Project' | 's3Unproject' | 's3Rotation' | 's3ParamWarnings'
 >;
-
-function paramSpecsOn(c: S3Core, kind: S3Kind, count: number): S3ParamSpec[] {
-  const r = c.s3ParamRanges(kind, count);
-  return paramNames(kind, count).map((n, k) => ({
-    ...n,
-    min: r[4 * k]!,
-    max: r[4 * k + 1]!,
-    hardMin: r[4 * k + 2]!,
-    hardMax: r[4 * k + 3]!,
-  }));
-}
-
-/** Parameter specs from the core's ranges (4 values per parameter). */
-export function paramSpecs(kind: S3Kind, count: number): S3ParamSpec[] {
-  return paramSpecsOn(core, kind, count);
-}
 
 let cachedExamples: S3Examples | undefined;
 
@@ -175,6 +154,8 @@ let cachedExamples: S3Examples | undefined;
  * evaluator `s3EvaluateBatch` (fast kernels, docs/PERFORMANCE.md).
  */
 export function s3ApiOn(c: S3Core, evaluate: S3Core['s3Evaluate'] = c.s3Evaluate): S3Api {
+  // The kind table (the viewer module reads it when it loads; the library module here).
+  if (S3_KIND_ROWS.length === 0) readS3Kinds(c.s3KindNumbers(), c.s3KindText());
   cachedExamples ??= JSON.parse(c.s3Examples()) as S3Examples;
   const examples = cachedExamples;
   const args = (s: S3CurveSpec): [string, Float64Array, Float64Array, number] => [s.kind, flatQuats(s.points), flatParams(s), tangentScale(s)];
@@ -192,18 +173,18 @@ export function s3ApiOn(c: S3Core, evaluate: S3Core['s3Evaluate'] = c.s3Evaluate
     slerpPoints: (a, b, t) => c.s3SlerpPoints(Float64Array.from(a), Float64Array.from(b), f64(t)),
     slerpOrientations: (a, b, t) => c.s3SlerpOrientations(Float64Array.from(a), Float64Array.from(b), f64(t)),
     project(q, projection = 'stereo-neg', r, pole) {
-      const v = coreView(projection, rot(r), pole);
+      const v = coreView(projection, rot(r), pole, c.s3PoleRotation);
       return c.s3Project(v.projection, v.rotation, flatQuats(q));
     },
     unproject(p, projection = 'stereo-neg', r, pole) {
-      const v = coreView(projection, rot(r), pole);
+      const v = coreView(projection, rot(r), pole, c.s3PoleRotation);
       return c.s3Unproject(v.projection, v.rotation, f64(p));
     },
     rotation(angles) {
       const v = c.s3Rotation(Float64Array.from(angles));
       return { left: [v[0]!, v[1]!, v[2]!, v[3]!], right: [v[4]!, v[5]!, v[6]!, v[7]!] };
     },
-    params: (kind, count) => paramSpecsOn(c, kind, count),
+    params: (kind, count) => paramSpecs(kind, count),
     warnings: (s) => c.s3ParamWarnings(s.kind, pointCount(s), flatParams(s)),
     examples,
   };
