@@ -1,7 +1,9 @@
 /** The core's errors in the page's language: English from the core, Chinese composed from the error's fields. */
 import { afterEach, beforeAll, describe, expect, it } from 'vitest';
 import type { ShapeSplines, Vec3 } from '../../web/src/core/api';
-import { errorMessage, isCurveError, zhPhrase, type CurveError } from '../../web/src/core/errors';
+import { isCurveError, type CurveError } from '../../web/src/core/errors';
+import { errorMessage, zhPhrase } from '../../web/src/i18n/errors';
+import '../../web/src/i18n/warnings';
 import type { S3Api } from '../../web/src/core/s3api';
 import { CurveSampler } from '../../web/src/core/sampler';
 import { S3CurveSampler } from '../../web/src/core/s3sampler';

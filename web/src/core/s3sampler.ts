@@ -10,7 +10,7 @@ import type { ProjectionId, Quat, S3Kind } from './s3api';
 import { MINUS_ONE, poleRotation } from './s3pole';
 import { f32View, f64View } from './views';
 import { s3Wasm } from './wasm_s3';
-import { s3Warnings } from './warnings';
+import { s3WarningText } from './warningSource';
 
 /** Fields of the probe (see `probe`). */
 export const PROBE = { w: 0, x: 1, y: 2, z: 3, px: 4, py: 5, pz: 6, visible: 7, omega: 8, t: 9 } as const;
@@ -155,7 +155,7 @@ export class S3CurveSampler {
   update(samples: number): void {
     if (!this.dirty && samples === this.sampledAt) return;
     this.s.update(samples);
-    this.messages = s3Warnings(this.s); // fetched (allocating) only while a parameter is beyond its range
+    this.messages = s3WarningText(this.s); // fetched (allocating) only while a parameter is beyond its range
     this.dirty = false;
     this.sampledAt = samples;
   }

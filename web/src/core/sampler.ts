@@ -7,7 +7,7 @@
 import { Sampler } from '../../pkg/r3/shape_splines_r3.js';
 import { f32View, f64View } from './views';
 import { r3Wasm } from './wasm_r3';
-import { r3Warnings } from './warnings';
+import { r3WarningText } from './warningSource';
 import type { Vec3 } from './api';
 
 const MAX_GLOBAL = 16;
@@ -128,7 +128,7 @@ export class CurveSampler {
     this.s.update(samples, plotSamples, basisSegment, combScale);
     this.plotSamples = plotSamples;
     // Messages are fetched (allocating) only while some parameter is beyond its range.
-    this.messages = r3Warnings(this.s);
+    this.messages = r3WarningText(this.s);
     this.dirty = false;
     a[0] = samples;
     a[1] = plotSamples;

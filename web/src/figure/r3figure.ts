@@ -6,7 +6,9 @@
  * plots; every state change is reported through `onChange` (the app writes it to the URL).
  */
 import { loadShapeSplines, type Vec3 } from '../core/api';
-import { errorMessage } from '../core/errors';
+import { errorMessage } from '../i18n/errors';
+// The samplers' warnings in the page's language (installed into the core's samplers).
+import '../i18n/warnings';
 import { CurveSampler } from '../core/sampler';
 import type { FamilySpec, Registry, Scope } from '../families';
 import { PRESETS, type PresetState } from '../presets';

@@ -20,7 +20,10 @@
  */
 import '../s3.css';
 import { loadS3, type PlaneAngles, type S3Api, type S3ParamSpec, S3_KINDS } from '../core/s3api';
-import { errorMessage, isCurveError } from '../core/errors';
+import { isCurveError } from '../core/errors';
+import { errorMessage } from '../i18n/errors';
+// The samplers' warnings in the page's language (installed into the core's samplers).
+import '../i18n/warnings';
 import { t, type UiKey } from '../i18n';
 import { PROBE, S3CurveSampler } from '../core/s3sampler';
 import { buildS3Presets, defaultS3State, s3Env, withS3Preset, type S3Preset } from '../presets_s3';

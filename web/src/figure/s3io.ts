@@ -6,7 +6,7 @@
  */
 import type { S3Api } from '../core/s3api';
 import type { S3CurveSampler } from '../core/s3sampler';
-import { errorMessage } from '../core/errors';
+import { errorMessage } from '../i18n/errors';
 import { download } from '../export/download';
 import { CURVE_NODE, orientationGlb, type OrientationAnimation, type SceneLine } from '../export/gltf';
 import { MAX_IMPORT_BYTES } from '../export/json';

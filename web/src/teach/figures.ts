@@ -5,7 +5,7 @@
  * and an "open in the app" link carrying its exact current state.
  */
 import { loadShapeSplines } from '../core/api';
-import { errorMessage } from '../core/errors';
+import { errorMessage } from '../i18n/errors';
 import type { R3Figure } from '../figure/r3figure';
 import type { S3Figure } from '../figure/s3figure';
 import { lang, pageLink } from '../i18n';

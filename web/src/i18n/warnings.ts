@@ -2,18 +2,12 @@
  * The samplers' warnings for parameters outside their non-negativity range, in the page's
  * language. The core writes them in English (`warnings()`); for Chinese they are composed here
  * from what the core reports of each (`warningLabels()`, `warningValues()`), so that a
- * Chinese page says everything in Chinese.
+ * Chinese page says everything in Chinese. The samplers (`web/src/core`) know no language:
+ * a page hands them these functions (`setWarningText`).
  */
-import { lang } from '../i18n';
+import { setWarningText, type WarningSource } from '../core/warningSource';
 import { zhPhrase } from './errors';
-
-/** What the R³ and S³ samplers of the core answer about their warnings. */
-interface WarningSource {
-  warningCount(): number;
-  warnings(): string[];
-  warningLabels(): string[];
-  warningValues(): Float64Array;
-}
+import { lang } from './index';
 
 /** R³ (registry families): value outside the range where the basis is non-negative. */
 export function r3Warnings(s: WarningSource): string[] {
@@ -34,3 +28,5 @@ export function s3Warnings(s: WarningSource): string[] {
     return Number.isNaN(i) ? `${head}（λμ-B 基函数及累积基函数在此范围内非负）` : `${head}：其 slerp 权重 w${i} = ${w} 超出 [0, 1]，算法 1 沿大圆外推`;
   });
 }
+
+setWarningText(r3Warnings, s3Warnings);
