@@ -138,6 +138,15 @@ export async function settle(page: Page | import('playwright-core').Frame): Prom
   await page.evaluate(() => new Promise<void>((r) => requestAnimationFrame(() => requestAnimationFrame(() => r()))));
 }
 
+/** Waits `n` animation frames of the page's own clock (for "nothing changes while paused"). */
+export async function frames(page: Page, n: number): Promise<void> {
+  await page.evaluate((count) => new Promise<void>((r) => {
+    let left = count;
+    const tick = (): void => void (--left <= 0 ? r() : requestAnimationFrame(tick));
+    requestAnimationFrame(tick);
+  }), n);
+}
+
 /** Waits until no URL write is due (`<html data-url-pending>` unset, see pages/urlSync.ts) and,
  * with `previous`, until the hash differs from it; returns the hash. */
 export async function urlWritten(page: Page, previous?: string, timeout = 30_000): Promise<string> {

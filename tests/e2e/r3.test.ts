@@ -5,7 +5,7 @@
 import { readFileSync } from 'node:fs';
 import type { Browser, Page } from 'playwright-core';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launch, openPage, serveDist, type Served } from './harness';
+import { launch, openPage, serveDist, settle, urlWritten, type Served } from './harness';
 import { analyse } from './pixels';
 
 let served: Served;
@@ -42,7 +42,7 @@ async function setNumber(page: Page, key: string, value: number): Promise<void> 
   const input = page.locator(`[data-control="${key}"] input`);
   await input.fill(String(value));
   await input.press('Enter');
-  await page.waitForTimeout(100);
+  await settle(page);
 }
 
 /** The text of the plots' SVG export. */
@@ -55,7 +55,7 @@ async function plotsSvg(page: Page): Promise<string> {
 
 async function preset(page: Page, label: string): Promise<void> {
   await page.locator('[data-control="preset"] select').selectOption({ label });
-  await page.waitForTimeout(250);
+  await settle(page);
 }
 
 describe('R³ families and analysis', () => {
@@ -69,7 +69,7 @@ describe('R³ families and analysis', () => {
     expect(offered).toEqual(families.map((f) => f[1]));
     for (const [id, label] of families) {
       await page.locator('[data-control="family"] select').selectOption({ label });
-      await page.waitForTimeout(150);
+      await settle(page);
       const s = await state(page);
       expect(s.family).toBe(id);
       const ok = await page.evaluate(() => {
@@ -126,7 +126,7 @@ describe('R³ families and analysis', () => {
     await page.locator('[data-control="jointSel"] input').press('Enter');
     await page.locator('[data-control="joint-beta1"] input').fill('2.5');
     await page.locator('[data-control="joint-beta1"] input').press('Enter');
-    await page.waitForTimeout(150);
+    await settle(page);
     let s = await state(page);
     expect(s.sets[0]!.joint.map((j) => j[0])).toEqual([1, 1, 2.5]);
     const badges = await page.locator('.joint-badge').allTextContents();
@@ -137,7 +137,7 @@ describe('R³ families and analysis', () => {
     await page.locator('[data-control="all"] input').check();
     await page.locator('[data-control="joint-beta2"] input').fill('3');
     await page.locator('[data-control="joint-beta2"] input').press('Enter');
-    await page.waitForTimeout(150);
+    await settle(page);
     s = await state(page);
     expect(s.sets[0]!.joint.map((j) => j[1])).toEqual([3, 3, 3]);
     expect(await page.locator('.joint-badge').allTextContents()).toEqual(['C1 G2', 'C1 G2', 'G2']);
@@ -148,7 +148,7 @@ describe('R³ families and analysis', () => {
   it('clicking a joint badge selects that joint for editing; the legend tells sets apart by their joint values', async () => {
     const { page, errors } = await openPage(browser, `${served.url}#v=2&family=beta`);
     await page.getByText('Add a set (copy of the active one)').click();
-    await page.waitForTimeout(150);
+    await settle(page);
     let s = await state(page);
     expect(s.sets.length).toBe(2);
     expect(s.active).toBe(1);
@@ -157,7 +157,7 @@ describe('R³ families and analysis', () => {
     expect(legendBefore).toBe('A: λ = 0, μ = 0, β1 = 1, β2 = 0\nB: λ = 0, μ = 0, β1 = 1, β2 = 0');
     // Set B's joint 1 gets its own β1 first, so the sliders show something to tell joints apart.
     await page.locator('.joint-badge').nth(1).click();
-    await page.waitForTimeout(150);
+    await settle(page);
     s = await state(page);
     expect(s.jointSel).toBe(1);
     expect(s.allAtOnce).toBe(false);
@@ -166,11 +166,11 @@ describe('R³ families and analysis', () => {
     await setNumber(page, 'joint-beta1', 2.5);
     // Another badge: the sliders show that joint's values (not the one just edited).
     await page.locator('.joint-badge').nth(2).click();
-    await page.waitForTimeout(150);
+    await settle(page);
     expect((await state(page)).jointSel).toBe(2);
     expect(await page.locator('[data-control="joint-beta1"] input').inputValue()).toBe('1');
     await page.locator('.joint-badge').nth(1).click();
-    await page.waitForTimeout(150);
+    await settle(page);
     expect(await page.locator('[data-control="joint-beta1"] input').inputValue()).toBe('2.5');
     await setNumber(page, 'joint-beta2', 3);
     s = await state(page);
@@ -208,7 +208,7 @@ describe('R³ families and analysis', () => {
     // Segment 0 is within range: its sliders are not marked.
     await page.locator('[data-control="segmentSel"] input').fill('0');
     await page.locator('[data-control="segmentSel"] input').press('Enter');
-    await page.waitForTimeout(100);
+    await settle(page);
     expect(await lambda.getAttribute('class')).not.toContain('beyond-range');
     expect(errors).toEqual([]);
     await page.context().close();
@@ -223,7 +223,7 @@ describe('R³ families and analysis', () => {
     // The basis plot stays over the segment's own t; κ and τ run over the global u.
     expect(xLabels(await plotsSvg(page))).toEqual(['t', 'global parameter u', 'global parameter u']);
     await page.locator('[data-control="plotX"] select').selectOption({ label: 'arc length s' });
-    await page.waitForTimeout(150);
+    await settle(page);
     expect(xLabels(await plotsSvg(page))).toEqual(['t', 'arc length s', 'arc length s']);
     expect(errors).toEqual([]);
     await page.context().close();
@@ -237,7 +237,7 @@ describe('R³ families and analysis', () => {
     expect(await colourPixels(page, '#059669')).toBeGreaterThan(200);
     const combBefore = await colourPixels(page, '#f59e0b');
     await page.locator('[data-control="comb"] input').check();
-    await page.waitForTimeout(200);
+    await settle(page);
     expect(await colourPixels(page, '#f59e0b')).toBeGreaterThan(combBefore + 1000);
     expect(page.url()).toContain('comb=1');
     // The spatial figure 2-8 too.
@@ -256,8 +256,7 @@ describe('R³ families and analysis', () => {
       const before = await page.evaluate(() => location.hash);
       await preset(page, label);
       // The preset's (debounced) link written — polled, the machine may be slow.
-      await page.waitForFunction((prev) => location.hash !== prev, before, { timeout: 5000 });
-      await page.waitForTimeout(300);
+      await urlWritten(page, before);
       const link = page.url();
       const points = await page.evaluate(() => window.shapeSplines!.samplers.slice(0, window.shapeSplines!.state().sets.length).map((s) => Array.from(s.points)));
       const fresh = await openPage(browser, link);

@@ -13,7 +13,7 @@ import { join } from 'node:path';
 import type { Browser, Page } from 'playwright-core';
 import { PNG } from 'pngjs';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { ROOT, launch, openPage, serveDist, type Served } from './harness';
+import { ROOT, frames, launch, openPage, serveDist, settle, urlWritten, type Served } from './harness';
 
 let served: Served;
 let browser: Browser;
@@ -67,20 +67,19 @@ const shot = (page: Page, selector = '.s3-viewport'): Promise<Buffer> => page.lo
 async function preset(page: Page, id: string): Promise<void> {
   const label = await page.evaluate((x) => window.shapeSplinesS3!.presets.find((p) => p.id === x)!.label, id);
   await page.locator('[data-control="preset"] select').selectOption({ label });
-  await page.waitForTimeout(300);
+  await settle(page);
 }
 
 async function setNumber(page: Page, key: string, value: number): Promise<void> {
   const input = page.locator(`[data-control="${key}"] input`);
   await input.fill(String(value));
   await input.press('Enter');
-  await page.waitForTimeout(100);
+  await settle(page);
 }
 
 /** Waits for the debounced URL write and returns the hash. */
 async function settledHash(page: Page, previous: string): Promise<string> {
-  await page.waitForFunction((prev) => location.hash !== prev, previous, { timeout: 5000 });
-  await page.waitForTimeout(400);
+  await urlWritten(page, previous);
   return hash(page);
 }
 
@@ -92,7 +91,7 @@ async function dragHandle(page: Page, i: number, dx: number, dy: number): Promis
   await page.mouse.down();
   await page.mouse.move(box.x + at.x + dx, box.y + at.y + dy, { steps: 10 });
   await page.mouse.up();
-  await page.waitForTimeout(100);
+  await settle(page);
 }
 
 /** Every line buffer of every sampler, and what reached the GPU: finite, short segments, inside the clip ball. */
@@ -139,7 +138,7 @@ describe('S³ app', () => {
     // The default scene: orientation keyframes, two parameter sets, stereographic from −1.
     let s = await state(page);
     expect([s.kind, s.points.length, s.sets.length, s.projection]).toEqual(['spline', 6, 2, 'stereo-neg']);
-    await page.waitForTimeout(300);
+    await settle(page);
     let png = await shot(page);
     for (let i = 0; i < 2; i++) expect(colourPixels(png, SET_COLORS[i]!), `set ${i}`).toBeGreaterThan(300);
     expect(distinctColours(await shot(page, '.body-viewport'))).toBeGreaterThan(20);
@@ -218,7 +217,7 @@ describe('S³ app', () => {
     expect(h1).toContain(`q=${before.points[0]!.join(',')};${p.join(',')};`);
     // Stereographic: any place in R³ is the image of a point of S³.
     await page.locator('[data-control="proj"] select').selectOption({ label: 'Stereographic from −1 (identity at the origin)' });
-    await page.waitForTimeout(200);
+    await settle(page);
     h0 = await hash(page);
     await dragHandle(page, 2, -60, 30);
     h1 = await settledHash(page, h0);
@@ -244,7 +243,7 @@ describe('S³ app', () => {
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchStart', touchPoints: [{ x: x0, y: y0 }] });
     for (let k = 1; k <= 8; k++) await cdp.send('Input.dispatchTouchEvent', { type: 'touchMove', touchPoints: [{ x: x0 + 5 * k, y: y0 - 6 * k }] });
     await cdp.send('Input.dispatchTouchEvent', { type: 'touchEnd', touchPoints: [] });
-    await page.waitForTimeout(300);
+    await settle(page);
     const after = (await state(page)).points[3]!;
     expect(rotDist(after, before)).toBeGreaterThan(1e-3);
     expect(Math.abs(norm(after) - 1)).toBeLessThan(3e-6);
@@ -261,7 +260,7 @@ describe('S³ app', () => {
     const w0 = await line();
     const g0 = await grid();
     await page.locator('[data-control="proj"] select').selectOption({ label: 'Stereographic from +1' });
-    await page.waitForTimeout(200);
+    await settle(page);
     expect((await state(page)).projection).toBe('stereo-pos');
     expect(await axes()).toEqual(['x', 'y', 'z']);
     expect(await line()).not.toEqual(w0);
@@ -304,7 +303,7 @@ describe('S³ app', () => {
     await page.locator('.s3-viewport').screenshot({ path: join(SHOTS, 's3-pole.png') });
     // From the other pole the same curve is one bounded piece.
     await page.locator('[data-control="proj"] select').selectOption({ label: 'Stereographic from +1' });
-    await page.waitForTimeout(200);
+    await settle(page);
     const r2 = await checkLines(page);
     expect(r2.problems).toEqual([]);
     expect(r2.runs).toBe(1);
@@ -328,7 +327,7 @@ describe('S³ app', () => {
     // The state is kept (and in the URL); the other points are untouched.
     expect(broken.points.filter((_, i) => i !== 1)).toEqual(before.points.filter((_, i) => i !== 1));
     // …and shared: a fresh page from the link shows the same points, the same way.
-    await page.waitForTimeout(600);
+    await urlWritten(page);
     const link = await hash(page);
     const shown = await page.evaluate(() => {
       const fig = window.shapeSplinesS3!;
@@ -397,7 +396,7 @@ describe('S³ app', () => {
     // The body shows q(t) of the active set (as an orientation).
     const probe = await page.evaluate(() => Array.from(window.shapeSplinesS3!.samplers[0]!.probe(0.5)!.slice(0, 4)));
     expect(rotDist(at5, probe)).toBeLessThan(1e-6);
-    await page.waitForTimeout(100);
+    await settle(page);
     const img5 = await shot(page, '.body-viewport');
     expect(img5.equals(img0)).toBe(false);
     await page.locator('.body-viewport').screenshot({ path: join(SHOTS, 's3-body.png') });
@@ -424,7 +423,7 @@ describe('S³ app', () => {
     await page.locator('[data-control="play"] button').click();
     expect(await page.evaluate(() => window.shapeSplinesS3!.playing)).toBe(false);
     const c = await bodyQ(page);
-    await page.waitForTimeout(300);
+    await frames(page, 20);
     expect(await bodyQ(page)).toEqual(c);
     expect(errors).toEqual([]);
     await page.context().close();
@@ -436,7 +435,7 @@ describe('S³ app', () => {
     const before = await state(page);
     const q0 = await quats(page);
     await page.locator('[data-control="key"] select').selectOption({ label: 'q2 (turn it with the gizmo)' });
-    await page.waitForTimeout(200);
+    await settle(page);
     expect((await state(page)).keyframe).toBe(2);
     expect(rotDist(await bodyQ(page), before.points[2]!)).toBeLessThan(1e-5);
     // A point on the gizmo's Z ring that the gizmo itself picks (its own hover test, also
@@ -546,7 +545,7 @@ describe('S³ app', () => {
     for (const id of ids) {
       await preset(page, id);
       // The debounced URL write has happened once the hash reads back as the figure's state.
-      await page.waitForTimeout(400);
+      await urlWritten(page);
       const link = await hash(page);
       const s = await state(page);
       expect(s.bodyCamera, id).toEqual(bodyCamera);
@@ -586,7 +585,7 @@ describe('S³ app', () => {
     await page.waitForFunction(() => document.body.dataset.ready === 'true');
     expect(await page.evaluate(() => window.shapeSplinesS3!.playing)).toBe(false);
     const b = await bodyQ(page);
-    await page.waitForTimeout(500);
+    await frames(page, 20);
     expect(await bodyQ(page)).toEqual(b);
     expect(await page.locator('.messages').innerText()).toContain('reduced motion');
     expect(errors).toEqual([]);
@@ -635,7 +634,7 @@ describe('S³ app', () => {
     const { page, errors } = await openPage(browser, s3url('&play=0'));
     const click = async (id: string): Promise<void> => {
       await page.locator(`[data-control="${id}"] button`).click();
-      await page.waitForTimeout(100);
+      await settle(page);
     };
     let s = await state(page);
     expect([s.kind, s.points.length]).toEqual(['spline', 6]);
@@ -677,7 +676,7 @@ describe('S³ app', () => {
     const label = page.locator('[data-control="label"] input');
     await label.fill('my set (s = ½)');
     await label.press('Enter');
-    await page.waitForTimeout(100);
+    await settle(page);
     expect((await state(page)).sets[2]!.label).toBe('my set (s = ½)');
     expect(await page.locator('.set-legend').innerText()).toContain('C: my set (s = ½)');
     await click('removeSet');
@@ -685,7 +684,7 @@ describe('S³ app', () => {
     // Display toggles reach the scene.
     await page.locator('[data-control="net"] input').check();
     await page.locator('[data-control="grid"] input').uncheck();
-    await page.waitForTimeout(100);
+    await settle(page);
     const vis = await page.evaluate(() => {
       const v = window.shapeSplinesS3!.view;
       return { net: v.net.object.visible && v.net.geometry.instanceCount > 0, grid: v.grid.object.visible };
@@ -694,7 +693,7 @@ describe('S³ app', () => {
     expect((await state(page)).display).toEqual({ polygon: false, net: true, grid: false });
     // Kinds: the Bézier curve of degree n, then the cumulative curve with λ, μ.
     await page.locator('[data-control="kind"] select').selectOption({ label: 'Algorithm 1 spherical Bézier (3.1.2)' });
-    await page.waitForTimeout(150);
+    await settle(page);
     s = await state(page);
     expect([s.kind, s.points.length, s.sets[0]!.params[0]!.length]).toEqual(['bezier', 7, 6]);
     await setNumber(page, 'degree', 3);
@@ -705,7 +704,7 @@ describe('S³ app', () => {
     await setNumber(page, 'lambda2', -2.5);
     expect((await state(page)).sets[0]!.params).toEqual([[0, -2.5, 0]]);
     await page.locator('[data-control="kind"] select').selectOption({ label: 'Cumulative-basis curve (3.4)' });
-    await page.waitForTimeout(150);
+    await settle(page);
     await setNumber(page, 'mu', -2);
     s = await state(page);
     expect([s.kind, s.points.length]).toEqual(['cumulative', 4]);
@@ -741,12 +740,12 @@ describe('S³ app', () => {
     const { page, errors } = await openPage(browser, s3url('&kind=spline&q=0.953,0.095,0.286,0;0.632,0.632,0.447,0;0,2,-1,0;-0.635,0.629,0.449,0;-0.88,0.176,-0.44,0;-0.6,0.2,-0.2,0&p=0,0,0;0,0,0;-4,0,0;0,0,0;0,0,0&play=0'));
     expect(await page.locator('[data-control="poleFromPoint"]').isVisible()).toBe(false);
     await page.locator('[data-control="proj"] select').selectOption({ label: 'Stereographic from a chosen pole P (−P at the origin)' });
-    await page.waitForTimeout(200);
+    await settle(page);
     expect((await state(page)).projection).toBe('stereo-pole');
     expect(await page.locator('.s3-axis-label').allTextContents()).toEqual(['x′', 'y′', 'z′']);
     await page.locator('[data-control="point"] select').selectOption({ index: 3 });
     await page.locator('[data-control="poleFromPoint"] button').click();
-    await page.waitForTimeout(200);
+    await settle(page);
     const s = await state(page);
     const q = s.points[3]!;
     const n = Math.hypot(...q);
@@ -772,7 +771,7 @@ describe('S³ app', () => {
 
   it('lays out on a 360 px phone screen', async () => {
     const { page, errors } = await openPage(browser, s3url('&play=0'), { width: 360, height: 740 });
-    await page.waitForTimeout(300);
+    await settle(page);
     const png = await shot(page);
     expect(colourPixels(png, SET_COLORS[0]!)).toBeGreaterThan(150);
     expect(distinctColours(png)).toBeGreaterThan(10);
