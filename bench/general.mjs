@@ -259,7 +259,7 @@ export async function runGeneral(s3) {
   }
   table('(f) general entry points at 10⁵ random sorted t (ns per t; library API web/src/core/batch.ts on web/pkg/lib)', ['curve', 'implementation', 'ns / t', 'peer / this', 'target', 'max |Δ| vs exact', 'met'], rows);
   const uni = uniformRows(s3, r);
-  table('(f) S3UniformSampler (viewer module) against three.js at 10⁵ uniform t, random-walk points, every degree', ['degree', 'zero copy ns / point', 'three.js ns / point', 'three.js / this', 'max |Δ| vs exact', 'three.js max |Δ|', 'target ≥ 5×'], uni.map((u) => [u.n, fmt(u.tz), fmt(u.tt), fmt(u.tt / u.tz), fmt(u.e, 2), fmt(u.e3, 2), verdict(u.tt / u.tz >= 5 && u.e <= 1e-12)]));
+  table('(f) S3UniformSampler (library module) against three.js at 10⁵ uniform t, random-walk points, every degree', ['degree', 'zero copy ns / point', 'three.js ns / point', 'three.js / this', 'max |Δ| vs exact', 'three.js max |Δ|', 'target ≥ 5×'], uni.map((u) => [u.n, fmt(u.tz), fmt(u.tt), fmt(u.tt / u.tz), fmt(u.e, 2), fmt(u.e3, 2), verdict(u.tt / u.tz >= 5 && u.e <= 1e-12)]));
   const allUni = uni.every((u) => u.tt / u.tz >= 5 && u.e <= 1e-12);
   console.log(`  uniform sampler ≥ 5× three.js for every degree 1..10: ${verdict(allUni)} (lowest ${fmt(Math.min(...uni.map((u) => u.tt / u.tz)))}×)`);
   console.log(`  general entry points, every target: ${verdict(verdicts.every(Boolean))}`);

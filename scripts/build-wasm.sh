@@ -25,7 +25,7 @@ for half in r3 s3 lib; do
   # --low-memory-unused: nothing lives below address 1024 (rustc links wasm32 stack-first:
   # the 1 MiB stack grows down from 1 MiB to 0, the data follow it), so wasm-opt may fold
   # pointer arithmetic into load/store offsets: 0.5 KiB gzip less for the S³ module.
-  node_modules/.bin/wasm-opt -O3 --converge --low-memory-unused \
+  node_modules/.bin/wasm-opt -O3 --low-memory-unused \
     --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
     --enable-mutable-globals --enable-reference-types --enable-multivalue --enable-simd \
     --strip-producers --strip-target-features "$WASM" -o "$WASM.opt"

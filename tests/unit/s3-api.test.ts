@@ -4,14 +4,20 @@ import { isCurveError } from '../../web/src/core/errors';
 import { type Quat, type S3Api, type S3CurveSpec } from '../../web/src/core/s3api';
 import { PROBE, S3CurveSampler } from '../../web/src/core/s3sampler';
 import { S3UniformSampling } from '../../web/src/core/s3uniform';
+import { libWasm, loadLibrary, type Library } from '../../web/src/core/batch';
 import { s3Wasm } from '../../web/src/core/wasm_s3';
 import { brokenJoints } from '../../web/src/figure/s3joints';
 import { buildS3Presets } from '../../web/src/presets_s3';
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
 import { loadS3Core } from './wasm';
 
 let s3: S3Api;
+/** The library module (web/pkg/lib): the fast uniform sampler lives there. */
+let lib: Library;
 beforeAll(async () => {
   s3 = await loadS3Core();
+  lib = await loadLibrary(new Uint8Array(readFileSync(resolve(import.meta.dirname, '../../web/pkg/lib/shape_splines_lib_bg.wasm'))));
 });
 
 type Q = [number, number, number, number];
@@ -534,8 +540,8 @@ describe('S3Sampler through views', () => {
   });
 });
 
-describe('uniform sampling of Algorithm 1 (the fast path)', () => {
-  it('sampleUniform and the zero-copy S3UniformSampling equal evaluate at t_k = k/(N − 1) to 1e-13, for every degree', () => {
+describe('uniform sampling of Algorithm 1 (the fast path, library module)', () => {
+  it('sampleUniform (library: fast; viewer module: evaluate) and the zero-copy S3UniformSampling equal the viewer module\'s evaluate at t_k = k/(N − 1) to 1e-13, for every degree', () => {
     const r = rng(7);
     for (let n = 1; n <= 10; n++) {
       const points = Array.from({ length: n + 1 }, (_, i) => unit([1 + 0.3 * i, r() - 0.5, r() - 0.5, 0.5 * (r() - 0.5)]));
@@ -544,12 +550,13 @@ describe('uniform sampling of Algorithm 1 (the fast path)', () => {
       const N = 257;
       const ts = Array.from({ length: N }, (_, k) => k / (N - 1));
       const exact = s3.evaluate(c, ts);
-      const copied = s3.sampleUniform(c, N);
+      const copied = lib.s3.sampleUniform(c, N);
+      const viewer = s3.sampleUniform(c, N);
       const u = new S3UniformSampling();
       u.setCurve(points, lambdas);
       const view = u.sample(N);
       let worst = 0;
-      for (let i = 0; i < exact.length; i++) worst = Math.max(worst, Math.abs(copied[i]! - exact[i]!), Math.abs(view[i]! - exact[i]!));
+      for (let i = 0; i < exact.length; i++) worst = Math.max(worst, Math.abs(copied[i]! - exact[i]!), Math.abs(view[i]! - exact[i]!), Math.abs(viewer[i]! - exact[i]!));
       expect(worst, `degree ${n}`).toBeLessThan(1e-13);
       for (let k = 0; k < N; k++) expect(Math.abs(norm(view.subarray(4 * k, 4 * k + 4)) - 1)).toBeLessThan(1e-12);
     }
@@ -560,9 +567,19 @@ describe('uniform sampling of Algorithm 1 (the fast path)', () => {
     const u = new S3UniformSampling();
     u.setCurve(ex.points.map(unit), ex.sets[0]!.lambdas);
     const first = u.sample(4096);
-    const bytes = s3Wasm.linearMemory().buffer.byteLength;
+    const bytes = libWasm.linearMemory().buffer.byteLength;
     for (let k = 0; k < 20; k++) expect(u.sample(4096)).toBe(first);
-    expect(s3Wasm.linearMemory().buffer.byteLength).toBe(bytes);
+    expect(libWasm.linearMemory().buffer.byteLength).toBe(bytes);
+    // Both modules refuse a bad sample count with the same typed error.
+    for (const api of [s3, lib.s3]) {
+      let e: unknown;
+      try {
+        api.sampleUniform({ kind: 'bezier', points: ex.points.map(unit), lambdas: ex.sets[0]!.lambdas }, 1);
+      } catch (x) {
+        e = x;
+      }
+      expect(isCurveError(e) && e.code).toBe('count-out-of-range');
+    }
     u.setCurve(ex.points.map(unit), [99, 0, 0]);
     let err: unknown;
     try {

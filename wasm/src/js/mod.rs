@@ -43,7 +43,9 @@ pub mod s3batch;
 pub mod sampler;
 #[cfg(feature = "s3")]
 pub mod sphere;
-#[cfg(feature = "s3")]
+/// The zero-copy uniform Algorithm-1 sampler (fast kernels): in the library module only; the
+/// viewer's S³ module has no use for it and its size is capped.
+#[cfg(feature = "api")]
 pub mod uniform;
 
 #[cfg(feature = "r3")]

@@ -25,6 +25,8 @@ use wasm_bindgen::prelude::*;
 
 use super::error::to_js;
 use crate::error::CurveError;
+#[cfg(feature = "api")]
+use crate::sphere::bezier::SphereBezier;
 use crate::sphere::curve::{check_ts, g1_residual, S3Curve, MAX_ABS_T};
 /// Re-exported for the uniform sampler ([`super::uniform`]).
 pub use crate::sphere::kinds::{check_params, Kind};
@@ -34,7 +36,7 @@ use crate::sphere::slerp::{slerp_orientations, slerp_points};
 use crate::sphere::spline::{SphereSpline, MAX_DATA_POINTS};
 use crate::sphere::viewer::{ViewSampler, MAX_S3_PARAMS, MAX_S3_POINTS};
 use crate::sphere::warnings::warnings;
-use crate::sphere::{bezier::SphereBezier, examples, SphereCurve};
+use crate::sphere::{examples, SphereCurve};
 
 /// The viewer's sampler of one S³ curve ([`ViewSampler`]): inputs and outputs in wasm memory,
 /// read and written by JS through typed-array views.
@@ -405,7 +407,9 @@ pub fn s3_evaluate(
 
 /// The Algorithm-1 curve (kind `bezier`) at `samples` uniform t ∈ [0, 1] — the fast path
 /// ([`SphereBezier::sample_uniform`]: first level hoisted, one `sin_cos` per slerp), wxyz per
-/// sample. Same values as `s3Evaluate` to 1e-13.
+/// sample. Same values as `s3Evaluate` to 1e-13. In the library module only (feature `api`):
+/// the viewer does not sample this way, and its S³ module's size is capped.
+#[cfg(feature = "api")]
 #[wasm_bindgen(js_name = s3SampleBezier)]
 pub fn s3_sample_bezier(points: &[f64], params: &[f64], samples: u32) -> Result<Vec<f64>, JsValue> {
     let run = || -> Result<Vec<f64>, CurveError> {

@@ -16,6 +16,7 @@
  * ```
  */
 import * as core from '../../pkg/s3/shape_splines_s3.js';
+import type * as lib from '../../pkg/lib/shape_splines_lib.js';
 import { s3Wasm } from './wasm_s3';
 import { coreView } from './s3pole';
 import { paramSpecs, readS3Kinds, S3_KIND_ROWS } from './s3kinds';
@@ -80,10 +81,11 @@ export interface S3Examples {
 
 export interface S3Api {
   /**
-   * The Algorithm-1 curve at `samples` uniform t_k = k/(samples − 1): the fast path (first
-   * de Casteljau level hoisted, polynomial sin/cos over SIMD lanes), equal to `evaluate` at the
-   * same t to 1e-13. wxyz per sample, copied out; `S3UniformSampling`
-   * (web/src/core/s3uniform.ts) is the same without the copy.
+   * The Algorithm-1 curve at `samples` uniform t_k = k/(samples − 1), wxyz per sample, copied
+   * out. From the library (`loadLibrary`): the fast path (first de Casteljau level hoisted,
+   * polynomial sin/cos over SIMD lanes), equal to `evaluate` at the same t to 1e-13, and
+   * `S3UniformSampling` (web/src/core/s3uniform.ts) is the same without the copy; from
+   * `loadS3` (the viewer's module, which leaves the fast sampler out): `evaluate` at those t.
    */
   sampleUniform(curve: Extract<S3CurveSpec, { kind: 'bezier' }>, samples: number): Float64Array;
   /** q(t) at each t (wxyz per t). Spline: t is the chord-length parameter u ∈ [0, t_m] (see `knots`). */
@@ -139,12 +141,28 @@ const pointCount = (c: S3CurveSpec): number => (c.points instanceof Float64Array
 const f64 = (a: ArrayLike<number>): Float64Array => (a instanceof Float64Array ? a : Float64Array.from(a));
 const rot = (r: Rotation4 | undefined): Float64Array => (r ? Float64Array.from([...r.left, ...r.right]) : new Float64Array(0));
 
-/** The functions of the S³ facade the API needs: the viewer module's, or the library's (`web/pkg/lib`). */
+/**
+ * The functions of the S³ facade the API needs: the viewer module's, or the library's
+ * (`web/pkg/lib`). The fast uniform sampler `s3SampleBezier` is the library's only (the
+ * viewer's S³ module leaves it out for size); without it `sampleUniform` evaluates at the
+ * uniform t (the same values to 1e-13).
+ */
 export type S3Core = Pick<
   typeof core,
-  | 's3KindNumbers' | 's3KindText' | 's3PoleRotation' | 's3Examples' | 's3SampleBezier' | 's3Evaluate' | 's3AngularVelocity' | 's3EndTangents'
+  | 's3KindNumbers' | 's3KindText' | 's3PoleRotation' | 's3Examples' | 's3Evaluate' | 's3AngularVelocity' | 's3EndTangents'
   | 's3Knots' | 's3G1Residuals' | 's3SlerpPoints' | 's3SlerpOrientations' | 's3Project' | 's3Unproject' | 's3Rotation' | 's3ParamWarnings'
->;
+> & { s3SampleBezier?: typeof lib.s3SampleBezier };
+
+/** Largest `samples` of `sampleUniform` (the core's bound). */
+const MAX_UNIFORM_SAMPLES = 1_000_000;
+
+/** t_k = k/(n − 1), k = 0..n−1, after the core's check of n (a RangeError like its own). */
+function uniformTs(n: number): Float64Array {
+  if (!Number.isInteger(n) || n < 2 || n > MAX_UNIFORM_SAMPLES) {
+    throw Object.assign(new RangeError(`samples = ${n} is outside the range [2, ${MAX_UNIFORM_SAMPLES}]`), { code: 'count-out-of-range', what: 'samples', value: n, min: 2, max: MAX_UNIFORM_SAMPLES });
+  }
+  return Float64Array.from({ length: n }, (_, k) => k / (n - 1));
+}
 
 let cachedExamples: S3Examples | undefined;
 
@@ -160,7 +178,7 @@ export function s3ApiOn(c: S3Core, evaluate: S3Core['s3Evaluate'] = c.s3Evaluate
   const examples = cachedExamples;
   const args = (s: S3CurveSpec): [string, Float64Array, Float64Array, number] => [s.kind, flatQuats(s.points), flatParams(s), tangentScale(s)];
   return {
-    sampleUniform: (s, n) => c.s3SampleBezier(flatQuats(s.points), flatParams(s), n),
+    sampleUniform: (s, n) => (c.s3SampleBezier ? c.s3SampleBezier(flatQuats(s.points), flatParams(s), n) : evaluate('bezier', flatQuats(s.points), flatParams(s), 1, uniformTs(n), 0)),
     evaluate: (s, t) => evaluate(...args(s), f64(t), 0),
     derivative: (s, t, order) => evaluate(...args(s), f64(t), order),
     angularVelocity: (s, t) => c.s3AngularVelocity(...args(s), f64(t)),

@@ -5,15 +5,19 @@
  * `Float64Array` view — no array crosses the boundary, nothing is allocated per call once the
  * buffer has its size.
  *
+ * In the library module (`web/pkg/lib`): load it first (`await loadLibrary()`,
+ * web/src/core/batch.ts).
+ *
  * ```ts
+ * await loadLibrary();
  * const u = new S3UniformSampling();
  * u.setCurve(points, lambdas);          // degree n = points.length − 1, n λ's
  * const q = u.sample(1024);             // view: wxyz per sample, valid until the next call
  * ```
  */
-import { S3UniformSampler } from '../../pkg/s3/shape_splines_s3.js';
+import { S3UniformSampler } from '../../pkg/lib/shape_splines_lib.js';
+import { libWasm } from './batch';
 import type { Quat } from './s3api';
-import { s3Wasm } from './wasm_s3';
 import { f64View } from './views';
 
 /** Most control points (degree 10 + 1). */
@@ -21,9 +25,9 @@ export const MAX_UNIFORM_POINTS = 11;
 
 export class S3UniformSampling {
   private readonly s = new S3UniformSampler();
-  private readonly pointsIn = f64View(s3Wasm);
-  private readonly paramsIn = f64View(s3Wasm);
-  private readonly out = f64View(s3Wasm);
+  private readonly pointsIn = f64View(libWasm);
+  private readonly paramsIn = f64View(libWasm);
+  private readonly out = f64View(libWasm);
   private degree = 0;
 
   /** Writes the control points (wxyz, normalised by the core) and λ1..λn; n = points − 1. */
