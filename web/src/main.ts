@@ -9,7 +9,7 @@ import type { S3Figure } from './figure/s3figure';
 import { loadTables, stripHashLang, t } from './i18n';
 import { mountApp } from './pages/app';
 import { unpackHash } from './state/link';
-import { isS3Hash } from './state/s3';
+import { isS3Hash } from './state/space';
 import './s3.css';
 import { catchUncaught } from './ui/pageErrors';
 

@@ -20,7 +20,7 @@ import { applyDocumentLang, pageLink, stripHashLang, t } from '../i18n';
 import { packHash, unpackHash } from '../state/link';
 import { langNotice, noticeText, type LinkNotice } from '../state/notice';
 import { connectParent, type Connection } from './embedMessages';
-import { isS3Hash } from '../state/s3';
+import { isS3Hash } from '../state/space';
 import type { R3Figure } from '../figure/r3figure';
 import type { S3Figure } from '../figure/s3figure';
 

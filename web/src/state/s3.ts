@@ -218,15 +218,7 @@ export function s3StateToHash(s: S3State): string {
   return q.toString().replace(/%2C/g, ',').replace(/%3B/g, ';');
 }
 
-/** True when a hash is an S³ link (`space=s3`). */
-export function isS3Hash(hash: string): boolean {
-  const raw = hash.startsWith('#') ? hash.slice(1) : hash;
-  try {
-    return new URLSearchParams(raw).get('space') === 's3';
-  } catch {
-    return false;
-  }
-}
+export { isS3Hash } from './space';
 
 export interface ParsedS3State {
   state: S3State;
