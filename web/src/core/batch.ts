@@ -14,10 +14,10 @@
  * ```
  */
 import * as lib from '../../pkg/lib/shape_splines_lib.js';
-import { flat, shapeSplinesOn, type CurveSpec, type ShapeSplines } from './api';
-import { flatParams, flatQuats, s3ApiOn, type S3Api, type S3CurveSpec } from './s3api';
-import { f64View } from './views';
-import { WasmModule } from './wasm';
+import { flat, shapeSplinesOn, type CurveSpec, type ShapeSplines } from './r3api.js';
+import { flatParams, flatQuats, s3ApiOn, type S3Api, type S3CurveSpec } from './s3core.js';
+import { f64View } from './views.js';
+import { WasmModule, type WasmSource } from './wasm.js';
 
 export const libWasm = new WasmModule('library', lib.default, lib.initSync);
 
@@ -133,9 +133,13 @@ export interface Library {
   s3Batch(): S3Batching;
 }
 
-/** Loads the library module (once) and returns its APIs. In Node pass the wasm bytes. */
-export async function loadLibrary(wasmBytes?: BufferSource): Promise<Library> {
-  await libWasm.load(wasmBytes);
+/**
+ * Loads the library module (once) and returns its APIs: from `source` if given (bytes, a
+ * compiled module, a URL or a `Response`), else from the file beside the glue — in Node the
+ * package's loaders read it (web/src/package); here pass the bytes.
+ */
+export async function loadLibrary(source?: WasmSource): Promise<Library> {
+  await libWasm.load(source);
   const base = shapeSplinesOn(lib);
   const degreeOf = (c: CurveSpec): number => c.degree ?? base.registry.family(c.family)?.defaultDegree ?? 3;
   const r3b = new R3Batching(degreeOf);

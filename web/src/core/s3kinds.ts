@@ -8,7 +8,7 @@
  *
  * This file imports no wasm, so that the R³ page (which only asks `isS3Hash`) stays free of it.
  */
-import type { S3Kind, S3ParamSpec } from './s3api';
+import type { S3Kind, S3ParamSpec } from './s3core.js';
 
 /** One kind: its row of the core's table. */
 export interface S3KindRow {

@@ -6,9 +6,11 @@
  * P ↦ −1, −P ↦ 1, continuous in P, the identity for P = −1). P is in the curve's own
  * coordinates, so it stays at infinity (and −P at the origin) whatever the 4D rotation.
  */
-import { s3PoleRotation } from '../../pkg/s3/shape_splines_s3.js';
-import type { Q } from './quat';
-import type { ProjectionId } from './s3api';
+import type { Q } from './quat.js';
+import type { ProjectionId } from './s3core.js';
+
+/** The core's `s3PoleRotation` (of the viewer's S³ module or the library's). */
+export type WithPole = (rotation: Float64Array, pole: Float64Array) => Float64Array;
 
 /** The projections the core knows (`stereo-pole` is `stereo-neg` after a rotation). */
 export type CoreProjection = Exclude<ProjectionId, 'stereo-pole'>;
@@ -17,10 +19,10 @@ export type CoreProjection = Exclude<ProjectionId, 'stereo-pole'>;
 export const MINUS_ONE: Q = [-1, 0, 0, 0];
 /**
  * `rotation` (l then r, 8 values; none = identity) followed by the rotation sending the image
- * of `pole` to −1: 8 values, l then r — the core's `s3PoleRotation` (of the viewer module, or
- * `withPole` of another, e.g. the library's). Throws a CurveError for a zero or non-finite pole.
+ * of `pole` to −1: 8 values, l then r — the core's `s3PoleRotation` (`withPole`: of the viewer's
+ * module or the library's). Throws a CurveError for a zero or non-finite pole.
  */
-export function poleRotation(rotation: ArrayLike<number>, pole: readonly number[], withPole: typeof s3PoleRotation = s3PoleRotation): Float64Array {
+export function poleRotation(rotation: ArrayLike<number>, pole: readonly number[], withPole: WithPole): Float64Array {
   return withPole(rotation.length === 8 ? Float64Array.from(rotation) : new Float64Array(0), Float64Array.from(pole));
 }
 
@@ -28,7 +30,7 @@ export function poleRotation(rotation: ArrayLike<number>, pole: readonly number[
  * What the core projects to show `projection` after `rotation` (8 values l then r, or none):
  * its projection id and rotation (see `poleRotation`).
  */
-export function coreView(projection: ProjectionId, rotation: Float64Array, pole: readonly number[] = MINUS_ONE, withPole: typeof s3PoleRotation = s3PoleRotation): { projection: CoreProjection; rotation: Float64Array } {
+export function coreView(projection: ProjectionId, rotation: Float64Array, pole: readonly number[] = MINUS_ONE, withPole: WithPole): { projection: CoreProjection; rotation: Float64Array } {
   if (projection !== 'stereo-pole') return { projection, rotation };
   return { projection: 'stereo-neg', rotation: poleRotation(rotation, pole, withPole) };
 }

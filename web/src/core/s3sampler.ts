@@ -5,7 +5,7 @@
  * views on wasm memory (see `wasm/src/js/sphere.rs`). Views are cached and re-acquired only
  * when a buffer moved or wasm memory grew; reading an output copies nothing.
  */
-import { S3Sampler, s3Rotation } from '../../pkg/s3/shape_splines_s3.js';
+import { S3Sampler, s3PoleRotation, s3Rotation } from '../../pkg/s3/shape_splines_s3.js';
 import type { ProjectionId, Quat, S3Kind } from './s3api';
 import { MINUS_ONE, poleRotation } from './s3pole';
 import { f32View, f64View } from './views';
@@ -129,7 +129,7 @@ export class S3CurveSampler {
       return;
     }
     // The rotation of the angles, then the one sending the rotated pole to −1.
-    const r = poleRotation(s3Rotation(Float64Array.from({ length: 6 }, (_, i) => a[i] ?? 0)), this.pole);
+    const r = poleRotation(s3Rotation(Float64Array.from({ length: 6 }, (_, i) => a[i] ?? 0)), this.pole, s3PoleRotation);
     this.s.setProjection('stereo-neg');
     this.s.setRotation(r[0]!, r[1]!, r[2]!, r[3]!, r[4]!, r[5]!, r[6]!, r[7]!);
   }

@@ -16,9 +16,9 @@
  * ```
  */
 import { S3UniformSampler } from '../../pkg/lib/shape_splines_lib.js';
-import { libWasm } from './batch';
-import type { Quat } from './s3api';
-import { f64View } from './views';
+import { libWasm } from './batch.js';
+import type { Quat } from './s3core.js';
+import { f64View } from './views.js';
 
 /** Most control points (degree 10 + 1). */
 export const MAX_UNIFORM_POINTS = 11;

@@ -3,7 +3,7 @@
  * length changed or wasm memory grew (which detaches every view on the old buffer). Reading a
  * wasm output through a view copies nothing.
  */
-import type { WasmModule } from './wasm';
+import type { WasmModule } from './wasm.js';
 
 type ArrayCtor<T> = { new (buffer: ArrayBuffer, byteOffset: number, length: number): T };
 

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# The package's build (`npm run build:lib`, and `npm pack` through `prepack`): the library
+# module (web/pkg/lib, cargo feature `api`, built by scripts/build-wasm.sh when missing or
+# stale) and the TypeScript entries under web/src/package compiled by tsc (tsconfig.lib.json)
+# into dist-lib/, with the module's glue and wasm beside them (dist-lib/pkg/lib).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build-wasm.sh
+rm -rf dist-lib
+node_modules/.bin/tsc -p tsconfig.lib.json
+mkdir -p dist-lib/pkg/lib
+cp web/pkg/lib/shape_splines_lib.js web/pkg/lib/shape_splines_lib.d.ts \
+  web/pkg/lib/shape_splines_lib_bg.wasm web/pkg/lib/shape_splines_lib_bg.wasm.d.ts dist-lib/pkg/lib/

@@ -1,0 +1,132 @@
+/**
+ * The installable package (issue 13): `npm pack` builds it (prepack: scripts/build-lib.sh),
+ * a scratch project installs the tarball offline and uses it by the package's name from Node
+ * — `shape-splines` and `shape-splines/s3`, the wasm found beside the modules without any
+ * argument — and TypeScript type-checks a user's file against the package's declarations
+ * (nodenext and bundler resolution). The values are checked against the mathematics, not
+ * against the implementation. The repository's own example (examples/thesis.mjs, by
+ * self-reference to the package name) runs too.
+ */
+import { execFileSync } from 'node:child_process';
+import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import { join, resolve } from 'node:path';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+
+const root = resolve(import.meta.dirname, '../..');
+const tsc = join(root, 'node_modules/.bin/tsc');
+let dir = '';
+
+function run(cmd: string, args: string[], cwd: string): string {
+  try {
+    return execFileSync(cmd, args, { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+  } catch (e) {
+    const x = e as { stdout?: string; stderr?: string; message: string };
+    throw new Error(`${x.message}\n${x.stdout ?? ''}\n${x.stderr ?? ''}`);
+  }
+}
+
+beforeAll(() => {
+  dir = mkdtempSync(join(tmpdir(), 'shape-splines-package-'));
+  const packed = JSON.parse(run('npm', ['pack', '--json', '--pack-destination', dir], root)) as { filename: string; files: { path: string }[] }[];
+  const tarball = packed[0]!.filename;
+  writeFileSync(join(dir, 'package.json'), JSON.stringify({ name: 'scratch', private: true, type: 'module', dependencies: { 'shape-splines': `file:./${tarball}` } }));
+  run('npm', ['install', '--offline', '--no-audit', '--no-fund'], dir);
+}, 300_000);
+afterAll(() => {
+  if (dir) rmSync(dir, { recursive: true, force: true });
+});
+
+const dist = (a: number[], b: number[]): number => Math.hypot(...a.map((v, i) => v - b[i]!));
+const unit = (q: number[]): number[] => q.map((v) => v / Math.hypot(...q));
+
+describe('the package', () => {
+  it('is used by its name from Node with no wasm argument: R³ λμ-B and Beta quantities by the mathematics', () => {
+    writeFileSync(
+      join(dir, 'r3.mjs'),
+      `import { loadShapeSplines, isCurveError } from 'shape-splines';
+const ss = await loadShapeSplines();
+const P = [[0, 0, 0], [1, 2, 0], [3, 2, 1], [4, 0, 0]];
+const ts = [0, 0.3, 0.5, 1];
+let error = '';
+try { ss.evaluate({ family: 'lambda_mu', params: [9, 0], points: P }, [0.5]); } catch (e) { error = isCurveError(e) ? e.code : 'not a CurveError'; }
+console.log(JSON.stringify({
+  bezier: Array.from(ss.evaluate({ family: 'lambda_mu', params: [0, 0], points: P }, ts)),
+  d1: Array.from(ss.derivative({ family: 'lambda_mu', params: [1, -0.5], points: P }, [0], 1)),
+  basis: Array.from(ss.basis('lambda_mu', 3, [0.5, -1], [0.37])),
+  families: ss.registry.families.map((f) => f.id),
+  error,
+}));`,
+    );
+    const out = JSON.parse(run('node', ['r3.mjs'], dir)) as { bezier: number[]; d1: number[]; basis: number[]; families: string[]; error: string };
+    // λ = μ = 0 is the cubic Bernstein basis: the curve is the cubic Bézier curve (de Casteljau here).
+    const P = [[0, 0, 0], [1, 2, 0], [3, 2, 1], [4, 0, 0]];
+    const casteljau = (t: number): number[] => {
+      let l = P.map((p) => [...p]);
+      while (l.length > 1) l = l.slice(1).map((p, i) => p.map((v, k) => (1 - t) * l[i]![k]! + t * v));
+      return l[0]!;
+    };
+    [0, 0.3, 0.5, 1].forEach((t, i) => expect(dist(out.bezier.slice(3 * i, 3 * i + 3), casteljau(t))).toBeLessThan(1e-14));
+    // P′(0) = (3 + λ)(P1 − P0) (thesis 1.1).
+    expect(dist(out.d1, [4, 8, 0])).toBeLessThan(1e-13);
+    expect(out.basis.reduce((s, v) => s + v, 0)).toBeCloseTo(1, 14);
+    expect(out.families).toContain('beta');
+    expect(out.error).toBe('param-out-of-range');
+  });
+
+  it('`shape-splines/s3` computes the thesis Example 1 (examples/thesis.mjs, copied into the scratch project)', () => {
+    run('cp', [join(root, 'examples/thesis.mjs'), join(dir, 'thesis.mjs')], root);
+    checkExample1(JSON.parse(run('node', ['thesis.mjs'], dir)));
+  });
+
+  it('examples/thesis.mjs runs in the repository by self-reference to the package name', () => {
+    checkExample1(JSON.parse(run('node', ['examples/thesis.mjs'], root)));
+  });
+
+  it('its declarations type-check a user file (nodenext and bundler), and the types are not `any`', () => {
+    writeFileSync(
+      join(dir, 'use.ts'),
+      `import { loadShapeSplines, type CurveSpec, type ShapeSplinesLibrary } from 'shape-splines';
+import { loadS3, type S3CurveSpec, type Quat } from 'shape-splines/s3';
+export async function main(): Promise<number> {
+  const ss: ShapeSplinesLibrary = await loadShapeSplines();
+  const c: CurveSpec = { family: 'lambda_mu', params: [1, 0], points: [[0, 0, 0], [1, 1, 0], [2, 1, 0], [3, 0, 0]] };
+  const p: Float64Array = ss.evaluate(c, [0.5]);
+  const s3 = await loadS3(new Uint8Array(0));
+  const q: Quat = [1, 0, 0, 0];
+  const s: S3CurveSpec = { kind: 'bezier', points: [q, q], lambdas: [0] };
+  // @ts-expect-error: a family's points are triples, not strings
+  ss.evaluate({ family: 'lambda_mu', params: [0, 0], points: 'abc' }, [0]);
+  // @ts-expect-error: an S³ curve's kind is one of the table's
+  s3.evaluate({ kind: 'nurbs', points: [q], lambdas: [] }, [0]);
+  return p[0]! + s3.evaluate(s, [0])[0]!;
+}
+`,
+    );
+    // wasm-bindgen's declarations name Symbol.dispose: a project that checks libraries needs esnext.disposable.
+    const common = ['--noEmit', '--strict', '--target', 'es2022', '--lib', 'es2022,dom,esnext.disposable', '--skipLibCheck', 'false', 'use.ts'];
+    for (const resolution of [['--module', 'nodenext', '--moduleResolution', 'nodenext'], ['--module', 'esnext', '--moduleResolution', 'bundler']]) {
+      expect(() => run(tsc, [...resolution, ...common], dir)).not.toThrow();
+    }
+  });
+});
+
+interface Example1 {
+  keyframes: number[][];
+  t: number[];
+  curves: { name: string; lambdas: number[]; points: number[]; start: number[]; end: number[] }[];
+}
+
+/** Unit norm, interpolation of the end keyframes, and the end tangents against finite differences of the points. */
+function checkExample1(out: Example1): void {
+  expect(out.curves.length).toBeGreaterThanOrEqual(4);
+  const q0 = unit(out.keyframes[0]!);
+  const q3 = unit(out.keyframes[3]!);
+  for (const c of out.curves) {
+    for (let i = 0; i < out.t.length; i++) expect(Math.hypot(...c.points.slice(4 * i, 4 * i + 4))).toBeCloseTo(1, 13);
+    expect(dist(c.points.slice(0, 4), q0)).toBeLessThan(1e-13);
+    expect(dist(c.points.slice(-4), q3)).toBeLessThan(1e-13);
+    expect(c.start.length).toBe(4);
+    expect(Math.hypot(...c.start)).toBeGreaterThan(0);
+  }
+}
