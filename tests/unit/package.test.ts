@@ -86,17 +86,22 @@ console.log(JSON.stringify({
   it('its declarations type-check a user file (nodenext and bundler), and the types are not `any`', () => {
     writeFileSync(
       join(dir, 'use.ts'),
-      `import { loadShapeSplines, type CurveSpec, type ShapeSplinesLibrary } from 'shape-splines';
+      `import { loadShapeSplines, type R3Curve, type ShapeSplinesLibrary } from 'shape-splines';
 import { loadS3, type S3CurveSpec, type Quat } from 'shape-splines/s3';
 export async function main(): Promise<number> {
   const ss: ShapeSplinesLibrary = await loadShapeSplines();
-  const c: CurveSpec = { family: 'lambda_mu', params: [1, 0], points: [[0, 0, 0], [1, 1, 0], [2, 1, 0], [3, 0, 0]] };
+  const c: R3Curve = { family: 'lambda_mu', params: [1, 0], points: [[0, 0, 0], [1, 1, 0], [2, 1, 0], [3, 0, 0]] };
   const p: Float64Array = ss.evaluate(c, [0.5]);
   const s3 = await loadS3(new Uint8Array(0));
   const q: Quat = [1, 0, 0, 0];
   const s: S3CurveSpec = { kind: 'bezier', points: [q, q], lambdas: [0] };
   // @ts-expect-error: a family's points are triples, not strings
   ss.evaluate({ family: 'lambda_mu', params: [0, 0], points: 'abc' }, [0]);
+  // @ts-expect-error: λμ-B has two parameters, λ and μ (the registry's names, generated)
+  ss.evaluate({ family: 'lambda_mu', params: [0], points: c.points }, [0]);
+  // @ts-expect-error: the generalized Bernstein curve of degree 3 has λ1, λ2, λ3
+  ss.evaluate({ family: 'gen_bernstein', degree: 3, params: [0, 0], points: c.points }, [0]);
+  ss.evaluate({ family: 'gen_bernstein', degree: 3, params: [0, 0, 0.5], points: c.points }, [0]);
   // @ts-expect-error: an S³ curve's kind is one of the table's
   s3.evaluate({ kind: 'nurbs', points: [q], lambdas: [] }, [0]);
   return p[0]! + s3.evaluate(s, [0])[0]!;

@@ -11,16 +11,34 @@
  */
 import { loadLibrary, R3Batching, type Library } from '../core/batch.js';
 import type { ShapeSplines } from '../core/r3api.js';
+import type { Points3, R3Curve, R3FamilyId, R3SingleFamilyId } from '../core/families.gen.js';
 import { librarySource, type WasmSource } from './source.js';
 
-export { isCurveError, type CurveError, type CurveSpec, type ShapeSplines, type Vec3, type R3Core } from '../core/r3api.js';
+export { isCurveError, type CurveError, type CurveSpec, type ShapeSplines, type Vec3 } from '../core/r3api.js';
 export type { Registry, FamilySpec, ParamSpec, Scope, Topology } from '../families.js';
 export { MAX_POINTS } from '../families.js';
 export { R3Batching, type Library } from '../core/batch.js';
 export { LIBRARY_WASM, type WasmSource } from './source.js';
+export { R3_PARAM_NAMES, type Points3, type R3Curve, type R3FamilyId, type R3SingleFamilyId, type R3SplineFamilyId } from '../core/families.gen.js';
 
-/** The R³ API of the package: `evaluate` and `derivative` in one batch on the core's kernels, and zero-copy batches. */
-export interface ShapeSplinesLibrary extends ShapeSplines {
+/**
+ * The R³ API of the package: `evaluate` and `derivative` in one batch on the core's kernels,
+ * and zero-copy batches. Curves are typed by family and degree (`R3Curve`, generated from the
+ * registry: web/src/core/families.gen.ts), so a wrong parameter count is a type error.
+ */
+export interface ShapeSplinesLibrary extends Omit<ShapeSplines, 'evaluate' | 'derivative' | 'curvature' | 'basis' | 'elevate' | 'warnings'> {
+  /** Points of the curve at each t ∈ [0, 1] (3 values per t). */
+  evaluate(curve: R3Curve, t: ArrayLike<number>): Float64Array;
+  /** P′(t) (order 1) or P″(t) (order 2) at each t (3 values per t). */
+  derivative(curve: R3Curve, t: ArrayLike<number>, order: 1 | 2): Float64Array;
+  /** Curvature κ = |r′×r″|/|r′|³ at each t; NaN where r′ = 0. */
+  curvature(curve: R3Curve, t: ArrayLike<number>): Float64Array;
+  /** Basis values (order 0) or derivatives at each t: n+1 values per t. */
+  basis(family: R3SingleFamilyId, degree: number, params: readonly number[], t: ArrayLike<number>, order?: 0 | 1 | 2): Float64Array;
+  /** Generalized Bernstein degree elevation (3.1.1): the n+2 control points (flat xyz) of the equal ordinary Bézier curve. */
+  elevate(degree: number, params: readonly number[], points: Points3): Float64Array;
+  /** Messages for parameters outside the non-negativity range (valid, but the basis may go negative). */
+  warnings(family: R3FamilyId, degree: number, params: readonly number[]): string[];
   /** A new zero-copy batch (t and the output in wasm memory, read through views). */
   batch(): R3Batching;
 }
