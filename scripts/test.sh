@@ -21,6 +21,8 @@ step "wasm-pack test --node"
 (cd wasm && RUSTFLAGS="-C target-feature=+simd128" wasm-pack test --node -- --test facade --test sphere_facade --test fuzz)
 step "tsc --noEmit"
 npx tsc --noEmit
+step "typedoc (the package's API reference, warnings as errors, nothing written)"
+npx typedoc --emit none --treatWarningsAsErrors
 step "vitest (unit)"
 npx vitest run --project unit
 step "vite build"
