@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Sets up whatever is missing on this machine, then (re)builds the wasm package if its
 # sources changed. A second run installs nothing. Usage: setup.sh [--test]
-#   --test  also installs what the test suite needs (Debian's chromium).
+#   --test  also installs what the test suite needs (Debian's chromium, firefox-esr,
+#           webkit2gtk-driver and xvfb).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export PATH="${CARGO_HOME:-$HOME/.cargo}/bin:$HOME/.cargo/bin:$PATH"
@@ -45,6 +46,12 @@ fi
 if [ "${1:-}" = "--test" ]; then
   missing=""
   [ -x /usr/bin/chromium ] || missing="chromium"
+  # The cross-engine smoke (tests/engines): Firefox ESR (puppeteer-core over WebDriver BiDi),
+  # WebKitGTK's WebKitWebDriver and MiniBrowser (selenium-webdriver), and Xvfb (Firefox runs
+  # headed: headless it has no WebGL on these machines).
+  [ -x /usr/bin/firefox-esr ] || missing="$missing firefox-esr"
+  [ -x /usr/bin/WebKitWebDriver ] || missing="$missing webkit2gtk-driver"
+  [ -x /usr/bin/xvfb-run ] || missing="$missing xvfb xauth"
   fc-list 2>/dev/null | grep -qi "wenquanyi\|wqy\|noto sans cjk" || missing="$missing fonts-wqy-microhei"
   if [ -n "$missing" ]; then
     step "apt-get install$missing"

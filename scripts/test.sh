@@ -29,3 +29,5 @@ step "vite build"
 npx vite build
 step "vitest (end-to-end, headless chromium)"
 npx vitest run --project e2e
+step "vitest (cross-engine smoke: Firefox ESR and WebKitGTK, under Xvfb)"
+LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 1920x1080x24" npx vitest run --project engines
