@@ -217,7 +217,7 @@ describe('teaching page', () => {
     expect(await page.evaluate(() => document.documentElement.lang)).toBe('zh-CN');
     expect(await page.locator('h1').innerText()).toBe('R³ 与 S³ 中带形状参数的样条曲线');
     expect(await page.locator('#s2-2-title').innerText()).toContain('Beta 样条');
-    expect(await page.locator('#erratum-beta-squared h4').innerText()).toContain('勘误');
+    expect(await page.locator('#erratum-beta-squared .erratum-title').innerText()).toContain('勘误');
     expect(await page.locator('.lang-switch a[aria-current="true"]').innerText()).toBe('中文');
     expect(await page.locator('.site-nav a.nav-link').innerText()).toBe('打开应用');
     expect(await page.locator('.site-nav a.nav-link').getAttribute('href')).toBe('./index.html?lang=zh');

@@ -43,6 +43,8 @@ const idList = (query: URLSearchParams, name: string): string[] | undefined => {
 export async function mountEmbed(root: HTMLElement): Promise<Embedded> {
   applyDocumentLang();
   document.title = t('embed.frameTitle');
+  const title = root.querySelector('#embed-title');
+  if (title) title.textContent = t('embed.frameTitle');
   const query = new URLSearchParams(location.search);
   const unpacked = unpackHash(stripHashLang(location.hash));
   const link = root.querySelector<HTMLAnchorElement>('#open-in-app')!;

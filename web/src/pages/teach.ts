@@ -23,7 +23,8 @@ const el = <K extends keyof HTMLElementTagNameMap>(tag: K, cls?: string): HTMLEl
   return e;
 };
 
-function block(b: Block, figures: TeachFigure[]): HTMLElement {
+/** One block; an erratum's title is one level below the section's last heading (h3 after §'s h2, h4 after an h3). */
+function block(b: Block, figures: TeachFigure[], titleTag: 'h3' | 'h4' = 'h4'): HTMLElement {
   switch (b.kind) {
     case 'p':
       return rich(el('p'), tt(b.key));
@@ -53,7 +54,7 @@ function block(b: Block, figures: TeachFigure[]): HTMLElement {
       const aside = el('aside', 'erratum');
       aside.id = `erratum-${b.id}`;
       aside.setAttribute('role', 'note');
-      const h = el('h4');
+      const h = el(titleTag, 'erratum-title');
       const tag = el('span', 'box-tag');
       tag.textContent = tt('page.erratum');
       h.append(tag, ' ');
@@ -87,7 +88,11 @@ function section(s: SectionSpec, figures: TeachFigure[]): HTMLElement {
   h.append(num, ' ');
   rich(h, tt(s.title));
   sec.append(h);
-  for (const b of s.blocks) sec.append(block(b, figures));
+  let titleTag: 'h3' | 'h4' = 'h3';
+  for (const b of s.blocks) {
+    if (b.kind === 'h3') titleTag = 'h4';
+    sec.append(block(b, figures, titleTag));
+  }
   return sec;
 }
 

@@ -146,6 +146,8 @@ export function figureBlock(spec: FigureSpec, registry: TeachFigure[]): HTMLElem
       if (spec.space === 'r3') await mountR3(spec, host, handle, link, markChoice);
       else await mountS3(spec, host, handle, link, markChoice);
       placeholder.remove();
+      // The figure's landmarks (view, controls) named after the figure: several on one page stay distinguishable.
+      for (const l of host.querySelectorAll<HTMLElement>('section[aria-label], aside[aria-label]')) l.setAttribute('aria-label', `${l.getAttribute('aria-label')} (${tt('page.figure', { n })})`);
       for (const b of buttons) b.disabled = false;
       setStatus('ready');
     } catch (e) {
