@@ -156,6 +156,12 @@ describe('S³ URL state', () => {
     expect(parsed.state.points.length).toBe(30);
   });
 
+  it('a bare `#space=s3` (the link the README gives) opens the default scene with no notice; a link with fields but no version says so', () => {
+    expect(hashToS3State('#space=s3', env).notices).toEqual([]);
+    expect(hashToS3State('space=s3', env).notices).toEqual([]);
+    expect(hashToS3State('#space=s3&kind=bezier', env).notices.join(' ')).toMatch(/version/i);
+  });
+
   it('short states stay readable: the default scene and a 4-keyframe spline are not compressed', () => {
     for (const s of [env.defaultState(), keyframeState(4)]) {
       const readable = s3StateToHash(s);

@@ -280,7 +280,10 @@ export function hashToS3State(hash: string, env: S3Env): ParsedS3State {
 
   if (q.get('space') !== 's3') notices.push(warn('s3.notS3'));
   const v = get('v');
-  if (v === undefined) notices.push(warn('s3.noVersion', { version: S3_VERSION }));
+  // A link of nothing but the space (`#space=s3`, as the README gives it) has nothing to misread: no notice.
+  if (v === undefined) {
+    if ([...q.keys()].some((k) => k !== 'space')) notices.push(warn('s3.noVersion', { version: S3_VERSION }));
+  }
   else {
     const n = parseInteger(v);
     if (n === undefined || n < 1) notices.push(warn('s3.unknownVersion', { text: show(v), version: S3_VERSION }));
