@@ -10,8 +10,8 @@ import { runGeneral } from './general.mjs';
 
 console.log(`Shape Splines benchmark — ${new Date().toISOString()}`);
 console.log(`machine: ${os.cpus()[0]?.model ?? 'unknown CPU'} × ${os.cpus().length}, ${Math.round(os.totalmem() / 2 ** 30)} GiB, Node ${process.version}, ${os.platform()} ${os.release()}`);
-// BENCH=general,s3,r3,browser (any subset) runs only those parts; all by default.
-const only = new Set((process.env.BENCH ?? 'general,s3,r3,browser').split(','));
+// BENCH=general,s3,r3,browser,lighthouse (any subset) runs only those parts; all by default.
+const only = new Set((process.env.BENCH ?? 'general,s3,r3,browser,lighthouse').split(','));
 // The S³ sampling benchmarks run on the library module (web/pkg/lib): the fast uniform sampler
 // is not in the viewer's S³ module (its size is capped; the viewer does not sample that way).
 const lib = await loadWasm('lib');
@@ -21,4 +21,8 @@ if (only.has('r3')) runR3(await loadWasm('r3'));
 if (only.has('browser')) {
   const { runBrowser } = await import('./browser.mjs');
   await runBrowser();
+}
+if (only.has('lighthouse')) {
+  const { runLighthouse } = await import('./lighthouse.mjs');
+  await runLighthouse();
 }
