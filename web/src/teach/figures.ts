@@ -125,6 +125,8 @@ export function figureBlock(spec: FigureSpec, registry: TeachFigure[]): HTMLElem
   link.target = '_blank';
   link.rel = 'noopener';
   link.hreflang = lang();
+  // A real link from the start (the app in the figure's space); the figure's exact state once it has mounted.
+  link.href = appLink(spec.space === 's3' ? 'space=s3' : '');
   caption.append(link);
   el.append(caption);
 
