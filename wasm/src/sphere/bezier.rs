@@ -250,6 +250,32 @@ impl SphereBezier {
         }
         Ok((p[0], d[0]))
     }
+
+    /// Every level of Algorithm 1's slerp de Casteljau recursion at t (steps 1–3 of 3.1.2):
+    /// level 0 is the elevated points Q⁰_0..Q⁰_{n+1}, level r+1 has
+    /// Q^{r+1}_j = Slerp(Q^r_j, Q^r_{j+1}, t) for j = 0..n−r, and level n+1 is the single
+    /// point q(t) = Q^{n+1}_0 — the same arithmetic as [`SphereBezier::point`], so equal to
+    /// it. In the nested notation of (3-6), level k entry i is the thesis's Q_{k,i}(t), the
+    /// curve on Q⁰_i..Q⁰_{i+k}: Q_{k,i}(t) = Q_{k−1,i} (Q_{k−1,i}⁻¹ Q_{k−1,i+1})ᵗ (so, for
+    /// n = 3, Q_{1,0}(t) = P0 (P0⁻¹P1)^{(3+λ1)t/4} and
+    /// Q_{1,3}(t) = P2 (P2⁻¹P3)^{(1−λ3+3t+λ3t)/4}). n + 2 levels, (n+2)(n+3)/2 points.
+    ///
+    /// Errors: as [`SphereBezier::point`].
+    pub fn de_casteljau_levels(&self, t: f64) -> Result<Vec<Vec<DQuat>>, CurveError> {
+        check_parameter(t, "curve parameter t")?;
+        let mut levels = vec![self.elevated.clone()];
+        let mut level: Vec<DQuat> = self.first_level.iter().map(|a| a.point(t)).collect();
+        while level.len() > 1 {
+            let next = (0..level.len() - 1)
+                .map(|j| {
+                    GreatArc::new_unit(level[j], level[j + 1], DE_CASTELJAU, j).map(|a| a.point(t))
+                })
+                .collect::<Result<Vec<_>, _>>()?;
+            levels.push(std::mem::replace(&mut level, next));
+        }
+        levels.push(level);
+        Ok(levels)
+    }
 }
 
 const DE_CASTELJAU: &str = "intermediate de Casteljau points of Algorithm 1";
@@ -575,6 +601,38 @@ pub(crate) mod tests {
                 prop_assert_eq!(d.z, 0.0);
             }
         }
+    }
+
+    proptest! {
+        #[test]
+        fn de_casteljau_levels_end_in_the_point((pts, lam) in curve_input(), t in -0.5..1.5f64) {
+            let c = SphereBezier::new(&pts, &lam).unwrap();
+            let levels = c.de_casteljau_levels(t).unwrap();
+            let n = c.degree();
+            prop_assert_eq!(levels.len(), n + 2);
+            for (r, l) in levels.iter().enumerate() {
+                prop_assert_eq!(l.len(), n + 2 - r);
+            }
+            prop_assert_eq!(&levels[0], &c.elevated_points().to_vec());
+            prop_assert_eq!(levels[n + 1][0], c.point(t).unwrap());
+            // Each level is the slerp of the one before, by the quaternion form (3-4)/(3-6).
+            for r in 1..=n + 1 {
+                for j in 0..levels[r].len() {
+                    let want = slerp_ref(levels[r - 1][j], levels[r - 1][j + 1], t);
+                    prop_assert!((levels[r][j] - want).length() < 1e-12);
+                }
+            }
+            // Q⁰_k = P_{k−1}(P_{k−1}⁻¹P_k)^{w_k}, from the weights of 3.1.1.
+            let p = c.control_points();
+            for k in 1..=n {
+                let w = (crate::basis::gen_bernstein::sign(n, k) * lam[k - 1] + binom(n, k)) / binom(n + 1, k);
+                prop_assert!((levels[0][k] - slerp_ref(p[k - 1], p[k], w)).length() < 1e-12);
+            }
+        }
+    }
+
+    fn binom(n: usize, k: usize) -> f64 {
+        (0..k).fold(1.0, |acc, i| acc * (n - i) as f64 / (i + 1) as f64)
     }
 
     #[test]

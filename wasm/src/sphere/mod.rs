@@ -10,12 +10,15 @@
 //! - Derivatives are d/dt of the local parameter, as 4-vectors dq/dt = q ω (ω pure).
 //!
 //! ## Module map
-//! - [`quat`] — the algebra (1.3): product, conjugate, inverse, norm, exp, log, powers.
+//! - [`quat`] — the algebra (1.3): product, conjugate, inverse, norm, exp, log, powers — of unit
+//!   quaternions, and (the `*_checked` functions) of any quaternion, unit or not.
 //! - [`slerp`] — [`slerp::slerp_points`] and [`slerp::slerp_orientations`], the hoisted
 //!   [`slerp::GreatArc`] with its derivatives, Double and Bisect (3.2.2).
 //! - [`bezier`] — Algorithm 1 (3.1.2) for the generalized Bernstein basis of any degree:
 //!   [`bezier::SphereBezier`], its point, derivative and end tangents (3-7..3-9).
-//! - [`spline`] — G¹ interpolating spline of cubic segments (3.2): [`spline::SphereSpline`].
+//! - [`joining`] — Theorem 1 (3.2.1): the G¹ joining of two Algorithm-1 curves, and its check.
+//! - [`spline`] — G¹ interpolating spline of cubic segments (3.2): [`spline::SphereSpline`],
+//!   its inner Bézier points, end tangents, joint ratios μ_i, chord- and arc-length knots.
 //! - [`cumulative`] — the cumulative-basis λμ-B quaternion curve (3.4) with Q′, Q″:
 //!   [`cumulative::CumulativeCurve`].
 //! - [`projection`] — S³ → R³ (drop-the-fourth-component "w=0" view of the thesis's figures,
@@ -46,6 +49,7 @@ pub mod examples;
 pub mod fast_slerp;
 pub mod fast_trig;
 pub mod grid;
+pub mod joining;
 pub mod kinds;
 pub mod lanes;
 pub mod projection;

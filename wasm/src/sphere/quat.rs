@@ -188,6 +188,161 @@ pub fn pow_unit(q: DQuat, t: f64) -> Option<DQuat> {
     Some(exp_pure(log_unit(q)? * t))
 }
 
+// ---------------------------------------------------------------------------------------
+// Any quaternion, unit or not (issue 13: the algebra of 1.3.2 on the whole of ℍ)
+// ---------------------------------------------------------------------------------------
+//
+// The functions below take any finite quaternion and normalise nothing. Where the unit-only
+// forms above and these agree (unit q), they agree to rounding. Definitions (principal
+// branch, q = (w, v), v = (x, y, z) its vector part):
+//
+// ```text
+// ln q   = (ln‖q‖, v̂ θ),              θ = atan2(‖v‖, w) ∈ [0, π],  v̂ = v/‖v‖   (q ≠ 0)
+// exp q  = e^w (cos‖v‖, sinc(‖v‖) v)                                         (every q)
+// q^t    = exp(t ln q)                                                       (q ≠ 0)
+// ```
+//
+// so exp(ln q) = q, ‖exp q‖ = e^w, ln of a unit q is the pure θ n of [`log_unit`], and q^t of
+// a unit q is [`pow_unit`]. ln q is undefined at q = 0 ([`CurveError::ZeroNorm`]) and on the
+// negative real axis (v = 0, w < 0: θ = π, but v̂ has no direction — reported as the
+// [`CurveError::ZeroNorm`] of the vector part); there q^t is still defined for integer t
+// (q^t = wᵗ, real), and nowhere else. Unlike [`log_unit`] no tolerance is applied: for any
+// v ≠ 0 the axis is determined by the data, however close q is to the negative real axis.
+
+/// An error unless every component of q is finite.
+fn finite(q: DQuat, what: &'static str, index: usize) -> Result<DQuat, CurveError> {
+    if q.is_finite() {
+        Ok(q)
+    } else {
+        Err(CurveError::NotFinite { what, index })
+    }
+}
+
+/// The Hamilton product p q of any finite p, q (1.3.2); errors: [`CurveError::NotFinite`]
+/// (argument 0 or 1, or a product that overflows, index 2).
+pub fn product_checked(p: DQuat, q: DQuat) -> Result<DQuat, CurveError> {
+    let (p, q) = (finite(p, ARGS, 0)?, finite(q, ARGS, 1)?);
+    finite(mul(p, q), ARGS, 2)
+}
+
+const ARGS: &str = "quaternion arguments";
+
+/// The conjugate q* = (w, −v) of any finite q (1.3.2).
+pub fn conjugate_checked(q: DQuat) -> Result<DQuat, CurveError> {
+    Ok(conj(finite(q, ARGS, 0)?))
+}
+
+/// The norm ‖q‖ = √(w² + x² + y² + z²) of any finite q (1.3.2), without overflow.
+pub fn norm_checked(q: DQuat) -> Result<f64, CurveError> {
+    Ok(norm(finite(q, ARGS, 0)?))
+}
+
+/// The inverse q⁻¹ = q*/‖q‖² of any finite q ≠ 0 (1.3.2), so that q q⁻¹ = q⁻¹ q = 1;
+/// errors: [`CurveError::NotFinite`], [`CurveError::ZeroNorm`] (q = 0), and
+/// [`CurveError::NotFinite`] (index 1) where ‖q‖ is so small that q⁻¹ overflows.
+pub fn inverse_checked(q: DQuat) -> Result<DQuat, CurveError> {
+    let q = finite(q, ARGS, 0)?;
+    let inv = inverse(q).ok_or(CurveError::ZeroNorm {
+        what: "quaternion to invert",
+        index: 0,
+    })?;
+    finite(inv, "quaternion inverse (overflows)", 1)
+}
+
+/// The principal logarithm ln q = (ln‖q‖, v̂ θ), θ = atan2(‖v‖, w), of any finite q (see
+/// the section comment above), with exp(ln q) = q.
+///
+/// Errors: [`CurveError::NotFinite`]; [`CurveError::ZeroNorm`] for q = 0 (index 0) and for a
+/// negative real q (index 1: its vector part is zero, so the axis v̂ is undefined).
+pub fn log_checked(q: DQuat) -> Result<DQuat, CurveError> {
+    let q = finite(q, ARGS, 0)?;
+    let m = max_abs(q);
+    if m == 0.0 {
+        return Err(CurveError::ZeroNorm {
+            what: "argument of ln q (q = 0)",
+            index: 0,
+        });
+    }
+    // Scaled by the largest component first: no overflow or underflow in ‖v‖ and θ.
+    let u = q * (1.0 / m);
+    let v = vector_part(u);
+    // ‖v‖ scaled too: v may be 1e-300 beside w = 1.
+    let mv = v.abs().max_element();
+    let s = if mv == 0.0 {
+        0.0
+    } else {
+        (v / mv).length() * mv
+    };
+    if s == 0.0 && u.w < 0.0 {
+        return Err(CurveError::ZeroNorm {
+            what: "vector part of ln q (q is a negative real: the axis v/‖v‖ is undefined)",
+            index: 1,
+        });
+    }
+    let theta = s.atan2(u.w);
+    let vec = if s == 0.0 {
+        DVec3::ZERO
+    } else {
+        v * (theta / s)
+    };
+    Ok(DQuat::from_xyzw(vec.x, vec.y, vec.z, norm(q).ln()))
+}
+
+/// exp q = e^w (cos‖v‖, sinc(‖v‖) v) of any finite q (see the section comment above); for a
+/// pure q it is [`exp_pure`]. Errors: [`CurveError::NotFinite`] for the argument (index 0)
+/// and where e^w overflows (index 1: w > ln(f64::MAX) ≈ 709.78).
+pub fn exp_checked(q: DQuat) -> Result<DQuat, CurveError> {
+    let q = finite(q, ARGS, 0)?;
+    let e = exp_pure(vector_part(q)) * q.w.exp();
+    finite(e, "exp q (e^w overflows)", 1)
+}
+
+/// The power q^t = exp(t ln q) of any finite q ≠ 0 and finite t (thesis 1.3.2 (5), extended
+/// to non-unit q: ‖q^t‖ = ‖q‖ᵗ, the angle θ scaled by t, the axis kept). For a negative
+/// real q and integer t, q^t = wᵗ; for other t it is undefined there.
+///
+/// Errors: as [`log_checked`]; [`CurveError::NotFinite`] for t (index 2) or an overflowing
+/// result (index 3).
+pub fn power_checked(q: DQuat, t: f64) -> Result<DQuat, CurveError> {
+    if !t.is_finite() {
+        return Err(CurveError::NotFinite {
+            what: "exponent t of q^t",
+            index: 2,
+        });
+    }
+    let q = finite(q, ARGS, 0)?;
+    if vector_part(q) == DVec3::ZERO && q.w < 0.0 && t.fract() == 0.0 {
+        return finite(
+            DQuat::from_xyzw(0.0, 0.0, 0.0, q.w.powf(t)),
+            "q^t (overflows)",
+            3,
+        );
+    }
+    let l = log_checked(q)?;
+    finite(exp_checked(l * t)?, "q^t (overflows)", 3)
+}
+
+/// Double(p, q) = 2(p·q)q − p (thesis 3.2.2) of any finite p, q, as printed. For unit p, q
+/// it is the reflection of p through q along their great circle ([`super::slerp::double`]).
+pub fn double_checked(p: DQuat, q: DQuat) -> Result<DQuat, CurveError> {
+    let (p, q) = (finite(p, ARGS, 0)?, finite(q, ARGS, 1)?);
+    finite(super::slerp::double(p, q), "Double(p, q) (overflows)", 2)
+}
+
+/// Bisect(p, q) = (p+q)/‖p+q‖ (thesis 3.2.2) of any finite p, q, as printed: a unit
+/// quaternion, the arc midpoint of p and q when both are unit. Errors:
+/// [`CurveError::NotFinite`] and [`CurveError::ZeroNorm`] (p + q = 0 exactly, index 2; the
+/// spline's own construction, [`super::slerp::bisect`], also refuses unit pairs within
+/// [`ANTIPODAL_TOLERANCE`] of antipodal).
+pub fn bisect_checked(p: DQuat, q: DQuat) -> Result<DQuat, CurveError> {
+    let (p, q) = (finite(p, ARGS, 0)?, finite(q, ARGS, 1)?);
+    // Halved first: p + q cannot overflow.
+    try_normalize(p * 0.5 + q * 0.5).ok_or(CurveError::ZeroNorm {
+        what: "p + q of Bisect(p, q)",
+        index: 2,
+    })
+}
+
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests {
     use super::*;
@@ -359,5 +514,115 @@ mod tests {
         }
         // Within the tolerance of −1 the log is reported undefined, not guessed.
         assert_eq!(log_unit(exp_pure(n * (PI - 1e-9))), None);
+    }
+
+    fn any_quat() -> impl Strategy<Value = DQuat> {
+        (
+            -3.0..3.0f64,
+            -3.0..3.0f64,
+            -3.0..3.0f64,
+            -3.0..3.0f64,
+            -3.0..3.0f64,
+        )
+            .prop_map(|(w, x, y, z, e)| from_wxyz([w, x, y, z]) * 10f64.powf(e))
+    }
+
+    proptest! {
+        #[test]
+        fn algebra_of_any_quaternion(p in any_quat(), q in any_quat(), t in -3.0..3.0f64) {
+            let one = from_wxyz([1.0, 0.0, 0.0, 0.0]);
+            let (np, nq) = (norm_checked(p).unwrap(), norm_checked(q).unwrap());
+            prop_assume!(np > 0.0 && nq > 0.0);
+            // ‖pq‖ = ‖p‖‖q‖, q q⁻¹ = q⁻¹ q = 1, (pq)* = q* p*.
+            let pq = product_checked(p, q).unwrap();
+            prop_assert!((norm(pq) - np * nq).abs() <= 1e-14 * np * nq);
+            let iq = inverse_checked(q).unwrap();
+            prop_assert!(close(mul(q, iq), one, 1e-14) && close(mul(iq, q), one, 1e-14));
+            prop_assert!(close(conjugate_checked(pq).unwrap(), mul(conj(q), conj(p)), 1e-14 * np * nq));
+            // exp(ln q) = q, ‖exp q‖ = e^w, ln of a unit q is log_unit.
+            let l = log_checked(q).unwrap();
+            prop_assert!(close(exp_checked(l).unwrap(), q, 1e-14 * nq));
+            prop_assert!((l.w - nq.ln()).abs() < 1e-15 * (1.0 + nq.ln().abs()));
+            prop_assert!((norm(exp_checked(p * 0.01).unwrap()) - (0.01 * p.w).exp()).abs() < 1e-14 * (0.01 * p.w).exp());
+            if let Some(v) = log_unit(q) {
+                prop_assert!((vector_part(l) - v).length() < 1e-14);
+            }
+            // q^t: ‖q^t‖ = ‖q‖ᵗ, q^s q^t = q^(s+t), q^1 = q, q^(-1) = q⁻¹.
+            let qt = power_checked(q, t).unwrap();
+            prop_assert!((norm(qt) / nq.powf(t) - 1.0).abs() < 1e-13);
+            prop_assert!(close(mul(qt, power_checked(q, 1.0 - t).unwrap()), q, 1e-13 * nq));
+            prop_assert!(close(power_checked(q, -1.0).unwrap(), iq, 1e-14 / nq));
+            if let Some(u) = try_normalize(q) {
+                prop_assert!(close(power_checked(u, t).unwrap(), pow_unit(u, t).unwrap_or(u), 1e-14) || log_unit(u).is_none());
+            }
+            // Double and Bisect as printed.
+            prop_assert!(close(double_checked(p, q).unwrap(), q * (2.0 * p.dot(q)) - p, 0.0));
+            if let Some(b) = try_normalize(p + q) {
+                prop_assert!(close(bisect_checked(p, q).unwrap(), b, 1e-15));
+            }
+        }
+    }
+
+    #[test]
+    fn where_the_algebra_is_undefined() {
+        let zero = DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0);
+        assert!(matches!(
+            inverse_checked(zero),
+            Err(CurveError::ZeroNorm { .. })
+        ));
+        assert!(matches!(
+            log_checked(zero),
+            Err(CurveError::ZeroNorm { index: 0, .. })
+        ));
+        assert!(matches!(
+            power_checked(zero, 0.5),
+            Err(CurveError::ZeroNorm { .. })
+        ));
+        let neg = from_wxyz([-2.0, 0.0, 0.0, 0.0]);
+        assert!(matches!(
+            log_checked(neg),
+            Err(CurveError::ZeroNorm { index: 1, .. })
+        ));
+        assert!(matches!(
+            power_checked(neg, 0.5),
+            Err(CurveError::ZeroNorm { index: 1, .. })
+        ));
+        assert_eq!(
+            power_checked(neg, 3.0).unwrap(),
+            from_wxyz([-8.0, 0.0, 0.0, 0.0])
+        );
+        assert_eq!(
+            power_checked(neg, -2.0).unwrap(),
+            from_wxyz([0.25, 0.0, 0.0, 0.0])
+        );
+        // Arbitrarily close to the negative real axis the axis is still the data's.
+        let near = from_wxyz([-1.0, 1e-300, 0.0, 0.0]);
+        let l = log_checked(near).unwrap();
+        assert!((l.x - PI).abs() < 1e-15 && l.y == 0.0 && l.z == 0.0);
+        // Positive reals: ln q = (ln w, 0).
+        assert_eq!(log_checked(from_wxyz([1.0, 0.0, 0.0, 0.0])).unwrap(), zero);
+        assert!(matches!(
+            bisect_checked(neg, -neg),
+            Err(CurveError::ZeroNorm { index: 2, .. })
+        ));
+        assert!(matches!(
+            exp_checked(from_wxyz([800.0, 0.0, 0.0, 0.0])),
+            Err(CurveError::NotFinite { index: 1, .. })
+        ));
+        assert!(matches!(
+            product_checked(from_wxyz([f64::NAN, 0.0, 0.0, 0.0]), neg),
+            Err(CurveError::NotFinite { index: 0, .. })
+        ));
+        assert!(matches!(
+            power_checked(neg, f64::INFINITY),
+            Err(CurveError::NotFinite { index: 2, .. })
+        ));
+        assert!(matches!(
+            product_checked(
+                from_wxyz([1e300, 0.0, 0.0, 0.0]),
+                from_wxyz([1e300, 0.0, 0.0, 0.0])
+            ),
+            Err(CurveError::NotFinite { index: 2, .. })
+        ));
     }
 }

@@ -51,7 +51,7 @@ use glam::DQuat;
 
 use super::bezier::SphereBezier;
 use super::quat::{normalize, normalize_all};
-use super::slerp::{bisect, check_parameter, double, GreatArc};
+use super::slerp::{angle_between, bisect, check_parameter, double, GreatArc};
 use super::SphereCurve;
 use crate::error::CurveError;
 
@@ -66,6 +66,50 @@ pub const MAX_TANGENT_SCALE: f64 = 4.0;
 const VANISHING_TANGENT: f64 = 1e-10;
 
 const ZERO: DQuat = DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0);
+
+/// The inner Bézier points of 3.2.2 on unit data q0..qm (m ≥ 1) with tangent scale s,
+/// indexed as in the thesis, i = 0..m (the auxiliary q_{−1} = q0, q_{m+1} = qm):
+///
+/// ```text
+/// v_i = Bisect(Double(q_{i−1}, q_i), q_{i+1})       ω_i = normalize(Double(v_i, q_i)),
+/// v_i ← Slerp(q_i, v_i, s),  ω_i ← Slerp(q_i, ω_i, s),
+/// ```
+///
+/// returned as (v, ω). Segment i uses v_i and ω_{i+1}; v_m and ω_0 are computed by the same
+/// formulas but used by no segment.
+///
+/// Errors: [`CurveError::Antipodal`] (data points i, i+1) where an arc of the construction
+/// is antipodal, [`CurveError::ZeroNorm`] for a vanishing Double.
+pub fn inner_bezier_points(q: &[DQuat], s: f64) -> Result<(Vec<DQuat>, Vec<DQuat>), CurveError> {
+    let m = q.len().saturating_sub(1);
+    let antipodal = |i: usize| CurveError::Antipodal {
+        what: "spline data points (their tangent construction)",
+        first: i,
+        second: (i + 1).min(m),
+    };
+    // Auxiliary end points q_{−1} = q0, q_{m+1} = qm.
+    let at = |i: isize| q[i.clamp(0, m as isize) as usize];
+    let mut v = Vec::with_capacity(m + 1);
+    let mut w = Vec::with_capacity(m + 1);
+    for (i, &qi) in q.iter().enumerate() {
+        let ii = i as isize;
+        let vi = bisect(double(at(ii - 1), qi), at(ii + 1)).map_err(|_| antipodal(i))?;
+        let wi = normalize(double(vi, qi), "spline inner Bézier points", i)?;
+        if s == 1.0 {
+            v.push(vi);
+            w.push(wi);
+        } else {
+            let scale = |p: DQuat| {
+                GreatArc::new_unit(qi, p, "spline data points", i)
+                    .map(|a| a.point(s))
+                    .map_err(|_| antipodal(i))
+            };
+            v.push(scale(vi)?);
+            w.push(scale(wi)?);
+        }
+    }
+    Ok((v, w))
+}
 
 /// A G¹ spline through q0..qm: m cubic [`SphereBezier`] segments and chord-length knots.
 #[derive(Clone, Debug, PartialEq)]
@@ -130,27 +174,7 @@ impl SphereSpline {
             first: i,
             second: (i + 1).min(m),
         };
-        // Auxiliary end points q_{−1} = q0, q_{m+1} = qm.
-        let at = |i: isize| q[i.clamp(0, m as isize) as usize];
-        let mut v = Vec::with_capacity(m + 1);
-        let mut w = Vec::with_capacity(m + 1);
-        for (i, &qi) in q.iter().enumerate() {
-            let ii = i as isize;
-            let vi = bisect(double(at(ii - 1), qi), at(ii + 1)).map_err(|_| antipodal(i))?;
-            let wi = normalize(double(vi, qi), "spline inner Bézier points", i)?;
-            if s == 1.0 {
-                v.push(vi);
-                w.push(wi);
-            } else {
-                let scale = |p: DQuat| {
-                    GreatArc::new_unit(qi, p, "spline data points", i)
-                        .map(|a| a.point(s))
-                        .map_err(|_| antipodal(i))
-                };
-                v.push(scale(vi)?);
-                w.push(scale(wi)?);
-            }
-        }
+        let (v, w) = inner_bezier_points(&q, s)?;
         let segments = (0..m)
             .map(|i| {
                 SphereBezier::new(&[q[i], v[i], w[i + 1], q[i + 1]], &lambdas[i]).map_err(|e| {
@@ -299,6 +323,70 @@ impl SphereSpline {
         (1..self.segments.len())
             .map(|i| self.g1_residual(i))
             .collect()
+    }
+}
+
+/// The 3.2.2 quantities of a built spline: inner Bézier points, per-segment end tangents,
+/// the joint tangent ratios μ_i and the two kinds of knots.
+impl SphereSpline {
+    /// The inner Bézier points (v_0..v_m, ω_0..ω_m) of [`inner_bezier_points`] on this
+    /// spline's data and tangent scale: segment i is [q_i, v_i, ω_{i+1}, q_{i+1}].
+    pub fn inner_points(&self) -> Result<(Vec<DQuat>, Vec<DQuat>), CurveError> {
+        inner_bezier_points(&self.data, self.tangent_scale)
+    }
+
+    /// Segment i's end tangents in its local parameter τ ∈ [0, 1], (q′_i(0), q′_i(1)):
+    /// (3-8), (3-9) on [q_i, v_i, ω_{i+1}, q_{i+1}], i.e. (3+λ1⁽ⁱ⁾) q_i ln(q_i⁻¹v_i) and
+    /// (3+λ3⁽ⁱ⁾) q_{i+1} ln(ω_{i+1}⁻¹q_{i+1}) while the elevated end legs are shorter than π
+    /// (computed from those legs, so they match the curve beyond too: [`super::bezier`]). In
+    /// the global chord-length parameter u they are divided by the span t_{i+1} − t_i.
+    pub fn segment_end_tangents(&self) -> Vec<(DQuat, DQuat)> {
+        self.segments
+            .iter()
+            .map(|c| (c.start_tangent(), c.end_tangent()))
+            .collect()
+    }
+
+    /// The tangent ratio μ_i at interior joint i (1 ≤ i ≤ m−1) *measured*: q′_i(0) = μ_i
+    /// q′_{i−1}(1) in local parameters (Theorem 1, (3-11)), as
+    /// μ_i = ⟨q′_i(0), q′_{i−1}(1)⟩/‖q′_{i−1}(1)‖² from the differentiated de Casteljau
+    /// recursion ([`SphereSpline::joint_tangents`]); negative where one tangent reverses, NaN
+    /// where the incoming one vanishes.
+    pub fn joint_ratio_measured(&self, joint: usize) -> Result<f64, CurveError> {
+        let (a, b) = self.joint_tangents(joint)?;
+        let aa = a.dot(a);
+        Ok(if aa > 0.0 { b.dot(a) / aa } else { f64::NAN })
+    }
+
+    /// The tangent ratio μ_i at interior joint i by its formula (3.2.2):
+    /// μ_i = (3+λ1⁽ⁱ⁾)/(3+λ3⁽ⁱ⁻¹⁾), the thesis's choice μ = (λ1+3)/(λ3+3) that the
+    /// construction satisfies for any tangent scale (q_i is the arc midpoint of ω_i and v_i);
+    /// NaN where 3 + λ3⁽ⁱ⁻¹⁾ = 0. In the global parameter u the ratio of the tangents is
+    /// μ_i (t_i − t_{i−1})/(t_{i+1} − t_i).
+    pub fn joint_ratio_formula(&self, joint: usize) -> Result<f64, CurveError> {
+        self.joint_tangents(joint)?;
+        let l1 = self.segments[joint].basis().lambda(1);
+        let l3 = self.segments[joint - 1].basis().lambda(3);
+        Ok(if 3.0 + l3 == 0.0 {
+            f64::NAN
+        } else {
+            (3.0 + l1) / (3.0 + l3)
+        })
+    }
+
+    /// Arc-length knots of the keyframe polygon: t0 = 0, t_{i+1} = t_i + ∠(q_i, q_{i+1}),
+    /// the great-circle angle θ_i = 2 atan2(‖q_{i+1} − q_i‖, ‖q_{i+1} + q_i‖) between
+    /// consecutive data points (the geodesic chord: the length of the great arc
+    /// Slerp(q_i, q_{i+1}, ·) on S³). The spline's own knots ([`SphereSpline::knots`]) are
+    /// the accumulated Euclidean chords ‖q_{i+1} − q_i‖ = 2 sin(θ_i/2) of R⁴ (3.2.2,
+    /// "累加弦长法"); the two agree to O(θ³) for close keyframes.
+    pub fn arc_length_knots(&self) -> Vec<f64> {
+        let mut k = Vec::with_capacity(self.data.len());
+        k.push(0.0);
+        for i in 0..self.segments.len() {
+            k.push(k[i] + angle_between(self.data[i], self.data[i + 1]));
+        }
+        k
     }
 }
 
@@ -503,6 +591,36 @@ mod tests {
         // λ1 = 1 (in the box) keeps it G¹.
         let sp = SphereSpline::new(&data, &[[0.0; 3], [1.0, 0.0, 0.0]], 1.7555).unwrap();
         assert!(sp.g1_residual(1).unwrap().unwrap() < 1e-9);
+    }
+
+    proptest! {
+        #[test]
+        fn joint_ratios_tangents_inner_points_and_knots((q, lam) in spline_input(), s in 0.2..=1.5f64) {
+            let Ok(sp) = SphereSpline::new(&q, &lam, s) else { return Ok(()) };
+            let m = sp.segment_count();
+            let (v, w) = sp.inner_points().unwrap();
+            prop_assert_eq!((v.len(), w.len()), (m + 1, m + 1));
+            let ends = sp.segment_end_tangents();
+            for i in 0..m {
+                let c = sp.segments()[i].control_points();
+                prop_assert!((c[1] - v[i]).length() < 1e-15 && (c[2] - w[i + 1]).length() < 1e-15);
+                let (a, b) = ends[i];
+                prop_assert!((sp.derivative_local(i, 0.0).unwrap() - a).length() < 1e-12 * (1.0 + a.length()));
+                prop_assert!((sp.derivative_local(i, 1.0).unwrap() - b).length() < 1e-12 * (1.0 + b.length()));
+            }
+            for j in 1..m {
+                let (measured, formula) = (sp.joint_ratio_measured(j).unwrap(), sp.joint_ratio_formula(j).unwrap());
+                prop_assert!((formula - (3.0 + lam[j][0]) / (3.0 + lam[j - 1][2])).abs() < 1e-15 * formula);
+                // λ1, λ3 > −3 and short legs (λ ≤ 1, s ≤ 1.5, steps ≤ 1.2): Theorem 1 holds.
+                prop_assert!((measured - formula).abs() < 1e-9 * formula, "joint {j}: {measured} vs {formula}");
+            }
+            let (arc, chord) = (sp.arc_length_knots(), sp.knots());
+            for i in 0..m {
+                let th = angle_between(sp.data_points()[i], sp.data_points()[i + 1]);
+                prop_assert!((arc[i + 1] - arc[i] - th).abs() < 1e-15);
+                prop_assert!(((chord[i + 1] - chord[i]) - 2.0 * (th / 2.0).sin()).abs() < 1e-15);
+            }
+        }
     }
 
     #[test]
