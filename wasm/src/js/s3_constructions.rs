@@ -65,7 +65,7 @@ pub fn s3_quat_conjugate(q: &[f64]) -> Res<Vec<f64>> {
     unary(q, quat::conjugate_checked)
 }
 
-/// The inverse q⁻¹ = q*/‖q‖² (`zero-norm` for q = 0).
+/// The inverse q⁻¹ = q* / ‖q‖² (`zero-norm` for q = 0).
 #[wasm_bindgen(js_name = s3QuatInverse)]
 pub fn s3_quat_inverse(q: &[f64]) -> Res<Vec<f64>> {
     unary(q, quat::inverse_checked)

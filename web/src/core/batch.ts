@@ -16,6 +16,7 @@
 import * as lib from '../../pkg/lib/shape_splines_lib.js';
 import { flat, shapeSplinesOn, type CurveSpec, type ShapeSplines } from './api';
 import { flatParams, flatQuats, s3ApiOn, type S3Api, type S3CurveSpec } from './s3api';
+import { s3ConstructionsOn, type S3Constructions } from './s3constructions';
 import { f64View } from './views';
 import { WasmModule } from './wasm';
 
@@ -131,6 +132,8 @@ export interface Library {
   r3Batch(): R3Batching;
   /** A new zero-copy S³ batch. */
   s3Batch(): S3Batching;
+  /** Every S³ construction of chapter 3 in f64: the algebra on any quaternion, Algorithm 1's levels, Theorem 1, the spline's quantities (./s3constructions.ts). */
+  readonly s3c: S3Constructions;
 }
 
 /** Loads the library module (once) and returns its APIs. In Node pass the wasm bytes. */
@@ -146,5 +149,6 @@ export async function loadLibrary(wasmBytes?: BufferSource): Promise<Library> {
     s3: { ...s3, evaluate: (c, t) => s3b.at(c, t, 0), derivative: (c, t, order) => s3b.at(c, t, order) },
     r3Batch: () => new R3Batching(degreeOf),
     s3Batch: () => new S3Batching(),
+    s3c: s3ConstructionsOn(lib),
   };
 }
