@@ -38,6 +38,7 @@ const sub = (a: Q, b: Q): Quat => [a[0]! - b[0]!, a[1]! - b[1]!, a[2]! - b[2]!, 
 const scale = (a: Q, s: number): Quat => [a[0]! * s, a[1]! * s, a[2]! * s, a[3]! * s];
 const unit = (a: Q): Quat => scale(a, 1 / len(a));
 const dist = (a: Q, b: Q): number => len(sub(a, b));
+const len4 = (f: Float64Array, i: number): number => Math.hypot(f[4 * i]!, f[4 * i + 1]!, f[4 * i + 2]!, f[4 * i + 3]!);
 /** The angle between unit a and b as points of S³, 2 atan2(‖a−b‖, ‖a+b‖). */
 const angle = (a: Q, b: Q): number => 2 * Math.atan2(len(sub(a, b)), len(add(a, b)));
 /** Slerp by the sine-ratio form (3-3) with sin(tθ) (MATH.md), any t. */
@@ -416,6 +417,34 @@ describe('the G¹ spline (3.2.2): inner Bézier points, end tangents, μ_i, knot
         expect(Math.abs(arc[i + 1]! - arc[i]! - sum / (3 * N))).toBeLessThan(1e-8);
         expect(Math.abs(chord[i + 1]! - chord[i]! - dist(q[i]!, q[i + 1]!))).toBeLessThan(1e-15);
       }
+    }
+  });
+});
+
+describe('curve-length knots: the length of each segment itself', () => {
+  it('a quadrature written here (Simpson over the speed ‖dq/du‖ of the API’s derivative), ≥ the arc-length knots, = them for two keyframes', () => {
+    const r = rng(1308);
+    for (const s of [splineCurve(r, 2), splineCurve(r, 5), splineCurve(r, 6, 0.6)]) {
+      const len = c.curveLengthKnots(s);
+      const arc = c.arcLengthKnots(s);
+      const knots = c.chordLengthKnots(s);
+      expect(len.length).toBe(s.points.length);
+      for (let i = 0; i + 1 < s.points.length; i++) {
+        // ∫ ‖dq/du‖ du over [t_i, t_{i+1}]: the same length in the global parameter.
+        const N = 2000;
+        const us = Float64Array.from({ length: N + 1 }, (_, k) => knots[i]! + ((knots[i + 1]! - knots[i]!) * k) / N);
+        // Inside the segment at both ends (the derivative jumps at the knots).
+        us[0] = us[0]! + 1e-12 * (knots[i + 1]! - knots[i]!);
+        us[N] = us[N]! - 1e-12 * (knots[i + 1]! - knots[i]!);
+        const d = lib.s3.derivative(s, us, 1);
+        let sum = 0;
+        for (let k = 0; k <= N; k++) sum += (k === 0 || k === N ? 1 : k % 2 ? 4 : 2) * len4(d, k);
+        const simpson = (sum * (knots[i + 1]! - knots[i]!)) / (3 * N);
+        const L = len[i + 1]! - len[i]!;
+        expect(Math.abs(L - simpson)).toBeLessThan(1e-9 * L);
+        expect(L).toBeGreaterThanOrEqual(arc[i + 1]! - arc[i]! - 1e-15);
+      }
+      if (s.points.length === 2) expect(Math.abs(len[1]! - arc[1]!)).toBeLessThan(1e-13);
     }
   });
 });

@@ -224,6 +224,13 @@ pub fn s3_arc_length_knots(points: &[f64], params: &[f64], tangent_scale: f64) -
         .map_err(to_js)
 }
 
+/// The curve-length knots: cumulative lengths ∫‖q′_i‖ of the segments themselves (quadrature).
+#[wasm_bindgen(js_name = s3CurveLengthKnots)]
+pub fn s3_curve_length_knots(points: &[f64], params: &[f64], tangent_scale: f64) -> Res<Vec<f64>> {
+    let run = || spline(points, params, tangent_scale)?.curve_length_knots();
+    run().map_err(to_js)
+}
+
 /// The limits of every layer: [spline keyframes in the core and the library API (4096),
 /// keyframes of the viewer's sampler (64), Bézier control points (11), viewer samples (8192),
 /// the bound on |t| (10³, or 2·t_m for a longer spline)].

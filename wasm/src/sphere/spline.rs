@@ -388,6 +388,58 @@ impl SphereSpline {
         }
         k
     }
+
+    /// Curve-length knots: t0 = 0, t_{i+1} = t_i + L_i with L_i = ∫₀¹ ‖q′_i(τ)‖ dτ the length
+    /// on S³ of segment i itself (not of its chord), by adaptive Gauss–Legendre quadrature
+    /// ([`segment_length`]: 8 nodes per panel, panels halved until two levels agree to
+    /// 1e-13 relative). L_i ≥ θ_i, with equality when the segment runs monotonically along
+    /// the great arc of q_i, q_{i+1} (two keyframes, λ in the box).
+    ///
+    /// Errors: as [`SphereBezier::point_and_derivative`].
+    pub fn curve_length_knots(&self) -> Result<Vec<f64>, CurveError> {
+        let mut k = Vec::with_capacity(self.data.len());
+        k.push(0.0);
+        for (i, c) in self.segments.iter().enumerate() {
+            k.push(k[i] + segment_length(c)?);
+        }
+        Ok(k)
+    }
+}
+
+/// Gauss–Legendre nodes and weights on [−1, 1], 8 points (exact for degree 15).
+const GL8: [(f64, f64); 4] = [
+    (0.183_434_642_495_649_8, 0.362_683_783_378_362),
+    (0.525_532_409_916_329, 0.313_706_645_877_887_3),
+    (0.796_666_477_413_626_7, 0.222_381_034_453_374_5),
+    (0.960_289_856_497_536_3, 0.101_228_536_290_376_26),
+];
+
+/// ∫_a^b ‖q′(τ)‖ dτ by 8-point Gauss–Legendre.
+fn gl8(c: &SphereBezier, a: f64, b: f64) -> Result<f64, CurveError> {
+    let (m, h) = (0.5 * (a + b), 0.5 * (b - a));
+    let mut sum = 0.0;
+    for (x, w) in GL8 {
+        let speed = |t: f64| c.point_and_derivative(t).map(|(_, d)| d.length());
+        sum += w * (speed(m - h * x)? + speed(m + h * x)?);
+    }
+    Ok(sum * h)
+}
+
+/// The length ∫₀¹ ‖q′(τ)‖ dτ of one Algorithm-1 curve on S³: adaptive Gauss–Legendre,
+/// halving a panel until its two halves agree with it to 1e-13 relative (or 1e-16 absolute),
+/// at most 30 levels deep. The speed is analytic except where q′ vanishes (a kink of ‖q′‖),
+/// which the halving isolates.
+pub fn segment_length(c: &SphereBezier) -> Result<f64, CurveError> {
+    fn refine(c: &SphereBezier, a: f64, b: f64, whole: f64, depth: u32) -> Result<f64, CurveError> {
+        let m = 0.5 * (a + b);
+        let (l, r) = (gl8(c, a, m)?, gl8(c, m, b)?);
+        if depth >= 30 || (l + r - whole).abs() <= 1e-13 * (l + r).abs().max(1e-3) {
+            return Ok(l + r);
+        }
+        Ok(refine(c, a, m, l, depth + 1)? + refine(c, m, b, r, depth + 1)?)
+    }
+    let whole = gl8(c, 0.0, 1.0)?;
+    refine(c, 0.0, 1.0, whole, 0)
 }
 
 impl SphereCurve for SphereSpline {
@@ -620,6 +672,39 @@ mod tests {
                 prop_assert!((arc[i + 1] - arc[i] - th).abs() < 1e-15);
                 prop_assert!(((chord[i + 1] - chord[i]) - 2.0 * (th / 2.0).sin()).abs() < 1e-15);
             }
+        }
+    }
+
+    #[test]
+    fn curve_length_knots() {
+        // Two keyframes: every control point lies on their great arc, in order, so the curve
+        // runs monotonically along it and its length is the angle θ (the arc-length knot).
+        let q: Vec<DQuat> = EXAMPLE3_POINTS.iter().map(|p| from_wxyz(*p)).collect();
+        for lam in [[0.0; 3], [0.7, -2.0, -1.5], [-2.5, 2.5, 1.0]] {
+            let sp = SphereSpline::new(&q[..2], &[lam], 1.0).unwrap();
+            let (arc, len) = (sp.arc_length_knots(), sp.curve_length_knots().unwrap());
+            assert!(
+                (len[1] - arc[1]).abs() < 1e-13,
+                "{lam:?}: {} vs {}",
+                len[1],
+                arc[1]
+            );
+        }
+        // In general the curve is longer than its geodesic chords; a fine polyline agrees.
+        let sp = SphereSpline::new(&q, &EXAMPLE3_C, 1.0).unwrap();
+        let (arc, len) = (sp.arc_length_knots(), sp.curve_length_knots().unwrap());
+        for i in 0..5 {
+            let l = len[i + 1] - len[i];
+            assert!(l >= arc[i + 1] - arc[i] - 1e-15);
+            let n = 20_000;
+            let poly: f64 = (0..n)
+                .map(|k| {
+                    let a = sp.point_local(i, k as f64 / n as f64).unwrap();
+                    let b = sp.point_local(i, (k + 1) as f64 / n as f64).unwrap();
+                    angle_between(a, b)
+                })
+                .sum();
+            assert!((poly - l).abs() < 1e-8 * l, "segment {i}: {poly} vs {l}");
         }
     }
 

@@ -78,7 +78,7 @@ export interface S3Constructions {
   /** Bisect(p, q) = (p+q)/‖p+q‖ (3.2.2): the arc midpoint of unit p, q; `zero-norm` for p + q = 0. */
   bisect(p: Quat, q: Quat): Quat;
   /**
-   * Algorithm 1's elevated points (step 1, 3.1.2): Q⁰_0 = P0, Q⁰_k = Slerp(P_{k−1}, P_k, w_k)
+   * Algorithm 1's elevated points (the thesis's 初始点, step 1, 3.1.2): Q⁰_0 = P0, Q⁰_k = Slerp(P_{k−1}, P_k, w_k)
    * (k = 1..n), Q⁰_{n+1} = Pn, with w_k = (C(n,k) + s_k λ_k)/C(n+1,k), s_k = +1 for k ≤ ⌈n/2⌉,
    * −1 beyond (n = 3: w = ((3+λ1)/4, (3+λ2)/6, (1−λ3)/4)).
    */
@@ -127,6 +127,12 @@ export interface S3Constructions {
    * great arc Slerp(q_i, q_{i+1}, ·)); chord length is 2 sin(θ_i/2).
    */
   arcLengthKnots(spline: S3SplineSpec): Float64Array;
+  /**
+   * Curve-length knots: t_{i+1} = t_i + ∫₀¹ ‖q′_i(τ)‖ dτ, the length on S³ of segment i itself
+   * (adaptive Gauss–Legendre quadrature, to about 1e-13 relative); at least the arc-length
+   * knots' θ_i, equal when the segment runs monotonically along the great arc.
+   */
+  curveLengthKnots(spline: S3SplineSpec): Float64Array;
 }
 
 type Lib = typeof lib;
@@ -181,5 +187,6 @@ export function s3ConstructionsOn(l: Lib): S3Constructions {
     },
     chordLengthKnots: (s) => l.s3Knots(...spl(s)),
     arcLengthKnots: (s) => l.s3ArcLengthKnots(...spl(s)),
+    curveLengthKnots: (s) => l.s3CurveLengthKnots(...spl(s)),
   };
 }
