@@ -6,7 +6,8 @@
 //!   the boundary only by [`quat::from_wxyz`] / [`quat::to_wxyz`]. Products are Hamilton's.
 //! - Points of S³ are *not* orientations: q and −q are different points, slerp does not flip
 //!   hemispheres, and antipodal pairs are a typed error ([`crate::error::CurveError::Antipodal`],
-//!   within [`ANTIPODAL_TOLERANCE`]). Inputs are normalised on entry.
+//!   within [`ANTIPODAL_TOLERANCE`]). Inputs of curves are normalised on entry; the algebra of
+//!   any quaternion (`quat::*_checked`, issue 13) normalises nothing.
 //! - Derivatives are d/dt of the local parameter, as 4-vectors dq/dt = q ω (ω pure).
 //!
 //! ## Module map

@@ -21,6 +21,12 @@
 //! (no arccos) — and sinc evaluated by its series near 0. q^t = exp(t ln q) (1.3.2 (5)).
 //! The log is undefined at q = −1, and within [`ANTIPODAL_TOLERANCE`] of it we report so
 //! rather than return an arbitrary axis.
+//!
+//! *Any quaternion* (the `*_checked` functions: [`product_checked`], [`conjugate_checked`],
+//! [`inverse_checked`], [`norm_checked`], [`log_checked`], [`exp_checked`],
+//! [`power_checked`], [`double_checked`], [`bisect_checked`]): the same algebra on the whole
+//! of ℍ, nothing normalised, ln q = (ln‖q‖, v̂ atan2(‖v‖, w)) and q^t = exp(t ln q), with
+//! typed errors where it is undefined (see the section comment above them).
 
 use glam::{DQuat, DVec3};
 
@@ -290,7 +296,8 @@ pub fn log_checked(q: DQuat) -> Result<DQuat, CurveError> {
 
 /// exp q = e^w (cos‖v‖, sinc(‖v‖) v) of any finite q (see the section comment above); for a
 /// pure q it is [`exp_pure`]. Errors: [`CurveError::NotFinite`] for the argument (index 0)
-/// and where e^w overflows (index 1: w > ln(f64::MAX) ≈ 709.78).
+/// and where the result overflows (index 1: e^w for w > ln(f64::MAX) ≈ 709.78, or ‖v‖
+/// beyond 1e154).
 pub fn exp_checked(q: DQuat) -> Result<DQuat, CurveError> {
     let q = finite(q, ARGS, 0)?;
     let e = exp_pure(vector_part(q)) * q.w.exp();
