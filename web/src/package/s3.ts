@@ -11,6 +11,7 @@
  */
 import type { S3Batching } from '../core/batch.js';
 import type { S3Api } from '../core/s3core.js';
+import type { S3Constructions } from '../core/s3constructions.js';
 import { S3UniformSampling } from '../core/s3uniform.js';
 import { loadAll } from './index.js';
 import type { WasmSource } from './source.js';
@@ -24,6 +25,8 @@ export type { WasmSource } from './source.js';
 
 /** The S³ API of the package: `evaluate`, `derivative`, `sampleUniform` on the fast kernels, and zero-copy forms. */
 export interface S3Library extends S3Api {
+  /** Every construction of chapter 3 in f64: the algebra on any quaternion, Algorithm 1's levels, Theorem 1, the spline's quantities. */
+  readonly constructions: S3Constructions;
   /** A new zero-copy batch for any kind (t and the output in wasm memory). */
   batch(): S3Batching;
   /** A new zero-copy uniform sampler of an Algorithm-1 curve. */
@@ -33,5 +36,5 @@ export interface S3Library extends S3Api {
 /** Loads the library module once (see `loadShapeSplines`) and returns the S³ API. */
 export async function loadS3(source?: WasmSource): Promise<S3Library> {
   const lib = await loadAll(source);
-  return { ...lib.s3, batch: () => lib.s3Batch(), uniform: () => new S3UniformSampling() };
+  return { ...lib.s3, constructions: lib.s3c, batch: () => lib.s3Batch(), uniform: () => new S3UniformSampling() };
 }
