@@ -12,6 +12,8 @@
 //! - [`sampling`] — curvature, torsion and rotation-minimizing frames of a piecewise curve over
 //!   parameter or arc length, into caller-provided buffers, and the viewer's per-segment walk
 //!   (point, curvature vector, τ, polyline length).
+//! - [`spline_geometry`] — a piecewise curve at its global parameter: derivatives of order
+//!   1–3 (the third exact, from the segments' Bézier form), curvature vector, torsion.
 
 pub mod arclength;
 #[cfg(all(test, not(target_arch = "wasm32")))]
@@ -19,6 +21,7 @@ mod closed_form_tests;
 pub mod continuity;
 pub mod frames;
 pub mod sampling;
+pub mod spline_geometry;
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod test_curves;
 #[cfg(all(test, not(target_arch = "wasm32")))]

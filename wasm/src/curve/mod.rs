@@ -4,14 +4,24 @@
 //! the curve trait they implement, [`ParamCurve3`], with the local differential geometry it
 //! offers — [`curvature`](mod@curvature) (κ = |r′×r″|/|r′|³ and the curvature vector, MATH.md
 //! "Conventions"), [`torsion`](mod@torsion) (τ = (r′×r″)·r‴ / |r′×r″|²) and
-//! [`third_derivative`] (the numerical r‴ behind [`ParamCurve3::d3`]).
+//! [`third_derivative`] (the numerical r‴ behind [`ParamCurve3::d3`]); the ordinary Bézier
+//! form of a polynomial segment with its exact derivatives ([`bezier_form`]), the global
+//! parameter of a piecewise curve ([`global_parameter`]), the λμ-B end curvatures of 2.1.2
+//! ([`end_curvature`]), one G² joint by the Beta-constraints ([`beta_joint`]) and the Gamma-
+//! and Beta-splines' own quantities ([`gamma_quantities`], [`beta_quantities`]).
 
 pub mod batch;
+pub mod beta_joint;
+pub mod beta_quantities;
 pub mod beta_spline;
 pub mod bezier;
+pub mod bezier_form;
 pub mod curvature;
 pub mod degree_elevation;
+pub mod end_curvature;
+pub mod gamma_quantities;
 pub mod gamma_spline;
+pub mod global_parameter;
 pub mod joining;
 pub mod param_curve;
 pub mod piecewise;

@@ -18,6 +18,7 @@ pub mod build;
 mod families;
 mod json;
 pub mod ranges;
+mod segments;
 
 pub use build::Construction;
 pub use families::FAMILIES;
