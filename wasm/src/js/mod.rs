@@ -38,6 +38,8 @@ pub mod api;
 pub mod batch;
 pub mod error;
 #[cfg(feature = "api")]
+pub mod r3_constructions;
+#[cfg(feature = "api")]
 pub mod s3batch;
 #[cfg(feature = "r3")]
 pub mod sampler;

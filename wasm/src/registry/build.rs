@@ -9,7 +9,7 @@ use glam::DVec3;
 
 use crate::basis::{LambdaMu, SharedBasis, MAX_FUNCTIONS};
 use crate::curve::joining::{join_chain, Joint};
-use crate::curve::{beta_spline, gamma_spline, BasisBezier, BetaJoint, Piecewise};
+use crate::curve::{BasisBezier, BetaJoint, BetaSpline, GammaSpline, Piecewise};
 use crate::error::CurveError;
 
 /// A builder: fills `out` from inputs the registry has already validated.
@@ -114,15 +114,31 @@ pub fn chain(f: &FamilySpec, inputs: &Inputs, out: &mut Piecewise) -> Result<(),
 
 /// Gamma-spline with λ, μ (2.1.2): segment parameters (λ, μ, Δ), joint parameter r.
 pub fn gamma(f: &FamilySpec, inputs: &Inputs, out: &mut Piecewise) -> Result<(), CurveError> {
+    *out = gamma_construction(f, inputs)?.piecewise();
+    Ok(())
+}
+
+/// The Gamma-spline of validated registry inputs (segment parameters (λ, μ, Δ), joint
+/// parameter r) as its construction, with its Bézier points and spans.
+pub fn gamma_construction(f: &FamilySpec, inputs: &Inputs) -> Result<GammaSpline, CurveError> {
     let segments = f.segments(inputs.degree, inputs.points.len(), inputs.closed)?;
     let bases = segment_bases(inputs, 3, segments);
     let spans: Vec<f64> = (0..segments).map(|i| inputs.segment[i * 3 + 2]).collect();
-    *out = gamma_spline(inputs.points, &spans, inputs.joint, &bases, inputs.closed)?;
-    Ok(())
+    GammaSpline::new(inputs.points, &spans, inputs.joint, &bases, inputs.closed)
 }
 
 /// Beta-spline with β1, β2, λ, μ (2.2): segment parameters (λ, μ), joint parameters (β1, β2).
 pub fn beta(f: &FamilySpec, inputs: &Inputs, out: &mut Piecewise) -> Result<(), CurveError> {
+    *out = beta_construction(f, inputs)?.0.piecewise();
+    Ok(())
+}
+
+/// The Beta-spline of validated registry inputs (segment parameters (λ, μ), joint parameters
+/// (β1, β2)) as its construction, with its g, k, and the joints it was built with.
+pub fn beta_construction(
+    f: &FamilySpec,
+    inputs: &Inputs,
+) -> Result<(BetaSpline, Vec<BetaJoint>), CurveError> {
     let segments = f.segments(inputs.degree, inputs.points.len(), inputs.closed)?;
     let bases = segment_bases(inputs, 2, segments);
     let joints: Vec<BetaJoint> = inputs
@@ -133,6 +149,6 @@ pub fn beta(f: &FamilySpec, inputs: &Inputs, out: &mut Piecewise) -> Result<(), 
             beta2: c[1],
         })
         .collect();
-    *out = beta_spline(inputs.points, &joints, &bases, inputs.closed)?;
-    Ok(())
+    let s = BetaSpline::new(inputs.points, &joints, &bases, inputs.closed)?;
+    Ok((s, joints))
 }

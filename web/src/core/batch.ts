@@ -15,6 +15,7 @@
  */
 import * as lib from '../../pkg/lib/shape_splines_lib.js';
 import { flat, shapeSplinesOn, type CurveSpec, type ShapeSplines } from './api';
+import { r3ConstructionsOn, type R3Constructions } from './r3constructions';
 import { flatParams, flatQuats, s3ApiOn, type S3Api, type S3CurveSpec } from './s3api';
 import { f64View } from './views';
 import { WasmModule } from './wasm';
@@ -127,6 +128,8 @@ export interface Library {
   readonly r3: ShapeSplines;
   /** The S³ API; `evaluate` and `derivative` through one internal `S3Batching` (the batch evaluators, two copies). */
   readonly s3: S3Api;
+  /** The R³ constructions of chapters 1–2 in f64 (`r3constructions.ts`: Bézier points, r‴, τ, Gamma/Beta quantities, joints). */
+  readonly r3c: R3Constructions;
   /** A new zero-copy R³ batch. */
   r3Batch(): R3Batching;
   /** A new zero-copy S³ batch. */
@@ -144,6 +147,7 @@ export async function loadLibrary(wasmBytes?: BufferSource): Promise<Library> {
   return {
     r3: { ...base, evaluate: (c, t) => r3b.at(c, t, 0), derivative: (c, t, order) => r3b.at(c, t, order) },
     s3: { ...s3, evaluate: (c, t) => s3b.at(c, t, 0), derivative: (c, t, order) => s3b.at(c, t, order) },
+    r3c: r3ConstructionsOn(lib),
     r3Batch: () => new R3Batching(degreeOf),
     s3Batch: () => new S3Batching(),
   };

@@ -12,6 +12,67 @@ import type { Vec3 } from './api';
 
 const MAX_GLOBAL = 16;
 
+/**
+ * The layout of one joint in the Sampler's joint buffer (`wasm/src/js/sampler.rs`,
+ * `JOINT_STRIDE`): the offset of each field. Relative residuals as in
+ * `wasm/src/analysis/continuity.rs`; −1 where undefined.
+ */
+export const JOINT_RECORD = {
+  stride: 11,
+  /** The joint point x, y, z. */
+  x: 0,
+  y: 1,
+  z: 2,
+  /** Position gap relative to the polygon size. */
+  gap: 3,
+  /** Tangent angle, radians. */
+  angle: 4,
+  /** |ΔS′|, |ΔS″| in the global parameter, relative. */
+  d1: 5,
+  d2: 6,
+  /** Curvature-vector difference, relative. */
+  curvatureVector: 7,
+  /** C and G level (−1: not even C0 / G0, or undefined). */
+  cLevel: 8,
+  gLevel: 9,
+  /** The incoming segment. */
+  incoming: 10,
+} as const;
+
+/** One joint of the viewer's joint analysis, named ({@link JOINT_RECORD}; −1 where undefined). */
+export interface JointRecord {
+  position: Vec3;
+  gap: number;
+  angle: number;
+  d1: number;
+  d2: number;
+  curvatureVector: number;
+  cLevel: number;
+  gLevel: number;
+  incoming: number;
+}
+
+/** Decodes the Sampler's joint buffer into named records. */
+export function jointRecords(j: Float64Array): JointRecord[] {
+  const r = JOINT_RECORD;
+  const out: JointRecord[] = [];
+  for (let k = 0; k + r.stride <= j.length; k += r.stride) {
+    const f = (o: number): number => j[k + o]!;
+    out.push({
+      position: [f(r.x), f(r.y), f(r.z)],
+      gap: f(r.gap),
+      angle: f(r.angle),
+      d1: f(r.d1),
+      d2: f(r.d2),
+      curvatureVector: f(r.curvatureVector),
+      cLevel: f(r.cLevel),
+      gLevel: f(r.gLevel),
+      incoming: f(r.incoming),
+    });
+  }
+  return out;
+}
+
 export class CurveSampler {
   private readonly s = new Sampler();
   private readonly controlIn = f64View(r3Wasm);
@@ -177,12 +238,17 @@ export class CurveSampler {
   }
 
   /**
-   * Joint analysis, 11 values per joint: x, y, z, position gap (relative), tangent angle (rad),
-   * |ΔS′|, |ΔS″| (relative, global parameter), curvature-vector difference (relative; −1 where
-   * undefined), C level, G level (−1: none), incoming segment.
+   * The joint analysis buffer the viewer draws its badges from, {@link JOINT_RECORD} per joint
+   * (read it through {@link CurveSampler.jointRecords}; the mathematics with absolute residuals
+   * is `loadLibrary().r3c.joints`).
    */
   get joints(): Float64Array {
     return this.jointsOut.get(this.s.jointsPtr(), this.s.jointsLen());
+  }
+
+  /** The joint analysis as named records (decoded from {@link CurveSampler.joints}). */
+  get jointRecords(): JointRecord[] {
+    return jointRecords(this.joints);
   }
 
   /** Cumulative arc length per sample. */

@@ -9,7 +9,7 @@ import { loadShapeSplines, type Vec3 } from '../core/api';
 import { errorMessage } from '../i18n/errors';
 // The samplers' warnings in the page's language (installed into the core's samplers).
 import '../i18n/warnings';
-import { CurveSampler } from '../core/sampler';
+import { CurveSampler, type JointRecord } from '../core/sampler';
 import type { FamilySpec, Registry, Scope } from '../families';
 import { PRESETS, type PresetState } from '../presets';
 import { R3View } from '../scene/r3view';
@@ -518,7 +518,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     view.setComb(state.display.comb ? active.comb : null);
 
     plotFrame.schedule();
-    view.setJoints(jointMarkers(active.joints));
+    view.setJoints(jointMarkers(active.jointRecords));
 
     const warnings: string[] = [];
     state.sets.forEach((_, i) => {
@@ -538,32 +538,25 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     return true;
   }
 
-  /** Joint badges from the active set's joint analysis (see CurveSampler.joints). */
-  function jointMarkers(j: Float64Array): { position: Vec3; badge: string; level: number; detail: string }[] {
-    const out: { position: Vec3; badge: string; level: number; detail: string }[] = [];
+  /** Joint badges from the active set's joint analysis (CurveSampler.jointRecords). */
+  function jointMarkers(joints: readonly JointRecord[]): { position: Vec3; badge: string; level: number; detail: string }[] {
     const e = (x: number): string => (x < 0 ? t('figure.undefined') : x.toExponential(1));
     const segments = Math.max(1, samplers[state.active]!.segmentCount);
-    for (let k = 0; k + 11 <= j.length; k += 11) {
-      const c = j[k + 8]!;
-      const g = j[k + 9]!;
-      const badge = g < 0 ? t('figure.jointBroken') : c >= 1 ? `C${c} G${g}` : `G${g}`;
-      out.push({
-        position: [j[k]!, j[k + 1]!, j[k + 2]!],
-        badge,
-        level: g,
-        detail: t('figure.jointDetail', {
-          a: j[k + 10]!,
-          // The outgoing segment; a closed curve's last joint leads back to segment 0.
-          b: (j[k + 10]! + 1) % segments,
-          gap: e(j[k + 3]!),
-          angle: e(j[k + 4]!),
-          kappa: e(j[k + 7]!),
-          d1: e(j[k + 5]!),
-          d2: e(j[k + 6]!),
-        }),
-      });
-    }
-    return out;
+    return joints.map((j) => ({
+      position: j.position,
+      badge: j.gLevel < 0 ? t('figure.jointBroken') : j.cLevel >= 1 ? `C${j.cLevel} G${j.gLevel}` : `G${j.gLevel}`,
+      level: j.gLevel,
+      detail: t('figure.jointDetail', {
+        a: j.incoming,
+        // The outgoing segment; a closed curve's last joint leads back to segment 0.
+        b: (j.incoming + 1) % segments,
+        gap: e(j.gap),
+        angle: e(j.angle),
+        kappa: e(j.curvatureVector),
+        d1: e(j.d1),
+        d2: e(j.d2),
+      }),
+    }));
   }
 
   /**
