@@ -18,7 +18,7 @@ step "cargo test"
 step "wasm-pack test --node"
 # The facade tests run with simd128, as the release build does (the scalar fallbacks are
 # covered by the native cargo test).
-(cd wasm && RUSTFLAGS="-C target-feature=+simd128" wasm-pack test --node -- --test facade --test sphere_facade --test fuzz)
+(cd wasm && RUSTFLAGS="-C target-feature=+simd128" wasm-pack test --node -- --test facade --test sphere_facade --test fuzz --test r3_constructions)
 step "tsc --noEmit"
 npx tsc --noEmit
 step "vitest (unit)"
