@@ -9,7 +9,18 @@ import { resolve } from 'node:path';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { loadLibrary, type Library } from '../../web/src/core/batch';
 import { isCurveError } from '../../web/src/core/errors';
-import type { R3Constructions, SplineSpec } from '../../web/src/core/r3constructions';
+import type {
+  BetaJointConstruction,
+  BetaJointQuantities,
+  BetaSegmentLabel,
+  EndCurvatures,
+  GammaJoint,
+  JointContinuity,
+  R3Constructions,
+  SplineGeometry,
+  SplineSegment,
+  SplineSpec,
+} from '../../web/src/core/r3constructions';
 import { CurveSampler } from '../../web/src/core/sampler';
 import { rng } from './rng';
 import { loadCore } from './wasm';
@@ -405,6 +416,35 @@ describe('R³ constructions (library module)', () => {
         expect([r.cLevel, r.gLevel, r.incoming]).toEqual([j.cLevel ?? -1, j.gLevel ?? -1, j.incoming]);
       });
     }
+  });
+
+  it('every output has exactly the fields its TypeScript type declares (the types cannot drift from the core)', () => {
+    // `fields<T>()({...})` compiles only when the object lists every key of T and no other.
+    const fields =
+      <T>() =>
+      <K extends Record<keyof T, true>>(k: K & Record<Exclude<keyof K, keyof T>, never>): string[] =>
+        Object.keys(k).sort();
+    const keys = (o: object): string[] => Object.keys(o).sort();
+    const beta = splines().find((x) => x.family === 'beta' && x.closed)!;
+    const gamma = splines().find((x) => x.family === 'gamma')!;
+    expect(keys(c.bezierPoints(beta)[0]!)).toEqual(fields<SplineSegment>()({ segment: true, knot: true, span: true, controlPoints: true, bezierDegree: true, bezierPoints: true }));
+    expect(keys(c.geometry(beta, [0.5]))).toEqual(fields<SplineGeometry>()({ segment: true, t: true, point: true, d1: true, d2: true, d3: true, curvature: true, curvatureVector: true, torsion: true }));
+    expect(keys(c.endCurvatures(beta)[0]!)).toEqual(fields<EndCurvatures>()({ segment: true, formula: true, measured: true }));
+    const q = c.betaSpline(beta);
+    expect(keys(q)).toEqual(['joints', 'segments']);
+    expect(keys(q.segments[0]!)).toEqual(fields<BetaSegmentLabel>()({ segment: true, polygon: true, edge: true }));
+    expect(keys(q.joints[0]!)).toEqual(
+      fields<BetaJointQuantities>()({ joint: true, thesisIndex: true, incoming: true, outgoing: true, vertex: true, beta1: true, beta2: true, muIn: true, lambdaOut: true, gammaTilde: true, k: true, point: true, e: true, constraints: true }),
+    );
+    expect(keys(q.joints[0]!.constraints)).toEqual(['first', 'position', 'second']);
+    const g = c.gammaSpline(gamma);
+    expect(keys(g)).toEqual(['joints', 'knots']);
+    expect(keys(g.joints[0]!)).toEqual(fields<GammaJoint>()({ joint: true, vertex: true, r: true, rIncomingEdge: true, rOutgoingEdge: true, c1Ratio: true, c1RatioMeasured: true }));
+    expect(keys(c.betaJoint({ points: [[0, 0, 0], [1, 0, 0], [1, 1, 0]], mu1: 0, lambda2: 0, beta1: 1, beta2: 0 }))).toEqual(fields<BetaJointConstruction>()({ p4: true, p5: true, e: true, gammaTilde: true, k: true }));
+    expect(keys(c.joints(beta)[0]!)).toEqual(
+      fields<JointContinuity>()({ incoming: true, outgoing: true, point: true, scale: true, position: true, tangentAngle: true, d1: true, d2: true, curvatureVector: true, cLevel: true, gLevel: true, cUndefined: true, gUndefined: true }),
+    );
+    expect(keys(c.joints(beta)[0]!.position)).toEqual(['relative', 'value']);
   });
 
   it('throws typed CurveErrors for bad input', () => {
