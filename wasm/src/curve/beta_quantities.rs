@@ -2,7 +2,7 @@
 //! per joint its γ̃ (= g), k, the point E and the residuals of the three Beta-constraints,
 //! and the labelling that relates our indices to the thesis's.
 //!
-//! *Labelling* (our indices, 0-based, mod N when closed; [`super::beta_spline`]): segment j
+//! *Labelling* (our indices, 0-based, mod N when closed; [`super::beta_spline`](mod@super::beta_spline)): segment j
 //! reads d_j..d_{j+3} and its inner points P_{3j+1}, P_{3j+2} lie on the edge d_{j+1} d_{j+2}.
 //! Joint i is where segment i ends and segment i + 1 (mod N) begins, at P_{3i+3}, next to the
 //! vertex d_{i+2}; `joints[i]` (β1, β2) belongs to it. The thesis indexes the joint by the

@@ -3,7 +3,7 @@
 //! on both edges at the joint's vertex, and the C¹ ratio a1 : a2 of eq. 2-1.
 //!
 //! Joint i (where segment i ends and segment j = i + 1 begins, next to the vertex d_{i+2};
-//! [`super::gamma_spline`]) has the edges d_{j} d_{j+1} (segment j − 1's inner points) and
+//! [`super::gamma_spline`](mod@super::gamma_spline)) has the edges d_{j} d_{j+1} (segment j − 1's inner points) and
 //! d_{j+1} d_{j+2} (segment j's), divided in the ratios r_{j−1}Δ_{j−2} : Δ_{j−1} : r_jΔ_j and
 //! r_jΔ_{j−1} : Δ_j : r_{j+1}Δ_{j+1}. So r_j is measured on either side:
 //!
