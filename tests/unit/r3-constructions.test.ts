@@ -302,10 +302,13 @@ describe('R³ constructions (library module)', () => {
       q.segments.forEach((g) => expect(g.edge).toEqual([(g.segment + 1) % N, (g.segment + 2) % N]));
       const thesis = (k: number) => q.joints.find((j) => j.thesisIndex === k);
       q.joints.forEach((j) => expect(j.thesisIndex).toBe(s.closed ? (j.joint + 1) % N : j.joint + 1));
-      if (!s.closed) continue;
-      for (let i = 0; i < N; i++) {
+      // Closed: every segment; open (clamped): the segments with a joint at both ends.
+      const n = segs.length;
+      const inner = s.closed ? Array.from({ length: N }, (_, i) => i) : Array.from({ length: n - 2 }, (_, i) => i + 1);
+      expect(inner.length).toBeGreaterThan(0);
+      for (const i of inner) {
         // Step (2): P_{3i+1} = [(1 + β²_{1,i+1} γ̃_{i+1}) E_{i+1} + γ̃_i E_{i+2}] / (1 + γ̃_i + β²_{1,i+1} γ̃_{i+1}).
-        const [gi, next] = [thesis(i)!.gammaTilde, thesis((i + 1) % N)!];
+        const [gi, next] = [thesis(i)!.gammaTilde, thesis(s.closed ? (i + 1) % N : i + 1)!];
         const right = next.beta1 ** 2 * next.gammaTilde;
         const [e1, e2] = [d[(i + 1) % N]!, d[(i + 2) % N]!];
         const p1 = mul(1 / (1 + gi + right), add(mul(1 + right, e1), mul(gi, e2)));
