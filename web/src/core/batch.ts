@@ -16,6 +16,7 @@
 import * as lib from '../../pkg/lib/shape_splines_lib.js';
 import { flat, shapeSplinesOn, type CurveSpec, type ShapeSplines } from './r3api.js';
 import { flatParams, flatQuats, s3ApiOn, type S3Api, type S3CurveSpec } from './s3core.js';
+import { r3ConstructionsOn, type R3Constructions } from './r3constructions.js';
 import { s3ConstructionsOn, type S3Constructions } from './s3constructions.js';
 import { f64View } from './views.js';
 import { WasmModule, type WasmSource } from './wasm.js';
@@ -128,6 +129,8 @@ export interface Library {
   readonly r3: ShapeSplines;
   /** The S³ API; `evaluate` and `derivative` through one internal `S3Batching` (the batch evaluators, two copies). */
   readonly s3: S3Api;
+  /** The R³ constructions of chapters 1–2 in f64 (`r3constructions.ts`: Bézier points, r‴, τ, Gamma/Beta quantities, joints). */
+  readonly r3c: R3Constructions;
   /** A new zero-copy R³ batch. */
   r3Batch(): R3Batching;
   /** A new zero-copy S³ batch. */
@@ -151,6 +154,7 @@ export async function loadLibrary(source?: WasmSource): Promise<Library> {
   return {
     r3: { ...base, evaluate: (c, t) => r3b.at(c, t, 0), derivative: (c, t, order) => r3b.at(c, t, order) },
     s3: { ...s3, evaluate: (c, t) => s3b.at(c, t, 0), derivative: (c, t, order) => s3b.at(c, t, order) },
+    r3c: r3ConstructionsOn(lib),
     r3Batch: () => new R3Batching(degreeOf),
     s3Batch: () => new S3Batching(),
     s3c: s3ConstructionsOn(lib),

@@ -11,6 +11,7 @@
  */
 import { loadLibrary, R3Batching, type Library } from '../core/batch.js';
 import type { ShapeSplines } from '../core/r3api.js';
+import type { R3Constructions } from '../core/r3constructions.js';
 import type { Points3, R3Curve, R3FamilyId, R3SingleFamilyId } from '../core/families.gen.js';
 import { librarySource, type WasmSource } from './source.js';
 
@@ -41,6 +42,8 @@ export interface ShapeSplinesLibrary extends Omit<ShapeSplines, 'evaluate' | 'de
   warnings(family: R3FamilyId, degree: number, params: readonly number[]): string[];
   /** A new zero-copy batch (t and the output in wasm memory, read through views). */
   batch(): R3Batching;
+  /** Every construction of chapters 1–2 in f64: spline families' Bézier points, derivatives, curvature vector and torsion, segment bases, end curvatures (2-6), Gamma/Beta quantities, one G² joint (2-7, 2-8), joint residuals. */
+  readonly constructions: R3Constructions;
 }
 
 /**
@@ -49,7 +52,7 @@ export interface ShapeSplinesLibrary extends Omit<ShapeSplines, 'evaluate' | 'de
  */
 export async function loadShapeSplines(source?: WasmSource): Promise<ShapeSplinesLibrary> {
   const lib = await loadAll(source);
-  return { ...lib.r3, batch: () => lib.r3Batch() };
+  return { ...lib.r3, constructions: lib.r3c, batch: () => lib.r3Batch() };
 }
 
 /** Both APIs (`r3`, `s3`) and the batches over the one library module. */
