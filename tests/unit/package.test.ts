@@ -74,13 +74,13 @@ console.log(JSON.stringify({
     expect(out.error).toBe('param-out-of-range');
   });
 
-  it('`shape-splines/s3` computes the thesis Example 1 (examples/thesis.mjs, copied into the scratch project)', () => {
+  it('the package computes thesis Example 1 and a closed Beta-spline (examples/thesis.mjs, copied into the scratch project)', () => {
     run('cp', [join(root, 'examples/thesis.mjs'), join(dir, 'thesis.mjs')], root);
-    checkExample1(JSON.parse(run('node', ['thesis.mjs'], dir)));
+    checkExamples(JSON.parse(run('node', ['thesis.mjs'], dir)));
   });
 
   it('examples/thesis.mjs runs in the repository by self-reference to the package name', () => {
-    checkExample1(JSON.parse(run('node', ['examples/thesis.mjs'], root)));
+    checkExamples(JSON.parse(run('node', ['examples/thesis.mjs'], root)));
   });
 
   it('its declarations type-check a user file (nodenext and bundler), and the types are not `any`', () => {
@@ -116,14 +116,58 @@ export async function main(): Promise<number> {
   });
 });
 
-interface Example1 {
-  keyframes: number[][];
-  t: number[];
-  curves: { name: string; lambdas: number[]; points: number[]; start: number[]; end: number[] }[];
+interface Examples {
+  example1: {
+    keyframes: number[][];
+    t: number[];
+    curves: { name: string; lambdas: number[]; points: number[]; start: number[]; end: number[] }[];
+  };
+  betaSpline: { polygon: number[][]; joint: number[][]; segments: { segment: number; degree: number; points: number[] }[]; joints: { joint: number; thesisIndex: number; incoming: number; outgoing: number }[] };
+}
+
+const sub = (a: number[], b: number[]): number[] => a.map((v, i) => v - b[i]!);
+const cross = (a: number[], b: number[]): number[] => [a[1]! * b[2]! - a[2]! * b[1]!, a[2]! * b[0]! - a[0]! * b[2]!, a[0]! * b[1]! - a[1]! * b[0]!];
+const scale = (a: number[], k: number): number[] => a.map((v) => v * k);
+
+/**
+ * The unit tangent and the curvature vector k = ((r′×r″)×r′)/|r′|⁴ at an end of a Bézier curve
+ * of degree D, from its control points (r′ = D ΔQ, r″ = D(D−1) Δ²Q) — computed here, not by the core.
+ */
+function endFrame(q: number[][], end: 0 | 1): { tangent: number[]; k: number[] } {
+  const D = q.length - 1;
+  const p = end === 0 ? q : [...q].reverse();
+  const d1 = scale(sub(p[1]!, p[0]!), end === 0 ? D : -D);
+  const d2 = scale(sub(sub(p[2]!, p[1]!), sub(p[1]!, p[0]!)), D * (D - 1));
+  const n = Math.hypot(...d1);
+  return { tangent: scale(d1, 1 / n), k: scale(cross(cross(d1, d2), d1), 1 / n ** 4) };
+}
+
+function checkExamples(out: Examples): void {
+  checkExample1(out.example1);
+  // The closed Beta-spline: as many segments as polygon points, each a Bézier curve of its
+  // degree; at every joint the same point, unit tangent and curvature vector (G²).
+  const b = out.betaSpline;
+  const N = b.polygon.length;
+  expect(b.segments.length).toBe(N);
+  const nets = b.segments.map((s) => Array.from({ length: s.degree + 1 }, (_, j) => s.points.slice(3 * j, 3 * j + 3)));
+  let bent = 0;
+  for (let i = 0; i < N; i++) {
+    const a = nets[i]!;
+    const c = nets[(i + 1) % N]!;
+    expect(dist(a[a.length - 1]!, c[0]!)).toBeLessThan(1e-12);
+    const e0 = endFrame(a, 1);
+    const e1 = endFrame(c, 0);
+    expect(dist(e0.tangent, e1.tangent)).toBeLessThan(1e-12);
+    expect(dist(e0.k, e1.k)).toBeLessThan(1e-9 * Math.max(1, Math.hypot(...e0.k)));
+    bent = Math.max(bent, Math.hypot(...e0.k));
+  }
+  expect(bent).toBeGreaterThan(1e-3); // a curved spline, not a degenerate one
+  // Our joint i (between segments i and i + 1) is the thesis's joint i + 1 (mod N when closed).
+  for (const j of b.joints) expect(j.thesisIndex).toBe((j.joint + 1) % N);
 }
 
 /** Unit norm, interpolation of the end keyframes, and the end tangents against finite differences of the points. */
-function checkExample1(out: Example1): void {
+function checkExample1(out: Examples['example1']): void {
   expect(out.curves.length).toBeGreaterThanOrEqual(4);
   const q0 = unit(out.keyframes[0]!);
   const q3 = unit(out.keyframes[3]!);
