@@ -8,7 +8,7 @@
  * self-reference to the package name) runs too.
  */
 import { execFileSync } from 'node:child_process';
-import { mkdtempSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
@@ -82,6 +82,18 @@ console.log(JSON.stringify({
   it('examples/thesis.mjs runs in the repository by self-reference to the package name', () => {
     checkExamples(JSON.parse(run('node', ['examples/thesis.mjs'], root)));
   });
+
+  it('a bundler (vite) builds a page that imports the package, and emits its wasm as an asset', () => {
+    writeFileSync(join(dir, 'index.html'), '<!doctype html><html><body><script type="module" src="./main.js"></script></body></html>');
+    writeFileSync(join(dir, 'main.js'), "import { loadShapeSplines } from 'shape-splines';\nimport { loadS3 } from 'shape-splines/s3';\nconst ss = await loadShapeSplines();\nconst s3 = await loadS3();\ndocument.body.textContent = String(ss.registry.families.length + s3.examples.example1.points.length);\n");
+    run('node', [join(root, 'node_modules/vite/bin/vite.js'), 'build', '--logLevel', 'error', '--outDir', 'web-dist'], dir);
+    const assets = readdirSync(join(dir, 'web-dist/assets'));
+    expect(assets.filter((f) => f.endsWith('.wasm'))).toHaveLength(1);
+    const js = assets.filter((f) => f.endsWith('.js')).map((f) => readFileSync(join(dir, 'web-dist/assets', f), 'utf8')).join('\n');
+    expect(js).toMatch(/shape_splines_lib_bg[-\w]*\.wasm/);
+    // Node's file reading stays out of the browser's bundle as code that would run (a variable specifier).
+    expect(js).not.toMatch(/from\s*["']node:fs/);
+  }, 120_000);
 
   it('its declarations type-check a user file (nodenext and bundler), and the types are not `any`', () => {
     writeFileSync(
