@@ -12,6 +12,8 @@ import { mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'n
 import { tmpdir } from 'node:os';
 import { join, resolve } from 'node:path';
 import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { loadLibrary } from '../../web/src/core/batch';
+import { S3_KINDS } from '../../web/src/core/s3core';
 
 const root = resolve(import.meta.dirname, '../..');
 const tsc = join(root, 'node_modules/.bin/tsc');
@@ -83,6 +85,43 @@ console.log(JSON.stringify({
     checkExamples(JSON.parse(run('node', ['examples/thesis.mjs'], root)));
   });
 
+  it('examples/families.mjs: one example per registry family and S³ kind, each right by the mathematics', async () => {
+    const out = JSON.parse(run('node', ['examples/families.mjs'], root)) as FamilyExamples;
+    const lib = await loadLibrary(new Uint8Array(readFileSync(join(root, 'web/pkg/lib/shape_splines_lib_bg.wasm'))));
+    expect(Object.keys(out.r3).sort()).toEqual(lib.r3.registry.families.map((f) => f.id).sort());
+    expect(Object.keys(out.s3).sort()).toEqual([...S3_KINDS].map((k) => k.id).sort());
+    for (const [id, ex] of Object.entries(out.r3)) {
+      if (ex.kind === 'single') {
+        const n1 = ex.points.length;
+        for (let i = 0; i < 5; i++) {
+          const b = ex.basis!.slice(n1 * i, n1 * i + n1);
+          expect(Math.abs(b.reduce((x, y) => x + y, 0) - 1), `${id}: partition of unity`).toBeLessThan(1e-13);
+          expect(Math.min(...b), `${id}: non-negative in the box`).toBeGreaterThan(-1e-15);
+          const p = [0, 1, 2].map((k) => b.reduce((acc, w, j) => acc + w * ex.points[j]![k]!, 0));
+          expect(dist(ex.curve!.slice(3 * i, 3 * i + 3), p), `${id}: P(t) = Σ b_i(t) P_i`).toBeLessThan(1e-13);
+        }
+        continue;
+      }
+      const nets = ex.segments!.map((g) => Array.from({ length: g.degree + 1 }, (_, j) => g.points.slice(3 * j, 3 * j + 3)));
+      const closed = id === 'beta';
+      for (let i = 0; i + 1 < nets.length + (closed ? 1 : 0); i++) {
+        const a = nets[i]!;
+        const c = nets[(i + 1) % nets.length]!;
+        expect(dist(a[a.length - 1]!, c[0]!), `${id}: joint ${i} position`).toBeLessThan(1e-12);
+        const e0 = endFrame(a, 1);
+        const e1 = endFrame(c, 0);
+        expect(dist(e0.tangent, e1.tangent), `${id}: joint ${i} tangent`).toBeLessThan(1e-12);
+        if (ex.continuity === 'G2') expect(dist(e0.k, e1.k), `${id}: joint ${i} curvature vector`).toBeLessThan(1e-9 * Math.max(1, Math.hypot(...e0.k)));
+      }
+    }
+    for (const [id, ex] of Object.entries(out.s3)) {
+      const q = ex.points;
+      for (let i = 0; i < 3; i++) expect(Math.hypot(...q.slice(4 * i, 4 * i + 4)), `${id}: unit`).toBeCloseTo(1, 13);
+      expect(dist(q.slice(0, 4), unit(ex.keyframes[0]!)), `${id}: q(0) = q0`).toBeLessThan(1e-13);
+      expect(dist(q.slice(8, 12), unit(ex.keyframes.at(-1)!)), `${id}: q(end) = last keyframe`).toBeLessThan(1e-12);
+    }
+  });
+
   it('a bundler (vite) builds a page that imports the package, and emits its wasm as an asset', () => {
     writeFileSync(join(dir, 'index.html'), '<!doctype html><html><body><script type="module" src="./main.js"></script></body></html>');
     writeFileSync(join(dir, 'main.js'), "import { loadShapeSplines } from 'shape-splines';\nimport { loadS3 } from 'shape-splines/s3';\nconst ss = await loadShapeSplines();\nconst s3 = await loadS3();\ndocument.body.textContent = String(ss.registry.families.length + s3.examples.example1.points.length);\n");
@@ -127,6 +166,11 @@ export async function main(): Promise<number> {
     }
   });
 });
+
+interface FamilyExamples {
+  r3: Record<string, { kind: 'single' | 'spline'; points: number[][]; curve?: number[]; basis?: number[]; continuity?: 'G1' | 'G2'; segments?: { degree: number; points: number[] }[] }>;
+  s3: Record<string, { keyframes: number[][]; domainEnd: number; points: number[] }>;
+}
 
 interface Examples {
   example1: {
