@@ -55,6 +55,24 @@ export function familiesTypes(json) {
   }
   out[out.length - 1] += ';';
   out.push('');
+  out.push('/**');
+  out.push(' * A spline of one piecewise family, typed by its family: `segment` holds each segment\'s');
+  out.push(' * parameters and `joint` each joint\'s, named as in the registry (the constructions\' `SplineSpec`).');
+  out.push(' */');
+  out.push('export type R3SplineCurve =');
+  for (const f of spline) {
+    for (const [degree, params] of Object.entries(f.params)) {
+      const d = Number(degree) === f.defaultDegree ? `degree?: ${degree}` : `degree: ${degree}`;
+      const seg = params.filter((p) => p.scope === 'segment').map((p) => p.key);
+      const joint = params.filter((p) => p.scope === 'joint').map((p) => p.key);
+      const fields = [`family: ${q(f.id)}`, d, 'points: Points3', f.topology.closable ? 'closed?: boolean' : 'closed?: false'];
+      if (seg.length) fields.push(`segment?: readonly (${tuple(seg)})[]`);
+      if (joint.length) fields.push(`joint?: readonly (${tuple(joint)})[]`);
+      out.push(`  | { ${fields.join('; ')} }`);
+    }
+  }
+  out[out.length - 1] += ';';
+  out.push('');
   return out.join('\n');
 }
 

@@ -153,6 +153,12 @@ export async function main(): Promise<number> {
   // @ts-expect-error: the generalized Bernstein curve of degree 3 has λ1, λ2, λ3
   ss.evaluate({ family: 'gen_bernstein', degree: 3, params: [0, 0], points: c.points }, [0]);
   ss.evaluate({ family: 'gen_bernstein', degree: 3, params: [0, 0, 0.5], points: c.points }, [0]);
+  const d: [number, number, number][] = [[0, 0, 0], [1, 1, 0], [2, 1, 0], [3, 0, 0], [4, 1, 0]];
+  ss.constructions.bezierPoints({ family: 'beta', points: d, closed: true, segment: d.map(() => [0, 0] as [number, number]), joint: d.map(() => [1, 0] as [number, number]) });
+  // @ts-expect-error: a Beta-spline's segment parameters are [λ, μ]
+  ss.constructions.bezierPoints({ family: 'beta', points: d, segment: [[0]] });
+  // @ts-expect-error: the λμ-B G¹ chain cannot be closed
+  ss.constructions.joints({ family: 'lambda_mu_g1', points: d, closed: true });
   // @ts-expect-error: an S³ curve's kind is one of the table's
   s3.evaluate({ kind: 'nurbs', points: [q], lambdas: [] }, [0]);
   return p[0]! + s3.evaluate(s, [0])[0]!;

@@ -100,3 +100,17 @@ export type R3Curve =
   | { family: 'wu_xia'; degree: 8; params: readonly [lambda1: number, lambda2: number, lambda3: number, lambda4: number, mu1: number, mu2: number, mu3: number, mu4: number]; points: Points3 }
   | { family: 'wu_xia'; degree: 9; params: readonly [lambda1: number, lambda2: number, lambda3: number, lambda4: number, lambda5: number, mu1: number, mu2: number, mu3: number, mu4: number]; points: Points3 }
   | { family: 'wu_xia'; degree: 10; params: readonly [lambda1: number, lambda2: number, lambda3: number, lambda4: number, lambda5: number, mu1: number, mu2: number, mu3: number, mu4: number, mu5: number]; points: Points3 };
+
+/**
+ * A spline of one piecewise family, typed by its family: `segment` holds each segment's
+ * parameters and `joint` each joint's, named as in the registry (the constructions' `SplineSpec`).
+ */
+export type R3SplineCurve =
+  | { family: 'liu_tan_cubic'; degree?: 3; points: Points3; closed?: boolean; segment?: readonly (readonly [lambda: number])[] }
+  | { family: 'liu_tan_quartic'; degree?: 4; points: Points3; closed?: boolean; segment?: readonly (readonly [lambda: number])[] }
+  | { family: 'xu_wang_cubic'; degree?: 3; points: Points3; closed?: boolean; segment?: readonly (readonly [lambda: number])[] }
+  | { family: 'xu_wang_quartic'; degree?: 4; points: Points3; closed?: boolean; segment?: readonly (readonly [lambda: number])[] }
+  | { family: 'lambda_mu_g1'; degree?: 3; points: Points3; closed?: false; segment?: readonly (readonly [lambda: number, mu: number])[]; joint?: readonly (readonly [beta1: number])[] }
+  | { family: 'lambda_mu_g2'; degree?: 3; points: Points3; closed?: false; segment?: readonly (readonly [lambda: number, mu: number])[]; joint?: readonly (readonly [beta1: number, beta2: number])[] }
+  | { family: 'gamma'; degree?: 3; points: Points3; closed?: boolean; segment?: readonly (readonly [lambda: number, mu: number, delta: number])[]; joint?: readonly (readonly [r: number])[] }
+  | { family: 'beta'; degree?: 3; points: Points3; closed?: boolean; segment?: readonly (readonly [lambda: number, mu: number])[]; joint?: readonly (readonly [beta1: number, beta2: number])[] };

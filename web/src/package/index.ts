@@ -11,8 +11,10 @@
  */
 import { loadLibrary, R3Batching, type Library } from '../core/batch.js';
 import type { ShapeSplines } from '../core/r3api.js';
-import type { R3Constructions } from '../core/r3constructions.js';
-import type { Points3, R3Curve, R3FamilyId, R3SingleFamilyId } from '../core/families.gen.js';
+import type { R3Constructions, SplineSpec } from '../core/r3constructions.js';
+export type { SplineSpec, NamedSplineSpec, SplineSegment, SplineGeometry, EndCurvatures, Residual, GammaJoint, GammaQuantities, BetaSegmentLabel, BetaJointQuantities, BetaQuantities, BetaJointInput, BetaJointConstruction, JointContinuity, R3Constructions } from '../core/r3constructions.js';
+export type { S3Constructions } from '../core/s3constructions.js';
+import type { Points3, R3Curve, R3FamilyId, R3SingleFamilyId, R3SplineCurve } from '../core/families.gen.js';
 import { librarySource, type WasmSource } from './source.js';
 
 export { isCurveError, type CurveError, type CurveSpec, type ShapeSplines, type Vec3 } from '../core/r3api.js';
@@ -20,7 +22,7 @@ export type { Registry, FamilySpec, ParamSpec, Scope, Topology } from '../famili
 export { MAX_POINTS } from '../families.js';
 export { R3Batching, type Library } from '../core/batch.js';
 export { LIBRARY_WASM, type WasmSource } from './source.js';
-export { R3_PARAM_NAMES, type Points3, type R3Curve, type R3FamilyId, type R3SingleFamilyId, type R3SplineFamilyId } from '../core/families.gen.js';
+export { R3_PARAM_NAMES, type Points3, type R3Curve, type R3FamilyId, type R3SingleFamilyId, type R3SplineFamilyId, type R3SplineCurve } from '../core/families.gen.js';
 
 /**
  * The R³ API of the package: `evaluate` and `derivative` in one batch on the core's kernels,
@@ -42,9 +44,21 @@ export interface ShapeSplinesLibrary extends Omit<ShapeSplines, 'evaluate' | 'de
   warnings(family: R3FamilyId, degree: number, params: readonly number[]): string[];
   /** A new zero-copy batch (t and the output in wasm memory, read through views). */
   batch(): R3Batching;
-  /** Every construction of chapters 1–2 in f64: spline families' Bézier points, derivatives, curvature vector and torsion, segment bases, end curvatures (2-6), Gamma/Beta quantities, one G² joint (2-7, 2-8), joint residuals. */
-  readonly constructions: R3Constructions;
+  /**
+   * Every construction of chapters 1–2 in f64: spline families' Bézier points, derivatives,
+   * curvature vector and torsion, segment bases, end curvatures (2-6), Gamma/Beta quantities,
+   * one G² joint (2-7, 2-8), joint residuals. Splines are typed by family (`R3SplineCurve`).
+   */
+  readonly constructions: TypedR3Constructions;
 }
+
+/** A curve the constructions take: a spline typed by its family, or a single curve with its `global` parameters. */
+export type R3ConstructionInput = R3SplineCurve | (SplineSpec & { family: R3SingleFamilyId });
+
+/** `R3Constructions` with every curve argument typed by family (the generated `R3SplineCurve`). */
+export type TypedR3Constructions = {
+  [K in keyof R3Constructions]: R3Constructions[K] extends (s: SplineSpec, ...rest: infer A) => infer R ? (s: R3ConstructionInput, ...rest: A) => R : R3Constructions[K];
+};
 
 /**
  * Loads the library module once (from `source`: bytes, a compiled module, a URL or a

@@ -20,6 +20,7 @@ export { isCurveError, type CurveError } from '../core/errors.js';
 export type { S3Api, S3CurveSpec, S3Kind, S3ParamSpec, S3Examples, Quat, ProjectionId, Rotation4, PlaneAngles } from '../core/s3core.js';
 export { S3_KINDS, PROJECTIONS } from '../core/s3core.js';
 export { S3Batching } from '../core/batch.js';
+export type { S3BezierSpec, S3SplineSpec, S3JointCheck, S3Limits, S3Constructions } from '../core/s3constructions.js';
 export { S3UniformSampling, MAX_UNIFORM_POINTS } from '../core/s3uniform.js';
 export type { WasmSource } from './source.js';
 
