@@ -54,6 +54,11 @@ export default defineConfig({
         main: fileURLToPath(new URL('web/index.html', import.meta.url)),
         embed: fileURLToPath(new URL('web/embed.html', import.meta.url)),
         teach: fileURLToPath(new URL('web/teach.html', import.meta.url)),
+        // <shape-splines-figure>: one module at a stable address (README, "The Web Component").
+        'shape-splines-figure': fileURLToPath(new URL('web/src/element/element.ts', import.meta.url)),
+      },
+      output: {
+        entryFileNames: (chunk) => (chunk.name === 'shape-splines-figure' ? 'shape-splines-figure.js' : 'assets/[name]-[hash].js'),
       },
     },
   },

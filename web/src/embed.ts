@@ -1,4 +1,6 @@
 /** Entry of the embed page (R³ or S³ figure, chosen by the state in the hash). */
+// The S³ figure's styles (a stylesheet of the page, not of the lazily loaded figure module).
+import './s3.css';
 import { mountEmbed } from './pages/embed';
 import type { R3Figure } from './figure/r3figure';
 import type { S3Figure } from './figure/s3figure';

@@ -6,6 +6,7 @@
  */
 import type { R3Figure } from './figure/r3figure';
 import type { S3Figure } from './figure/s3figure';
+import type { Figure } from './figure/contract';
 import { loadTables, stripHashLang, t } from './i18n';
 import { mountApp } from './pages/app';
 import { unpackHash } from './state/link';
@@ -20,6 +21,8 @@ declare global {
     /** The same for the S³ app (set when the page shows `#space=s3`). */
     shapeSplinesS3?: S3Figure;
     shapeSplinesError?: string;
+    /** The app's figure under the Figure contract (figure/contract.ts): getState, setState, change events. */
+    shapeSplinesFigure?: Figure<unknown>;
   }
 }
 
@@ -75,8 +78,16 @@ catchUncaught();
 const root = document.getElementById('app')!;
 const started: Promise<unknown> =
   space === 's3'
-    ? import('./pages/s3app').then((m) => m.mountS3App(root)).then((app) => (window.shapeSplinesS3 = app))
-    : mountApp(root).then((app) => (window.shapeSplines = app));
+    ? import('./pages/s3app')
+        .then((m) => m.mountS3App(root))
+        .then((app) => {
+          window.shapeSplinesFigure = app as unknown as Figure<unknown>;
+          window.shapeSplinesS3 = app.inner;
+        })
+    : mountApp(root).then((app) => {
+        window.shapeSplinesFigure = app as unknown as Figure<unknown>;
+        window.shapeSplines = app.inner;
+      });
 started.then(
   () => {
     document.body.dataset.ready = 'true';

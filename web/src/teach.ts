@@ -2,6 +2,8 @@
 import './style.css';
 import 'katex/dist/katex.min.css';
 import './teach.css';
+// The S³ figure's styles (a stylesheet of the page, not of the lazily loaded figure module).
+import './s3.css';
 import { mountTeach, type TeachPage } from './pages/teach';
 import { loadTables, t } from './i18n';
 import { catchUncaught } from './ui/pageErrors';

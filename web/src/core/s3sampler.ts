@@ -17,6 +17,14 @@ export const PROBE = { w: 0, x: 1, y: 2, z: 3, px: 4, py: 5, pz: 6, visible: 7, 
 
 export class S3CurveSampler {
   private readonly s = new S3Sampler();
+  private freed = false;
+
+  /** Frees the wasm sampler and its buffers (once; the sampler is unusable afterwards). */
+  free(): void {
+    if (this.freed) return;
+    this.freed = true;
+    this.s.free();
+  }
   private readonly pointsIn = f64View(s3Wasm);
   private readonly paramsIn = f64View(s3Wasm);
   private readonly probeOut = f64View(s3Wasm);

@@ -14,6 +14,14 @@ const MAX_GLOBAL = 16;
 
 export class CurveSampler {
   private readonly s = new Sampler();
+  private freed = false;
+
+  /** Frees the wasm sampler and its buffers (once; the sampler is unusable afterwards). */
+  free(): void {
+    if (this.freed) return;
+    this.freed = true;
+    this.s.free();
+  }
   private readonly controlIn = f64View(r3Wasm);
   private readonly globalIn = f64View(r3Wasm);
   private readonly segmentIn = f64View(r3Wasm);

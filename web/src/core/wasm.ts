@@ -38,6 +38,11 @@ export class WasmModule {
     return this.pending;
   }
 
+  /** Size of the module's linear memory in bytes (0 before it is loaded). */
+  bytes(): number {
+    return this.memory?.buffer.byteLength ?? 0;
+  }
+
   /** The instantiated module's linear memory (throws when `load` has not run). */
   linearMemory(): WebAssembly.Memory {
     if (!this.memory) throw new Error(`the ${this.name} wasm core is not loaded: await its loader first`);

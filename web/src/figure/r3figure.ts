@@ -13,6 +13,7 @@ import { CurveSampler } from '../core/sampler';
 import type { FamilySpec, Registry, Scope } from '../families';
 import { PRESETS, type PresetState } from '../presets';
 import { R3View } from '../scene/r3view';
+import type { GpuMemory } from '../scene/dispose';
 import { globalParameter } from './globalParameter';
 import {
   DEFAULT_CAMERA,
@@ -77,6 +78,14 @@ export interface R3Figure {
   setParam(scope: Scope, index: number, value: number): void;
   /** Draws now what an update scheduled for the next frame (the plots). */
   flush(): void;
+  /**
+   * Frees everything the figure holds — its wasm samplers, geometries, materials, renderer
+   * and WebGL context, observers, listeners, pending frames and timers — and removes its DOM;
+   * returns what the renderer still held once the scene was disposed (0 and 0: no leak).
+   */
+  destroy(): GpuMemory;
+  /** The WebGL views (each with a render-now, for a still image read in the same task). */
+  readonly views: readonly { renderer: { domElement: HTMLCanvasElement }; renderNow(): void }[];
   view: R3View;
   samplers: CurveSampler[];
   registry: Registry;
@@ -606,6 +615,10 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     legend.hidden = lines.length === 0;
   }
 
+  /** Removes the figure's own listeners on destroy. */
+  const listening = new AbortController();
+  let destroyed = false;
+
   // Keyboard on the focused canvas: edit and nudge the selected control point.
   view.renderer.domElement.addEventListener('keydown', (e) => {
     const key = e.key;
@@ -635,7 +648,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
       changed();
     } else return;
     e.preventDefault();
-  });
+  }, { signal: listening.signal });
 
   /** Reports the state to the host (the app writes its URL from it). */
   function changed(final = true): void {
@@ -646,7 +659,9 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
   const fileInput = acceptStateFiles(root, notices, MAX_IMPORT_BYTES, importFile);
 
   async function importFile(file: File): Promise<void> {
-    const result = jsonToState(await file.text(), registry);
+    const text = await file.text();
+    if (destroyed) return;
+    const result = jsonToState(text, registry);
     if (!result.ok) {
       notices.show(t('figure.fileMessage', { file: file.name, message: result.error }), 'error');
       return;
@@ -700,6 +715,20 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
       if (list?.[index] !== undefined) panel.syncParam(scope, index, list[index]);
     },
     flush: () => plotFrame.flush(),
+    destroy() {
+      if (destroyed) return { geometries: 0, textures: 0 };
+      destroyed = true;
+      listening.abort();
+      plotFrame.cancel();
+      notices.dispose();
+      for (const p of [basisPlot, curvaturePlot, torsionPlot]) p.dispose();
+      panel.gui.destroy();
+      const left = view.dispose();
+      for (const sm of samplers.splice(0)) sm.free();
+      root.remove();
+      return left;
+    },
+    views: [view],
     view,
     samplers,
     registry,

@@ -18,7 +18,6 @@
  * points concerned are marked, everything else stays drawn, and the curve comes back as soon
  * as the points move apart.
  */
-import '../s3.css';
 import { loadS3, type PlaneAngles, type S3Api, type S3ParamSpec, S3_KINDS } from '../core/s3api';
 import { isCurveError } from '../core/errors';
 import { errorMessage } from '../i18n/errors';
@@ -32,6 +31,7 @@ import { attachS3Io } from './s3io';
 import { turnAlongView, turnKeepingHidden, type Vec3 } from './s3nudge';
 import { brokenJoints } from './s3joints';
 import { S3View } from '../scene/s3view';
+import type { GpuMemory } from '../scene/dispose';
 import { quantize, type CameraState } from '../state/schema';
 import {
   POINT_COUNTS,
@@ -93,6 +93,10 @@ export interface S3Figure {
   /** Draws now what an update scheduled for the next frame (the |ω| plot). */
   flush(): void;
   notify(message: string, kind?: 'error' | 'info' | 'warning'): void;
+  /** Frees everything the figure holds (as `R3Figure.destroy`; both views' renderers summed). */
+  destroy(): GpuMemory;
+  /** The WebGL views (projection, orientation), each with a render-now. */
+  readonly views: readonly { renderer: { domElement: HTMLCanvasElement }; renderNow(): void }[];
   view: S3View;
   body: BodyView;
   samplers: S3CurveSampler[];
@@ -941,6 +945,10 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     return ok;
   }
 
+  /** Removes the figure's own listeners on destroy. */
+  const listening = new AbortController();
+  let destroyed = false;
+
   // Keyboard on the focused projection view: select, and turn the selected point on S³.
   view.renderer.domElement.addEventListener('keydown', (e) => {
     const key = e.key;
@@ -966,7 +974,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       nudge(sel, dir, e.shiftKey ? S3_KEY_STEP / 10 : S3_KEY_STEP);
     } else return;
     e.preventDefault();
-  });
+  }, { signal: listening.signal });
 
   /** Makes `p` the pole of `stereo-pole` (refused, with a message, when undefined: a zero quaternion). */
   function setPole(p: Quat4 | undefined): void {
@@ -1027,6 +1035,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     omegaPlot,
     flushPlot: () => omegaFrame.flush(),
     importState(s) {
+      if (destroyed) return false;
       if (!start(s, false, true)) return false;
       changed();
       return true;
@@ -1076,6 +1085,24 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     setParam: (k, v) => setParam(k, v, true),
     flush: () => omegaFrame.flush(),
     notify: (m, kind = 'info') => notices.show(m, kind),
+    destroy() {
+      if (destroyed) return { geometries: 0, textures: 0 };
+      destroyed = true;
+      listening.abort();
+      player.pause();
+      omegaFrame.cancel();
+      notices.dispose();
+      omegaPlot.dispose();
+      panel.gui.destroy();
+      const a = view.dispose();
+      const b = body.dispose();
+      for (const sm of samplers.splice(0)) sm.free();
+      gridOnly?.free();
+      gridOnly = undefined;
+      root.remove();
+      return { geometries: a.geometries + b.geometries, textures: a.textures + b.textures };
+    },
+    views: [view, body],
     view,
     body,
     samplers,

@@ -4,7 +4,7 @@
  * hash; "Share link" copies it.
  */
 import { loadShapeSplines } from '../core/api';
-import { mountR3Figure, type R3Figure } from '../figure/r3figure';
+import { mountR3, type R3FigureHandle } from '../figure/mountR3';
 import type { ViewState } from '../state/schema';
 import { packHash } from '../state/link';
 import { hashToState, stateToHash } from '../state/url';
@@ -12,7 +12,7 @@ import { figureControls, openEmbedDialog } from '../ui/embedDialog';
 import { t } from '../i18n';
 import { UrlSync, showNotices } from './urlSync';
 
-export async function mountApp(root: HTMLElement): Promise<R3Figure> {
+export async function mountApp(root: HTMLElement): Promise<R3FigureHandle> {
   const { registry } = await loadShapeSplines();
   const host = root.querySelector<HTMLElement>('#figure')!;
   const summary = root.querySelector<HTMLElement>('#summary')!;
@@ -23,7 +23,7 @@ export async function mountApp(root: HTMLElement): Promise<R3Figure> {
   // A link without a camera gets a view fitted to its polygon and to this screen's aspect.
   const linkHasCamera = url.hasCamera(location.hash);
 
-  const figure = await mountR3Figure(host, {
+  const handle = await mountR3(host, {
     initial: parsed.state,
     notices: parsed.notices,
     frameCamera: !linkHasCamera,
@@ -47,6 +47,8 @@ export async function mountApp(root: HTMLElement): Promise<R3Figure> {
     },
     onShare: () => url.share((m) => figure.notify(m)),
   });
+  // The app's figure is never suspended: its live figure stays.
+  const figure = handle.inner!;
   url.changed(figure.state(), false);
   url.write();
 
@@ -57,5 +59,5 @@ export async function mountApp(root: HTMLElement): Promise<R3Figure> {
     showNotices(p.notices, figure.notify);
     figure.setState(p.state);
   });
-  return figure;
+  return handle;
 }

@@ -67,9 +67,9 @@ export async function mountEmbed(root: HTMLElement): Promise<Embedded> {
 type Unpacked = ReturnType<typeof unpackHash>;
 
 async function mountR3(host: HTMLElement, unpacked: Unpacked, controls: string[] | undefined, plotIds: string[], setLink: (hash: string) => void): Promise<R3Figure> {
-  const [{ loadShapeSplines }, { mountR3Figure }, { hashToState, stateToHash }] = await Promise.all([
+  const [{ loadShapeSplines }, { mountR3 }, { hashToState, stateToHash }] = await Promise.all([
     import('../core/api'),
-    import('../figure/r3figure'),
+    import('../figure/mountR3'),
     import('../state/url'),
   ]);
   const { registry } = await loadShapeSplines();
@@ -81,7 +81,7 @@ async function mountR3(host: HTMLElement, unpacked: Unpacked, controls: string[]
   const defaults = [...registry.scoped(family, parsed.state.degree, 'global'), ...registry.scoped(family, parsed.state.degree, 'segment')].map((p) => p.key);
   const plots = plotIds.filter((p): p is (typeof R3_PLOTS)[number] => (R3_PLOTS as readonly string[]).includes(p));
   let connection: Connection | undefined;
-  const figure = await mountR3Figure(host, {
+  const handle = await mountR3(host, {
     initial: parsed.state,
     notices: parsed.notices,
     controls: controls ?? defaults,
@@ -92,6 +92,8 @@ async function mountR3(host: HTMLElement, unpacked: Unpacked, controls: string[]
       connection?.changed(final);
     },
   });
+  // An embed is its frame's only figure: never suspended.
+  const figure = handle.inner!;
   figure.root.classList.add('embedded');
   if (plots.length === 0) figure.root.classList.add('no-plots');
   if (controls?.length === 0) figure.root.classList.add('no-controls');
@@ -111,9 +113,9 @@ async function mountR3(host: HTMLElement, unpacked: Unpacked, controls: string[]
 }
 
 async function mountS3(host: HTMLElement, unpacked: Unpacked, controls: string[] | undefined, plotIds: string[], setLink: (hash: string) => void): Promise<S3Figure> {
-  const [{ loadS3 }, { mountS3Figure }, { s3Env }, { hashToS3State, s3StateToHash }] = await Promise.all([
+  const [{ loadS3 }, { mountS3 }, { s3Env }, { hashToS3State, s3StateToHash }] = await Promise.all([
     import('../core/s3api'),
-    import('../figure/s3figure'),
+    import('../figure/mountS3'),
     import('../presets_s3'),
     import('../state/s3'),
   ]);
@@ -128,7 +130,7 @@ async function mountS3(host: HTMLElement, unpacked: Unpacked, controls: string[]
   const defaults = [...specs.map((p) => (s.kind === 'spline' ? `seg-${p.key}` : p.key)), 'play', 't'];
   const showOmega = plotIds.includes('omega');
   let connection: Connection | undefined;
-  const figure = await mountS3Figure(host, {
+  const handle = await mountS3(host, {
     initial: s,
     notices: parsed.notices,
     controls: controls ?? defaults,
@@ -140,6 +142,8 @@ async function mountS3(host: HTMLElement, unpacked: Unpacked, controls: string[]
       connection?.changed(final);
     },
   });
+  // An embed is its frame's only figure: never suspended.
+  const figure = handle.inner!;
   figure.root.classList.add('embedded');
   if (!showOmega) figure.root.classList.add('no-plots');
   if (controls?.length === 0) figure.root.classList.add('no-controls');

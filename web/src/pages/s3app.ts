@@ -5,7 +5,7 @@
  * "Embed this figure…" gives the `<iframe>` of the embed page for the current state.
  */
 import { loadS3 } from '../core/s3api';
-import { mountS3Figure, type S3Figure } from '../figure/s3figure';
+import { mountS3, type S3FigureHandle } from '../figure/mountS3';
 import { t } from '../i18n';
 import { packHash } from '../state/link';
 import { figureControls, openEmbedDialog } from '../ui/embedDialog';
@@ -13,7 +13,7 @@ import { s3Env } from '../presets_s3';
 import { hashToS3State, isS3Hash, s3StateToHash, type S3State } from '../state/s3';
 import { UrlSync, showNotices } from './urlSync';
 
-export async function mountS3App(root: HTMLElement): Promise<S3Figure> {
+export async function mountS3App(root: HTMLElement): Promise<S3FigureHandle> {
   const api = await loadS3();
   const env = s3Env(api);
   const host = root.querySelector<HTMLElement>('#figure')!;
@@ -23,7 +23,7 @@ export async function mountS3App(root: HTMLElement): Promise<S3Figure> {
   const parsed = url.read(location.hash);
   const linkHasCamera = url.hasCamera(location.hash);
 
-  const figure = await mountS3Figure(host, {
+  const handle = await mountS3(host, {
     initial: parsed.state,
     notices: parsed.notices,
     frameCamera: !linkHasCamera,
@@ -49,6 +49,8 @@ export async function mountS3App(root: HTMLElement): Promise<S3Figure> {
       });
     },
   });
+  // The app's figure is never suspended: its live figure stays.
+  const figure = handle.inner!;
   url.changed(figure.state(), false);
   url.write();
 
@@ -61,5 +63,5 @@ export async function mountS3App(root: HTMLElement): Promise<S3Figure> {
     showNotices(p.notices, figure.notify);
     figure.setState(p.state, !url.hasCamera(location.hash));
   });
-  return figure;
+  return handle;
 }

@@ -28,6 +28,7 @@ import {
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { TransformControls } from 'three/addons/controls/TransformControls.js';
 import { FrameTask } from '../ui/frameTask';
+import { releaseRenderer, type GpuMemory } from './dispose';
 import { t } from '../i18n';
 import type { CameraState } from '../state/schema';
 import { orbitCameraState, setOrbitCamera } from './orbitCamera';
@@ -174,6 +175,18 @@ export class BodyView {
 
   renderNow(): void {
     this.renderer.render(this.scene, this.camera);
+  }
+
+  /** Releases the view (as `R3View.dispose`): frame, observer, controls, GPU resources, context. */
+  dispose(): GpuMemory {
+    this.renderTask.cancel();
+    this.resizeObserver.disconnect();
+    this.gizmo.detach();
+    this.gizmo.dispose();
+    this.orbit.dispose();
+    const left = releaseRenderer(this.renderer, this.scene);
+    this.scene.clear();
+    return left;
   }
 }
 

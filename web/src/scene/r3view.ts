@@ -27,6 +27,7 @@ import { orbitCameraState, setOrbitCamera } from './orbitCamera';
 import { COMB_COLOR, NET_COLOR, POLYGON_COLOR, SET_COLORS, seriesColor } from '../ui/palette';
 import { WasmLine } from './wasmLine';
 import { FrameTask } from '../ui/frameTask';
+import { releaseRenderer, type GpuMemory } from './dispose';
 import { t } from '../i18n';
 
 export interface R3ViewEvents {
@@ -300,5 +301,22 @@ export class R3View {
   /** The drawable objects (for tests that inspect GPU buffers). */
   objects(): Object3D[] {
     return [...this.curves.map((c) => c.object), this.polygon.object, this.net.object, this.comb.object, ...this.handles];
+  }
+
+  /**
+   * Releases everything the view holds: its pending frame, observer, controls' listeners,
+   * every geometry and material, the renderer and its WebGL context; returns what the
+   * renderer still held once the scene was disposed (both 0: nothing leaked).
+   */
+  dispose(): GpuMemory {
+    this.renderTask.cancel();
+    this.resizeObserver.disconnect();
+    this.drag.dispose();
+    this.orbit.dispose();
+    this.handleGeometry.dispose();
+    const left = releaseRenderer(this.renderer, this.scene);
+    this.labels.domElement.remove();
+    this.scene.clear();
+    return left;
   }
 }

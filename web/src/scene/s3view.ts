@@ -32,6 +32,7 @@ import { orbitCameraState, setOrbitCamera } from './orbitCamera';
 import { NET_COLOR, POLYGON_COLOR, SET_COLORS, seriesColor } from '../ui/palette';
 import { WasmLine } from './wasmLine';
 import { FrameTask } from '../ui/frameTask';
+import { releaseRenderer, type GpuMemory } from './dispose';
 import { t } from '../i18n';
 
 export type Vec3 = [number, number, number];
@@ -365,5 +366,18 @@ export class S3View {
   /** The drawable objects (for tests that inspect GPU buffers). */
   objects(): Object3D[] {
     return [...this.curves.map((c) => c.object), this.polygon.object, this.net.object, this.grid.object, this.marker, ...this.handles];
+  }
+
+  /** Releases the view (as `R3View.dispose`): frame, observer, controls, GPU resources, context. */
+  dispose(): GpuMemory {
+    this.renderTask.cancel();
+    this.resizeObserver.disconnect();
+    this.drag.dispose();
+    this.orbit.dispose();
+    this.handleGeometry.dispose();
+    const left = releaseRenderer(this.renderer, this.scene);
+    this.labels.domElement.remove();
+    this.scene.clear();
+    return left;
   }
 }

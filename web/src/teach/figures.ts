@@ -8,6 +8,8 @@ import { loadShapeSplines } from '../core/api';
 import { errorMessage } from '../i18n/errors';
 import type { R3Figure } from '../figure/r3figure';
 import type { S3Figure } from '../figure/s3figure';
+import type { R3FigureHandle } from '../figure/mountR3';
+import type { S3FigureHandle } from '../figure/mountS3';
 import { lang, pageLink } from '../i18n';
 import { tt } from '../i18n/teach';
 import { packHash } from '../state/link';
@@ -33,8 +35,10 @@ export interface TeachFigure {
   link(): string;
   /** Shows another of the figure's states. */
   choose(id: string): void;
-  /** The component itself. */
-  component?: R3Figure | S3Figure;
+  /** The live component (undefined before it mounts and while it is suspended off-screen). */
+  readonly component?: R3Figure | S3Figure;
+  /** The figure under the Figure contract (figure/contract.ts), once mounted. */
+  figure?: R3FigureHandle | S3FigureHandle;
 }
 
 /** The app link for a readable state hash, in the page's language. */
@@ -78,6 +82,9 @@ export function figureBlock(spec: FigureSpec, registry: TeachFigure[]): HTMLElem
     sets: () => 0,
     link: () => link.getAttribute('href') ?? '',
     choose: () => undefined,
+    get component() {
+      return this.figure?.inner;
+    },
   };
   registry.push(handle);
 
@@ -162,7 +169,9 @@ export function figureBlock(spec: FigureSpec, registry: TeachFigure[]): HTMLElem
       (entries) => {
         if (entries.some((x) => x.isIntersecting)) {
           io.disconnect();
-          void mount();
+          void mount().then(() => {
+            if (handle.figure) keepUnderContextCap(el, handle, setStatus);
+          });
         }
       },
       { rootMargin: '200px 0px' },
@@ -172,6 +181,28 @@ export function figureBlock(spec: FigureSpec, registry: TeachFigure[]): HTMLElem
   return el;
 }
 
+/**
+ * Suspends the figure when it is far off-screen (two screens away) and resumes it as it comes
+ * back, so that however many figures the page has, only those near the viewport hold WebGL
+ * contexts (Chromium keeps about 16 per page; an S³ figure uses two).
+ */
+function keepUnderContextCap(el: HTMLElement, handle: TeachFigure, setStatus: (s: TeachFigure['status']) => void): void {
+  const figure = handle.figure!;
+  const io = new IntersectionObserver(
+    (entries) => {
+      const near = entries[entries.length - 1]!.isIntersecting;
+      if (!near && !figure.suspended) {
+        figure.suspend();
+        el.dataset.state = 'suspended';
+      } else if (near && figure.suspended) {
+        void figure.resume().then(() => setStatus('ready'));
+      }
+    },
+    { rootMargin: '200% 0px' },
+  );
+  io.observe(el);
+}
+
 async function mountR3(
   spec: R3FigureSpec,
   host: HTMLElement,
@@ -179,29 +210,31 @@ async function mountR3(
   link: HTMLAnchorElement,
   markChoice: (id: string) => void,
 ): Promise<void> {
-  const { mountR3Figure } = await import('../figure/r3figure');
+  const { mountR3: mount } = await import('../figure/mountR3');
   const setLink = (s: ViewState): void => {
     link.href = appLink(stateToHash(s));
   };
   const initial = await r3ChoiceState(spec.choices[0]!);
-  const figure = await mountR3Figure(host, {
+  const figure = await mount(host, {
     initial,
     controls: spec.controls,
     plots: spec.plots,
     frameCamera: true,
     onChange: (s) => setLink(s),
   });
-  figure.root.classList.add('teaching');
-  setLink(figure.state());
-  handle.component = figure;
-  handle.sampled = (set) => figure.sampledPoints(set);
-  handle.sets = () => figure.state().sets.length;
+  const mark = (): void => figure.inner?.root.classList.add('teaching');
+  mark();
+  figure.addEventListener('resume', mark);
+  setLink(figure.getState());
+  handle.figure = figure;
+  handle.sampled = (set) => figure.inner?.sampledPoints(set) ?? [];
+  handle.sets = () => figure.getState().sets.length;
   handle.choose = (id) => {
     const c = spec.choices.find((x) => x.id === id);
     if (!c) return;
     void r3ChoiceState(c).then((s) => {
       figure.setState(s, true);
-      setLink(figure.state());
+      setLink(figure.getState());
       markChoice(id);
     });
   };
@@ -214,12 +247,12 @@ async function mountS3(
   link: HTMLAnchorElement,
   markChoice: (id: string) => void,
 ): Promise<void> {
-  const [{ mountS3Figure }, { s3StateToHash }] = await Promise.all([import('../figure/s3figure'), import('../state/s3')]);
+  const [{ mountS3: mount }, { s3StateToHash }] = await Promise.all([import('../figure/mountS3'), import('../state/s3')]);
   const setLink = (s: S3State): void => {
     link.href = appLink(s3StateToHash(s));
   };
   const initial = await s3ChoiceState(spec.choices[0]!);
-  const figure = await mountS3Figure(host, {
+  const figure = await mount(host, {
     initial,
     controls: spec.controls,
     plots: spec.plots,
@@ -227,17 +260,19 @@ async function mountS3(
     frameCamera: true,
     onChange: (s) => setLink(s),
   });
-  figure.root.classList.add('teaching');
-  setLink(figure.state());
-  handle.component = figure;
-  handle.sampled = (set) => figure.sampledQuaternions(set);
-  handle.sets = () => figure.state().sets.length;
+  const mark = (): void => figure.inner?.root.classList.add('teaching');
+  mark();
+  figure.addEventListener('resume', mark);
+  setLink(figure.getState());
+  handle.figure = figure;
+  handle.sampled = (set) => figure.inner?.sampledQuaternions(set) ?? [];
+  handle.sets = () => figure.getState().sets.length;
   handle.choose = (id) => {
     const c = spec.choices.find((x) => x.id === id);
     if (!c) return;
     void s3ChoiceState(c).then((s) => {
       figure.setState(s, true);
-      setLink(figure.state());
+      setLink(figure.getState());
       markChoice(id);
     });
   };

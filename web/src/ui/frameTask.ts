@@ -18,6 +18,12 @@ export class FrameTask {
     });
   }
 
+  /** Drops a pending run (the owner is being destroyed). */
+  cancel(): void {
+    if (this.pending) cancelAnimationFrame(this.pending);
+    this.pending = 0;
+  }
+
   /** Runs the task now if it is pending. */
   flush(): void {
     if (!this.pending) return;

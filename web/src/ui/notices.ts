@@ -9,6 +9,8 @@ export type NoticeKind = 'error' | 'info' | 'warning';
 export class Notices {
   private readonly list: HTMLElement;
   private readonly warnings: HTMLElement;
+  /** The fade-out timers of info notices (cleared by `dispose`). */
+  private readonly timers = new Set<number>();
 
   /** `withWarnings: false` for a message area without the persistent warnings (the page's own). */
   constructor(root: HTMLElement, { withWarnings = true } = {}) {
@@ -40,7 +42,13 @@ export class Notices {
     item.append(text, close);
     this.list.appendChild(item);
     while (this.list.childElementCount > 6) this.list.firstElementChild?.remove();
-    if (ttl > 0) setTimeout(() => item.remove(), ttl);
+    if (ttl > 0) {
+      const timer = window.setTimeout(() => {
+        this.timers.delete(timer);
+        item.remove();
+      }, ttl);
+      this.timers.add(timer);
+    }
   }
 
   /** Replaces the persistent warnings (one line each). */
@@ -57,5 +65,11 @@ export class Notices {
 
   clear(): void {
     this.list.replaceChildren();
+  }
+
+  /** Clears the pending fade-out timers (the figure is being destroyed). */
+  dispose(): void {
+    for (const timer of this.timers) clearTimeout(timer);
+    this.timers.clear();
   }
 }

@@ -54,14 +54,24 @@ export class LinePlot {
     // force a synchronous layout after every DOM change of an update (measured: 40 % of an S³
     // slider update). A size change redraws the last plot.
     if (typeof ResizeObserver !== 'undefined') {
-      new ResizeObserver((entries) => {
+      this.observer = new ResizeObserver((entries) => {
         const r = entries[entries.length - 1]!.contentRect;
         if (r.width === this.cssWidth && r.height === this.cssHeight) return;
         this.cssWidth = r.width;
         this.cssHeight = r.height;
         if (this.lastDrawn) this.draw(this.lastDrawn.series, this.lastDrawn.opts);
-      }).observe(this.canvas);
+      });
+      this.observer.observe(this.canvas);
     }
+  }
+
+  private observer: ResizeObserver | undefined;
+
+  /** Stops following the canvas's size (the figure is being destroyed). */
+  dispose(): void {
+    this.observer?.disconnect();
+    this.observer = undefined;
+    this.lastDrawn = undefined;
   }
 
   /** CSS size of the canvas (px); negative until the ResizeObserver first reports. */

@@ -1,0 +1,227 @@
+/**
+ * The Figure contract: what every page (the app, the teaching page, the embed) and the
+ * `<shape-splines-figure>` element hold of an R³ or an S³ figure, whichever it is.
+ *
+ * ```ts
+ * const figure = await mountR3(host, { initial: state });   // figure/mountR3.ts (S³: mountS3)
+ * figure.addEventListener('change', (e) => save(e.detail.state, e.detail.final));
+ * figure.setState(other);          // replaces the whole state
+ * figure.suspend();                // off-screen: GPU and wasm released, a still image shown
+ * await figure.resume();           // rebuilt from the kept state
+ * figure.destroy();                // frees everything; the figure is gone
+ * ```
+ *
+ * Lifecycle. A mounted figure is live; `suspend()` keeps its state, puts a still image of it
+ * (each canvas read back as an <img>, the panel as it was, inert) in its place and destroys
+ * the live figure: its wasm samplers are freed, its geometries, materials and renderers
+ * disposed and its WebGL contexts released at once (`forceContextLoss`), so that a page with
+ * many figures stays under the browser's cap on live contexts (about 16 in Chromium; an S³
+ * figure uses two). `resume()` mounts a new live figure from the kept state; `destroy()`
+ * frees everything and removes the figure (a suspended one: its still image).
+ *
+ * Events: `change` (a `CustomEvent` whose `detail` is `{ state, final }`: `final` is false
+ * while a drag or a slider move is under way) on every change the user makes; `suspend` and
+ * `resume` (plain events) when the figure goes off and comes back.
+ */
+import type { GpuMemory } from '../scene/dispose';
+
+export type Space = 'r3' | 's3';
+
+/** The `detail` of a `change` event: the state after the change (a copy of its own). */
+export interface ChangeDetail<S> {
+  readonly state: S;
+  readonly final: boolean;
+}
+
+/** What the contract needs of a live figure (`R3Figure`, `S3Figure`). */
+export interface LiveFigure<S> {
+  state(): S;
+  setState(s: S, frameCamera?: boolean): void;
+  destroy(): GpuMemory;
+  readonly views: readonly { renderer: { domElement: HTMLCanvasElement }; renderNow(): void }[];
+  readonly root: HTMLElement;
+}
+
+/**
+ * Mounts a live figure into the contract's host: from the mount options' state (`from`
+ * undefined, the first mount) or from a kept state (a resume). `report` is to be called on
+ * every state change.
+ */
+export type MountLive<S, H extends LiveFigure<S>> = (from: { state: S; frameCamera: boolean } | undefined, report: (s: S, final: boolean) => void) => Promise<H>;
+
+const NOTHING: GpuMemory = { geometries: 0, textures: 0 };
+
+export class Figure<S, H extends LiveFigure<S> = LiveFigure<S>> extends EventTarget {
+  private live: H | undefined;
+  private kept: S | undefined;
+  private frameOnResume = false;
+  private still: HTMLElement | undefined;
+  private resuming: Promise<void> | undefined;
+  private suspendAfterResume = false;
+  private destroyed = false;
+  /** True while a live figure is being mounted (its own first report is not a change). */
+  private quiet = true;
+  /** What the renderers still held when the last live figure was destroyed (both 0: no leak). */
+  lastRelease: GpuMemory = NOTHING;
+
+  private constructor(
+    readonly space: Space,
+    readonly host: HTMLElement,
+    private readonly mountLive: MountLive<S, H>,
+  ) {
+    super();
+  }
+
+  /** Mounts the first live figure and returns the contract over it. */
+  static async create<S, H extends LiveFigure<S>>(space: Space, host: HTMLElement, mountLive: MountLive<S, H>): Promise<Figure<S, H>> {
+    const f = new Figure<S, H>(space, host, mountLive);
+    f.live = await mountLive(undefined, f.report);
+    f.quiet = false;
+    return f;
+  }
+
+  private readonly report = (s: S, final: boolean): void => {
+    if (this.quiet) return;
+    let copy: S | undefined;
+    this.dispatchEvent(
+      new CustomEvent<ChangeDetail<S>>('change', {
+        detail: {
+          final,
+          // Copied when read: a drag reports every move, most listeners read only some.
+          get state() {
+            return (copy ??= structuredClone(s));
+          },
+        },
+      }),
+    );
+  };
+
+  /** The live figure (its extra methods: notify, sampled points…); undefined while suspended or destroyed. */
+  get inner(): H | undefined {
+    return this.live;
+  }
+
+  get suspended(): boolean {
+    return !this.destroyed && this.live === undefined;
+  }
+
+  get isDestroyed(): boolean {
+    return this.destroyed;
+  }
+
+  /** The current state (a copy). */
+  getState(): S {
+    if (this.live) return this.live.state();
+    if (this.kept === undefined) throw new Error('the figure is destroyed');
+    return structuredClone(this.kept);
+  }
+
+  /** Replaces the whole state (kept for the resume while suspended); no `change` event. */
+  setState(s: S, frameCamera = false): void {
+    if (this.destroyed) return;
+    if (this.live) this.live.setState(s, frameCamera);
+    else {
+      this.kept = structuredClone(s);
+      this.frameOnResume ||= frameCamera;
+    }
+  }
+
+  /** Releases the live figure and shows its still image (no-op when already suspended). */
+  suspend(): void {
+    if (this.destroyed) return;
+    if (this.resuming) {
+      this.suspendAfterResume = true;
+      return;
+    }
+    const live = this.live;
+    if (!live) return;
+    this.kept = live.state();
+    this.frameOnResume = false;
+    const still = stillImage(live);
+    live.root.before(still);
+    this.still = still;
+    this.live = undefined;
+    this.lastRelease = live.destroy();
+    this.dispatchEvent(new Event('suspend'));
+  }
+
+  /** Mounts a live figure again from the kept state (resolves when it is drawn). */
+  resume(): Promise<void> {
+    this.suspendAfterResume = false;
+    if (this.destroyed || this.live) return Promise.resolve();
+    this.resuming ??= (async () => {
+      this.quiet = true;
+      try {
+        const live = await this.mountLive({ state: this.kept!, frameCamera: this.frameOnResume }, this.report);
+        if (this.destroyed) {
+          this.lastRelease = live.destroy();
+          return;
+        }
+        this.live = live;
+        this.kept = undefined;
+        this.still?.remove();
+        this.still = undefined;
+      } finally {
+        this.quiet = false;
+        this.resuming = undefined;
+      }
+      this.dispatchEvent(new Event('resume'));
+      if (this.suspendAfterResume) {
+        this.suspendAfterResume = false;
+        this.suspend();
+      }
+    })();
+    return this.resuming;
+  }
+
+  /** Frees everything (wasm, GPU, listeners, observers, frames, timers) and removes the figure's DOM. */
+  destroy(): GpuMemory {
+    if (this.destroyed) return NOTHING;
+    this.destroyed = true;
+    this.still?.remove();
+    this.still = undefined;
+    this.kept = undefined;
+    if (this.live) this.lastRelease = this.live.destroy();
+    this.live = undefined;
+    return this.lastRelease;
+  }
+}
+
+/**
+ * A still image of a live figure: its DOM copied (inert), each canvas replaced by an <img> of
+ * what it shows. The WebGL views render and are read back in the same task (their drawing
+ * buffers are not preserved past it).
+ */
+function stillImage(live: LiveFigure<unknown>): HTMLElement {
+  const canvases = [...live.root.querySelectorAll('canvas')];
+  const images = new Map<HTMLCanvasElement, string>();
+  for (const v of live.views) {
+    try {
+      v.renderNow();
+    } catch {
+      // A view that cannot draw any more (context lost) is shown as it was last read.
+    }
+  }
+  for (const c of canvases) {
+    try {
+      images.set(c, c.toDataURL('image/png'));
+    } catch {
+      // An unreadable canvas leaves an empty box of its size.
+    }
+  }
+  const copy = live.root.cloneNode(true) as HTMLElement;
+  const copies = [...copy.querySelectorAll('canvas')];
+  canvases.forEach((c, i) => {
+    const img = document.createElement('img');
+    img.className = `${c.className} figure-still-image`.trim();
+    img.alt = c.getAttribute('aria-label') ?? '';
+    img.style.width = `${c.clientWidth}px`;
+    img.style.height = `${c.clientHeight}px`;
+    img.src = images.get(c) ?? '';
+    copies[i]?.replaceWith(img);
+  });
+  copy.classList.add('figure-still');
+  copy.inert = true;
+  copy.setAttribute('aria-busy', 'true');
+  return copy;
+}
