@@ -33,8 +33,9 @@ export interface Served {
   requests: string[];
 }
 
-/** Serves `dist/` under BASE_PATH; `pages` adds HTML pages of the same origin (a host page
- * for embeds: path below BASE_PATH → content). */
+/** Serves `dist/` under BASE_PATH; `pages` adds files of the same origin (a host page for
+ * embeds, its stylesheet: path below BASE_PATH → content, typed by its extension, HTML by
+ * default). */
 export async function serveDist(pages: Record<string, string> = {}): Promise<Served> {
   if (!existsSync(join(DIST, 'index.html'))) throw new Error('dist/ is missing: run `vite build` first');
   const requests: string[] = [];
@@ -46,9 +47,10 @@ export async function serveDist(pages: Record<string, string> = {}): Promise<Ser
         res.writeHead(404).end();
         return;
       }
-      const extra = pages[url.pathname.slice(BASE_PATH.length)];
+      const name = url.pathname.slice(BASE_PATH.length);
+      const extra = pages[name];
       if (extra !== undefined) {
-        res.writeHead(200, { 'content-type': TYPES['.html']! }).end(extra);
+        res.writeHead(200, { 'content-type': TYPES[extname(name)] ?? TYPES['.html']! }).end(extra);
         return;
       }
       let rel = normalize(decodeURIComponent(url.pathname.slice(BASE_PATH.length)));

@@ -41,6 +41,10 @@ let mounting: Promise<unknown> = Promise.resolve();
 
 export class ShapeSplinesFigure extends HTMLElement {
   static readonly observedAttributes = ['state', 'controls', 'plots', 'lang'];
+  /** Bytes of wasm linear memory of the page's Shape Splines modules (diagnostics). */
+  static wasmMemoryBytes(): number {
+    return wasmMemoryBytes();
+  }
   private readonly shadow: ShadowRoot;
   private readonly frame: HTMLDivElement;
   private live: HashFigure | undefined;

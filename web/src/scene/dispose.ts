@@ -12,18 +12,26 @@ export interface GpuMemory {
   textures: number;
 }
 
-function disposeMaterial(m: Material): void {
-  for (const v of Object.values(m)) if (v && typeof v === 'object' && (v as Texture).isTexture) (v as Texture).dispose();
+function disposeMaterial(m: Material, renderer?: WebGLRenderer): void {
+  for (const v of Object.values(m)) if (isTexture(v)) v.dispose();
+  // Textures the renderer itself bound to the material's program: three's shared DFG lookup
+  // table of the physically based materials. Disposing it frees this renderer's copy; a live
+  // renderer uploads it again when it next draws such a material.
+  const uniforms = renderer ? (renderer.properties.get(m) as { uniforms?: Record<string, { value: unknown }> }).uniforms : undefined;
+  for (const u of Object.values(uniforms ?? {})) if (isTexture(u?.value)) u.value.dispose();
   m.dispose();
 }
 
-/** Disposes the geometries, materials and textures of every object under `root`. */
-export function disposeObjects(root: Object3D): void {
+const isTexture = (v: unknown): v is Texture => !!v && typeof v === 'object' && (v as Texture).isTexture === true;
+
+/** Disposes the geometries, materials and textures of every object under `root` (with the
+ * renderer that drew them: also the textures it bound to their programs). */
+export function disposeObjects(root: Object3D, renderer?: WebGLRenderer): void {
   root.traverse((o) => {
     const g = (o as { geometry?: { dispose(): void } }).geometry;
     g?.dispose();
     const m = (o as { material?: Material | Material[] }).material;
-    if (m) for (const x of [m].flat()) disposeMaterial(x);
+    if (m) for (const x of [m].flat()) disposeMaterial(x, renderer);
   });
 }
 
@@ -32,7 +40,7 @@ export function disposeObjects(root: Object3D): void {
  * renderer, releases its context and removes its canvas.
  */
 export function releaseRenderer(renderer: WebGLRenderer, ...scenes: Object3D[]): GpuMemory {
-  for (const s of scenes) disposeObjects(s);
+  for (const s of scenes) disposeObjects(s, renderer);
   const left = { geometries: renderer.info.memory.geometries, textures: renderer.info.memory.textures };
   renderer.renderLists.dispose();
   renderer.dispose();
