@@ -149,6 +149,8 @@ describe('teaching page', () => {
     expect(failed).toMatch(/could not start/);
     expect(failed).toMatch(/WebGL/);
     // An action of figure 1-2 throws: the page says so, in a message that can be dismissed.
+    // (Back near the viewport first: a figure far off-screen is suspended, without a live view.)
+    await mountFigure(page, 'fig-1-2');
     await page.evaluate(() => {
       const v = window.shapeSplinesTeach!.figures.find((f) => f.id === 'fig-1-2')!.component!.view as unknown as { renderNow(): void };
       v.renderNow = () => {
@@ -164,7 +166,7 @@ describe('teaching page', () => {
       await mountFigure(page, id);
       expect(await drawn(page, id), id).toBe('ok');
     }
-    await page.locator('#fig-1-1').scrollIntoViewIfNeeded();
+    await mountFigure(page, 'fig-1-1');
     const input = page.locator('#fig-1-1 [data-control="lambda"] input');
     await input.fill('-2');
     await input.press('Enter');

@@ -20,10 +20,15 @@
  * frees everything and removes the figure (a suspended one: its still image).
  *
  * Events: `change` (a `CustomEvent` whose `detail` is `{ state, final }`: `final` is false
- * while a drag or a slider move is under way) on every change the user makes; `suspend` and
- * `resume` (plain events) when the figure goes off and comes back.
+ * while a drag or a slider move is under way) on every change the user makes, and on undo and
+ * redo; `suspend` and `resume` (plain events) when the figure goes off and comes back.
+ *
+ * Undo / redo (figure/history.ts): `undo()`, `redo()`, `canUndo`, `canRedo`; Ctrl+Z,
+ * Ctrl+Shift+Z and Ctrl+Y on the figure (or on `keys`), and the panel's two buttons. A state
+ * set from outside (`setState`: a pasted link) or loaded from a file starts a new history.
  */
 import type { GpuMemory } from '../scene/dispose';
+import { History } from './history';
 
 export type Space = 'r3' | 's3';
 
@@ -40,6 +45,25 @@ export interface LiveFigure<S> {
   destroy(): GpuMemory;
   readonly views: readonly { renderer: { domElement: HTMLCanvasElement }; renderNow(): void }[];
   readonly root: HTMLElement;
+  /** Enables the panel's Undo and Redo buttons. */
+  showHistory?(canUndo: boolean, canRedo: boolean): void;
+}
+
+/** What a live figure reports: the state after a change, whether it is final, and whether it
+ * was loaded (a file: a new history starts). */
+export type Report<S> = (s: S, final: boolean, loaded?: boolean) => void;
+
+/** The undo / redo actions a live figure offers in its panel. */
+export interface HistoryActions {
+  undo(): void;
+  redo(): void;
+}
+
+export interface FigureOptions<S> {
+  /** Called on every change, as the `change` event (the app writes its URL from it). */
+  onChange?(s: S, final: boolean): void;
+  /** Where Ctrl+Z / Ctrl+Shift+Z / Ctrl+Y are heard (default: the host; the app: the document). */
+  keys?: EventTarget;
 }
 
 /**
@@ -47,7 +71,24 @@ export interface LiveFigure<S> {
  * undefined, the first mount) or from a kept state (a resume). `report` is to be called on
  * every state change.
  */
-export type MountLive<S, H extends LiveFigure<S>> = (from: { state: S; frameCamera: boolean } | undefined, report: (s: S, final: boolean) => void) => Promise<H>;
+export type MountLive<S, H extends LiveFigure<S>> = (from: { state: S; frameCamera: boolean } | undefined, report: Report<S>, history: HistoryActions) => Promise<H>;
+
+/** Whether a key event is an undo (-1), a redo (+1) or neither (0). */
+function historyKey(e: KeyboardEvent): -1 | 0 | 1 {
+  if (!(e.ctrlKey || e.metaKey) || e.altKey) return 0;
+  const k = e.key.toLowerCase();
+  if (k === 'z') return e.shiftKey ? 1 : -1;
+  if (k === 'y' && !e.shiftKey) return 1;
+  return 0;
+}
+
+/** A text field keeps its own Ctrl+Z (undoing the typing). */
+function isTextField(t: EventTarget | null): boolean {
+  const el = t as HTMLElement | null;
+  if (!el || !('tagName' in el)) return false;
+  if (el.tagName === 'TEXTAREA' || el.isContentEditable) return true;
+  return el.tagName === 'INPUT' && !['checkbox', 'radio', 'button', 'range'].includes((el as HTMLInputElement).type);
+}
 
 const NOTHING: GpuMemory = { geometries: 0, textures: 0 };
 
@@ -63,25 +104,92 @@ export class Figure<S, H extends LiveFigure<S> = LiveFigure<S>> extends EventTar
   private quiet = true;
   /** What the renderers still held when the last live figure was destroyed (both 0: no leak). */
   lastRelease: GpuMemory = NOTHING;
+  private readonly history = new History<S>();
+  private readonly keyTarget: EventTarget;
+  private readonly actions: HistoryActions = { undo: () => this.undo(), redo: () => this.redo() };
 
   private constructor(
     readonly space: Space,
     readonly host: HTMLElement,
     private readonly mountLive: MountLive<S, H>,
+    private readonly options: FigureOptions<S>,
   ) {
     super();
+    this.keyTarget = options.keys ?? host;
+    // Capture: lil-gui's controllers stop the keys that reach them from going further.
+    this.keyTarget.addEventListener('keydown', this.onKey, true);
   }
 
   /** Mounts the first live figure and returns the contract over it. */
-  static async create<S, H extends LiveFigure<S>>(space: Space, host: HTMLElement, mountLive: MountLive<S, H>): Promise<Figure<S, H>> {
-    const f = new Figure<S, H>(space, host, mountLive);
-    f.live = await mountLive(undefined, f.report);
+  static async create<S, H extends LiveFigure<S>>(space: Space, host: HTMLElement, mountLive: MountLive<S, H>, options: FigureOptions<S> = {}): Promise<Figure<S, H>> {
+    const f = new Figure<S, H>(space, host, mountLive, options);
+    try {
+      f.live = await mountLive(undefined, f.report, f.actions);
+    } catch (e) {
+      f.keyTarget.removeEventListener('keydown', f.onKey, true);
+      throw e;
+    }
+    f.history.reset(f.live.state());
+    f.showHistory();
     f.quiet = false;
     return f;
   }
 
-  private readonly report = (s: S, final: boolean): void => {
+  private readonly onKey = (e: Event): void => {
+    const k = e as KeyboardEvent;
+    const dir = historyKey(k);
+    if (dir === 0 || k.defaultPrevented || isTextField(k.target)) return;
+    // Heard on the document (the app): only when no other figure or field has the focus.
+    if (this.keyTarget !== this.host && k.target instanceof Node && k.target !== document.body && !this.host.contains(k.target)) return;
+    k.preventDefault();
+    if (dir < 0) this.undo();
+    else this.redo();
+  };
+
+  private showHistory(): void {
+    this.live?.showHistory?.(this.history.canUndo, this.history.canRedo);
+  }
+
+  get canUndo(): boolean {
+    return this.history.canUndo;
+  }
+  get canRedo(): boolean {
+    return this.history.canRedo;
+  }
+  /** Steps that can be undone and redone. */
+  get steps(): { undo: number; redo: number } {
+    return this.history.size;
+  }
+
+  /** Undoes the last step (no-op when there is none); reported as a final change. */
+  undo(): void {
+    this.travel(this.history.undo(this.getState()));
+  }
+
+  /** Redoes the last undone step. */
+  redo(): void {
+    this.travel(this.history.redo(this.getState()));
+  }
+
+  private travel(target: S | undefined): void {
+    if (target === undefined || this.destroyed) return;
+    this.applyQuietly(target, false);
+    const now = this.getState();
+    this.history.settle(now);
+    this.showHistory();
+    this.emit(now, true);
+  }
+
+  private readonly report: Report<S> = (s, final, loaded = false): void => {
     if (this.quiet) return;
+    if (loaded) this.history.reset(s);
+    else if (final) this.history.commit(s);
+    if (final) this.showHistory();
+    this.emit(s, final);
+  };
+
+  private emit(s: S, final: boolean): void {
+    this.options.onChange?.(s, final);
     let copy: S | undefined;
     this.dispatchEvent(
       new CustomEvent<ChangeDetail<S>>('change', {
@@ -116,13 +224,28 @@ export class Figure<S, H extends LiveFigure<S> = LiveFigure<S>> extends EventTar
     return structuredClone(this.kept);
   }
 
-  /** Replaces the whole state (kept for the resume while suspended); no `change` event. */
+  /** Replaces the whole state (kept for the resume while suspended) and starts a new history; no `change` event. */
   setState(s: S, frameCamera = false): void {
     if (this.destroyed) return;
-    if (this.live) this.live.setState(s, frameCamera);
-    else {
+    this.applyQuietly(s, frameCamera);
+    this.history.reset(this.getState());
+    this.showHistory();
+  }
+
+  /** Gives the live figure (or the kept state) a new state; what the figure reports while it
+   * takes it (a panel rebuilt, a selection clamped) is part of it, not a change of its own. */
+  private applyQuietly(s: S, frameCamera: boolean): void {
+    if (!this.live) {
       this.kept = structuredClone(s);
       this.frameOnResume ||= frameCamera;
+      return;
+    }
+    const was = this.quiet;
+    this.quiet = true;
+    try {
+      this.live.setState(s, frameCamera);
+    } finally {
+      this.quiet = was;
     }
   }
 
@@ -152,7 +275,7 @@ export class Figure<S, H extends LiveFigure<S> = LiveFigure<S>> extends EventTar
     this.resuming ??= (async () => {
       this.quiet = true;
       try {
-        const live = await this.mountLive({ state: this.kept!, frameCamera: this.frameOnResume }, this.report);
+        const live = await this.mountLive({ state: this.kept!, frameCamera: this.frameOnResume }, this.report, this.actions);
         if (this.destroyed) {
           this.lastRelease = live.destroy();
           return;
@@ -161,6 +284,7 @@ export class Figure<S, H extends LiveFigure<S> = LiveFigure<S>> extends EventTar
         this.kept = undefined;
         this.still?.remove();
         this.still = undefined;
+        this.showHistory();
       } finally {
         this.quiet = false;
         this.resuming = undefined;
@@ -178,6 +302,7 @@ export class Figure<S, H extends LiveFigure<S> = LiveFigure<S>> extends EventTar
   destroy(): GpuMemory {
     if (this.destroyed) return NOTHING;
     this.destroyed = true;
+    this.keyTarget.removeEventListener('keydown', this.onKey, true);
     this.still?.remove();
     this.still = undefined;
     this.kept = undefined;

@@ -30,6 +30,7 @@ import {
   type ViewState,
 } from '../state/schema';
 import { Notices } from '../ui/notices';
+import { addUndoButtons } from '../ui/undoButtons';
 import { acceptStateFiles } from '../ui/fileDrop';
 import { noticeText, type LinkNotice } from '../state/notice';
 import { Panel } from '../ui/panel';
@@ -84,6 +85,8 @@ export interface R3Figure {
    * returns what the renderer still held once the scene was disposed (0 and 0: no leak).
    */
   destroy(): GpuMemory;
+  /** Enables the panel's Undo and Redo buttons (when the figure has them). */
+  showHistory(canUndo: boolean, canRedo: boolean): void;
   /** The WebGL views (each with a render-now, for a still image read in the same task). */
   readonly views: readonly { renderer: { domElement: HTMLCanvasElement }; renderNow(): void }[];
   view: R3View;
@@ -102,8 +105,10 @@ export interface R3FigureOptions {
   plots?: readonly ('basis' | 'curvature' | 'torsion')[];
   /** Fit the camera to the polygon on mount (for states without a camera of their own). */
   frameCamera?: boolean;
-  /** Called after every state change (debounce on the caller's side). */
-  onChange?(s: ViewState, final: boolean): void;
+  /** Called after every state change (debounce on the caller's side); `loaded`: a file was opened. */
+  onChange?(s: ViewState, final: boolean, loaded?: boolean): void;
+  /** Undo / redo (the Figure contract's history): with it the panel shows the two buttons. */
+  history?: { undo(): void; redo(): void };
   /** The Share action (the app copies its URL); without it the Share button is hidden. */
   onShare?(): void;
   /** Receives the one-line description of the current family. */
@@ -651,8 +656,8 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
   }, { signal: listening.signal });
 
   /** Reports the state to the host (the app writes its URL from it). */
-  function changed(final = true): void {
-    opts.onChange?.(state, final);
+  function changed(final = true, loaded = false): void {
+    opts.onChange?.(state, final, loaded);
   }
 
   // Export / import (JSON, CSV, PNG, SVG) and drag-and-drop of a state file.
@@ -670,7 +675,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     state = result.parsed.state;
     view.setCamera(state.camera);
     load(false);
-    changed();
+    changed(true, true);
     notices.show(t('figure.opened', { file: file.name }), 'info');
   }
 
@@ -690,6 +695,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     } else if (kind === 'embed') opts.onEmbed?.();
   }
 
+  const undoButtons = opts.history ? addUndoButtons(panel.gui, opts.history) : undefined;
   panel.configure({ controls: opts.controls ?? 'full', share: opts.onShare !== undefined, embed: opts.onEmbed !== undefined });
   for (const [name, plot] of [['basis', basisPlot], ['curvature', curvaturePlot], ['torsion', torsionPlot]] as const) {
     plot.canvas.parentElement!.hidden = opts.plots !== undefined && !opts.plots.includes(name);
@@ -715,6 +721,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
       if (list?.[index] !== undefined) panel.syncParam(scope, index, list[index]);
     },
     flush: () => plotFrame.flush(),
+    showHistory: (canUndo, canRedo) => undoButtons?.show(canUndo, canRedo),
     destroy() {
       if (destroyed) return { geometries: 0, textures: 0 };
       destroyed = true;

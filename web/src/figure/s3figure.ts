@@ -50,6 +50,7 @@ import {
   type S3State,
 } from '../state/s3';
 import { Notices } from '../ui/notices';
+import { addUndoButtons } from '../ui/undoButtons';
 import { noticeText, type LinkNotice } from '../state/notice';
 import { FrameTask } from '../ui/frameTask';
 import { LinePlot, type PlotSeries } from '../ui/plot';
@@ -95,6 +96,8 @@ export interface S3Figure {
   notify(message: string, kind?: 'error' | 'info' | 'warning'): void;
   /** Frees everything the figure holds (as `R3Figure.destroy`; both views' renderers summed). */
   destroy(): GpuMemory;
+  /** Enables the panel's Undo and Redo buttons (when the figure has them). */
+  showHistory(canUndo: boolean, canRedo: boolean): void;
   /** The WebGL views (projection, orientation), each with a render-now. */
   readonly views: readonly { renderer: { domElement: HTMLCanvasElement }; renderNow(): void }[];
   view: S3View;
@@ -117,8 +120,10 @@ export interface S3FigureOptions {
   body?: boolean;
   /** Fit the camera to the points on mount. */
   frameCamera?: boolean;
-  /** Called after every state change (debounce on the caller's side). */
-  onChange?(s: S3State, final: boolean): void;
+  /** Called after every state change (debounce on the caller's side); `loaded`: a file was opened. */
+  onChange?(s: S3State, final: boolean, loaded?: boolean): void;
+  /** Undo / redo (the Figure contract's history): with it the panel shows the two buttons. */
+  history?: { undo(): void; redo(): void };
   /** The Share action; without it the Share button is hidden. */
   onShare?(): void;
   /** The Embed action (the app's Embed dialog); without it the Embed button is hidden. */
@@ -571,10 +576,10 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
   }
 
   /** Reports the state to the host. */
-  function changed(final = true): void {
+  function changed(final = true, loaded = false): void {
     // The selected point stays a point of the curve (the panel shows the last one when points go).
     state.point = Math.min(state.point, state.points.length - 1);
-    opts.onChange?.(state, final);
+    opts.onChange?.(state, final, loaded);
   }
 
   function setPlaying(on: boolean): void {
@@ -909,6 +914,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       changed();
     },
   });
+  const undoButtons = opts.history ? addUndoButtons(panel.gui, opts.history) : undefined;
   panel.configure({ controls: opts.controls ?? 'full', share: opts.onShare !== undefined, embed: opts.onEmbed !== undefined });
 
   /**
@@ -1037,7 +1043,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     importState(s) {
       if (destroyed) return false;
       if (!start(s, false, true)) return false;
-      changed();
+      changed(true, true);
       return true;
     },
   });
@@ -1085,6 +1091,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     setParam: (k, v) => setParam(k, v, true),
     flush: () => omegaFrame.flush(),
     notify: (m, kind = 'info') => notices.show(m, kind),
+    showHistory: (canUndo, canRedo) => undoButtons?.show(canUndo, canRedo),
     destroy() {
       if (destroyed) return { geometries: 0, textures: 0 };
       destroyed = true;

@@ -62,6 +62,8 @@ export const UI_EN = {
   'panel.share': 'Share link',
   'panel.resetPoints': 'Reset control points',
   'panel.resetView': 'Reset view',
+  'panel.undo': 'Undo (Ctrl+Z)',
+  'panel.redo': 'Redo (Ctrl+Shift+Z)',
   'panel.thesisRange': 'thesis',
   'panel.sliderTitle': '{label}: non-negative basis for {min} ≤ {label} ≤ {max}; allowed {hardMin} … {hardMax}',
 

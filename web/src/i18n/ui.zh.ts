@@ -58,6 +58,8 @@ export const UI_ZH: Record<keyof typeof UI_EN, string> = {
   'panel.share': '分享链接',
   'panel.resetPoints': '重置控制顶点',
   'panel.resetView': '重置视角',
+  'panel.undo': '撤销 (Ctrl+Z)',
+  'panel.redo': '重做 (Ctrl+Shift+Z)',
   'panel.thesisRange': '论文',
   'panel.sliderTitle': '{label}：当 {min} ≤ {label} ≤ {max} 时基函数非负；允许范围 {hardMin} … {hardMax}',
 

@@ -29,6 +29,8 @@ export async function mountApp(root: HTMLElement): Promise<R3FigureHandle> {
     frameCamera: !linkHasCamera,
     onSummary: (text) => (summary.textContent = text),
     onChange: (s, final) => url.changed(s, final),
+    // Ctrl+Z anywhere on the page (not only with the focus in the figure).
+    keys: document,
     onEmbed() {
       const s = figure.state();
       const f = registry.familyOrDefault(s.family);
@@ -57,7 +59,7 @@ export async function mountApp(root: HTMLElement): Promise<R3FigureHandle> {
     if (url.isCurrent()) return;
     const p = url.read(location.hash);
     showNotices(p.notices, figure.notify);
-    figure.setState(p.state);
+    handle.setState(p.state);
   });
   return handle;
 }

@@ -104,7 +104,7 @@ async function mountR3(host: HTMLElement, unpacked: Unpacked, controls: string[]
     setState: (hash) => {
       const u = unpackHash(hash);
       const p = hashToState(u.hash, registry);
-      figure.setState(p.state, !new URLSearchParams(u.hash).has('cam'));
+      handle.setState(p.state, !new URLSearchParams(u.hash).has('cam'));
       setLink(stateToHash(figure.state()));
       return shown(figure, u.notice ? [u.notice, ...p.notices] : p.notices);
     },
@@ -154,7 +154,7 @@ async function mountS3(host: HTMLElement, unpacked: Unpacked, controls: string[]
     setState: (hash) => {
       const u = unpackHash(hash);
       const p = hashToS3State(u.hash, env);
-      figure.setState(p.state, !new URLSearchParams(u.hash).has('cam'));
+      handle.setState(p.state, !new URLSearchParams(u.hash).has('cam'));
       setLink(s3StateToHash(figure.state()));
       return shown(figure, u.notice ? [u.notice, ...p.notices] : p.notices);
     },

@@ -31,6 +31,8 @@ export async function mountS3App(root: HTMLElement): Promise<S3FigureHandle> {
       if (summary) summary.textContent = text;
     },
     onChange: (s, final) => url.changed(s, final),
+    // Ctrl+Z anywhere on the page (not only with the focus in the figure).
+    keys: document,
     onShare: () => url.share((m) => figure.notify(m)),
     onEmbed() {
       const s = figure.state();
@@ -61,7 +63,7 @@ export async function mountS3App(root: HTMLElement): Promise<S3FigureHandle> {
     if (!isS3Hash(url.readable(location.hash))) return;
     const p = url.read(location.hash);
     showNotices(p.notices, figure.notify);
-    figure.setState(p.state, !url.hasCamera(location.hash));
+    handle.setState(p.state, !url.hasCamera(location.hash));
   });
   return handle;
 }
