@@ -220,7 +220,7 @@ export class Figure<S, H extends LiveFigure<S> = LiveFigure<S>> extends EventTar
   /** The current state (a copy). */
   getState(): S {
     if (this.live) return this.live.state();
-    if (this.kept === undefined) throw new Error('the figure is destroyed');
+    if (this.kept === undefined) throw new Error('destroyed'); // a programming error (the figure was destroyed), not a message for the page
     return structuredClone(this.kept);
   }
 
