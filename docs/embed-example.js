@@ -12,3 +12,11 @@ addEventListener('message', (e) => {
 document.getElementById('set-a').addEventListener('click', () => send('setState', { state: 'v=2&family=lambda_mu&g=0.5,-1' }));
 document.getElementById('set-b').addEventListener('click', () => send('setState', { state: 'v=2&family=lambda_mu&g=-2,1' }));
 document.getElementById('get').addEventListener('click', () => send('getState'));
+
+// The element (README: "The Web Component"): its change event and its state property.
+const element = document.getElementById('element-r3');
+const elementReported = document.getElementById('element-reported');
+element.addEventListener('change', (e) => {
+  if (e.detail.final) elementReported.textContent = `change: ${e.detail.state}`;
+});
+document.getElementById('element-set').addEventListener('click', () => (element.state = 'v=2&family=lambda_mu&deg=3&g=3,0.5'));
