@@ -1,6 +1,6 @@
 /// <reference types="vitest/config" />
 import { fileURLToPath } from 'node:url';
-import { defineConfig, type Plugin } from 'vite';
+import { build, defineConfig, type Plugin, type ResolvedConfig } from 'vite';
 
 const here = fileURLToPath(new URL('.', import.meta.url));
 
@@ -35,9 +35,54 @@ function contentSecurityPolicy(): Plugin {
   };
 }
 
+/**
+ * `<shape-splines-figure>` (web/src/element): a build of its own, after the site's, into the
+ * same directory — its module at a stable address (`shape-splines-figure.js`), its chunks,
+ * stylesheet and wasm under `element/` — so that the pages' bundles are split as before (an
+ * entry sharing their modules would cut the app's entry into many small chunks).
+ */
+function elementBuild(): Plugin {
+  let config: ResolvedConfig;
+  return {
+    name: 'shape-splines-element',
+    apply: 'build',
+    configResolved(c) {
+      config = c;
+    },
+    async closeBundle() {
+      if (process.env.SS_ELEMENT_BUILD) return;
+      process.env.SS_ELEMENT_BUILD = '1';
+      try {
+        await build({
+          configFile: false,
+          root: config.root,
+          base: './',
+          logLevel: 'warn',
+          resolve: { alias: { 'lil-gui/lil-gui.css': fileURLToPath(new URL('node_modules/lil-gui/dist/lil-gui.css', import.meta.url)) } },
+          build: {
+            outDir: config.build.outDir,
+            emptyOutDir: false,
+            target: 'es2022',
+            assetsInlineLimit: 0,
+            assetsDir: 'element',
+            chunkSizeWarningLimit: 900,
+            copyPublicDir: false,
+            rolldownOptions: {
+              input: { 'shape-splines-figure': fileURLToPath(new URL('web/src/element/element.ts', import.meta.url)) },
+              output: { entryFileNames: 'shape-splines-figure.js', chunkFileNames: 'element/[name]-[hash].js' },
+            },
+          },
+        });
+      } finally {
+        delete process.env.SS_ELEMENT_BUILD;
+      }
+    },
+  };
+}
+
 export default defineConfig({
   root: 'web',
-  plugins: [contentSecurityPolicy()],
+  plugins: [contentSecurityPolicy(), elementBuild()],
   // lil-gui's stylesheet (its package exports only the script): imported by style.css.
   resolve: { alias: { 'lil-gui/lil-gui.css': fileURLToPath(new URL('node_modules/lil-gui/dist/lil-gui.css', import.meta.url)) } },
   // Relative base: the built site works from any static host under any sub-path.
@@ -54,11 +99,7 @@ export default defineConfig({
         main: fileURLToPath(new URL('web/index.html', import.meta.url)),
         embed: fileURLToPath(new URL('web/embed.html', import.meta.url)),
         teach: fileURLToPath(new URL('web/teach.html', import.meta.url)),
-        // <shape-splines-figure>: one module at a stable address (README, "The Web Component").
-        'shape-splines-figure': fileURLToPath(new URL('web/src/element/element.ts', import.meta.url)),
-      },
-      output: {
-        entryFileNames: (chunk) => (chunk.name === 'shape-splines-figure' ? 'shape-splines-figure.js' : 'assets/[name]-[hash].js'),
+        // <shape-splines-figure>: a build of its own (elementBuild above).
       },
     },
   },

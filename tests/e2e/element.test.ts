@@ -29,7 +29,7 @@ const page = (body: string, head = ''): string => `<!doctype html><html lang="en
 
 const TEN = Array.from({ length: 10 }, (_, i) => {
   const state = i >= 8 ? S3 : `v=2&family=lambda_mu&deg=3&g=${i / 4},0`;
-  return `<shape-splines-figure id="e${i}" controls="${i >= 8 ? 'lambda1' : 'lambda'}" state="${state}"></shape-splines-figure>`;
+  return `<shape-splines-figure id="e${i}" controls="${i >= 8 ? 'lambda1' : 'lambda'}" state="${state}"${i === 9 ? ' lang="zh"' : ''}></shape-splines-figure>`;
 });
 const TEN_CSS = 'shape-splines-figure { height: 360px; margin: 12px 0; } iframe { display: block; border: 0; margin: 12px 0; }';
 const IFRAME = (id: string, g: string): string =>
@@ -172,11 +172,15 @@ describe('<shape-splines-figure>', () => {
     expect(await stateOf(p, '#e0')).toBe(states[0]);
     await p.evaluate((h) => ((document.getElementById('e0') as El).state = h), R3B);
     expect(await stateOf(p, '#e0')).toMatch(/g=3,0/);
-    // Back on screen it resumes, with that state, and draws.
+    // Back on screen it resumes, with that state, and draws — in its own language, though the
+    // last element mounted (e9, lang="zh") is in Chinese.
+    const panelTitle = (id: string): Promise<string> => p.evaluate((i) => document.querySelector(i)!.shadowRoot!.querySelector('.lil-gui.lil-root > .lil-title')!.textContent ?? '', id);
+    expect(await panelTitle('#e9')).toMatch(/[\u4e00-\u9fff]/);
     await p.locator('#e0').scrollIntoViewIfNeeded();
     await live(p, '#e0');
     expect(await stateOf(p, '#e0')).toMatch(/g=3,0/);
     expect(await drawn(p, '#e0')).toBe('ok');
+    expect(await panelTitle('#e0')).not.toMatch(/[\u4e00-\u9fff]/);
     // A user's edit in one element changes no other.
     await p.locator('#e1').scrollIntoViewIfNeeded();
     await live(p, '#e1');

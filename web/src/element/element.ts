@@ -108,7 +108,7 @@ export class ShapeSplinesFigure extends HTMLElement {
         if (!this.live && !this.inFlight && this.near) this.remount();
         const f = this.live?.figure;
         if (!f) return;
-        if (this.near && f.suspended) void f.resume();
+        if (this.near && f.suspended) this.resume(f);
         else if (!this.near && !f.suspended) f.suspend();
       },
       // Live from a screen away; suspended beyond it.
@@ -132,6 +132,24 @@ export class ShapeSplinesFigure extends HTMLElement {
     }
   }
 
+  /** Resumes a suspended figure in its own language, queued like a mount (the strings are the page's). */
+  private resume(f: NonNullable<ShapeSplinesFigure['figure']>): void {
+    const lang = this.lang_();
+    const generation = this.generation;
+    mounting = mounting
+      .then(async () => {
+        if (generation !== this.generation || !f.suspended || !this.near) return;
+        await loadTables(lang);
+        setLang(lang);
+        await f.resume();
+      })
+      .catch((e: unknown) => console.error('shape-splines-figure:', e));
+  }
+
+  private lang_(): 'en' | 'zh' {
+    return parseLang(this.getAttribute('lang')) ?? 'en';
+  }
+
   private teardown(): void {
     this.generation++;
     this.inFlight = false;
@@ -148,7 +166,7 @@ export class ShapeSplinesFigure extends HTMLElement {
     this.teardown();
     const generation = this.generation;
     const hash = this.pending ?? this.getAttribute('state') ?? '';
-    const lang = parseLang(this.getAttribute('lang')) ?? 'en';
+    const lang = this.lang_();
     const opts = {
       controls: idList(this.getAttribute('controls')),
       plots: (idList(this.getAttribute('plots')) as string[] | undefined) ?? [],

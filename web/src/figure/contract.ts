@@ -28,7 +28,9 @@
  * set from outside (`setState`: a pasted link) or loaded from a file starts a new history.
  */
 import type { GpuMemory } from '../scene/dispose';
-import { History } from './history';
+// Loaded beside the first live figure, not with the page's entry (the app's bundle budget).
+import type { History } from './history';
+import type { stillImage as StillImage } from './still';
 
 export type Space = 'r3' | 's3';
 
@@ -104,7 +106,8 @@ export class Figure<S, H extends LiveFigure<S> = LiveFigure<S>> extends EventTar
   private quiet = true;
   /** What the renderers still held when the last live figure was destroyed (both 0: no leak). */
   lastRelease: GpuMemory = NOTHING;
-  private readonly history = new History<S>();
+  private history!: History<S>;
+  private still_!: typeof StillImage;
   private readonly keyTarget: EventTarget;
   private readonly actions: HistoryActions = { undo: () => this.undo(), redo: () => this.redo() };
 
@@ -124,7 +127,10 @@ export class Figure<S, H extends LiveFigure<S> = LiveFigure<S>> extends EventTar
   static async create<S, H extends LiveFigure<S>>(space: Space, host: HTMLElement, mountLive: MountLive<S, H>, options: FigureOptions<S> = {}): Promise<Figure<S, H>> {
     const f = new Figure<S, H>(space, host, mountLive, options);
     try {
-      f.live = await mountLive(undefined, f.report, f.actions);
+      const [{ History }, { stillImage }, live] = await Promise.all([import('./history'), import('./still'), mountLive(undefined, f.report, f.actions)]);
+      f.history = new History<S>();
+      f.still_ = stillImage;
+      f.live = live;
     } catch (e) {
       f.keyTarget.removeEventListener('keydown', f.onKey, true);
       throw e;
@@ -163,11 +169,13 @@ export class Figure<S, H extends LiveFigure<S> = LiveFigure<S>> extends EventTar
 
   /** Undoes the last step (no-op when there is none); reported as a final change. */
   undo(): void {
+    if (this.quiet) return;
     this.travel(this.history.undo(this.getState()));
   }
 
   /** Redoes the last undone step. */
   redo(): void {
+    if (this.quiet) return;
     this.travel(this.history.redo(this.getState()));
   }
 
@@ -260,7 +268,7 @@ export class Figure<S, H extends LiveFigure<S> = LiveFigure<S>> extends EventTar
     if (!live) return;
     this.kept = live.state();
     this.frameOnResume = false;
-    const still = stillImage(live);
+    const still = this.still_(live);
     live.root.before(still);
     this.still = still;
     this.live = undefined;
@@ -310,43 +318,4 @@ export class Figure<S, H extends LiveFigure<S> = LiveFigure<S>> extends EventTar
     this.live = undefined;
     return this.lastRelease;
   }
-}
-
-/**
- * A still image of a live figure: its DOM copied (inert), each canvas replaced by an <img> of
- * what it shows. The WebGL views render and are read back in the same task (their drawing
- * buffers are not preserved past it).
- */
-function stillImage(live: LiveFigure<unknown>): HTMLElement {
-  const canvases = [...live.root.querySelectorAll('canvas')];
-  const images = new Map<HTMLCanvasElement, string>();
-  for (const v of live.views) {
-    try {
-      v.renderNow();
-    } catch {
-      // A view that cannot draw any more (context lost) is shown as it was last read.
-    }
-  }
-  for (const c of canvases) {
-    try {
-      images.set(c, c.toDataURL('image/png'));
-    } catch {
-      // An unreadable canvas leaves an empty box of its size.
-    }
-  }
-  const copy = live.root.cloneNode(true) as HTMLElement;
-  const copies = [...copy.querySelectorAll('canvas')];
-  canvases.forEach((c, i) => {
-    const img = document.createElement('img');
-    img.className = `${c.className} figure-still-image`.trim();
-    img.alt = c.getAttribute('aria-label') ?? '';
-    img.style.width = `${c.clientWidth}px`;
-    img.style.height = `${c.clientHeight}px`;
-    img.src = images.get(c) ?? '';
-    copies[i]?.replaceWith(img);
-  });
-  copy.classList.add('figure-still');
-  copy.inert = true;
-  copy.setAttribute('aria-busy', 'true');
-  return copy;
 }
