@@ -13,6 +13,7 @@ import { CurveSampler, type JointRecord } from '../core/sampler';
 import type { FamilySpec, Registry, Scope } from '../families';
 import { PRESETS, type PresetState } from '../presets';
 import { R3View } from '../scene/r3view';
+import type { GpuMemory } from '../scene/dispose';
 import { globalParameter } from './globalParameter';
 import {
   DEFAULT_CAMERA,
@@ -29,6 +30,7 @@ import {
   type ViewState,
 } from '../state/schema';
 import { Notices } from '../ui/notices';
+import { addUndoButtons } from '../ui/undoButtons';
 import { acceptStateFiles } from '../ui/fileDrop';
 import { noticeText, type LinkNotice } from '../state/notice';
 import { Panel } from '../ui/panel';
@@ -77,6 +79,16 @@ export interface R3Figure {
   setParam(scope: Scope, index: number, value: number): void;
   /** Draws now what an update scheduled for the next frame (the plots). */
   flush(): void;
+  /**
+   * Frees everything the figure holds — its wasm samplers, geometries, materials, renderer
+   * and WebGL context, observers, listeners, pending frames and timers — and removes its DOM;
+   * returns what the renderer still held once the scene was disposed (0 and 0: no leak).
+   */
+  destroy(): GpuMemory;
+  /** Enables the panel's Undo and Redo buttons (when the figure has them). */
+  showHistory(canUndo: boolean, canRedo: boolean): void;
+  /** The WebGL views (each with a render-now, for a still image read in the same task). */
+  readonly views: readonly { renderer: { domElement: HTMLCanvasElement }; renderNow(): void }[];
   view: R3View;
   samplers: CurveSampler[];
   registry: Registry;
@@ -93,8 +105,10 @@ export interface R3FigureOptions {
   plots?: readonly ('basis' | 'curvature' | 'torsion')[];
   /** Fit the camera to the polygon on mount (for states without a camera of their own). */
   frameCamera?: boolean;
-  /** Called after every state change (debounce on the caller's side). */
-  onChange?(s: ViewState, final: boolean): void;
+  /** Called after every state change (debounce on the caller's side); `loaded`: a file was opened. */
+  onChange?(s: ViewState, final: boolean, loaded?: boolean): void;
+  /** Undo / redo (the Figure contract's history): with it the panel shows the two buttons. */
+  history?: { undo(): void; redo(): void };
   /** The Share action (the app copies its URL); without it the Share button is hidden. */
   onShare?(): void;
   /** Receives the one-line description of the current family. */
@@ -599,6 +613,10 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     legend.hidden = lines.length === 0;
   }
 
+  /** Removes the figure's own listeners on destroy. */
+  const listening = new AbortController();
+  let destroyed = false;
+
   // Keyboard on the focused canvas: edit and nudge the selected control point.
   view.renderer.domElement.addEventListener('keydown', (e) => {
     const key = e.key;
@@ -628,18 +646,20 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
       changed();
     } else return;
     e.preventDefault();
-  });
+  }, { signal: listening.signal });
 
   /** Reports the state to the host (the app writes its URL from it). */
-  function changed(final = true): void {
-    opts.onChange?.(state, final);
+  function changed(final = true, loaded = false): void {
+    opts.onChange?.(state, final, loaded);
   }
 
   // Export / import (JSON, CSV, PNG, SVG) and drag-and-drop of a state file.
   const fileInput = acceptStateFiles(root, notices, MAX_IMPORT_BYTES, importFile);
 
   async function importFile(file: File): Promise<void> {
-    const result = jsonToState(await file.text(), registry);
+    const text = await file.text();
+    if (destroyed) return;
+    const result = jsonToState(text, registry);
     if (!result.ok) {
       notices.show(t('figure.fileMessage', { file: file.name, message: result.error }), 'error');
       return;
@@ -648,7 +668,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     state = result.parsed.state;
     view.setCamera(state.camera);
     load(false);
-    changed();
+    changed(true, true);
     notices.show(t('figure.opened', { file: file.name }), 'info');
   }
 
@@ -668,6 +688,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     } else if (kind === 'embed') opts.onEmbed?.();
   }
 
+  const undoButtons = opts.history ? addUndoButtons(panel.gui, opts.history) : undefined;
   panel.configure({ controls: opts.controls ?? 'full', share: opts.onShare !== undefined, embed: opts.onEmbed !== undefined });
   for (const [name, plot] of [['basis', basisPlot], ['curvature', curvaturePlot], ['torsion', torsionPlot]] as const) {
     plot.canvas.parentElement!.hidden = opts.plots !== undefined && !opts.plots.includes(name);
@@ -693,6 +714,21 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
       if (list?.[index] !== undefined) panel.syncParam(scope, index, list[index]);
     },
     flush: () => plotFrame.flush(),
+    showHistory: (canUndo, canRedo) => undoButtons?.show(canUndo, canRedo),
+    destroy() {
+      if (destroyed) return { geometries: 0, textures: 0 };
+      destroyed = true;
+      listening.abort();
+      plotFrame.cancel();
+      notices.dispose();
+      for (const p of [basisPlot, curvaturePlot, torsionPlot]) p.dispose();
+      panel.gui.destroy();
+      const left = view.dispose();
+      for (const sm of samplers.splice(0)) sm.free();
+      root.remove();
+      return left;
+    },
+    views: [view],
     view,
     samplers,
     registry,

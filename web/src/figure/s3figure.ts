@@ -18,7 +18,6 @@
  * points concerned are marked, everything else stays drawn, and the curve comes back as soon
  * as the points move apart.
  */
-import '../s3.css';
 import { loadS3, type PlaneAngles, type S3Api, type S3ParamSpec, S3_KINDS } from '../core/s3api';
 import { isCurveError } from '../core/errors';
 import { errorMessage } from '../i18n/errors';
@@ -32,6 +31,7 @@ import { attachS3Io } from './s3io';
 import { turnAlongView, turnKeepingHidden, type Vec3 } from './s3nudge';
 import { brokenJoints } from './s3joints';
 import { S3View } from '../scene/s3view';
+import type { GpuMemory } from '../scene/dispose';
 import { quantize, type CameraState } from '../state/schema';
 import {
   POINT_COUNTS,
@@ -50,6 +50,7 @@ import {
   type S3State,
 } from '../state/s3';
 import { Notices } from '../ui/notices';
+import { addUndoButtons } from '../ui/undoButtons';
 import { noticeText, type LinkNotice } from '../state/notice';
 import { FrameTask } from '../ui/frameTask';
 import { LinePlot, type PlotSeries } from '../ui/plot';
@@ -93,6 +94,12 @@ export interface S3Figure {
   /** Draws now what an update scheduled for the next frame (the |ω| plot). */
   flush(): void;
   notify(message: string, kind?: 'error' | 'info' | 'warning'): void;
+  /** Frees everything the figure holds (as `R3Figure.destroy`; both views' renderers summed). */
+  destroy(): GpuMemory;
+  /** Enables the panel's Undo and Redo buttons (when the figure has them). */
+  showHistory(canUndo: boolean, canRedo: boolean): void;
+  /** The WebGL views (projection, orientation), each with a render-now. */
+  readonly views: readonly { renderer: { domElement: HTMLCanvasElement }; renderNow(): void }[];
   view: S3View;
   body: BodyView;
   samplers: S3CurveSampler[];
@@ -113,8 +120,10 @@ export interface S3FigureOptions {
   body?: boolean;
   /** Fit the camera to the points on mount. */
   frameCamera?: boolean;
-  /** Called after every state change (debounce on the caller's side). */
-  onChange?(s: S3State, final: boolean): void;
+  /** Called after every state change (debounce on the caller's side); `loaded`: a file was opened. */
+  onChange?(s: S3State, final: boolean, loaded?: boolean): void;
+  /** Undo / redo (the Figure contract's history): with it the panel shows the two buttons. */
+  history?: { undo(): void; redo(): void };
   /** The Share action; without it the Share button is hidden. */
   onShare?(): void;
   /** The Embed action (the app's Embed dialog); without it the Embed button is hidden. */
@@ -567,10 +576,10 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
   }
 
   /** Reports the state to the host. */
-  function changed(final = true): void {
+  function changed(final = true, loaded = false): void {
     // The selected point stays a point of the curve (the panel shows the last one when points go).
     state.point = Math.min(state.point, state.points.length - 1);
-    opts.onChange?.(state, final);
+    opts.onChange?.(state, final, loaded);
   }
 
   function setPlaying(on: boolean): void {
@@ -905,6 +914,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       changed();
     },
   });
+  const undoButtons = opts.history ? addUndoButtons(panel.gui, opts.history) : undefined;
   panel.configure({ controls: opts.controls ?? 'full', share: opts.onShare !== undefined, embed: opts.onEmbed !== undefined });
 
   /**
@@ -941,6 +951,10 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     return ok;
   }
 
+  /** Removes the figure's own listeners on destroy. */
+  const listening = new AbortController();
+  let destroyed = false;
+
   // Keyboard on the focused projection view: select, and turn the selected point on S³.
   view.renderer.domElement.addEventListener('keydown', (e) => {
     const key = e.key;
@@ -966,7 +980,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       nudge(sel, dir, e.shiftKey ? S3_KEY_STEP / 10 : S3_KEY_STEP);
     } else return;
     e.preventDefault();
-  });
+  }, { signal: listening.signal });
 
   /** Makes `p` the pole of `stereo-pole` (refused, with a message, when undefined: a zero quaternion). */
   function setPole(p: Quat4 | undefined): void {
@@ -1027,8 +1041,9 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     omegaPlot,
     flushPlot: () => omegaFrame.flush(),
     importState(s) {
+      if (destroyed) return false;
       if (!start(s, false, true)) return false;
-      changed();
+      changed(true, true);
       return true;
     },
   });
@@ -1076,6 +1091,25 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     setParam: (k, v) => setParam(k, v, true),
     flush: () => omegaFrame.flush(),
     notify: (m, kind = 'info') => notices.show(m, kind),
+    showHistory: (canUndo, canRedo) => undoButtons?.show(canUndo, canRedo),
+    destroy() {
+      if (destroyed) return { geometries: 0, textures: 0 };
+      destroyed = true;
+      listening.abort();
+      player.pause();
+      omegaFrame.cancel();
+      notices.dispose();
+      omegaPlot.dispose();
+      panel.gui.destroy();
+      const a = view.dispose();
+      const b = body.dispose();
+      for (const sm of samplers.splice(0)) sm.free();
+      gridOnly?.free();
+      gridOnly = undefined;
+      root.remove();
+      return { geometries: a.geometries + b.geometries, textures: a.textures + b.textures };
+    },
+    views: [view, body],
     view,
     body,
     samplers,
