@@ -134,11 +134,22 @@ console.log(JSON.stringify({
     expect(js).not.toMatch(/from\s*["']node:fs/);
   }, 120_000);
 
+  it('`shape-splines/viewer` ships the element module of the site build with all its chunks, stylesheet and wasm', () => {
+    // The element module loads everything relative to itself (its chunks, its stylesheet, the
+    // wasm modules): the package holds exactly the files the site build wrote for it, which the
+    // e2e element suite runs in a browser (tests/e2e/element.test.ts).
+    const v = join(dir, 'node_modules/shape-splines/dist-lib/viewer');
+    expect(readdirSync(join(v, 'element')).sort()).toEqual(readdirSync(join(root, 'dist/element')).sort());
+    expect(readFileSync(join(v, 'shape-splines-figure.js'), 'utf8')).toBe(readFileSync(join(root, 'dist/shape-splines-figure.js'), 'utf8'));
+    expect(readdirSync(join(v, 'element')).filter((f) => f.endsWith('.wasm'))).toHaveLength(2);
+  });
+
   it('its declarations type-check a user file (nodenext and bundler), and the types are not `any`', () => {
     writeFileSync(
       join(dir, 'use.ts'),
       `import { loadShapeSplines, type R3Curve, type ShapeSplinesLibrary } from 'shape-splines';
 import { loadS3, type S3CurveSpec, type Quat } from 'shape-splines/s3';
+import 'shape-splines/viewer';
 export async function main(): Promise<number> {
   const ss: ShapeSplinesLibrary = await loadShapeSplines();
   const c: R3Curve = { family: 'lambda_mu', params: [1, 0], points: [[0, 0, 0], [1, 1, 0], [2, 1, 0], [3, 0, 0]] };
@@ -161,7 +172,12 @@ export async function main(): Promise<number> {
   ss.constructions.joints({ family: 'lambda_mu_g1', points: d, closed: true });
   // @ts-expect-error: an S³ curve's kind is one of the table's
   s3.evaluate({ kind: 'nurbs', points: [q], lambdas: [] }, [0]);
-  return p[0]! + s3.evaluate(s, [0])[0]!;
+  const el = document.createElement('shape-splines-figure');
+  el.state = '#v=2&family=lambda_mu&g=1,0';
+  const space: 'r3' | 's3' = el.space;
+  // @ts-expect-error: the state is a share-link string
+  el.state = 3;
+  return p[0]! + s3.evaluate(s, [0])[0]! + space.length;
 }
 `,
     );
