@@ -209,7 +209,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
       pushSet(state.active);
       recompute();
       panel.sync(state);
-    }
+    } else panel.showParam(scope, i, value);
     if (final) changed();
   }
 

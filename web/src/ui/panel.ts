@@ -182,6 +182,15 @@ export class Panel {
   }
 
   /** Shows `s` in the panel; rebuilds sliders when family, degree or topology changed. */
+  /**
+   * Shows `value` — what the figure applied (quantized, or typed beyond the slider) — in the
+   * slider and field of parameter `i` of `scope`: what is shown is what is applied.
+   */
+  showParam(scope: Scope, i: number, value: number): void {
+    this.model[`${scope}${i}`] = value;
+    this.sliders[scope][i]?.updateDisplay();
+  }
+
   sync(s: ViewState): void {
     const family = this.registry.familyOrDefault(s.family);
     const set = s.sets[s.active]!;

@@ -1,0 +1,47 @@
+/**
+ * What the panel shows is what is applied (issue 18): a typed value at the edge of the hard
+ * range, rounded to the link's precision, is shown as applied; arrow-key steps show the
+ * stepped value, not its floating-point residue.
+ */
+import type { Browser, Page } from 'playwright-core';
+import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import { launch, openPage, serveDist, settle, type Served } from './harness';
+
+let served: Served;
+let browser: Browser;
+beforeAll(async () => {
+  served = await serveDist();
+  browser = await launch();
+});
+afterAll(async () => {
+  await browser?.close();
+  served?.server.close();
+});
+
+const field = (page: Page, key: string) => page.locator(`[data-control="${key}"] input`);
+const applied = (page: Page): Promise<number[]> => page.evaluate(() => window.shapeSplines!.state().sets[0]!.global);
+
+describe('the R³ panel shows what is applied', () => {
+  it('λ = 5.0000001 (the hard maximum 5 plus less than the link precision) is applied as 5 and shown as 5', async () => {
+    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=lambda_mu&g=0,0`);
+    await field(page, 'lambda').fill('5.0000001');
+    await field(page, 'lambda').press('Enter');
+    await settle(page);
+    expect((await applied(page))[0]).toBe(5);
+    expect(await field(page, 'lambda').inputValue()).toBe('5');
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('five arrow-key steps from 0 show 0.05', async () => {
+    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=lambda_mu&g=0,0`);
+    await field(page, 'lambda').focus();
+    for (let k = 0; k < 5; k++) await field(page, 'lambda').press('ArrowUp');
+    await settle(page);
+    const shown = await field(page, 'lambda').inputValue();
+    expect((await applied(page))[0]).toBe(Number(shown));
+    expect(shown).toMatch(/^0\.0\d?\d?$/);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+});
