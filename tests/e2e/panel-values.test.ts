@@ -45,3 +45,16 @@ describe('the R³ panel shows what is applied', () => {
     await page.context().close();
   });
 });
+
+describe('the S³ legends name each set once', () => {
+  it('two sets with their default labels: the |ω| plot says "|ω|, A", never "|ω|, A: A"', async () => {
+    const { page, errors } = await openPage(browser, `${served.url}#space=s3&v=1&kind=bezier&q=1,0,0,0;0.8,0.6,0,0;0.6,0,0.8,0;0,0,1,0&p=0.5,-1,0.25&p1=0,0,0&play=0`);
+    await settle(page);
+    const legend = (await page.locator('.plot-legend').allInnerTexts()).join('\n');
+    expect(legend).toContain('|ω|, A');
+    expect(legend).toContain('|ω|, B');
+    expect(legend).not.toMatch(/A: A|B: B/);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+});

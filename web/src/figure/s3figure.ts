@@ -153,6 +153,11 @@ const dot4 = (a: readonly number[], b: readonly number[]): number => a[0]! * b[0
 const NONE: readonly number[] = [];
 
 /** Builds the figure's DOM inside `host` and returns its handle. */
+/** A set's name in a legend: its letter, its label when that starts with the letter, else both (never "A: A"). */
+export function setHead(letter: string, label: string): string {
+  return label === letter ? letter : label.startsWith(letter) ? label : `${letter}: ${label}`;
+}
+
 export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): Promise<S3Figure> {
   const api = await loadS3();
   const presets = buildS3Presets(api.examples);
@@ -344,7 +349,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       offset: 0,
       count: 0,
       color: SET_COLORS[i]!,
-      label: state.sets.length > 1 ? `|ω|, ${S3_SET_NAMES[i]}: ${set.label}` : '|ω|',
+      label: state.sets.length > 1 ? `|ω|, ${setHead(S3_SET_NAMES[i]!, set.label)}` : '|ω|',
     }));
     const ok = recompute();
     if (frameCamera) {
@@ -532,7 +537,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       const letter = S3_SET_NAMES[i]!;
       const uniform = set.params.every((l) => l.every((v, k) => v === set.params[0]![k]));
       const values = `${state.kind === 'cumulative' ? '(λ, μ)' : 'λ'} = ${uniform ? fmtList(set.params[0]!) : t('s3.figure.perSegment')}`;
-      const head = set.label === letter ? letter : set.label.startsWith(letter) ? set.label : `${letter}: ${set.label}`;
+      const head = setHead(letter, set.label);
       return set.label.includes('=') || set.label.includes('per segment') || set.label.includes(t('s3.figure.perSegment')) ? head : `${head}: ${values}`;
     };
     const lines = state.sets.length > 1 ? state.sets.map((_, i) => describe(i)) : [];
