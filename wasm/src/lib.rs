@@ -17,6 +17,8 @@
 //!   continuity, sampling.
 //! - [`registry`] — the table of curve families and their parameters (names, ranges,
 //!   defaults, thesis sections) from which validation, the UI panel and the URL schema come.
+//! - `batch` — the buffers of evaluation at caller-given t in wasm memory, R³ and S³ (the
+//!   library build only, cargo feature `api`).
 //! - [`display`] — f64 → f32 for the viewer's display buffers (saturating; no zero-length
 //!   segment), shared by R³ and S³.
 //! - [`error`] — typed errors; nothing in the core panics on user input.
@@ -29,6 +31,8 @@
 
 pub mod analysis;
 pub mod basis;
+#[cfg(feature = "api")]
+pub mod batch;
 pub mod curve;
 pub mod display;
 pub mod error;

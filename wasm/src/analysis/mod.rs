@@ -12,6 +12,8 @@
 //! - [`sampling`] — curvature, torsion and rotation-minimizing frames of a piecewise curve over
 //!   parameter or arc length, into caller-provided buffers, and the viewer's per-segment walk
 //!   (point, curvature vector, τ, polyline length).
+//! - [`viewer`] — the R³ viewer's sampler: a registry family's curve, its samples, comb,
+//!   joints and basis plot in reused buffers (the facade hands them to JS as views).
 
 pub mod arclength;
 #[cfg(all(test, not(target_arch = "wasm32")))]
@@ -25,6 +27,7 @@ mod test_curves;
 mod third_derivative_tests;
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod torsion_tests;
+pub mod viewer;
 
 pub use crate::curve::{curvature, third_derivative, torsion, ParamCurve3};
 

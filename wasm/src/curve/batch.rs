@@ -4,7 +4,42 @@
 //! once otherwise and for the derivatives.
 
 use super::BasisBezier;
-use crate::analysis::ParamCurve3;
+use crate::basis::MAX_ORDER;
+use crate::curve::ParamCurve3;
+use crate::error::CurveError;
+
+/// Every t must be finite and lie in the local parameter range [0, 1] (beyond it the
+/// polynomials extrapolate and overflow for huge t).
+pub fn check_ts(ts: &[f64]) -> Result<(), CurveError> {
+    if let Some(index) = ts.iter().position(|t| !t.is_finite()) {
+        return Err(CurveError::NotFinite {
+            what: "parameter values t",
+            index,
+        });
+    }
+    match ts.iter().find(|t| !(0.0..=1.0).contains(*t)) {
+        Some(t) => Err(CurveError::ParamOutOfRange {
+            param: "t".into(),
+            value: *t,
+            min: 0.0,
+            max: 1.0,
+        }),
+        None => Ok(()),
+    }
+}
+
+/// The derivative order, at most [`MAX_ORDER`].
+pub fn check_order(order: u32) -> Result<usize, CurveError> {
+    if order as usize > MAX_ORDER {
+        return Err(CurveError::CountOutOfRange {
+            what: "derivative order",
+            value: order as i64,
+            min: 0,
+            max: MAX_ORDER,
+        });
+    }
+    Ok(order as usize)
+}
 
 impl BasisBezier {
     /// Points (`order` 0) or derivatives (1, 2) at each t of `ts`, xyz into `out` (3 per t):

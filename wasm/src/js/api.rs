@@ -6,54 +6,17 @@ use wasm_bindgen::prelude::*;
 
 use super::error::to_js;
 use crate::analysis::ParamCurve3;
-use crate::basis::{GenBernstein, MAX_ORDER};
-use crate::curve::{elevate, BasisBezier};
+use crate::basis::GenBernstein;
+use crate::curve::elevate;
+#[cfg(doc)]
+use crate::curve::BasisBezier;
 use crate::error::CurveError;
 use crate::registry::{self, control_points};
 
-pub(crate) fn curve(
-    family: &str,
-    degree: i32,
-    params: &[f64],
-    control: &[f64],
-) -> Result<BasisBezier, CurveError> {
-    let spec = registry::family(family)?;
-    let basis = spec.basis(degree as i64, params)?;
-    let pts = control_points(control, basis.count())?;
-    Ok(BasisBezier::with_shared(basis, &pts))
-}
-
-/// Every t must be finite and lie in the local parameter range [0, 1] (beyond it the
-/// polynomials extrapolate and overflow for huge t).
-pub(crate) fn check_ts(ts: &[f64]) -> Result<(), CurveError> {
-    if let Some(index) = ts.iter().position(|t| !t.is_finite()) {
-        return Err(CurveError::NotFinite {
-            what: "parameter values t",
-            index,
-        });
-    }
-    match ts.iter().find(|t| !(0.0..=1.0).contains(*t)) {
-        Some(t) => Err(CurveError::ParamOutOfRange {
-            param: "t".into(),
-            value: *t,
-            min: 0.0,
-            max: 1.0,
-        }),
-        None => Ok(()),
-    }
-}
-
-pub(crate) fn check_order(order: u32) -> Result<usize, CurveError> {
-    if order as usize > MAX_ORDER {
-        return Err(CurveError::CountOutOfRange {
-            what: "derivative order",
-            value: order as i64,
-            min: 0,
-            max: MAX_ORDER,
-        });
-    }
-    Ok(order as usize)
-}
+/// The boundary checks and the curve builder, in the core now ([`crate::curve::batch`],
+/// [`registry::bezier_curve`]); re-exported from their old place.
+pub use crate::curve::batch::{check_order, check_ts};
+pub use registry::bezier_curve as curve;
 
 fn push(out: &mut Vec<f64>, p: DVec3) {
     out.extend_from_slice(&[p.x, p.y, p.z]);

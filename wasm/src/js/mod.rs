@@ -6,13 +6,15 @@
 //! [`sampler::Sampler`] is the copy-free path the viewer uses: inputs and outputs live in
 //! reused buffers inside wasm memory that JS reads and writes through typed-array views.
 
-/// The pointer/length getters of a sampler's output buffers, which JS reads as typed-array
-/// views into wasm memory (no copy). Each entry `"doc" field: T => ptr jsPtr, len jsLen;`
-/// makes `ptr(&self) -> *const T` (`self.field.as_ptr()`, documented by "doc") and
-/// `len(&self) -> usize` (`self.field.len()`, in values of T), exported as `jsPtr` and `jsLen`.
-/// (The docs are plain string literals: wasm-bindgen copies them into the `.d.ts`.)
+/// The pointer (and length) getters of a facade type's buffers, which JS reads and writes
+/// as typed-array views into wasm memory (no copy). Each entry `"doc" field: T => ptr jsPtr,
+/// len jsLen;` makes `ptr(&self) -> *const T` (`self.field.as_ptr()`, documented by "doc") and
+/// `len(&self) -> usize` (`self.field.len()`, in values of T), exported as `jsPtr` and `jsLen`;
+/// an entry `"doc" field: T => ptr jsPtr;` makes the pointer getter alone (a buffer whose
+/// length JS knows otherwise). `field` is reached through `Deref` on the core type the facade
+/// type wraps. (The docs are plain string literals: wasm-bindgen copies them into the `.d.ts`.)
 macro_rules! buffer_views {
-    ($ty:ty { $( $doc:literal $field:ident : $elem:ty => $ptr:ident $ptr_js:ident, $len:ident $len_js:ident; )* }) => {
+    ($ty:ty { $( $doc:literal $field:ident : $elem:ty => $ptr:ident $ptr_js:ident $(, $len:ident $len_js:ident)? ; )* }) => {
         #[wasm_bindgen]
         impl $ty {
             $(
@@ -22,11 +24,13 @@ macro_rules! buffer_views {
                     self.$field.as_ptr()
                 }
 
+                $(
                 #[doc = "The number of values at the pointer of the same name (in values of its type, not bytes)."]
                 #[wasm_bindgen(js_name = $len_js)]
                 pub fn $len(&self) -> usize {
                     self.$field.len()
                 }
+                )?
             )*
         }
     };

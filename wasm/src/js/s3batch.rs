@@ -1,43 +1,28 @@
 //! The S³ curves (chapter 3) at caller-given t in one batch: [`s3_evaluate_batch`], the
 //! copying call, and [`S3Batch`], its zero-copy form (issue 12). Both run
-//! [`values_at`]: Algorithm 1 (3.1.2) and the G¹ spline (3.2) points on the fast kernels of
-//! [`crate::sphere::batch`], derivatives and the cumulative curve (3.4) by the exact formulas
-//! with the per-curve work hoisted. The values agree with `s3Evaluate` to 1e-13.
+//! [`S3Curve::values_at`]: Algorithm 1 (3.1.2) and the G¹ spline (3.2) points on the fast
+//! kernels of [`crate::sphere::batch`], derivatives and the cumulative curve (3.4) by the
+//! exact formulas with the per-curve work hoisted. The values agree with `s3Evaluate` to 1e-13.
 //!
 //! [`S3Batch`]: JS writes the points and parameters through views of
 //! [`S3Batch::points_ptr`] / [`S3Batch::params_ptr`], calls [`S3Batch::set_curve`] (validated
 //! and built once), writes t through the view of [`S3Batch::ts_ptr`], calls
 //! [`S3Batch::evaluate`] and reads wxyz through [`S3Batch::out_ptr`]. Nothing is copied or
-//! allocated per `evaluate` once the buffers have their size.
+//! allocated per `evaluate` once the buffers have their size. The state and its checks are
+//! the core's [`Batch`].
 
+use std::ops::Deref;
 use wasm_bindgen::prelude::*;
 
 use super::error::to_js;
+use crate::batch::Batch;
 use crate::error::CurveError;
 use crate::sphere::curve::S3Curve;
-use crate::sphere::kinds::Kind;
 use crate::sphere::spline::MAX_DATA_POINTS;
 
-/// Points (0), first (1) or second (2, cumulative only) derivatives of `c` at each t of
-/// `ts` (already checked), wxyz into `out` (4 per t).
+/// [`S3Curve::values_at`], kept at its old path.
 pub fn values_at(c: &S3Curve, ts: &[f64], order: u32, out: &mut [f64]) -> Result<(), CurveError> {
-    match (c, order) {
-        (S3Curve::Bezier(b), 0) => b.points_at(ts, out),
-        (S3Curve::Bezier(b), 1) => b.derivatives_at(ts, out),
-        (S3Curve::Spline(s), 0) => s.points_at(ts, out),
-        (S3Curve::Spline(s), 1) => s.derivatives_at(ts, out),
-        (S3Curve::Cumulative(q), 0..=2) => q.values_at(ts, order as usize, out),
-        _ => Err(CurveError::CountOutOfRange {
-            what: "derivative order (2 is available for the cumulative curve only)",
-            value: order as i64,
-            min: 0,
-            max: if matches!(c, S3Curve::Cumulative(_)) {
-                2
-            } else {
-                1
-            },
-        }),
-    }
+    c.values_at(ts, order, out)
 }
 
 /// `s3Evaluate` in one batch on the fast kernels: the same arguments, the same values (to
@@ -56,7 +41,7 @@ pub fn s3_evaluate_batch(
         let c = S3Curve::from_flat(kind, points, params, tangent_scale)?;
         c.check_ts(ts)?;
         let mut out = vec![0.0; 4 * ts.len()];
-        values_at(&c, ts, order, &mut out)?;
+        c.values_at(ts, order, &mut out)?;
         Ok(out)
     };
     run().map_err(to_js)
@@ -64,12 +49,13 @@ pub fn s3_evaluate_batch(
 
 /// Evaluates one S³ curve at many t through buffers in wasm memory.
 #[wasm_bindgen]
-pub struct S3Batch {
-    points: Vec<f64>,
-    params: Vec<f64>,
-    ts: Vec<f64>,
-    out: Vec<f64>,
-    curve: Option<S3Curve>,
+pub struct S3Batch(Batch<S3Curve>);
+
+impl Deref for S3Batch {
+    type Target = Batch<S3Curve>;
+    fn deref(&self) -> &Batch<S3Curve> {
+        &self.0
+    }
 }
 
 impl Default for S3Batch {
@@ -78,75 +64,15 @@ impl Default for S3Batch {
     }
 }
 
-impl S3Batch {
-    fn set_inner(
-        &mut self,
-        kind: &str,
-        count: usize,
-        params: usize,
-        s: f64,
-    ) -> Result<(), CurveError> {
-        self.curve = None;
-        Kind::from_id(kind)?.check_points(count, MAX_DATA_POINTS)?;
-        let p = self
-            .params
-            .get(..params)
-            .ok_or(CurveError::CountOutOfRange {
-                what: "shape parameters",
-                value: params as i64,
-                min: 0,
-                max: 3 * MAX_DATA_POINTS,
-            })?;
-        let c = S3Curve::from_flat(kind, &self.points[..4 * count], p, s)?;
-        self.curve = Some(c);
-        Ok(())
-    }
-
-    fn eval_inner(&mut self, order: u32, count: usize) -> Result<usize, CurveError> {
-        let c = self.curve.as_ref().ok_or(CurveError::CountOutOfRange {
-            what: "curves set (call setCurve first)",
-            value: 0,
-            min: 1,
-            max: 1,
-        })?;
-        let ts = self.ts.get(..count).ok_or(CurveError::WrongLength {
-            what: "parameter values t (reserve them with tsPtr first)",
-            expected: self.ts.len(),
-            given: count,
-        })?;
-        c.check_ts(ts)?;
-        if self.out.len() < 4 * count {
-            self.out.resize(4 * count, 0.0);
-        }
-        values_at(c, ts, order, &mut self.out[..4 * count])?;
-        Ok(4 * count)
-    }
-}
-
 #[wasm_bindgen]
 impl S3Batch {
     /// An empty batch (no curve yet); room for 4096 points and their parameters.
     #[wasm_bindgen(constructor)]
     pub fn new() -> S3Batch {
-        S3Batch {
-            points: vec![0.0; 4 * MAX_DATA_POINTS],
-            params: vec![0.0; 3 * MAX_DATA_POINTS],
-            ts: Vec::new(),
-            out: Vec::new(),
-            curve: None,
-        }
-    }
-
-    /// Pointer to the points: wxyz per point (normalised when read), room for 4096.
-    #[wasm_bindgen(js_name = pointsPtr)]
-    pub fn points_ptr(&self) -> *const f64 {
-        self.points.as_ptr()
-    }
-
-    /// Pointer to the flat parameters (bezier λ1..λn; spline λ1..λ3 per segment; λ, μ).
-    #[wasm_bindgen(js_name = paramsPtr)]
-    pub fn params_ptr(&self) -> *const f64 {
-        self.params.as_ptr()
+        S3Batch(Batch::new(
+            vec![0.0; 4 * MAX_DATA_POINTS],
+            3 * MAX_DATA_POINTS,
+        ))
     }
 
     /// Validates and builds the curve of `kind` on the first `count` points and the first
@@ -161,7 +87,8 @@ impl S3Batch {
         params: usize,
         tangent_scale: f64,
     ) -> Result<(), JsValue> {
-        self.set_inner(kind, count, params, tangent_scale)
+        self.0
+            .set_s3(kind, count, params, tangent_scale)
             .map_err(to_js)
     }
 
@@ -181,24 +108,24 @@ impl S3Batch {
     /// the next call that may allocate: `tsPtr` with a larger count or `evaluate`).
     #[wasm_bindgen(js_name = tsPtr)]
     pub fn ts_ptr(&mut self, count: usize) -> *const f64 {
-        if self.ts.len() < count {
-            self.ts.resize(count, 0.0);
-        }
-        self.ts.as_ptr()
+        self.0.reserve_ts(count).as_ptr()
     }
 
     /// Points (`order` 0), first (1) or second (2, cumulative only) derivatives at the first
     /// `count` t into the output buffer (wxyz per t); returns the number of f64 written.
     pub fn evaluate(&mut self, order: u32, count: usize) -> Result<usize, JsValue> {
-        self.eval_inner(order, count).map_err(to_js)
-    }
-
-    /// Pointer to the output (wxyz per t), valid until the next `evaluate`.
-    #[wasm_bindgen(js_name = outPtr)]
-    pub fn out_ptr(&self) -> *const f64 {
-        self.out.as_ptr()
+        self.0.evaluate_s3(order, count).map_err(to_js)
     }
 }
+
+buffer_views!(S3Batch {
+    "Pointer to the points: wxyz per point (normalised when read), room for 4096."
+    points: f64 => points_ptr pointsPtr;
+    "Pointer to the flat parameters (bezier λ1..λn; spline λ1..λ3 per segment; λ, μ)."
+    params: f64 => params_ptr paramsPtr;
+    "Pointer to the output (wxyz per t), valid until the next `evaluate`."
+    out: f64 => out_ptr outPtr;
+});
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
 #[path = "s3batch_tests.rs"]

@@ -170,49 +170,53 @@ fn the_copying_call_and_the_zero_copy_batch_agree_and_report_bad_input() {
     let c = S3Curve::from_flat("spline", &pts, &params, 1.0).unwrap();
     let ts = r.sorted(500, c.domain().1);
     let mut b = S3Batch::new();
-    assert!(b.eval_inner(0, 0).is_err(), "no curve yet");
-    b.points[..pts.len()].copy_from_slice(&pts);
-    b.params[..params.len()].copy_from_slice(&params);
-    b.set_inner("spline", 64, 189, 1.0).unwrap();
+    assert!(b.0.evaluate_s3(0, 0).is_err(), "no curve yet");
+    b.0.points[..pts.len()].copy_from_slice(&pts);
+    b.0.params[..params.len()].copy_from_slice(&params);
+    b.0.set_s3("spline", 64, 189, 1.0).unwrap();
     b.ts_ptr(ts.len());
-    b.ts[..ts.len()].copy_from_slice(&ts);
+    b.0.ts[..ts.len()].copy_from_slice(&ts);
     for order in [0, 1] {
-        assert_eq!(b.eval_inner(order, ts.len()).unwrap(), 4 * ts.len());
-        assert!(worst(&b.out[..4 * ts.len()], &reference(&c, &ts, order)) < 1e-13);
+        assert_eq!(b.0.evaluate_s3(order, ts.len()).unwrap(), 4 * ts.len());
+        assert!(worst(&b.0.out[..4 * ts.len()], &reference(&c, &ts, order)) < 1e-13);
     }
-    let ptr = b.out.as_ptr();
-    b.eval_inner(0, 100).unwrap();
-    assert_eq!(b.out.as_ptr(), ptr, "a smaller request reuses the buffer");
+    let ptr = b.0.out.as_ptr();
+    b.0.evaluate_s3(0, 100).unwrap();
+    assert_eq!(b.0.out.as_ptr(), ptr, "a smaller request reuses the buffer");
     // Typed errors.
-    let code = |b: &mut S3Batch, order, n| b.eval_inner(order, n).unwrap_err().code();
+    let code = |b: &mut S3Batch, order, n| b.0.evaluate_s3(order, n).unwrap_err().code();
     assert_eq!(code(&mut b, 2, 10), "count-out-of-range");
     assert_eq!(code(&mut b, 0, ts.len() + 1), "wrong-length");
-    b.ts[3] = f64::NAN;
+    b.0.ts[3] = f64::NAN;
     assert_eq!(code(&mut b, 0, 10), "not-finite");
-    b.ts[3] = 1e9;
+    b.0.ts[3] = 1e9;
     assert_eq!(code(&mut b, 0, 10), "param-out-of-range");
     assert_eq!(
-        b.set_inner("bezier", 12, 11, 1.0).unwrap_err().code(),
+        b.0.set_s3("bezier", 12, 11, 1.0).unwrap_err().code(),
         "point-count"
     );
-    assert!(b.set_inner("nope", 4, 3, 1.0).is_err());
-    b.params[0] = 99.0;
+    assert!(b.0.set_s3("nope", 4, 3, 1.0).is_err());
+    b.0.params[0] = 99.0;
     assert_eq!(
-        b.set_inner("spline", 64, 189, 1.0).unwrap_err().code(),
+        b.0.set_s3("spline", 64, 189, 1.0).unwrap_err().code(),
         "param-out-of-range"
     );
-    assert!(b.eval_inner(0, 1).is_err(), "a refused curve is not kept");
-    b.params[0] = 0.0;
+    assert!(
+        b.0.evaluate_s3(0, 1).is_err(),
+        "a refused curve is not kept"
+    );
+    b.0.params[0] = 0.0;
     assert_eq!(
-        b.set_inner("spline", 64, 188, 1.0).unwrap_err().code(),
+        b.0.set_s3("spline", 64, 188, 1.0).unwrap_err().code(),
         "wrong-length"
     );
     assert!(b
-        .set_inner("spline", 64, 3 * MAX_DATA_POINTS + 1, 1.0)
+        .0
+        .set_s3("spline", 64, 3 * MAX_DATA_POINTS + 1, 1.0)
         .is_err());
-    b.points[4..8].copy_from_slice(&[0.0; 4]);
+    b.0.points[4..8].copy_from_slice(&[0.0; 4]);
     assert_eq!(
-        b.set_inner("spline", 64, 189, 1.0).unwrap_err().code(),
+        b.0.set_s3("spline", 64, 189, 1.0).unwrap_err().code(),
         "zero-norm"
     );
     let bez = S3Curve::from_flat("bezier", &pts[..16], &[0.0; 3], 1.0).unwrap();

@@ -19,24 +19,21 @@
 //! projection from any unit pole P is `stereo-neg` after [`Rotation4::with_pole`]
 //! ([`s3_pole_rotation`]).
 
-use glam::{DQuat, DVec3};
+use glam::DVec3;
 use std::ops::Deref;
 use wasm_bindgen::prelude::*;
 
 use super::error::to_js;
-use crate::error::CurveError;
-#[cfg(feature = "api")]
+#[cfg(all(doc, feature = "api"))]
 use crate::sphere::bezier::SphereBezier;
-use crate::sphere::curve::{check_ts, g1_residual, S3Curve, MAX_ABS_T};
+use crate::sphere::examples;
+/// Re-exported from their old place: the argument parsers are in the core now.
+pub use crate::sphere::flat::{self, projection_arg, rotation_arg};
 /// Re-exported for the uniform sampler ([`super::uniform`]).
 pub use crate::sphere::kinds::{check_params, Kind};
-use crate::sphere::projection::{rotation_from_angles, Projection, Rotation4};
-use crate::sphere::quat::{from_wxyz, normalize, to_wxyz, unit_points_from_wxyz};
-use crate::sphere::slerp::{slerp_orientations, slerp_points};
-use crate::sphere::spline::{SphereSpline, MAX_DATA_POINTS};
+use crate::sphere::projection::{rotation_from_angles, Rotation4};
 use crate::sphere::viewer::{ViewSampler, MAX_S3_PARAMS, MAX_S3_POINTS};
 use crate::sphere::warnings::warnings;
-use crate::sphere::{examples, SphereCurve};
 
 /// The viewer's sampler of one S³ curve ([`ViewSampler`]): inputs and outputs in wasm memory,
 /// read and written by JS through typed-array views.
@@ -95,18 +92,6 @@ impl S3Sampler {
     #[wasm_bindgen(js_name = maxPoints)]
     pub fn max_points(&self) -> usize {
         MAX_S3_POINTS
-    }
-
-    /// Pointer to the point input: 4·64 f64, wxyz per point (normalised when read).
-    #[wasm_bindgen(js_name = pointsPtr)]
-    pub fn points_ptr(&self) -> *const f64 {
-        self.points_in.as_ptr()
-    }
-
-    /// Pointer to the parameter input: 3·64 f64 (λ1..λn; per segment λ1, λ2, λ3; or λ, μ).
-    #[wasm_bindgen(js_name = paramsPtr)]
-    pub fn params_ptr(&self) -> *const f64 {
-        self.params_in.as_ptr()
     }
 
     /// Capacity of the parameter input (192).
@@ -199,13 +184,6 @@ impl S3Sampler {
         self.0.evaluate_at(fraction).is_ok()
     }
 
-    /// Pointer to the probe, 10 f64: q(t) wxyz, its projection xyz, visible (1/0), |ω(t)|,
-    /// and the parameter t itself.
-    #[wasm_bindgen(js_name = probePtr)]
-    pub fn probe_ptr(&self) -> *const f64 {
-        self.probe.as_ptr()
-    }
-
     /// Moves point `index` to the point of S³ shown at (x, y, z) in the current view
     /// ([`crate::sphere::drag::unproject_drag`]: stereographic inverse, or for `w0` within
     /// the point's slice), writing its quaternion into the point input. False if (x, y, z) is
@@ -291,6 +269,12 @@ impl S3Sampler {
 }
 
 buffer_views!(S3Sampler {
+    "Pointer to the point input: 4·64 f64, wxyz per point (normalised when read)."
+    points_in: f64 => points_ptr pointsPtr;
+    "Pointer to the parameter input: 3·64 f64 (λ1..λn; per segment λ1, λ2, λ3; or λ, μ)."
+    params_in: f64 => params_ptr paramsPtr;
+    "Pointer to the probe, 10 f64: q(t) wxyz, its projection xyz, visible (1/0), |ω(t)|, and the parameter t itself."
+    probe: f64 => probe_ptr probePtr;
     "Pointer to the projected curve in segment layout (f32, 6 per segment)."
     line: f32 => line_ptr linePtr, line_len lineLen;
     "Pointer to the control polygon (great arcs between consecutive points), segment layout."
@@ -314,41 +298,8 @@ buffer_views!(S3Sampler {
 });
 
 // ---------------------------------------------------------------------------------------
-// Stateless functions
+// Stateless functions: delegates to [`crate::sphere::flat`]
 // ---------------------------------------------------------------------------------------
-
-fn quat_arg(a: &[f64], what: &'static str, index: usize) -> Result<DQuat, CurveError> {
-    if a.len() != 4 {
-        return Err(CurveError::WrongLength {
-            what,
-            expected: 4,
-            given: a.len(),
-        });
-    }
-    Ok(from_wxyz([a[0], a[1], a[2], a[3]])).and_then(|q| normalize(q, what, index))
-}
-
-/// The 4D rotation from 8 values (l wxyz, r wxyz), or the identity for none.
-pub fn rotation_arg(rotation: &[f64]) -> Result<Rotation4, CurveError> {
-    match rotation.len() {
-        0 => Ok(Rotation4::IDENTITY),
-        8 => Rotation4::from_wxyz(
-            [rotation[0], rotation[1], rotation[2], rotation[3]],
-            [rotation[4], rotation[5], rotation[6], rotation[7]],
-        ),
-        n => Err(CurveError::WrongLength {
-            what: "4D rotation (l then r, wxyz each)",
-            expected: 8,
-            given: n,
-        }),
-    }
-}
-
-fn projection_arg(id: &str) -> Result<Projection, CurveError> {
-    Projection::from_id(id).ok_or_else(|| CurveError::UnknownFamily {
-        id: format!("projection {id}"),
-    })
-}
 
 /// A JS `Error` named `CurveError` with a `code` and the `index` of the offending entry, for
 /// the two projection failures that are not [`CurveError`]s of the core.
@@ -364,10 +315,6 @@ fn projection_error(code: &str, message: String, index: usize) -> JsValue {
     err.into()
 }
 
-fn push4(out: &mut Vec<f64>, q: DQuat) {
-    out.extend_from_slice(&to_wxyz(q));
-}
-
 /// Points (order 0), first (1) or second (2, cumulative only) derivatives of a curve on S³
 /// at each t: 4 values (wxyz) per t. For a spline t is the global chord-length parameter
 /// u ∈ [0, t_m] (clamped; see `s3Knots`); otherwise t ∈ [0, 1] (outside it extrapolates).
@@ -380,29 +327,7 @@ pub fn s3_evaluate(
     ts: &[f64],
     order: u32,
 ) -> Result<Vec<f64>, JsValue> {
-    let run = || -> Result<Vec<f64>, CurveError> {
-        let c = S3Curve::from_flat(kind, points, params, tangent_scale)?;
-        if order > 2 {
-            return Err(CurveError::CountOutOfRange {
-                what: "derivative order",
-                value: order as i64,
-                min: 0,
-                max: 2,
-            });
-        }
-        c.check_ts(ts)?;
-        let mut out = Vec::with_capacity(4 * ts.len());
-        for &t in ts {
-            let q = match order {
-                0 => c.point(t)?,
-                1 => c.derivative(t)?,
-                _ => c.second_derivative(t)?,
-            };
-            push4(&mut out, q);
-        }
-        Ok(out)
-    };
-    run().map_err(to_js)
+    flat::evaluate(kind, points, params, tangent_scale, ts, order).map_err(to_js)
 }
 
 /// The Algorithm-1 curve (kind `bezier`) at `samples` uniform t ∈ [0, 1] — the fast path
@@ -412,23 +337,9 @@ pub fn s3_evaluate(
 #[cfg(feature = "api")]
 #[wasm_bindgen(js_name = s3SampleBezier)]
 pub fn s3_sample_bezier(points: &[f64], params: &[f64], samples: u32) -> Result<Vec<f64>, JsValue> {
-    let run = || -> Result<Vec<f64>, CurveError> {
-        if !(2..=1_000_000).contains(&samples) {
-            return Err(CurveError::CountOutOfRange {
-                what: "samples",
-                value: samples as i64,
-                min: 2,
-                max: 1_000_000,
-            });
-        }
-        let pts = unit_points_from_wxyz(points, "control points")?;
-        check_params(Kind::Bezier, pts.len(), params)?;
-        let c = SphereBezier::new(&pts, params)?;
-        let mut out = Vec::with_capacity(4 * samples as usize);
-        c.sample_uniform(samples as usize, &mut out)?;
-        Ok(out)
-    };
-    run().map_err(to_js)
+    let mut out = Vec::new();
+    crate::sphere::batch::sample_bezier(points, params, samples, &mut out).map_err(to_js)?;
+    Ok(out)
 }
 
 /// The angular velocity ω(t) = q(t)⁻¹q′(t) (pure: its xyz) at each t: 3 values per t.
@@ -440,17 +351,7 @@ pub fn s3_angular_velocity(
     tangent_scale: f64,
     ts: &[f64],
 ) -> Result<Vec<f64>, JsValue> {
-    let run = || -> Result<Vec<f64>, CurveError> {
-        let c = S3Curve::from_flat(kind, points, params, tangent_scale)?;
-        c.check_ts(ts)?;
-        let mut out = Vec::with_capacity(3 * ts.len());
-        for &t in ts {
-            let w = c.angular_velocity(t)?;
-            out.extend_from_slice(&[w.x, w.y, w.z]);
-        }
-        Ok(out)
-    };
-    run().map_err(to_js)
+    flat::angular_velocity(kind, points, params, tangent_scale, ts).map_err(to_js)
 }
 
 /// The end tangents q′(start), q′(end): 8 values (wxyz, wxyz). Algorithm 1: (3-8), (3-9) in
@@ -462,27 +363,13 @@ pub fn s3_end_tangents(
     params: &[f64],
     tangent_scale: f64,
 ) -> Result<Vec<f64>, JsValue> {
-    let run = || -> Result<Vec<f64>, CurveError> {
-        let (a, b) = S3Curve::from_flat(kind, points, params, tangent_scale)?.end_tangents()?;
-        let mut out = Vec::with_capacity(8);
-        push4(&mut out, a);
-        push4(&mut out, b);
-        Ok(out)
-    };
-    run().map_err(to_js)
-}
-
-fn spline_from_flat(points: &[f64], params: &[f64], s: f64) -> Result<SphereSpline, CurveError> {
-    match S3Curve::from_flat("spline", points, params, s)? {
-        S3Curve::Spline(c) => Ok(c),
-        _ => unreachable!("S3Curve::from_flat(\"spline\") builds a spline"),
-    }
+    flat::end_tangents(kind, points, params, tangent_scale).map_err(to_js)
 }
 
 /// The spline's chord-length knots t_0 = 0 < … < t_m.
 #[wasm_bindgen(js_name = s3Knots)]
 pub fn s3_knots(points: &[f64], params: &[f64], tangent_scale: f64) -> Result<Vec<f64>, JsValue> {
-    spline_from_flat(points, params, tangent_scale)
+    flat::spline(points, params, tangent_scale)
         .map(|c| c.knots().to_vec())
         .map_err(to_js)
 }
@@ -495,40 +382,20 @@ pub fn s3_g1_residuals(
     params: &[f64],
     tangent_scale: f64,
 ) -> Result<Vec<f64>, JsValue> {
-    let run = || -> Result<Vec<f64>, CurveError> {
-        let c = spline_from_flat(points, params, tangent_scale)?;
-        (1..c.segment_count()).map(|j| g1_residual(&c, j)).collect()
-    };
-    run().map_err(to_js)
-}
-
-fn slerp_many(
-    a: &[f64],
-    b: &[f64],
-    ts: &[f64],
-    f: fn(DQuat, DQuat, f64) -> Result<DQuat, CurveError>,
-) -> Result<Vec<f64>, CurveError> {
-    let a = quat_arg(a, "slerp end points", 0)?;
-    let b = quat_arg(b, "slerp end points", 1)?;
-    check_ts(ts, MAX_ABS_T)?;
-    let mut out = Vec::with_capacity(4 * ts.len());
-    for &t in ts {
-        push4(&mut out, f(a, b, t)?);
-    }
-    Ok(out)
+    flat::g1_residuals(points, params, tangent_scale).map_err(to_js)
 }
 
 /// Slerp(a, b, t) for points of S³ at each t (no hemisphere flip; an `antipodal` error for
 /// a ≈ −b): 4 values per t.
 #[wasm_bindgen(js_name = s3SlerpPoints)]
 pub fn s3_slerp_points(a: &[f64], b: &[f64], ts: &[f64]) -> Result<Vec<f64>, JsValue> {
-    slerp_many(a, b, ts, slerp_points).map_err(to_js)
+    flat::slerp_points_at(a, b, ts).map_err(to_js)
 }
 
 /// The shortest-path slerp for orientations (b replaced by −b when a·b < 0).
 #[wasm_bindgen(js_name = s3SlerpOrientations)]
 pub fn s3_slerp_orientations(a: &[f64], b: &[f64], ts: &[f64]) -> Result<Vec<f64>, JsValue> {
-    slerp_many(a, b, ts, slerp_orientations).map_err(to_js)
+    flat::slerp_orientations_at(a, b, ts).map_err(to_js)
 }
 
 /// Projects quaternions (normalised; rotated by `rotation` = l, r wxyz, or none) to R³:
@@ -536,23 +403,13 @@ pub fn s3_slerp_orientations(a: &[f64], b: &[f64], ts: &[f64]) -> Result<Vec<f64
 /// `projection-pole` and its `index`.
 #[wasm_bindgen(js_name = s3Project)]
 pub fn s3_project(projection: &str, rotation: &[f64], quats: &[f64]) -> Result<Vec<f64>, JsValue> {
-    let pr = projection_arg(projection).map_err(to_js)?;
-    let rot = rotation_arg(rotation).map_err(to_js)?;
-    let pts = unit_points_from_wxyz(quats, "quaternions").map_err(to_js)?;
-    let mut out = Vec::with_capacity(3 * pts.len());
-    for (i, q) in pts.iter().enumerate() {
-        // Rounding in a rotation that sends a pole to −1 (s3PoleRotation) leaves the pole a
-        // vector part of ~1e-17: an image beyond 1e15 is the pole.
-        let p = pr.project(rot.apply(*q)).filter(|p| p.length() <= 1e15).ok_or_else(|| {
-            projection_error(
-                "projection-pole",
-                format!("quaternion {i} lies at the pole of the {projection} projection: its image is at infinity"),
-                i,
-            )
-        })?;
-        out.extend_from_slice(&[p.x, p.y, p.z]);
-    }
-    Ok(out)
+    flat::project(projection, rotation, quats).map_err(to_js)?.map_err(|i| {
+        projection_error(
+            "projection-pole",
+            format!("quaternion {i} lies at the pole of the {projection} projection: its image is at infinity"),
+            i,
+        )
+    })
 }
 
 /// The inverse of [`s3_project`]: the quaternion (wxyz) shown at each point (xyz). Defined
@@ -564,63 +421,26 @@ pub fn s3_unproject(
     rotation: &[f64],
     points: &[f64],
 ) -> Result<Vec<f64>, JsValue> {
-    let pr = projection_arg(projection).map_err(to_js)?;
-    let rot = rotation_arg(rotation).map_err(to_js)?.inverse();
-    if !points.len().is_multiple_of(3) {
-        return Err(to_js(CurveError::WrongLength {
-            what: "point coordinates (3 per point)",
-            expected: points.len().div_ceil(3) * 3,
-            given: points.len(),
-        }));
-    }
-    let mut out = Vec::with_capacity(points.len() / 3 * 4);
-    for (i, c) in points.chunks_exact(3).enumerate() {
-        let q = pr.unproject(DVec3::new(c[0], c[1], c[2])).ok_or_else(|| {
-            projection_error(
-                "projection-domain",
-                format!("point {i} is not the image of any point of S³ under the {projection} projection"),
-                i,
-            )
-        })?;
-        push4(&mut out, rot.apply(q));
-    }
-    Ok(out)
+    flat::unproject(projection, rotation, points).map_err(to_js)?.map_err(|i| {
+        projection_error(
+            "projection-domain",
+            format!("point {i} is not the image of any point of S³ under the {projection} projection"),
+            i,
+        )
+    })
 }
 
 /// The rotation by angles (radians) in the planes wx, wy, wz, xy, xz, yz (in that order) as
 /// p ↦ l p r: 8 values, l then r (wxyz).
 #[wasm_bindgen(js_name = s3Rotation)]
 pub fn s3_rotation(angles: &[f64]) -> Result<Vec<f64>, JsValue> {
-    let run = || -> Result<Vec<f64>, CurveError> {
-        if angles.len() != 6 {
-            return Err(CurveError::WrongLength {
-                what: "rotation angles (wx, wy, wz, xy, xz, yz)",
-                expected: 6,
-                given: angles.len(),
-            });
-        }
-        let mut a = [0.0; 6];
-        a.copy_from_slice(angles);
-        let r = rotation_from_angles(&a)?;
-        let mut out = Vec::with_capacity(8);
-        push4(&mut out, r.left());
-        push4(&mut out, r.right());
-        Ok(out)
-    };
-    run().map_err(to_js)
+    flat::rotation(angles).map_err(to_js)
 }
 
 /// Warnings for valid parameters outside their non-negativity box (empty when none).
 #[wasm_bindgen(js_name = s3ParamWarnings)]
 pub fn s3_param_warnings(kind: &str, points: u32, params: &[f64]) -> Result<Vec<String>, JsValue> {
-    let run = || -> Result<Vec<String>, CurveError> {
-        let kind = Kind::from_id(kind)?;
-        let count = points as usize;
-        kind.check_points(count, MAX_DATA_POINTS)?;
-        check_params(kind, count, params)?;
-        Ok(warnings(kind, count, params, super::num))
-    };
-    run().map_err(to_js)
+    flat::param_warnings(kind, points, params, super::num).map_err(to_js)
 }
 
 /// `rotation` (l then r, 8 values; none: the identity) followed by the rotation sending the
@@ -629,19 +449,7 @@ pub fn s3_param_warnings(kind: &str, points: u32, params: &[f64]) -> Result<Vec<
 /// `pole`, P at infinity, −P at the origin. 8 values, l then r.
 #[wasm_bindgen(js_name = s3PoleRotation)]
 pub fn s3_pole_rotation(rotation: &[f64], pole: &[f64]) -> Result<Vec<f64>, JsValue> {
-    let run = || -> Result<Vec<f64>, CurveError> {
-        if pole.len() != 4 {
-            return Err(CurveError::WrongLength {
-                what: "projection pole (w, x, y, z)",
-                expected: 4,
-                given: pole.len(),
-            });
-        }
-        let r =
-            rotation_arg(rotation)?.with_pole(from_wxyz([pole[0], pole[1], pole[2], pole[3]]))?;
-        Ok([to_wxyz(r.left()), to_wxyz(r.right())].concat())
-    };
-    run().map_err(to_js)
+    flat::pole_rotation(rotation, pole).map_err(to_js)
 }
 
 /// The numbers of the table of S³ kinds ([`crate::sphere::kinds::table_numbers`]), the

@@ -4,19 +4,16 @@
 //! [`S3UniformSampler::params_ptr`], calls [`S3UniformSampler::sample`], and reads the wxyz
 //! samples through a view of [`S3UniformSampler::out_ptr`]. The output buffer is reused: it
 //! grows (and its pointer may change, as may every view when wasm memory grows) only when a
-//! call asks for more samples than any before.
+//! call asks for more samples than any before. The sampling is the core's
+//! [`crate::batch::sample_uniform`].
 
 use wasm_bindgen::prelude::*;
 
 use super::error::to_js;
-use super::sphere::{check_params, Kind};
 use crate::basis::gen_bernstein::MAX_DEGREE;
 use crate::error::CurveError;
-use crate::sphere::bezier::SphereBezier;
-use crate::sphere::quat::unit_points_from_wxyz;
-
-/// Largest sample count of [`S3UniformSampler::sample`].
-pub const MAX_UNIFORM_SAMPLES: u32 = 1_000_000;
+/// Kept at its old path.
+pub use crate::sphere::batch::MAX_UNIFORM_SAMPLES;
 
 /// Samples a spherical Bézier curve of Algorithm 1 into a reused buffer in wasm memory.
 #[wasm_bindgen]
@@ -34,32 +31,7 @@ impl Default for S3UniformSampler {
 
 impl S3UniformSampler {
     pub(crate) fn sample_inner(&mut self, degree: u32, samples: u32) -> Result<usize, CurveError> {
-        let n = degree as usize;
-        if !(1..=MAX_DEGREE).contains(&n) {
-            return Err(CurveError::CountOutOfRange {
-                what: "degree",
-                value: degree as i64,
-                min: 1,
-                max: MAX_DEGREE,
-            });
-        }
-        if !(2..=MAX_UNIFORM_SAMPLES).contains(&samples) {
-            return Err(CurveError::CountOutOfRange {
-                what: "samples",
-                value: samples as i64,
-                min: 2,
-                max: MAX_UNIFORM_SAMPLES as usize,
-            });
-        }
-        let pts = unit_points_from_wxyz(&self.points[..4 * (n + 1)], "control points")?;
-        check_params(Kind::Bezier, n + 1, &self.params[..n])?;
-        let curve = SphereBezier::new(&pts, &self.params[..n])?;
-        let len = 4 * samples as usize;
-        if self.out.len() < len {
-            self.out.resize(len, 0.0);
-        }
-        curve.sample_uniform_into(&mut self.out[..len])?;
-        Ok(len)
+        crate::batch::sample_uniform(&self.points, &self.params, degree, samples, &mut self.out)
     }
 }
 
@@ -79,18 +51,6 @@ impl S3UniformSampler {
         }
     }
 
-    /// Pointer to the control points: 4·11 f64, wxyz per point (normalised when read).
-    #[wasm_bindgen(js_name = pointsPtr)]
-    pub fn points_ptr(&self) -> *const f64 {
-        self.points.as_ptr()
-    }
-
-    /// Pointer to λ1..λ10 (10 f64).
-    #[wasm_bindgen(js_name = paramsPtr)]
-    pub fn params_ptr(&self) -> *const f64 {
-        self.params.as_ptr()
-    }
-
     /// Samples the degree-`degree` curve (the first degree + 1 points, the first `degree`
     /// parameters) at t_i = i/(samples − 1) into the output buffer; returns the number of f64
     /// written (4 per sample). Errors: degree outside 1..=10, samples outside 2..=10⁶, the
@@ -99,18 +59,22 @@ impl S3UniformSampler {
     pub fn sample(&mut self, degree: u32, samples: u32) -> Result<usize, JsValue> {
         self.sample_inner(degree, samples).map_err(to_js)
     }
-
-    /// Pointer to the output (wxyz per sample), valid until the next call of `sample`.
-    #[wasm_bindgen(js_name = outPtr)]
-    pub fn out_ptr(&self) -> *const f64 {
-        self.out.as_ptr()
-    }
 }
 
+buffer_views!(S3UniformSampler {
+    "Pointer to the control points: 4·11 f64, wxyz per point (normalised when read)."
+    points: f64 => points_ptr pointsPtr;
+    "Pointer to λ1..λ10 (10 f64)."
+    params: f64 => params_ptr paramsPtr;
+    "Pointer to the output (wxyz per sample), valid until the next call of `sample`."
+    out: f64 => out_ptr outPtr;
+});
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests {
     use super::*;
+    use crate::sphere::bezier::SphereBezier;
     use crate::sphere::examples::{EXAMPLE1_A, EXAMPLE1_POINTS};
+    use crate::sphere::quat::unit_points_from_wxyz;
 
     #[test]
     fn samples_into_the_reused_buffer_and_reports_bad_input() {

@@ -487,6 +487,20 @@ pub fn out_of_range_mask(specs: &[ParamSpec], values: &[f64]) -> u32 {
         .fold(0, |m, (i, _)| m | (1 << i))
 }
 
+/// The single curve of `family` at `degree` with the flat `params` on the flat control
+/// points `control` (xyz each), every input validated: [`FamilySpec::basis`], then
+/// [`control_points`] for as many points as the basis has functions.
+pub fn bezier_curve(
+    family: &str,
+    degree: i32,
+    params: &[f64],
+    control: &[f64],
+) -> Result<crate::curve::BasisBezier, CurveError> {
+    let basis = self::family(family)?.basis(degree as i64, params)?;
+    let pts = control_points(control, basis.count())?;
+    Ok(crate::curve::BasisBezier::with_shared(basis, &pts))
+}
+
 /// Reads `count` control points from flat xyz coordinates, checking length and finiteness.
 pub fn control_points(flat: &[f64], count: usize) -> Result<Vec<DVec3>, CurveError> {
     if flat.len() != 3 * count {

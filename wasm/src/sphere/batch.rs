@@ -26,9 +26,12 @@ use glam::DQuat;
 
 use super::bezier::SphereBezier;
 use super::cumulative::CumulativeCurve;
+use super::curve::S3Curve;
 use super::fast_slerp::{self, FixedArc, Q4};
+use super::kinds::{check_params, Kind};
 use super::lanes::{Lanes, Wide};
 use super::quat::to_wxyz;
+use super::quat::unit_points_from_wxyz;
 use super::spline::SphereSpline;
 use crate::error::CurveError;
 
@@ -221,5 +224,68 @@ impl CumulativeCurve {
             write(out, i, q);
         }
         Ok(())
+    }
+}
+
+/// Largest sample count of the uniform Algorithm-1 samplers ([`sample_bezier`]).
+pub const MAX_UNIFORM_SAMPLES: u32 = 1_000_000;
+
+/// `samples` in 2..=[`MAX_UNIFORM_SAMPLES`].
+pub fn check_uniform_samples(samples: u32) -> Result<usize, CurveError> {
+    if !(2..=MAX_UNIFORM_SAMPLES).contains(&samples) {
+        return Err(CurveError::CountOutOfRange {
+            what: "samples",
+            value: samples as i64,
+            min: 2,
+            max: MAX_UNIFORM_SAMPLES as usize,
+        });
+    }
+    Ok(samples as usize)
+}
+
+impl SphereBezier {
+    /// Algorithm 1 on flat wxyz control points (normalised here) and λ1..λn, every input
+    /// validated: the points, then the parameters against their hard range, then the curve.
+    pub fn from_flat(points: &[f64], params: &[f64]) -> Result<SphereBezier, CurveError> {
+        let pts = unit_points_from_wxyz(points, "control points")?;
+        check_params(Kind::Bezier, pts.len(), params)?;
+        SphereBezier::new(&pts, params)
+    }
+}
+
+/// The Algorithm-1 curve on flat wxyz `points` and λ1..λn at `samples` uniform t ∈ [0, 1]
+/// ([`SphereBezier::sample_uniform`]), wxyz per sample into `out`.
+pub fn sample_bezier(
+    points: &[f64],
+    params: &[f64],
+    samples: u32,
+    out: &mut Vec<f64>,
+) -> Result<(), CurveError> {
+    let samples = check_uniform_samples(samples)?;
+    SphereBezier::from_flat(points, params)?.sample_uniform(samples, out)
+}
+
+impl S3Curve {
+    /// Points (0), first (1) or second (2, cumulative only) derivatives at each t of `ts`
+    /// (already checked), wxyz into `out` (4 per t): Algorithm 1 and the spline's points on
+    /// the fast kernel, the rest by the hoisted exact formulas (see the module doc).
+    pub fn values_at(&self, ts: &[f64], order: u32, out: &mut [f64]) -> Result<(), CurveError> {
+        match (self, order) {
+            (S3Curve::Bezier(b), 0) => b.points_at(ts, out),
+            (S3Curve::Bezier(b), 1) => b.derivatives_at(ts, out),
+            (S3Curve::Spline(s), 0) => s.points_at(ts, out),
+            (S3Curve::Spline(s), 1) => s.derivatives_at(ts, out),
+            (S3Curve::Cumulative(q), 0..=2) => q.values_at(ts, order as usize, out),
+            _ => Err(CurveError::CountOutOfRange {
+                what: "derivative order (2 is available for the cumulative curve only)",
+                value: order as i64,
+                min: 0,
+                max: if matches!(self, S3Curve::Cumulative(_)) {
+                    2
+                } else {
+                    1
+                },
+            }),
+        }
     }
 }

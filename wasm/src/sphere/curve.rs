@@ -176,8 +176,24 @@ impl S3Curve {
                 given: points.len(),
             });
         }
-        let count = points.len() / 4;
+        S3Curve::from_buffer(kind, points, points.len() / 4, params, s)
+    }
+
+    /// The curve of `kind` on the first `count` flat wxyz points of `buffer` (the count
+    /// checked against the kind before the buffer is read), as [`S3Curve::from_flat`].
+    pub fn from_buffer(
+        kind: Kind,
+        buffer: &[f64],
+        count: usize,
+        params: &[f64],
+        s: f64,
+    ) -> Result<S3Curve, CurveError> {
         kind.check_points(count, MAX_DATA_POINTS)?;
+        let points = buffer.get(..4 * count).ok_or(CurveError::WrongLength {
+            what: "quaternion components (4 per point, wxyz)",
+            expected: 4 * count,
+            given: buffer.len(),
+        })?;
         check_params(kind, count, params)?;
         let pts = unit_points_from_wxyz(points, kind.what())?;
         if kind == Kind::Spline && !(0.0..=MAX_TANGENT_SCALE).contains(&s) {

@@ -32,6 +32,7 @@
 //! - [`curve`] — [`curve::S3Curve`], one curve of any kind, with the spline's chain rule.
 //! - [`drag`] — the point of S³ under a dragged pointer; [`grid`] — arcs and reference grid.
 //! - [`viewer`] — the viewer's allocation-free sampler of one curve and its outputs.
+//! - [`flat`] — the stateless entry points on flat scalar-first arrays (the API's functions).
 //! - [`examples`] — the data of the thesis's examples 1–3 (3.3).
 //!
 //! Every curve implements [`SphereCurve`], against which sampling is written once.
@@ -45,6 +46,7 @@ pub mod drag;
 pub mod examples;
 pub mod fast_slerp;
 pub mod fast_trig;
+pub mod flat;
 pub mod grid;
 pub mod kinds;
 pub mod lanes;

@@ -1,0 +1,191 @@
+//! Evaluation of one curve at caller-given t through buffers that live in wasm memory: the
+//! state of the zero-copy batch evaluators of issue 12 (`js::batch::R3Batch`,
+//! `js::s3batch::S3Batch`) and of the uniform Algorithm-1 sampler (`js::uniform`), written
+//! once for R³ and S³. The caller writes the points and parameters into [`Batch::points`] /
+//! [`Batch::params`], sets the curve (validated and built once), reserves and writes t
+//! ([`Batch::reserve_ts`]), evaluates, and reads [`Batch::out`]. Nothing is allocated per
+//! evaluation once the buffers have their size; they grow only for a larger count.
+//!
+//! The values come from the curves' own batch kernels: [`BasisBezier::values_at`] (R³, any
+//! registry family) and [`S3Curve::values_at`] (Algorithm 1 of 3.1.2, the G¹ spline of 3.2,
+//! the cumulative curve of 3.4).
+
+use crate::curve::batch::{check_order, check_ts};
+use crate::curve::BasisBezier;
+use crate::error::CurveError;
+use crate::registry::bezier_curve;
+use crate::sphere::batch::check_uniform_samples;
+use crate::sphere::bezier::{SphereBezier, MAX_DEGREE};
+use crate::sphere::curve::S3Curve;
+use crate::sphere::kinds::Kind;
+
+/// The input and output buffers of one batch evaluator, and its curve.
+pub struct Batch<C> {
+    /// The control or data points (xyz or wxyz per point).
+    pub points: Vec<f64>,
+    /// The flat shape parameters.
+    pub params: Vec<f64>,
+    /// The parameter values t (reserved by [`Batch::reserve_ts`]).
+    pub ts: Vec<f64>,
+    /// The values written by the last evaluation.
+    pub out: Vec<f64>,
+    curve: Option<C>,
+}
+
+/// `buf[..len]`, or a [`CurveError::CountOutOfRange`] naming `what` (the capacity `max`).
+fn first<'a>(
+    buf: &'a [f64],
+    len: usize,
+    what: &'static str,
+    value: usize,
+    max: usize,
+) -> Result<&'a [f64], CurveError> {
+    buf.get(..len).ok_or(CurveError::CountOutOfRange {
+        what,
+        value: value as i64,
+        min: 0,
+        max,
+    })
+}
+
+impl<C> Batch<C> {
+    /// Empty buffers of `points` and `params` values (zero), no curve.
+    pub fn new(points: Vec<f64>, params: usize) -> Self {
+        Batch {
+            points,
+            params: vec![0.0; params],
+            ts: Vec::new(),
+            out: Vec::new(),
+            curve: None,
+        }
+    }
+
+    /// Room for `count` parameter values t (grown, never shrunk).
+    pub fn reserve_ts(&mut self, count: usize) -> &[f64] {
+        if self.ts.len() < count {
+            self.ts.resize(count, 0.0);
+        }
+        &self.ts
+    }
+
+    /// Evaluates the curve at the first `count` t, `stride` values per t into the output
+    /// (grown to fit): `check` validates the t, `eval` writes the values. Errors: no curve
+    /// set, more t than reserved, and those of `check` and `eval`. Returns the values written.
+    fn evaluate(
+        &mut self,
+        count: usize,
+        stride: usize,
+        check: impl FnOnce(&C, &[f64]) -> Result<(), CurveError>,
+        eval: impl FnOnce(&C, &[f64], &mut [f64]) -> Result<(), CurveError>,
+    ) -> Result<usize, CurveError> {
+        let c = self.curve.as_ref().ok_or(CurveError::CountOutOfRange {
+            what: "curves set (call setCurve first)",
+            value: 0,
+            min: 1,
+            max: 1,
+        })?;
+        let ts = self.ts.get(..count).ok_or(CurveError::WrongLength {
+            what: "parameter values t (reserve them with tsPtr first)",
+            expected: self.ts.len(),
+            given: count,
+        })?;
+        check(c, ts)?;
+        if self.out.len() < stride * count {
+            self.out.resize(stride * count, 0.0);
+        }
+        eval(c, ts, &mut self.out[..stride * count])?;
+        Ok(stride * count)
+    }
+}
+
+impl Batch<BasisBezier> {
+    /// Validates and builds the curve of `family`, `degree` on the first `points` control
+    /// points and the first `params` parameters ([`bezier_curve`]); returns `points`. A
+    /// refused curve is not kept.
+    pub fn set_r3(
+        &mut self,
+        family: &str,
+        degree: i32,
+        params: usize,
+        points: usize,
+    ) -> Result<usize, CurveError> {
+        self.curve = None;
+        let (cap, pcap) = (self.points.len() / 3, self.params.len());
+        let control = first(&self.points, 3 * points, "control points", points, cap)?;
+        let p = first(&self.params, params, "shape parameters", params, pcap)?;
+        self.curve = Some(bezier_curve(family, degree, p, control)?);
+        Ok(points)
+    }
+
+    /// Points (`order` 0) or derivatives (1, 2) at the first `count` t ∈ [0, 1] (xyz per t).
+    pub fn evaluate_r3(&mut self, order: u32, count: usize) -> Result<usize, CurveError> {
+        let check = |_: &BasisBezier, ts: &[f64]| check_order(order).and_then(|_| check_ts(ts));
+        self.evaluate(count, 3, check, |c, ts, out| {
+            c.values_at(ts, order as usize, out);
+            Ok(())
+        })
+    }
+}
+
+impl Batch<S3Curve> {
+    /// Validates and builds the curve of `kind` on the first `count` points and the first
+    /// `params` parameters, tangent scale `s` for a spline ([`S3Curve::from_flat`]).
+    pub fn set_s3(
+        &mut self,
+        kind: &str,
+        count: usize,
+        params: usize,
+        s: f64,
+    ) -> Result<(), CurveError> {
+        self.curve = None;
+        let kind = Kind::from_id(kind)?;
+        let p = first(
+            &self.params,
+            params,
+            "shape parameters",
+            params,
+            self.params.len(),
+        )?;
+        self.curve = Some(S3Curve::from_buffer(kind, &self.points, count, p, s)?);
+        Ok(())
+    }
+
+    /// Points (0), first (1) or second (2, cumulative only) derivatives at the first `count`
+    /// t (wxyz per t; [`S3Curve::values_at`]).
+    pub fn evaluate_s3(&mut self, order: u32, count: usize) -> Result<usize, CurveError> {
+        self.evaluate(
+            count,
+            4,
+            |c, ts| c.check_ts(ts),
+            |c, ts, out| c.values_at(ts, order, out),
+        )
+    }
+}
+
+/// Algorithm 1 of degree `degree` (the first degree + 1 points, the first `degree`
+/// parameters of the buffers) at t_i = i/(samples − 1) into `out` (grown to fit, never
+/// shrunk); returns the number of f64 written (4 per sample).
+pub fn sample_uniform(
+    points: &[f64],
+    params: &[f64],
+    degree: u32,
+    samples: u32,
+    out: &mut Vec<f64>,
+) -> Result<usize, CurveError> {
+    let n = degree as usize;
+    if !(1..=MAX_DEGREE).contains(&n) {
+        return Err(CurveError::CountOutOfRange {
+            what: "degree",
+            value: degree as i64,
+            min: 1,
+            max: MAX_DEGREE,
+        });
+    }
+    let len = 4 * check_uniform_samples(samples)?;
+    let curve = SphereBezier::from_flat(&points[..4 * (n + 1)], &params[..n])?;
+    if out.len() < len {
+        out.resize(len, 0.0);
+    }
+    curve.sample_uniform_into(&mut out[..len])?;
+    Ok(len)
+}
