@@ -24,19 +24,16 @@
 
 use glam::DQuat;
 
-use super::bezier::SphereBezier;
+use super::bezier::{first_level_arcs, reduce_levels, write_block, Levels, SphereBezier, BLOCK};
 use super::cumulative::CumulativeCurve;
 use super::curve::S3Curve;
-use super::fast_slerp::{self, FixedArc, Q4};
+use super::fast_slerp;
 use super::kinds::{check_params, Kind};
 use super::lanes::{Lanes, Wide};
 use super::quat::to_wxyz;
 use super::quat::unit_points_from_wxyz;
 use super::spline::SphereSpline;
 use crate::error::CurveError;
-
-/// Lane groups per block of the kernel (as in the uniform sampler).
-const BLOCK: usize = 16;
 
 /// Most elevated points Q⁰_0..Q⁰_{n+1} (degree 10).
 const MAX_ELEVATED: usize = super::bezier::MAX_DEGREE + 2;
@@ -55,20 +52,10 @@ fn points_kernel<L: Lanes>(
     out: &mut [f64],
 ) -> Result<bool, CurveError> {
     let m = q.len() - 1;
-    let mut arcs = [None; MAX_ELEVATED - 1];
-    for (j, a) in arcs.iter_mut().enumerate().take(m) {
-        *a = Some(FixedArc::<L>::new(to_wxyz(q[j]), to_wxyz(q[j + 1])).ok_or(
-            CurveError::Antipodal {
-                what: "elevated control points Q⁰ of Algorithm 1",
-                first: j,
-                second: j + 1,
-            },
-        )?);
-    }
+    let arcs = first_level_arcs::<L>(q)?;
     let k = fast_slerp::constants::<L>();
     let mut bad = L::none();
-    let zero: Q4<L> = [L::splat(0.0); 4];
-    let mut level = [[zero; BLOCK]; MAX_ELEVATED - 1];
+    let mut level: Levels<L> = [[[L::splat(0.0); 4]; BLOCK]; MAX_ELEVATED - 1];
     let mut tl = [L::splat(0.0); BLOCK];
     let n = ts.len();
     for start in (0..n).step_by(L::LANES * BLOCK) {
@@ -83,25 +70,8 @@ fn points_kernel<L: Lanes>(
                 *p = arc.point(*t, &k);
             }
         }
-        for len in (1..m).rev() {
-            for j in 0..len {
-                let (head, tail) = level.split_at_mut(j + 1);
-                let (a, b) = (&mut head[j], &tail[0]);
-                for g in 0..groups {
-                    a[g] = fast_slerp::slerp(&a[g], &b[g], tl[g], &mut bad, &k);
-                }
-            }
-        }
-        for (g, p) in level[0].iter().enumerate().take(groups) {
-            for l in 0..L::LANES {
-                let i = start + g * L::LANES + l;
-                if i < n {
-                    for c in 0..4 {
-                        out[4 * i + c] = p[c].lane(l);
-                    }
-                }
-            }
-        }
+        reduce_levels(&mut level, m, groups, &tl, &mut bad, &k);
+        write_block(&level[0], start, groups, n, out);
     }
     Ok(L::any(bad))
 }

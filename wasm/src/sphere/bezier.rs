@@ -52,7 +52,8 @@
 
 use glam::DQuat;
 
-use super::fast_slerp::{self, FixedArc};
+use super::fast_slerp::{self, FixedArc, Q4};
+use super::fast_trig::Consts;
 use super::lanes::{Lanes, Wide};
 use super::quat::{conj, log_unit, mul, normalize_all, pure, to_wxyz};
 use super::slerp::{check_parameter, GreatArc};
@@ -307,23 +308,13 @@ impl SphereBezier {
     ) -> Result<bool, CurveError> {
         let q = &self.elevated;
         let m = q.len() - 1;
-        let mut arcs = [None; MAX_ELEVATED - 1];
-        for (j, a) in arcs.iter_mut().enumerate().take(m) {
-            *a = Some(FixedArc::<L>::new(to_wxyz(q[j]), to_wxyz(q[j + 1])).ok_or(
-                CurveError::Antipodal {
-                    what: "elevated control points Q⁰ of Algorithm 1",
-                    first: j,
-                    second: j + 1,
-                },
-            )?);
-        }
+        let arcs = first_level_arcs::<L>(q)?;
         let k = fast_slerp::constants::<L>();
         let dt = L::LANES as f64 * step;
         let maps: [[L; 4]; MAX_ELEVATED - 1] =
             core::array::from_fn(|j| arcs[j].map_or([L::splat(0.0); 4], |a| a.advance_by(dt)));
         let mut bad = L::none();
-        let zero = [L::splat(0.0); 4];
-        let mut level = [[zero; BLOCK]; MAX_ELEVATED - 1];
+        let mut level: Levels<L> = [[[L::splat(0.0); 4]; BLOCK]; MAX_ELEVATED - 1];
         let mut ts = [L::splat(0.0); BLOCK];
         let offsets = L::from_fn(|l| l as f64);
         for start in range.clone().step_by(L::LANES * BLOCK) {
@@ -342,31 +333,86 @@ impl SphereBezier {
                     (g, f) = (map[0] * g + map[1] * f, map[2] * g + map[3] * f);
                 }
             }
-            for len in (1..m).rev() {
-                for j in 0..len {
-                    let (head, tail) = level.split_at_mut(j + 1);
-                    let (a, b) = (&mut head[j], &tail[0]);
-                    for g in 0..groups {
-                        a[g] = fast_slerp::slerp(&a[g], &b[g], ts[g], &mut bad, &k);
-                    }
-                }
-            }
-            for (g, p) in level[0].iter().enumerate().take(groups) {
-                for l in 0..L::LANES {
-                    let i = start + g * L::LANES + l;
-                    let o = &mut out[4 * i..4 * i + 4];
-                    for c in 0..4 {
-                        o[c] = p[c].lane(l);
-                    }
-                }
-            }
+            reduce_levels(&mut level, m, groups, &ts, &mut bad, &k);
+            write_block(&level[0], start, groups, range.end, out);
         }
         Ok(L::any(bad))
     }
 }
 
-/// Lane groups per block of [`SphereBezier::sample_uniform`].
-const BLOCK: usize = 16;
+/// Lane groups per block of the level-by-level kernels ([`SphereBezier::sample_uniform`] and
+/// the batch kernel of [`super::batch`]).
+pub(super) const BLOCK: usize = 16;
+
+/// One block of the recursion: row r holds level r's points for every lane group.
+pub(super) type Levels<L> = [[Q4<L>; BLOCK]; MAX_ELEVATED - 1];
+
+/// The first level of Algorithm 1 (3.1.2) as arcs with fixed ends: FixedArc(Q⁰_j, Q⁰_{j+1})
+/// for j = 0..m−1 on the m + 1 elevated points `q` (their frames and angles hoisted out of
+/// the t loop); an [`CurveError::Antipodal`] error where two neighbours are antipodal.
+#[inline(always)]
+pub(super) fn first_level_arcs<L: Lanes>(
+    q: &[DQuat],
+) -> Result<[Option<FixedArc<L>>; MAX_ELEVATED - 1], CurveError> {
+    let mut arcs = [None; MAX_ELEVATED - 1];
+    for (j, a) in arcs.iter_mut().enumerate().take(q.len() - 1) {
+        *a = Some(FixedArc::<L>::new(to_wxyz(q[j]), to_wxyz(q[j + 1])).ok_or(
+            CurveError::Antipodal {
+                what: "elevated control points Q⁰ of Algorithm 1",
+                first: j,
+                second: j + 1,
+            },
+        )?);
+    }
+    Ok(arcs)
+}
+
+/// The later levels of Algorithm 1 (3.1.2), in place on a block whose first `m` rows hold
+/// level 1 for `groups` lane groups at parameters `ts`: Q^{r+1}_j = Slerp(Q^r_j, Q^r_{j+1}, t)
+/// ([`fast_slerp::slerp`]) until row 0 holds q(t) = Q^{m}_0; lanes that meet near-antipodal
+/// points are marked in `bad`. Level by level, each inner loop one kernel over independent
+/// parameters (see [`SphereBezier::sample_uniform`]).
+#[inline(always)]
+pub(super) fn reduce_levels<L: Lanes>(
+    level: &mut Levels<L>,
+    m: usize,
+    groups: usize,
+    ts: &[L; BLOCK],
+    bad: &mut L::Mask,
+    k: &Consts<L>,
+) {
+    for len in (1..m).rev() {
+        for j in 0..len {
+            let (head, tail) = level.split_at_mut(j + 1);
+            let (a, b) = (&mut head[j], &tail[0]);
+            for g in 0..groups {
+                a[g] = fast_slerp::slerp(&a[g], &b[g], ts[g], bad, k);
+            }
+        }
+    }
+}
+
+/// Writes the first `groups` lane groups of `row` — the points of parameters
+/// `start + g·LANES + l` — as wxyz into `out`, those with index below `end`.
+#[inline(always)]
+pub(super) fn write_block<L: Lanes>(
+    row: &[Q4<L>; BLOCK],
+    start: usize,
+    groups: usize,
+    end: usize,
+    out: &mut [f64],
+) {
+    for (g, p) in row.iter().enumerate().take(groups) {
+        for l in 0..L::LANES {
+            let i = start + g * L::LANES + l;
+            if i < end {
+                for c in 0..4 {
+                    out[4 * i + c] = p[c].lane(l);
+                }
+            }
+        }
+    }
+}
 
 impl SphereCurve for SphereBezier {
     fn domain(&self) -> (f64, f64) {
