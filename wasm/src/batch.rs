@@ -162,30 +162,27 @@ impl Batch<S3Curve> {
     }
 }
 
-/// Algorithm 1 of degree `degree` (the first degree + 1 points, the first `degree`
-/// parameters of the buffers) at t_i = i/(samples − 1) into `out` (grown to fit, never
-/// shrunk); returns the number of f64 written (4 per sample).
-pub fn sample_uniform(
-    points: &[f64],
-    params: &[f64],
-    degree: u32,
-    samples: u32,
-    out: &mut Vec<f64>,
-) -> Result<usize, CurveError> {
-    let n = degree as usize;
-    if !(1..=MAX_DEGREE).contains(&n) {
-        return Err(CurveError::CountOutOfRange {
-            what: "degree",
-            value: degree as i64,
-            min: 1,
-            max: MAX_DEGREE,
-        });
+impl Batch<SphereBezier> {
+    /// Algorithm 1 of degree `degree` (the first degree + 1 points, the first `degree`
+    /// parameters of the buffers) at t_i = i/(samples − 1) into the output (grown to fit,
+    /// never shrunk; [`SphereBezier::sample_uniform_into`]); returns the number of f64 written
+    /// (4 per sample). Errors: the degree outside 1..=10, the sample count, the curve's own.
+    pub fn sample_uniform(&mut self, degree: u32, samples: u32) -> Result<usize, CurveError> {
+        let n = degree as usize;
+        if !(1..=MAX_DEGREE).contains(&n) {
+            return Err(CurveError::CountOutOfRange {
+                what: "degree",
+                value: degree as i64,
+                min: 1,
+                max: MAX_DEGREE,
+            });
+        }
+        let len = 4 * check_uniform_samples(samples)?;
+        let curve = SphereBezier::from_flat(&self.points[..4 * (n + 1)], &self.params[..n])?;
+        if self.out.len() < len {
+            self.out.resize(len, 0.0);
+        }
+        curve.sample_uniform_into(&mut self.out[..len])?;
+        Ok(len)
     }
-    let len = 4 * check_uniform_samples(samples)?;
-    let curve = SphereBezier::from_flat(&points[..4 * (n + 1)], &params[..n])?;
-    if out.len() < len {
-        out.resize(len, 0.0);
-    }
-    curve.sample_uniform_into(&mut out[..len])?;
-    Ok(len)
 }

@@ -7,7 +7,6 @@
 //! their pointers and every view may change when wasm memory grows, only for a larger count).
 //! The state and its checks are the core's [`Batch`].
 
-use std::ops::Deref;
 use wasm_bindgen::prelude::*;
 
 use super::error::to_js;
@@ -18,22 +17,10 @@ use crate::curve::BasisBezier;
 /// Capacity of the parameter input (f64).
 pub const MAX_R3_PARAMS: usize = 4 * MAX_FUNCTIONS;
 
-/// Evaluates one R³ curve at many t through buffers in wasm memory.
-#[wasm_bindgen]
-pub struct R3Batch(Batch<BasisBezier>);
-
-impl Deref for R3Batch {
-    type Target = Batch<BasisBezier>;
-    fn deref(&self) -> &Batch<BasisBezier> {
-        &self.0
-    }
-}
-
-impl Default for R3Batch {
-    fn default() -> Self {
-        Self::new()
-    }
-}
+wrapper!(
+    /// Evaluates one R³ curve at many t through buffers in wasm memory.
+    R3Batch(Batch<BasisBezier>)
+);
 
 #[wasm_bindgen]
 impl R3Batch {

@@ -36,6 +36,38 @@ macro_rules! buffer_views {
     };
 }
 
+/// A facade type wrapping a core type, Graphite's `WasmBezier(Bezier)` shape:
+/// `#[wasm_bindgen] pub struct Name(Core)` (documented by the attributes given), `Deref` to the
+/// core type (so that [`buffer_views!`] and the delegates reach its fields and methods),
+/// `Default` (`Name::new()`) and `inner_mut` (the core value, for Rust callers and tests).
+macro_rules! wrapper {
+    ($(#[$meta:meta])* $name:ident($core:ty)) => {
+        $(#[$meta])*
+        #[wasm_bindgen]
+        pub struct $name($core);
+
+        impl std::ops::Deref for $name {
+            type Target = $core;
+            fn deref(&self) -> &$core {
+                &self.0
+            }
+        }
+
+        impl Default for $name {
+            fn default() -> Self {
+                Self::new()
+            }
+        }
+
+        impl $name {
+            /// The core value itself, for Rust callers and tests.
+            pub fn inner_mut(&mut self) -> &mut $core {
+                &mut self.0
+            }
+        }
+    };
+}
+
 #[cfg(feature = "r3")]
 pub mod api;
 #[cfg(feature = "api")]

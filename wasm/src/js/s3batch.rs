@@ -11,7 +11,6 @@
 //! allocated per `evaluate` once the buffers have their size. The state and its checks are
 //! the core's [`Batch`].
 
-use std::ops::Deref;
 use wasm_bindgen::prelude::*;
 
 use super::error::to_js;
@@ -37,32 +36,13 @@ pub fn s3_evaluate_batch(
     ts: &[f64],
     order: u32,
 ) -> Result<Vec<f64>, JsValue> {
-    let run = || -> Result<Vec<f64>, CurveError> {
-        let c = S3Curve::from_flat(kind, points, params, tangent_scale)?;
-        c.check_ts(ts)?;
-        let mut out = vec![0.0; 4 * ts.len()];
-        c.values_at(ts, order, &mut out)?;
-        Ok(out)
-    };
-    run().map_err(to_js)
+    crate::sphere::batch::evaluate(kind, points, params, tangent_scale, ts, order).map_err(to_js)
 }
 
-/// Evaluates one S³ curve at many t through buffers in wasm memory.
-#[wasm_bindgen]
-pub struct S3Batch(Batch<S3Curve>);
-
-impl Deref for S3Batch {
-    type Target = Batch<S3Curve>;
-    fn deref(&self) -> &Batch<S3Curve> {
-        &self.0
-    }
-}
-
-impl Default for S3Batch {
-    fn default() -> Self {
-        Self::new()
-    }
-}
+wrapper!(
+    /// Evaluates one S³ curve at many t through buffers in wasm memory.
+    S3Batch(Batch<S3Curve>)
+);
 
 #[wasm_bindgen]
 impl S3Batch {

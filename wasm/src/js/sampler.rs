@@ -4,7 +4,6 @@
 //! `memory.buffer` at the pointers below — no copies across the boundary. Views must be
 //! re-acquired after wasm memory grows (their `buffer` is then detached).
 
-use std::ops::Deref;
 use wasm_bindgen::prelude::*;
 
 use super::error::to_js;
@@ -13,23 +12,10 @@ pub use crate::analysis::viewer::{
     MAX_TOTAL_SAMPLES,
 };
 
-/// Samples one curve of a registry family into reusable buffers (see the module doc).
-#[wasm_bindgen]
-pub struct Sampler(ViewSampler);
-
-impl Deref for Sampler {
-    type Target = ViewSampler;
-    fn deref(&self) -> &ViewSampler {
-        &self.0
-    }
-}
-
-impl Sampler {
-    /// The sampler itself, for Rust callers and tests.
-    pub fn inner_mut(&mut self) -> &mut ViewSampler {
-        &mut self.0
-    }
-}
+wrapper!(
+    /// Samples one curve of a registry family into reusable buffers (see the module doc).
+    Sampler(ViewSampler)
+);
 
 #[wasm_bindgen]
 impl Sampler {
@@ -220,12 +206,6 @@ buffer_views!(Sampler {
     "Pointer to the basis plot: for each function i = 0..n and then their sum, a row of `plot_samples` f32 values over t ∈ [0, 1]."
     basis_plot: f32 => basis_ptr basisPtr, basis_len basisLen;
 });
-
-impl Default for Sampler {
-    fn default() -> Self {
-        Self::new()
-    }
-}
 
 #[cfg(test)]
 mod tests {

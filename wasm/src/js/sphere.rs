@@ -20,7 +20,6 @@
 //! ([`s3_pole_rotation`]).
 
 use glam::DVec3;
-use std::ops::Deref;
 use wasm_bindgen::prelude::*;
 
 use super::error::to_js;
@@ -35,30 +34,11 @@ use crate::sphere::projection::{rotation_from_angles, Rotation4};
 use crate::sphere::viewer::{ViewSampler, MAX_S3_PARAMS, MAX_S3_POINTS};
 use crate::sphere::warnings::warnings;
 
-/// The viewer's sampler of one S³ curve ([`ViewSampler`]): inputs and outputs in wasm memory,
-/// read and written by JS through typed-array views.
-#[wasm_bindgen]
-pub struct S3Sampler(ViewSampler);
-
-impl Deref for S3Sampler {
-    type Target = ViewSampler;
-    fn deref(&self) -> &ViewSampler {
-        &self.0
-    }
-}
-
-impl Default for S3Sampler {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-impl S3Sampler {
-    /// The sampler itself, for Rust callers and tests.
-    pub fn inner_mut(&mut self) -> &mut ViewSampler {
-        &mut self.0
-    }
-}
+wrapper!(
+    /// The viewer's sampler of one S³ curve ([`ViewSampler`]): inputs and outputs in wasm memory,
+    /// read and written by JS through typed-array views.
+    S3Sampler(ViewSampler)
+);
 
 #[wasm_bindgen]
 impl S3Sampler {

@@ -5,35 +5,21 @@
 //! samples through a view of [`S3UniformSampler::out_ptr`]. The output buffer is reused: it
 //! grows (and its pointer may change, as may every view when wasm memory grows) only when a
 //! call asks for more samples than any before. The sampling is the core's
-//! [`crate::batch::sample_uniform`].
+//! [`Batch::sample_uniform`].
 
 use wasm_bindgen::prelude::*;
 
 use super::error::to_js;
 use crate::basis::gen_bernstein::MAX_DEGREE;
-use crate::error::CurveError;
+use crate::batch::Batch;
 /// Kept at its old path.
 pub use crate::sphere::batch::MAX_UNIFORM_SAMPLES;
+use crate::sphere::bezier::SphereBezier;
 
-/// Samples a spherical Bézier curve of Algorithm 1 into a reused buffer in wasm memory.
-#[wasm_bindgen]
-pub struct S3UniformSampler {
-    points: Vec<f64>,
-    params: Vec<f64>,
-    out: Vec<f64>,
-}
-
-impl Default for S3UniformSampler {
-    fn default() -> Self {
-        Self::new()
-    }
-}
-
-impl S3UniformSampler {
-    pub(crate) fn sample_inner(&mut self, degree: u32, samples: u32) -> Result<usize, CurveError> {
-        crate::batch::sample_uniform(&self.points, &self.params, degree, samples, &mut self.out)
-    }
-}
+wrapper!(
+    /// Samples a spherical Bézier curve of Algorithm 1 into a reused buffer in wasm memory.
+    S3UniformSampler(Batch<SphereBezier>)
+);
 
 #[wasm_bindgen]
 impl S3UniformSampler {
@@ -44,11 +30,7 @@ impl S3UniformSampler {
         for c in points.chunks_exact_mut(4) {
             c[0] = 1.0;
         }
-        S3UniformSampler {
-            points,
-            params: vec![0.0; MAX_DEGREE],
-            out: Vec::new(),
-        }
+        S3UniformSampler(Batch::new(points, MAX_DEGREE))
     }
 
     /// Samples the degree-`degree` curve (the first degree + 1 points, the first `degree`
@@ -57,7 +39,7 @@ impl S3UniformSampler {
     /// curve's own (zero or non-finite points, λ out of range, antipodal neighbours). The
     /// values agree with `s3Evaluate` to 1e-13.
     pub fn sample(&mut self, degree: u32, samples: u32) -> Result<usize, JsValue> {
-        self.sample_inner(degree, samples).map_err(to_js)
+        self.0.sample_uniform(degree, samples).map_err(to_js)
     }
 }
 
@@ -72,7 +54,6 @@ buffer_views!(S3UniformSampler {
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod tests {
     use super::*;
-    use crate::sphere::bezier::SphereBezier;
     use crate::sphere::examples::{EXAMPLE1_A, EXAMPLE1_POINTS};
     use crate::sphere::quat::unit_points_from_wxyz;
 
@@ -81,35 +62,35 @@ mod tests {
         let mut s = S3UniformSampler::new();
         let pts = EXAMPLE1_POINTS;
         for (i, p) in pts.iter().enumerate() {
-            s.points[4 * i..4 * i + 4].copy_from_slice(p);
+            s.0.points[4 * i..4 * i + 4].copy_from_slice(p);
         }
-        s.params[..3].copy_from_slice(&EXAMPLE1_A.lambdas);
-        assert_eq!(s.sample_inner(3, 1000).unwrap(), 4000);
-        let ptr = s.out.as_ptr();
-        assert_eq!(s.sample_inner(3, 500).unwrap(), 2000);
-        assert_eq!(s.out.as_ptr(), ptr, "a smaller request reuses the buffer");
+        s.0.params[..3].copy_from_slice(&EXAMPLE1_A.lambdas);
+        assert_eq!(s.0.sample_uniform(3, 1000).unwrap(), 4000);
+        let ptr = s.0.out.as_ptr();
+        assert_eq!(s.0.sample_uniform(3, 500).unwrap(), 2000);
+        assert_eq!(s.0.out.as_ptr(), ptr, "a smaller request reuses the buffer");
         let c = SphereBezier::new(
             &unit_points_from_wxyz(&s.points[..16], "p").unwrap(),
-            &s.params[..3],
+            &s.0.params[..3],
         )
         .unwrap();
         for i in [0, 1, 250, 499] {
             let q = c.point(i as f64 / 499.0).unwrap();
-            let o = &s.out[4 * i..4 * i + 4];
+            let o = &s.0.out[4 * i..4 * i + 4];
             let e =
                 (o[0] - q.w).abs() + (o[1] - q.x).abs() + (o[2] - q.y).abs() + (o[3] - q.z).abs();
             assert!(e < 1e-13, "sample {i}: {e}");
         }
-        assert!(s.sample_inner(0, 10).is_err());
-        assert!(s.sample_inner(3, 1).is_err());
-        s.params[0] = f64::NAN;
-        assert!(s.sample_inner(3, 10).is_err());
+        assert!(s.0.sample_uniform(0, 10).is_err());
+        assert!(s.0.sample_uniform(3, 1).is_err());
+        s.0.params[0] = f64::NAN;
+        assert!(s.0.sample_uniform(3, 10).is_err());
         // Beyond the hard range: refused as by every other entry point.
-        s.params[0] = 99.0;
-        let e = s.sample_inner(3, 10).unwrap_err();
+        s.0.params[0] = 99.0;
+        let e = s.0.sample_uniform(3, 10).unwrap_err();
         assert_eq!(e.code(), "param-out-of-range", "{e}");
-        s.params[0] = 0.0;
-        s.points[4..8].copy_from_slice(&[0.0; 4]);
-        assert!(s.sample_inner(3, 10).is_err());
+        s.0.params[0] = 0.0;
+        s.0.points[4..8].copy_from_slice(&[0.0; 4]);
+        assert!(s.0.sample_uniform(3, 10).is_err());
     }
 }

@@ -16,6 +16,7 @@
 
 pub mod build;
 mod families;
+pub mod flat;
 mod json;
 pub mod ranges;
 

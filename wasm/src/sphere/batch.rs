@@ -235,6 +235,23 @@ pub fn sample_bezier(
     SphereBezier::from_flat(points, params)?.sample_uniform(samples, out)
 }
 
+/// The curve of kind `kind` ([`S3Curve::from_flat`]) at each t of `ts` in one batch
+/// ([`S3Curve::values_at`]): 4 values (wxyz) per t, the errors of `s3Evaluate`.
+pub fn evaluate(
+    kind: &str,
+    points: &[f64],
+    params: &[f64],
+    tangent_scale: f64,
+    ts: &[f64],
+    order: u32,
+) -> Result<Vec<f64>, CurveError> {
+    let c = S3Curve::from_flat(kind, points, params, tangent_scale)?;
+    c.check_ts(ts)?;
+    let mut out = vec![0.0; 4 * ts.len()];
+    c.values_at(ts, order, &mut out)?;
+    Ok(out)
+}
+
 impl S3Curve {
     /// Points (0), first (1) or second (2, cumulative only) derivatives at each t of `ts`
     /// (already checked), wxyz into `out` (4 per t): Algorithm 1 and the spline's points on
