@@ -17,10 +17,11 @@ use crate::curve::BasisBezier;
 /// Capacity of the parameter input (f64).
 pub const MAX_R3_PARAMS: usize = 4 * MAX_FUNCTIONS;
 
-wrapper!(
-    /// Evaluates one R³ curve at many t through buffers in wasm memory.
-    R3Batch(Batch<BasisBezier>)
-);
+/// Evaluates one R³ curve at many t through buffers in wasm memory.
+#[wasm_bindgen]
+pub struct R3Batch(Batch<BasisBezier>);
+
+wrapper!(R3Batch(Batch<BasisBezier>));
 
 #[wasm_bindgen]
 impl R3Batch {

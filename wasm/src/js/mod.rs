@@ -12,13 +12,14 @@
 /// `len(&self) -> usize` (`self.field.len()`, in values of T), exported as `jsPtr` and `jsLen`;
 /// an entry `"doc" field: T => ptr jsPtr;` makes the pointer getter alone (a buffer whose
 /// length JS knows otherwise). `field` is reached through `Deref` on the core type the facade
-/// type wraps. (The docs are plain string literals: wasm-bindgen copies them into the `.d.ts`.)
+/// type wraps. (The docs are plain string literals, one or more — a line each: wasm-bindgen
+/// copies them into the `.d.ts`.)
 macro_rules! buffer_views {
-    ($ty:ty { $( $doc:literal $field:ident : $elem:ty => $ptr:ident $ptr_js:ident $(, $len:ident $len_js:ident)? ; )* }) => {
+    ($ty:ty { $( $($doc:literal)+ $field:ident : $elem:ty => $ptr:ident $ptr_js:ident $(, $len:ident $len_js:ident)? ; )* }) => {
         #[wasm_bindgen]
         impl $ty {
             $(
-                #[doc = $doc]
+                $(#[doc = $doc])+
                 #[wasm_bindgen(js_name = $ptr_js)]
                 pub fn $ptr(&self) -> *const $elem {
                     self.$field.as_ptr()
@@ -36,16 +37,13 @@ macro_rules! buffer_views {
     };
 }
 
-/// A facade type wrapping a core type, Graphite's `WasmBezier(Bezier)` shape:
-/// `#[wasm_bindgen] pub struct Name(Core)` (documented by the attributes given), `Deref` to the
-/// core type (so that [`buffer_views!`] and the delegates reach its fields and methods),
-/// `Default` (`Name::new()`) and `inner_mut` (the core value, for Rust callers and tests).
+/// The impls of a facade type wrapping a core type, Graphite's `WasmBezier(Bezier)` shape
+/// (`#[wasm_bindgen] pub struct Name(Core);`, declared beside the call so that its doc
+/// comment reaches the `.d.ts` as written): `Deref` to the core type (so that
+/// [`buffer_views!`] and the delegates reach its fields and methods), `Default`
+/// (`Name::new()`) and `inner_mut` (the core value, for Rust callers and tests).
 macro_rules! wrapper {
-    ($(#[$meta:meta])* $name:ident($core:ty)) => {
-        $(#[$meta])*
-        #[wasm_bindgen]
-        pub struct $name($core);
-
+    ($name:ident($core:ty)) => {
         impl std::ops::Deref for $name {
             type Target = $core;
             fn deref(&self) -> &$core {

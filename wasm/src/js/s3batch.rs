@@ -39,10 +39,11 @@ pub fn s3_evaluate_batch(
     crate::sphere::batch::evaluate(kind, points, params, tangent_scale, ts, order).map_err(to_js)
 }
 
-wrapper!(
-    /// Evaluates one S³ curve at many t through buffers in wasm memory.
-    S3Batch(Batch<S3Curve>)
-);
+/// Evaluates one S³ curve at many t through buffers in wasm memory.
+#[wasm_bindgen]
+pub struct S3Batch(Batch<S3Curve>);
+
+wrapper!(S3Batch(Batch<S3Curve>));
 
 #[wasm_bindgen]
 impl S3Batch {

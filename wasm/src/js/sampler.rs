@@ -12,10 +12,11 @@ pub use crate::analysis::viewer::{
     MAX_TOTAL_SAMPLES,
 };
 
-wrapper!(
-    /// Samples one curve of a registry family into reusable buffers (see the module doc).
-    Sampler(ViewSampler)
-);
+/// Samples one curve of a registry family into reusable buffers (see the module doc).
+#[wasm_bindgen]
+pub struct Sampler(ViewSampler);
+
+wrapper!(Sampler(ViewSampler));
 
 #[wasm_bindgen]
 impl Sampler {

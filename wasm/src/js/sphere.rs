@@ -34,11 +34,12 @@ use crate::sphere::projection::{rotation_from_angles, Rotation4};
 use crate::sphere::viewer::{ViewSampler, MAX_S3_PARAMS, MAX_S3_POINTS};
 use crate::sphere::warnings::warnings;
 
-wrapper!(
-    /// The viewer's sampler of one S³ curve ([`ViewSampler`]): inputs and outputs in wasm memory,
-    /// read and written by JS through typed-array views.
-    S3Sampler(ViewSampler)
-);
+/// The viewer's sampler of one S³ curve ([`ViewSampler`]): inputs and outputs in wasm memory,
+/// read and written by JS through typed-array views.
+#[wasm_bindgen]
+pub struct S3Sampler(ViewSampler);
+
+wrapper!(S3Sampler(ViewSampler));
 
 #[wasm_bindgen]
 impl S3Sampler {
@@ -253,7 +254,8 @@ buffer_views!(S3Sampler {
     points_in: f64 => points_ptr pointsPtr;
     "Pointer to the parameter input: 3·64 f64 (λ1..λn; per segment λ1, λ2, λ3; or λ, μ)."
     params_in: f64 => params_ptr paramsPtr;
-    "Pointer to the probe, 10 f64: q(t) wxyz, its projection xyz, visible (1/0), |ω(t)|, and the parameter t itself."
+    "Pointer to the probe, 10 f64: q(t) wxyz, its projection xyz, visible (1/0), |ω(t)|,"
+    "and the parameter t itself."
     probe: f64 => probe_ptr probePtr;
     "Pointer to the projected curve in segment layout (f32, 6 per segment)."
     line: f32 => line_ptr linePtr, line_len lineLen;

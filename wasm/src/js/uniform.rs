@@ -16,10 +16,11 @@ use crate::batch::Batch;
 pub use crate::sphere::batch::MAX_UNIFORM_SAMPLES;
 use crate::sphere::bezier::SphereBezier;
 
-wrapper!(
-    /// Samples a spherical Bézier curve of Algorithm 1 into a reused buffer in wasm memory.
-    S3UniformSampler(Batch<SphereBezier>)
-);
+/// Samples a spherical Bézier curve of Algorithm 1 into a reused buffer in wasm memory.
+#[wasm_bindgen]
+pub struct S3UniformSampler(Batch<SphereBezier>);
+
+wrapper!(S3UniformSampler(Batch<SphereBezier>));
 
 #[wasm_bindgen]
 impl S3UniformSampler {
