@@ -8,7 +8,7 @@ use super::bezier::SphereBezier;
 use super::cumulative::CumulativeCurve;
 use super::kinds::{check_params, Kind};
 use super::quat::unit_points_from_wxyz;
-use super::spline::{SphereSpline, MAX_DATA_POINTS, MAX_TANGENT_SCALE};
+use super::spline::{check_tangent_scale, SphereSpline, MAX_DATA_POINTS};
 use super::SphereCurve;
 use crate::error::CurveError;
 
@@ -196,13 +196,8 @@ impl S3Curve {
         })?;
         check_params(kind, count, params)?;
         let pts = unit_points_from_wxyz(points, kind.what())?;
-        if kind == Kind::Spline && !(0.0..=MAX_TANGENT_SCALE).contains(&s) {
-            return Err(CurveError::ParamOutOfRange {
-                param: "tangent scale s".to_owned(),
-                value: s,
-                min: 0.0,
-                max: MAX_TANGENT_SCALE,
-            });
+        if kind == Kind::Spline {
+            check_tangent_scale(s)?;
         }
         S3Curve::build(kind, &pts, params, s, &mut Vec::new())
     }

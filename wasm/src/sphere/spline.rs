@@ -61,6 +61,19 @@ pub const MAX_DATA_POINTS: usize = 4096;
 /// Largest tangent scale s (hard range [0, 4]).
 pub const MAX_TANGENT_SCALE: f64 = 4.0;
 
+/// The tangent scale s must lie in [0, [`MAX_TANGENT_SCALE`]] (NaN does not).
+pub fn check_tangent_scale(s: f64) -> Result<(), CurveError> {
+    if !(0.0..=MAX_TANGENT_SCALE).contains(&s) {
+        return Err(CurveError::ParamOutOfRange {
+            param: "tangent scale s".to_owned(),
+            value: s,
+            min: 0.0,
+            max: MAX_TANGENT_SCALE,
+        });
+    }
+    Ok(())
+}
+
 /// Below this ratio of the shorter to the longer tangent at a joint, a tangent counts as
 /// vanishing and the joint angle is undefined.
 const VANISHING_TANGENT: f64 = 1e-10;
@@ -116,14 +129,7 @@ impl SphereSpline {
                 }
             }
         }
-        if !(0.0..=MAX_TANGENT_SCALE).contains(&s) {
-            return Err(CurveError::ParamOutOfRange {
-                param: "tangent scale s".to_owned(),
-                value: s,
-                min: 0.0,
-                max: MAX_TANGENT_SCALE,
-            });
-        }
+        check_tangent_scale(s)?;
         let q = normalize_all(data, "spline data points")?;
         let antipodal = |i: usize| CurveError::Antipodal {
             what: "spline data points (their tangent construction)",

@@ -18,7 +18,7 @@ use super::projection::{Projection, Rotation4};
 use super::quat::{conj, from_wxyz, mul, normalize, to_wxyz, try_normalize};
 use super::sampling::{sample_line, LineStats, Projector, SampleOptions};
 use super::slerp::check_parameter;
-use super::spline::MAX_TANGENT_SCALE;
+use super::spline::check_tangent_scale;
 use super::warnings::{warning_count, warning_fields, ParamWarning};
 use super::SphereCurve;
 use crate::display::f32s;
@@ -176,14 +176,7 @@ impl ViewSampler {
 
     /// The spline's tangent scale s ∈ [0, 4] (1: the thesis; 1/3: Catmull-Rom).
     pub fn set_tangent_scale(&mut self, s: f64) -> Result<(), CurveError> {
-        if !(0.0..=MAX_TANGENT_SCALE).contains(&s) {
-            return Err(CurveError::ParamOutOfRange {
-                param: "tangent scale s".to_owned(),
-                value: s,
-                min: 0.0,
-                max: MAX_TANGENT_SCALE,
-            });
-        }
+        check_tangent_scale(s)?;
         self.tangent_scale = s;
         Ok(())
     }
