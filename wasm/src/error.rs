@@ -212,89 +212,106 @@ pub enum Field<'a> {
 }
 
 impl CurveError {
-    /// The variant's fields besides `code`, in a fixed order, for a caller that hands them on
+    /// Calls `f` with each of the variant's fields besides `code`, in a fixed order, for a
+    /// caller that hands them on
     /// (the facade sets them on a JS `Error`, so that the UI can say the same in another
     /// language): `param`, `value`, `min`, `max` for range errors (the degree's too, as
     /// `param` = "degree"; a count's range names its `what` instead of `param`), and `what`,
     /// `index`, `expected`, `given`, `family`, `id`, `first`, `second` where the variant has
     /// them.
-    pub fn fields(&self) -> Vec<(&'static str, Field<'_>)> {
+    pub fn fields(&self, mut f: impl FnMut(&'static str, Field<'_>)) {
         use Field::{Num, Str};
-        let range = |name, label, v: f64, lo: f64, hi: f64| {
-            vec![
-                (name, Str(label)),
-                ("value", Num(v)),
-                ("min", Num(lo)),
-                ("max", Num(hi)),
-            ]
-        };
+        /// `name` = `label`, then `value`, `min`, `max` of a range error.
+        fn range(
+            f: &mut impl FnMut(&'static str, Field<'_>),
+            name: &'static str,
+            label: &str,
+            v: f64,
+            lo: f64,
+            hi: f64,
+        ) {
+            f(name, Field::Str(label));
+            f("value", Field::Num(v));
+            f("min", Field::Num(lo));
+            f("max", Field::Num(hi));
+        }
         match self {
-            CurveError::UnknownFamily { id } => vec![("id", Str(id))],
+            CurveError::UnknownFamily { id } => f("id", Str(id)),
             CurveError::DegreeOutOfRange {
                 family,
                 degree,
                 min,
                 max,
             } => {
-                let mut f = vec![("family", Str(family))];
-                f.extend(range(
+                f("family", Str(family));
+                range(
+                    &mut f,
                     "param",
                     "degree",
                     *degree as f64,
                     *min as f64,
                     *max as f64,
-                ));
-                f
+                );
             }
             CurveError::ParamOutOfRange {
                 param,
                 value,
                 min,
                 max,
-            } => range("param", param, *value, *min, *max),
+            } => range(&mut f, "param", param, *value, *min, *max),
             CurveError::WrongLength {
                 what,
                 expected,
                 given,
-            } => vec![
-                ("what", Str(what)),
-                ("expected", Num(*expected as f64)),
-                ("given", Num(*given as f64)),
-            ],
+            } => {
+                f("what", Str(what));
+                f("expected", Num(*expected as f64));
+                f("given", Num(*given as f64));
+            }
             CurveError::NotFinite { what, index } | CurveError::ZeroNorm { what, index } => {
-                vec![("what", Str(what)), ("index", Num(*index as f64))]
+                f("what", Str(what));
+                f("index", Num(*index as f64));
             }
             CurveError::PointCount {
                 family,
                 given,
                 expected,
-            } => vec![
-                ("family", Str(family)),
-                ("given", Num(*given as f64)),
-                ("expected", Str(expected)),
-            ],
-            CurveError::NotSingle { family } => vec![("family", Str(family))],
+            } => {
+                f("family", Str(family));
+                f("given", Num(*given as f64));
+                f("expected", Str(expected));
+            }
+            CurveError::NotSingle { family } => f("family", Str(family)),
             CurveError::NotPositive { param, value } => {
-                vec![("param", Str(param)), ("value", Num(*value))]
+                f("param", Str(param));
+                f("value", Num(*value));
             }
             CurveError::ZeroDenominator { what, value } => {
-                vec![("what", Str(what)), ("value", Num(*value))]
+                f("what", Str(what));
+                f("value", Num(*value));
             }
             CurveError::CountOutOfRange {
                 what,
                 value,
                 min,
                 max,
-            } => range("what", what, *value as f64, *min as f64, *max as f64),
+            } => range(
+                &mut f,
+                "what",
+                what,
+                *value as f64,
+                *min as f64,
+                *max as f64,
+            ),
             CurveError::Antipodal {
                 what,
                 first,
                 second,
-            } => vec![
-                ("what", Str(what)),
-                ("first", Num(*first as f64)),
-                ("second", Num(*second as f64)),
-            ],
+            } => {
+                f("what", Str(what));
+                f("first", Num(*first as f64));
+                f("second", Num(*second as f64));
+            }
         }
     }
 }

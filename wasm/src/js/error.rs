@@ -12,14 +12,15 @@ use crate::error::{CurveError, Field};
 pub fn to_js(e: CurveError) -> JsValue {
     let err = js_sys::Error::new(&e.message(super::num));
     err.set_name("CurveError");
-    let code = ("code", Field::Str(e.code()));
-    for (key, value) in std::iter::once(code).chain(e.fields()) {
+    let set = |key: &str, value: Field<'_>| {
         let value = match value {
             Field::Str(s) => JsValue::from_str(s),
             Field::Num(x) => JsValue::from_f64(x),
         };
         // Reflect::set fails only on frozen objects; a fresh Error is not.
         let _ = js_sys::Reflect::set(&err, &JsValue::from_str(key), &value);
-    }
+    };
+    set("code", Field::Str(e.code()));
+    e.fields(set);
     err.into()
 }
