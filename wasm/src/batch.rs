@@ -10,6 +10,7 @@
 //! registry family) and [`S3Curve::values_at`] (Algorithm 1 of 3.1.2, the G¹ spline of 3.2,
 //! the cumulative curve of 3.4).
 
+use crate::basis::MAX_FUNCTIONS;
 use crate::curve::batch::{check_order, check_ts};
 use crate::curve::BasisBezier;
 use crate::error::CurveError;
@@ -18,6 +19,9 @@ use crate::sphere::batch::check_uniform_samples;
 use crate::sphere::bezier::{SphereBezier, MAX_DEGREE};
 use crate::sphere::curve::S3Curve;
 use crate::sphere::kinds::Kind;
+
+/// Capacity of the R³ batch's parameter input (f64): four per function of the largest basis.
+pub const MAX_R3_PARAMS: usize = 4 * MAX_FUNCTIONS;
 
 /// The input and output buffers of one batch evaluator, and its curve.
 pub struct Batch<C> {
@@ -186,3 +190,116 @@ impl Batch<SphereBezier> {
         Ok(len)
     }
 }
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+mod tests {
+    use super::*;
+    use crate::curve::ParamCurve3;
+    use crate::registry::bezier_curve as curve;
+    use crate::sphere::examples::{EXAMPLE1_A, EXAMPLE1_POINTS};
+    use crate::sphere::quat::unit_points_from_wxyz;
+
+    #[test]
+    fn evaluates_in_place_like_the_general_path_and_reports_bad_input() {
+        let mut b: Batch<BasisBezier> = Batch::new(vec![0.0; 3 * MAX_FUNCTIONS], MAX_R3_PARAMS);
+        let p = [
+            -3.0, -1.0, 0.2, -2.0, 2.0, 1.5, 2.0, 2.4, -1.5, 3.0, -1.0, 1.0,
+        ];
+        b.points[..12].copy_from_slice(&p);
+        b.params[..2].copy_from_slice(&[1.0, -2.0]);
+        assert!(b.evaluate_r3(0, 0).is_err(), "no curve yet");
+        assert_eq!(b.set_r3("lambda_mu", 3, 2, 4).unwrap(), 4);
+        b.reserve_ts(101);
+        for (i, t) in b.ts.iter_mut().enumerate() {
+            *t = i as f64 / 100.0;
+        }
+        let c = curve("lambda_mu", 3, &[1.0, -2.0], &p).unwrap();
+        for order in 0..=2u32 {
+            assert_eq!(b.evaluate_r3(order, 101).unwrap(), 303);
+            for i in 0..101 {
+                let e = c.eval(i as f64 / 100.0, order as usize);
+                let o = &b.out[3 * i..3 * i + 3];
+                let d = (o[0] - e.x)
+                    .abs()
+                    .max((o[1] - e.y).abs())
+                    .max((o[2] - e.z).abs());
+                assert!(d < 1e-13 * (1.0 + e.length()), "order {order}, t {i}: {d}");
+            }
+        }
+        assert!(b.evaluate_r3(0, 102).is_err(), "more t than reserved");
+        assert_eq!(
+            b.evaluate_r3(3, 10).unwrap_err().code(),
+            "count-out-of-range"
+        );
+        b.ts[5] = 1.5;
+        assert_eq!(
+            b.evaluate_r3(0, 10).unwrap_err().code(),
+            "param-out-of-range"
+        );
+        b.ts[5] = f64::NAN;
+        assert_eq!(b.evaluate_r3(0, 10).unwrap_err().code(), "not-finite");
+        b.params[0] = 99.0;
+        assert_eq!(
+            b.set_r3("lambda_mu", 3, 2, 4).unwrap_err().code(),
+            "param-out-of-range"
+        );
+        assert!(b.evaluate_r3(0, 1).is_err(), "a refused curve is not kept");
+        assert!(b.set_r3("nope", 3, 2, 4).is_err());
+        assert!(b.set_r3("lambda_mu", 3, MAX_R3_PARAMS + 1, 4).is_err());
+        b.params[0] = 1.0;
+        assert_eq!(
+            b.set_r3("lambda_mu", 3, 1, 4).unwrap_err().code(),
+            "wrong-length"
+        );
+        assert_eq!(
+            b.set_r3("lambda_mu", 3, 2, 3).unwrap_err().code(),
+            "wrong-length"
+        );
+        assert!(b.set_r3("lambda_mu", 3, 2, MAX_FUNCTIONS + 1).is_err());
+    }
+
+    #[test]
+    fn samples_into_the_reused_buffer_and_reports_bad_input() {
+        let mut points = vec![0.0; 4 * (MAX_DEGREE + 1)];
+        for c in points.chunks_exact_mut(4) {
+            c[0] = 1.0;
+        }
+        let mut s: Batch<SphereBezier> = Batch::new(points, MAX_DEGREE);
+        let pts = EXAMPLE1_POINTS;
+        for (i, p) in pts.iter().enumerate() {
+            s.points[4 * i..4 * i + 4].copy_from_slice(p);
+        }
+        s.params[..3].copy_from_slice(&EXAMPLE1_A.lambdas);
+        assert_eq!(s.sample_uniform(3, 1000).unwrap(), 4000);
+        let ptr = s.out.as_ptr();
+        assert_eq!(s.sample_uniform(3, 500).unwrap(), 2000);
+        assert_eq!(s.out.as_ptr(), ptr, "a smaller request reuses the buffer");
+        let c = SphereBezier::new(
+            &unit_points_from_wxyz(&s.points[..16], "p").unwrap(),
+            &s.params[..3],
+        )
+        .unwrap();
+        for i in [0, 1, 250, 499] {
+            let q = c.point(i as f64 / 499.0).unwrap();
+            let o = &s.out[4 * i..4 * i + 4];
+            let e =
+                (o[0] - q.w).abs() + (o[1] - q.x).abs() + (o[2] - q.y).abs() + (o[3] - q.z).abs();
+            assert!(e < 1e-13, "sample {i}: {e}");
+        }
+        assert!(s.sample_uniform(0, 10).is_err());
+        assert!(s.sample_uniform(3, 1).is_err());
+        s.params[0] = f64::NAN;
+        assert!(s.sample_uniform(3, 10).is_err());
+        // Beyond the hard range: refused as by every other entry point.
+        s.params[0] = 99.0;
+        let e = s.sample_uniform(3, 10).unwrap_err();
+        assert_eq!(e.code(), "param-out-of-range", "{e}");
+        s.params[0] = 0.0;
+        s.points[4..8].copy_from_slice(&[0.0; 4]);
+        assert!(s.sample_uniform(3, 10).is_err());
+    }
+}
+
+#[cfg(all(test, not(target_arch = "wasm32")))]
+#[path = "batch_s3_tests.rs"]
+mod s3_tests;

@@ -14,8 +14,8 @@ use crate::basis::MAX_FUNCTIONS;
 use crate::batch::Batch;
 use crate::curve::BasisBezier;
 
-/// Capacity of the parameter input (f64).
-pub const MAX_R3_PARAMS: usize = 4 * MAX_FUNCTIONS;
+/// Capacity of the parameter input (f64), kept at its old path.
+pub use crate::batch::MAX_R3_PARAMS;
 
 /// Evaluates one R³ curve at many t through buffers in wasm memory.
 #[wasm_bindgen]
@@ -78,72 +78,3 @@ buffer_views!(R3Batch {
     "Pointer to the output (xyz per t), valid until the next `evaluate`."
     out: f64 => out_ptr outPtr;
 });
-
-#[cfg(all(test, not(target_arch = "wasm32")))]
-mod tests {
-    use super::*;
-    use crate::analysis::ParamCurve3;
-    use crate::registry::bezier_curve as curve;
-
-    #[test]
-    fn evaluates_in_place_like_the_general_path_and_reports_bad_input() {
-        let mut b = R3Batch::new();
-        let p = [
-            -3.0, -1.0, 0.2, -2.0, 2.0, 1.5, 2.0, 2.4, -1.5, 3.0, -1.0, 1.0,
-        ];
-        b.0.points[..12].copy_from_slice(&p);
-        b.0.params[..2].copy_from_slice(&[1.0, -2.0]);
-        assert!(b.0.evaluate_r3(0, 0).is_err(), "no curve yet");
-        assert_eq!(b.0.set_r3("lambda_mu", 3, 2, 4).unwrap(), 4);
-        b.ts_ptr(101);
-        for (i, t) in b.0.ts.iter_mut().enumerate() {
-            *t = i as f64 / 100.0;
-        }
-        let c = curve("lambda_mu", 3, &[1.0, -2.0], &p).unwrap();
-        for order in 0..=2u32 {
-            assert_eq!(b.0.evaluate_r3(order, 101).unwrap(), 303);
-            for i in 0..101 {
-                let e = c.eval(i as f64 / 100.0, order as usize);
-                let o = &b.0.out[3 * i..3 * i + 3];
-                let d = (o[0] - e.x)
-                    .abs()
-                    .max((o[1] - e.y).abs())
-                    .max((o[2] - e.z).abs());
-                assert!(d < 1e-13 * (1.0 + e.length()), "order {order}, t {i}: {d}");
-            }
-        }
-        assert!(b.0.evaluate_r3(0, 102).is_err(), "more t than reserved");
-        assert_eq!(
-            b.0.evaluate_r3(3, 10).unwrap_err().code(),
-            "count-out-of-range"
-        );
-        b.0.ts[5] = 1.5;
-        assert_eq!(
-            b.0.evaluate_r3(0, 10).unwrap_err().code(),
-            "param-out-of-range"
-        );
-        b.0.ts[5] = f64::NAN;
-        assert_eq!(b.0.evaluate_r3(0, 10).unwrap_err().code(), "not-finite");
-        b.0.params[0] = 99.0;
-        assert_eq!(
-            b.0.set_r3("lambda_mu", 3, 2, 4).unwrap_err().code(),
-            "param-out-of-range"
-        );
-        assert!(
-            b.0.evaluate_r3(0, 1).is_err(),
-            "a refused curve is not kept"
-        );
-        assert!(b.0.set_r3("nope", 3, 2, 4).is_err());
-        assert!(b.0.set_r3("lambda_mu", 3, MAX_R3_PARAMS + 1, 4).is_err());
-        b.0.params[0] = 1.0;
-        assert_eq!(
-            b.0.set_r3("lambda_mu", 3, 1, 4).unwrap_err().code(),
-            "wrong-length"
-        );
-        assert_eq!(
-            b.0.set_r3("lambda_mu", 3, 2, 3).unwrap_err().code(),
-            "wrong-length"
-        );
-        assert!(b.0.set_r3("lambda_mu", 3, 2, MAX_FUNCTIONS + 1).is_err());
-    }
-}

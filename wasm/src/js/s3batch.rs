@@ -107,7 +107,3 @@ buffer_views!(S3Batch {
     "Pointer to the output (wxyz per t), valid until the next `evaluate`."
     out: f64 => out_ptr outPtr;
 });
-
-#[cfg(all(test, not(target_arch = "wasm32")))]
-#[path = "s3batch_tests.rs"]
-mod tests;

@@ -1,6 +1,7 @@
 //! Tests of the batch evaluators against the one-t-at-a-time path (`S3Curve`).
 use super::*;
 use crate::sphere::quat::{from_wxyz, mul};
+use crate::sphere::spline::MAX_DATA_POINTS;
 use crate::sphere::SphereCurve;
 use glam::DQuat;
 
@@ -57,7 +58,7 @@ fn worst(a: &[f64], b: &[f64]) -> f64 {
 
 fn batch(c: &S3Curve, ts: &[f64], order: u32) -> Vec<f64> {
     let mut out = vec![0.0; 4 * ts.len()];
-    values_at(c, ts, order, &mut out).unwrap();
+    c.values_at(ts, order, &mut out).unwrap();
     out
 }
 
@@ -169,57 +170,53 @@ fn the_copying_call_and_the_zero_copy_batch_agree_and_report_bad_input() {
     let params = vec![0.1; 3 * 63];
     let c = S3Curve::from_flat("spline", &pts, &params, 1.0).unwrap();
     let ts = r.sorted(500, c.domain().1);
-    let mut b = S3Batch::new();
-    assert!(b.0.evaluate_s3(0, 0).is_err(), "no curve yet");
-    b.0.points[..pts.len()].copy_from_slice(&pts);
-    b.0.params[..params.len()].copy_from_slice(&params);
-    b.0.set_s3("spline", 64, 189, 1.0).unwrap();
-    b.ts_ptr(ts.len());
-    b.0.ts[..ts.len()].copy_from_slice(&ts);
+    let mut b: Batch<S3Curve> = Batch::new(vec![0.0; 4 * MAX_DATA_POINTS], 3 * MAX_DATA_POINTS);
+    assert!(b.evaluate_s3(0, 0).is_err(), "no curve yet");
+    b.points[..pts.len()].copy_from_slice(&pts);
+    b.params[..params.len()].copy_from_slice(&params);
+    b.set_s3("spline", 64, 189, 1.0).unwrap();
+    b.reserve_ts(ts.len());
+    b.ts[..ts.len()].copy_from_slice(&ts);
     for order in [0, 1] {
-        assert_eq!(b.0.evaluate_s3(order, ts.len()).unwrap(), 4 * ts.len());
-        assert!(worst(&b.0.out[..4 * ts.len()], &reference(&c, &ts, order)) < 1e-13);
+        assert_eq!(b.evaluate_s3(order, ts.len()).unwrap(), 4 * ts.len());
+        assert!(worst(&b.out[..4 * ts.len()], &reference(&c, &ts, order)) < 1e-13);
     }
-    let ptr = b.0.out.as_ptr();
-    b.0.evaluate_s3(0, 100).unwrap();
-    assert_eq!(b.0.out.as_ptr(), ptr, "a smaller request reuses the buffer");
+    let ptr = b.out.as_ptr();
+    b.evaluate_s3(0, 100).unwrap();
+    assert_eq!(b.out.as_ptr(), ptr, "a smaller request reuses the buffer");
     // Typed errors.
-    let code = |b: &mut S3Batch, order, n| b.0.evaluate_s3(order, n).unwrap_err().code();
+    let code = |b: &mut Batch<S3Curve>, order, n| b.evaluate_s3(order, n).unwrap_err().code();
     assert_eq!(code(&mut b, 2, 10), "count-out-of-range");
     assert_eq!(code(&mut b, 0, ts.len() + 1), "wrong-length");
-    b.0.ts[3] = f64::NAN;
+    b.ts[3] = f64::NAN;
     assert_eq!(code(&mut b, 0, 10), "not-finite");
-    b.0.ts[3] = 1e9;
+    b.ts[3] = 1e9;
     assert_eq!(code(&mut b, 0, 10), "param-out-of-range");
     assert_eq!(
-        b.0.set_s3("bezier", 12, 11, 1.0).unwrap_err().code(),
+        b.set_s3("bezier", 12, 11, 1.0).unwrap_err().code(),
         "point-count"
     );
-    assert!(b.0.set_s3("nope", 4, 3, 1.0).is_err());
-    b.0.params[0] = 99.0;
+    assert!(b.set_s3("nope", 4, 3, 1.0).is_err());
+    b.params[0] = 99.0;
     assert_eq!(
-        b.0.set_s3("spline", 64, 189, 1.0).unwrap_err().code(),
+        b.set_s3("spline", 64, 189, 1.0).unwrap_err().code(),
         "param-out-of-range"
     );
-    assert!(
-        b.0.evaluate_s3(0, 1).is_err(),
-        "a refused curve is not kept"
-    );
-    b.0.params[0] = 0.0;
+    assert!(b.evaluate_s3(0, 1).is_err(), "a refused curve is not kept");
+    b.params[0] = 0.0;
     assert_eq!(
-        b.0.set_s3("spline", 64, 188, 1.0).unwrap_err().code(),
+        b.set_s3("spline", 64, 188, 1.0).unwrap_err().code(),
         "wrong-length"
     );
     assert!(b
-        .0
         .set_s3("spline", 64, 3 * MAX_DATA_POINTS + 1, 1.0)
         .is_err());
-    b.0.points[4..8].copy_from_slice(&[0.0; 4]);
+    b.points[4..8].copy_from_slice(&[0.0; 4]);
     assert_eq!(
-        b.0.set_s3("spline", 64, 189, 1.0).unwrap_err().code(),
+        b.set_s3("spline", 64, 189, 1.0).unwrap_err().code(),
         "zero-norm"
     );
     let bez = S3Curve::from_flat("bezier", &pts[..16], &[0.0; 3], 1.0).unwrap();
     let mut out = [0.0; 4];
-    assert!(values_at(&bez, &[0.5], 2, &mut out).is_err());
+    assert!(bez.values_at(&[0.5], 2, &mut out).is_err());
 }
