@@ -15,6 +15,8 @@ step "cargo clippy -D warnings"
 (cd wasm && cargo clippy --all-targets --target wasm32-unknown-unknown -- -D warnings)
 step "cargo test"
 (cd wasm && cargo test)
+step "cargo doc (the Rust API reference; broken links are errors)"
+(cd wasm && RUSTDOCFLAGS="-D warnings" cargo doc --no-deps --lib)
 step "wasm-pack test --node"
 # The facade tests run with simd128, as the release build does (the scalar fallbacks are
 # covered by the native cargo test).

@@ -202,6 +202,120 @@ impl CurveError {
     }
 }
 
+/// The value of one machine-readable field of a [`CurveError`] ([`CurveError::fields`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Field<'a> {
+    /// A text: an id, a label, a description.
+    Str(&'a str),
+    /// A number (counts as f64).
+    Num(f64),
+}
+
+impl CurveError {
+    /// Calls `f` with each of the variant's fields besides `code`, in a fixed order, for a
+    /// caller that hands them on
+    /// (the facade sets them on a JS `Error`, so that the UI can say the same in another
+    /// language): `param`, `value`, `min`, `max` for range errors (the degree's too, as
+    /// `param` = "degree"; a count's range names its `what` instead of `param`), and `what`,
+    /// `index`, `expected`, `given`, `family`, `id`, `first`, `second` where the variant has
+    /// them.
+    pub fn fields(&self, mut f: impl FnMut(&'static str, Field<'_>)) {
+        use Field::{Num, Str};
+        /// `name` = `label`, then `value`, `min`, `max` of a range error.
+        fn range(
+            f: &mut impl FnMut(&'static str, Field<'_>),
+            name: &'static str,
+            label: &str,
+            v: f64,
+            lo: f64,
+            hi: f64,
+        ) {
+            f(name, Field::Str(label));
+            f("value", Field::Num(v));
+            f("min", Field::Num(lo));
+            f("max", Field::Num(hi));
+        }
+        match self {
+            CurveError::UnknownFamily { id } => f("id", Str(id)),
+            CurveError::DegreeOutOfRange {
+                family,
+                degree,
+                min,
+                max,
+            } => {
+                f("family", Str(family));
+                range(
+                    &mut f,
+                    "param",
+                    "degree",
+                    *degree as f64,
+                    *min as f64,
+                    *max as f64,
+                );
+            }
+            CurveError::ParamOutOfRange {
+                param,
+                value,
+                min,
+                max,
+            } => range(&mut f, "param", param, *value, *min, *max),
+            CurveError::WrongLength {
+                what,
+                expected,
+                given,
+            } => {
+                f("what", Str(what));
+                f("expected", Num(*expected as f64));
+                f("given", Num(*given as f64));
+            }
+            CurveError::NotFinite { what, index } | CurveError::ZeroNorm { what, index } => {
+                f("what", Str(what));
+                f("index", Num(*index as f64));
+            }
+            CurveError::PointCount {
+                family,
+                given,
+                expected,
+            } => {
+                f("family", Str(family));
+                f("given", Num(*given as f64));
+                f("expected", Str(expected));
+            }
+            CurveError::NotSingle { family } => f("family", Str(family)),
+            CurveError::NotPositive { param, value } => {
+                f("param", Str(param));
+                f("value", Num(*value));
+            }
+            CurveError::ZeroDenominator { what, value } => {
+                f("what", Str(what));
+                f("value", Num(*value));
+            }
+            CurveError::CountOutOfRange {
+                what,
+                value,
+                min,
+                max,
+            } => range(
+                &mut f,
+                "what",
+                what,
+                *value as f64,
+                *min as f64,
+                *max as f64,
+            ),
+            CurveError::Antipodal {
+                what,
+                first,
+                second,
+            } => {
+                f("what", Str(what));
+                f("first", Num(*first as f64));
+                f("second", Num(*second as f64));
+            }
+        }
+    }
+}
+
 impl fmt::Display for CurveError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(&self.message(rust_num))

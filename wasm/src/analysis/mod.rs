@@ -14,6 +14,8 @@
 //!   (point, curvature vector, τ, polyline length).
 //! - [`spline_geometry`] — a piecewise curve at its global parameter: derivatives of order
 //!   1–3 (the third exact, from the segments' Bézier form), curvature vector, torsion.
+//! - [`viewer`] — the R³ viewer's sampler: a registry family's curve, its samples, comb,
+//!   joints and basis plot in reused buffers (the facade hands them to JS as views).
 
 pub mod arclength;
 #[cfg(all(test, not(target_arch = "wasm32")))]
@@ -28,6 +30,7 @@ mod test_curves;
 mod third_derivative_tests;
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod torsion_tests;
+pub mod viewer;
 
 pub use crate::curve::{curvature, third_derivative, torsion, ParamCurve3};
 

@@ -1,4 +1,4 @@
-//! The cubic λμ-B basis (thesis 1.1, after its reference [14]).
+//! The cubic λμ-B basis (thesis 1.1, after its reference \[14\]).
 //!
 //! ```text
 //! b0 = (1 − λt)(1 − t)³          b1 = (3 + λ − λt)(1 − t)² t

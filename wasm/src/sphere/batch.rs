@@ -7,7 +7,7 @@
 //!   `Q¹_j(t) = FixedArc(Q⁰_j, Q⁰_{j+1})(t)`, `Q^{r+1}_j = Slerp(Q^r_j, Q^r_{j+1}, t)`,
 //!   `q(t) = Q^{n+1}_0` — the first level's arcs have fixed end points (their frame and angle
 //!   are computed once, one sine/cosine pair per t), every later level is the chord-angle
-//!   slerp of [`fast_slerp::slerp`]; blocks of [`BLOCK`] lane groups, level by level, as in
+//!   slerp of [`fast_slerp::slerp`]; blocks of `BLOCK` lane groups, level by level, as in
 //!   [`SphereBezier::sample_uniform`]. Parameters outside [0, 1] (extrapolation) and lanes
 //!   that meet near-antipodal points are recomputed by the exact [`SphereBezier::point`].
 //! - **The G¹ spline (3.2)**, [`SphereSpline::points_at`]: the global chord-length parameter u
@@ -24,16 +24,16 @@
 
 use glam::DQuat;
 
-use super::bezier::SphereBezier;
+use super::bezier::{first_level_arcs, reduce_levels, write_block, Levels, SphereBezier, BLOCK};
 use super::cumulative::CumulativeCurve;
-use super::fast_slerp::{self, FixedArc, Q4};
+use super::curve::S3Curve;
+use super::fast_slerp;
+use super::kinds::{check_params, Kind};
 use super::lanes::{Lanes, Wide};
 use super::quat::to_wxyz;
+use super::quat::unit_points_from_wxyz;
 use super::spline::SphereSpline;
 use crate::error::CurveError;
-
-/// Lane groups per block of the kernel (as in the uniform sampler).
-const BLOCK: usize = 16;
 
 /// Most elevated points Q⁰_0..Q⁰_{n+1} (degree 10).
 const MAX_ELEVATED: usize = super::bezier::MAX_DEGREE + 2;
@@ -52,20 +52,10 @@ fn points_kernel<L: Lanes>(
     out: &mut [f64],
 ) -> Result<bool, CurveError> {
     let m = q.len() - 1;
-    let mut arcs = [None; MAX_ELEVATED - 1];
-    for (j, a) in arcs.iter_mut().enumerate().take(m) {
-        *a = Some(FixedArc::<L>::new(to_wxyz(q[j]), to_wxyz(q[j + 1])).ok_or(
-            CurveError::Antipodal {
-                what: "elevated control points Q⁰ of Algorithm 1",
-                first: j,
-                second: j + 1,
-            },
-        )?);
-    }
+    let arcs = first_level_arcs::<L>(q)?;
     let k = fast_slerp::constants::<L>();
     let mut bad = L::none();
-    let zero: Q4<L> = [L::splat(0.0); 4];
-    let mut level = [[zero; BLOCK]; MAX_ELEVATED - 1];
+    let mut level: Levels<L> = [[[L::splat(0.0); 4]; BLOCK]; MAX_ELEVATED - 1];
     let mut tl = [L::splat(0.0); BLOCK];
     let n = ts.len();
     for start in (0..n).step_by(L::LANES * BLOCK) {
@@ -80,25 +70,8 @@ fn points_kernel<L: Lanes>(
                 *p = arc.point(*t, &k);
             }
         }
-        for len in (1..m).rev() {
-            for j in 0..len {
-                let (head, tail) = level.split_at_mut(j + 1);
-                let (a, b) = (&mut head[j], &tail[0]);
-                for g in 0..groups {
-                    a[g] = fast_slerp::slerp(&a[g], &b[g], tl[g], &mut bad, &k);
-                }
-            }
-        }
-        for (g, p) in level[0].iter().enumerate().take(groups) {
-            for l in 0..L::LANES {
-                let i = start + g * L::LANES + l;
-                if i < n {
-                    for c in 0..4 {
-                        out[4 * i + c] = p[c].lane(l);
-                    }
-                }
-            }
-        }
+        reduce_levels(&mut level, m, groups, &tl, &mut bad, &k);
+        write_block(&level[0], start, groups, n, out);
     }
     Ok(L::any(bad))
 }
@@ -221,5 +194,85 @@ impl CumulativeCurve {
             write(out, i, q);
         }
         Ok(())
+    }
+}
+
+/// Largest sample count of the uniform Algorithm-1 samplers ([`sample_bezier`]).
+pub const MAX_UNIFORM_SAMPLES: u32 = 1_000_000;
+
+/// `samples` in 2..=[`MAX_UNIFORM_SAMPLES`].
+pub fn check_uniform_samples(samples: u32) -> Result<usize, CurveError> {
+    if !(2..=MAX_UNIFORM_SAMPLES).contains(&samples) {
+        return Err(CurveError::CountOutOfRange {
+            what: "samples",
+            value: samples as i64,
+            min: 2,
+            max: MAX_UNIFORM_SAMPLES as usize,
+        });
+    }
+    Ok(samples as usize)
+}
+
+impl SphereBezier {
+    /// Algorithm 1 on flat wxyz control points (normalised here) and λ1..λn, every input
+    /// validated: the points, then the parameters against their hard range, then the curve.
+    pub fn from_flat(points: &[f64], params: &[f64]) -> Result<SphereBezier, CurveError> {
+        let pts = unit_points_from_wxyz(points, "control points")?;
+        check_params(Kind::Bezier, pts.len(), params)?;
+        SphereBezier::new(&pts, params)
+    }
+}
+
+/// The Algorithm-1 curve on flat wxyz `points` and λ1..λn at `samples` uniform t ∈ [0, 1]
+/// ([`SphereBezier::sample_uniform`]), wxyz per sample into `out`.
+pub fn sample_bezier(
+    points: &[f64],
+    params: &[f64],
+    samples: u32,
+    out: &mut Vec<f64>,
+) -> Result<(), CurveError> {
+    let samples = check_uniform_samples(samples)?;
+    SphereBezier::from_flat(points, params)?.sample_uniform(samples, out)
+}
+
+/// The curve of kind `kind` ([`S3Curve::from_flat`]) at each t of `ts` in one batch
+/// ([`S3Curve::values_at`]): 4 values (wxyz) per t, the errors of `s3Evaluate`.
+pub fn evaluate(
+    kind: &str,
+    points: &[f64],
+    params: &[f64],
+    tangent_scale: f64,
+    ts: &[f64],
+    order: u32,
+) -> Result<Vec<f64>, CurveError> {
+    let c = S3Curve::from_flat(kind, points, params, tangent_scale)?;
+    c.check_ts(ts)?;
+    let mut out = vec![0.0; 4 * ts.len()];
+    c.values_at(ts, order, &mut out)?;
+    Ok(out)
+}
+
+impl S3Curve {
+    /// Points (0), first (1) or second (2, cumulative only) derivatives at each t of `ts`
+    /// (already checked), wxyz into `out` (4 per t): Algorithm 1 and the spline's points on
+    /// the fast kernel, the rest by the hoisted exact formulas (see the module doc).
+    pub fn values_at(&self, ts: &[f64], order: u32, out: &mut [f64]) -> Result<(), CurveError> {
+        match (self, order) {
+            (S3Curve::Bezier(b), 0) => b.points_at(ts, out),
+            (S3Curve::Bezier(b), 1) => b.derivatives_at(ts, out),
+            (S3Curve::Spline(s), 0) => s.points_at(ts, out),
+            (S3Curve::Spline(s), 1) => s.derivatives_at(ts, out),
+            (S3Curve::Cumulative(q), 0..=2) => q.values_at(ts, order as usize, out),
+            _ => Err(CurveError::CountOutOfRange {
+                what: "derivative order (2 is available for the cumulative curve only)",
+                value: order as i64,
+                min: 0,
+                max: if matches!(self, S3Curve::Cumulative(_)) {
+                    2
+                } else {
+                    1
+                },
+            }),
+        }
     }
 }

@@ -1,7 +1,7 @@
 //! Lanes of f64: the one numeric interface the fast S³ kernels ([`super::fast_trig`],
 //! [`super::bezier::SphereBezier::sample_uniform`]) are written against, so each kernel
 //! exists once and runs either on one value ([`f64`], the scalar path and the native tests)
-//! or on two at a time in a wasm `simd128` register ([`F64x2`], when the crate is built with
+//! or on two at a time in a wasm `simd128` register (`F64x2`, when the crate is built with
 //! `-C target-feature=+simd128`). Both implementations perform the same IEEE operations in
 //! the same order, so a kernel gives bit-identical results lane by lane on either.
 
@@ -335,10 +335,10 @@ impl<L: Lanes, const N: usize> Lanes for Chains<L, N> {
     }
 }
 
-/// One SIMD register of lanes: [`F64x2`] with `simd128`, else one [`f64`].
+/// One SIMD register of lanes: `F64x2` with `simd128`, else one [`f64`].
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 pub type Register = F64x2;
-/// One SIMD register of lanes: [`F64x2`] with `simd128`, else one [`f64`].
+/// One SIMD register of lanes: `F64x2` with `simd128`, else one [`f64`].
 #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
 pub type Register = f64;
 
