@@ -7,7 +7,9 @@
 # (vite build: dist/shape-splines-figure.js and dist/element/) with its declarations.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/build-wasm.sh
+# Sets up what is missing first (setup.sh also builds the wasm modules), unless the caller has
+# (SS_NO_SETUP=1: the package test, which runs beside other suites that use node_modules).
+if [ "${SS_NO_SETUP:-}" = 1 ]; then bash scripts/build-wasm.sh; else bash scripts/setup.sh; fi
 rm -rf dist-lib
 node_modules/.bin/tsc -p tsconfig.lib.json
 mkdir -p dist-lib/pkg/lib

@@ -21,7 +21,9 @@ let dir = '';
 
 function run(cmd: string, args: string[], cwd: string): string {
   try {
-    return execFileSync(cmd, args, { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'] });
+    // SS_NO_SETUP: npm pack's build (scripts/build-lib.sh) skips setup.sh, whose `npm ci` would
+    // replace node_modules under the suites running beside this one.
+    return execFileSync(cmd, args, { cwd, encoding: 'utf8', stdio: ['ignore', 'pipe', 'pipe'], env: { ...process.env, SS_NO_SETUP: '1' } });
   } catch (e) {
     const x = e as { stdout?: string; stderr?: string; message: string };
     throw new Error(`${x.message}\n${x.stdout ?? ''}\n${x.stderr ?? ''}`);
