@@ -95,7 +95,10 @@ async function live(p: Page, sel: string): Promise<void> {
  * default scene's curve is short, so there it only has to be drawn at all. */
 async function drawn(p: Page, sel: string, minCurve = 200): Promise<string> {
   let verdict = '';
-  for (let attempt = 0; attempt < 8; attempt++) {
+  // A condition poll, bounded in time, not in frames: on a busy machine ten figures mounting
+  // one after another may take many frames before this one has drawn its curve.
+  const end = Date.now() + 30_000;
+  while (Date.now() < end) {
     const s = await analyse(await p.locator(`${sel} .viewport`).first().screenshot());
     verdict = pixelStats({ ...s, curvePixels: s.curvePixels >= minCurve ? Math.max(200, s.curvePixels) : s.curvePixels });
     if (verdict === 'ok') break;
