@@ -114,6 +114,9 @@ export const LINK: Tables<LinkKey> = { en: LINK_EN, zh: {} };
 const FAMILY_ZH: Record<string, { name: string; summary: string } | undefined> = {};
 const PRESET_ZH: Record<string, string | undefined> = {};
 
+/** The Chinese composition of the core's errors and phrases (./errors.zh.ts), once loaded. */
+export const ZH_ERRORS: { curveError?: (e: import('../core/errors').CurveError) => string | undefined; phrase?: (text: string) => string } = {};
+
 let zhLoaded: Promise<void> | undefined;
 /**
  * Loads the tables of language `l` (the page's by default); English is always there. Never
@@ -127,6 +130,8 @@ export function loadTables(l: Lang = current): Promise<void> {
       Object.assign(LINK.zh, zh.LINK_ZH);
       Object.assign(FAMILY_ZH, zh.FAMILY_ZH);
       Object.assign(PRESET_ZH, zh.PRESET_ZH);
+      ZH_ERRORS.curveError = zh.curveErrorZh;
+      ZH_ERRORS.phrase = zh.zhPhraseOf;
     },
     () => {
       // The chunk did not load: the page shows English rather than nothing; a later call retries.

@@ -5,3 +5,4 @@
 export { UI_ZH } from './ui.zh';
 export { FAMILY_ZH, PRESET_ZH } from './names.zh';
 export { LINK_ZH } from './link.zh';
+export { curveErrorZh, zhPhraseOf } from './errors.zh';
