@@ -58,3 +58,36 @@ describe('the S³ legends name each set once', () => {
     await page.context().close();
   });
 });
+
+describe('notices: one message per cause', () => {
+  it('switching presets leaves one preset notice; a repeated error replaces the old one; at most three are shown', async () => {
+    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=lambda_mu&g=0,0`);
+    const select = page.locator('[data-control="preset"] select');
+    const options = (await select.locator('option').evaluateAll((o) => o.map((x) => (x as HTMLOptionElement).value))).filter((v) => v !== '');
+    expect(options.length).toBeGreaterThanOrEqual(3);
+    for (const v of options.slice(0, 3)) {
+      await select.selectOption(v);
+      await settle(page);
+    }
+    expect(await page.locator('.notices .notice[data-cause="preset"]').count()).toBe(1);
+    // The same refused value twice: one error notice, not two.
+    await page.evaluate(() => {
+      document.querySelectorAll('.notices .notice').forEach((n) => n.remove());
+    });
+    for (let k = 0; k < 2; k++) {
+      await field(page, 'lambda').fill('99');
+      await field(page, 'lambda').press('Enter');
+      await settle(page);
+    }
+    expect(await page.locator('.notices .notice-error').count()).toBe(1);
+    // Different refusals: never more than three at once.
+    for (const v of ['97', '98', '99', '-99', '-98']) {
+      await field(page, 'lambda').fill(v);
+      await field(page, 'lambda').press('Enter');
+      await settle(page);
+    }
+    expect(await page.locator('.notices .notice').count()).toBeLessThanOrEqual(3);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+});

@@ -305,7 +305,7 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
       const p = PRESETS.find((x) => x.id === id);
       if (!p) return;
       applyPreset(p.state);
-      notices.show(t('figure.preset', { label: presetLabel(p) }), 'info');
+      notices.show(t('figure.preset', { label: presetLabel(p) }), 'info', undefined, 'preset');
     },
     onShare() {
       opts.onShare?.();

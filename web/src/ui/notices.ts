@@ -26,11 +26,20 @@ export class Notices {
     root.append(this.list);
   }
 
-  /** Adds a dismissible notice; info notices fade after `ttl` ms (errors stay). */
-  show(message: string, kind: NoticeKind = 'info', ttl = kind === 'info' ? 4000 : 0): void {
+  /**
+   * Adds a dismissible notice; info notices fade after `ttl` ms (errors stay). One message per
+   * cause: a notice with the same text, or with the same `cause` (e.g. 'preset'), replaces the
+   * old one, and at most three are shown (the oldest goes first).
+   */
+  show(message: string, kind: NoticeKind = 'info', ttl = kind === 'info' ? 4000 : 0, cause?: string): void {
+    for (const old of [...this.list.children] as HTMLElement[]) {
+      if (old.dataset.message === message || (cause !== undefined && old.dataset.cause === cause)) old.remove();
+    }
     const item = document.createElement('div');
     item.className = `notice notice-${kind}`;
     item.dataset.kind = kind;
+    item.dataset.message = message;
+    if (cause !== undefined) item.dataset.cause = cause;
     const text = document.createElement('span');
     text.textContent = message;
     const close = document.createElement('button');
@@ -41,7 +50,7 @@ export class Notices {
     close.addEventListener('click', () => item.remove());
     item.append(text, close);
     this.list.appendChild(item);
-    while (this.list.childElementCount > 6) this.list.firstElementChild?.remove();
+    while (this.list.childElementCount > 3) this.list.firstElementChild?.remove();
     if (ttl > 0) {
       const timer = window.setTimeout(() => {
         this.timers.delete(timer);
