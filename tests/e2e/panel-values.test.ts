@@ -60,7 +60,7 @@ describe('the S³ legends name each set once', () => {
 });
 
 describe('notices: one message per cause', () => {
-  it('switching presets leaves one preset notice; a repeated error replaces the old one; at most three are shown', async () => {
+  it('switching presets leaves one preset notice; a repeated error replaces the old one; at most six are shown', async () => {
     const { page, errors } = await openPage(browser, `${served.url}#v=2&family=lambda_mu&g=0,0`);
     const select = page.locator('[data-control="preset"] select');
     const options = (await select.locator('option').evaluateAll((o) => o.map((x) => (x as HTMLOptionElement).value))).filter((v) => v !== '');
@@ -80,13 +80,13 @@ describe('notices: one message per cause', () => {
       await settle(page);
     }
     expect(await page.locator('.notices .notice-error').count()).toBe(1);
-    // Different refusals: never more than three at once.
-    for (const v of ['97', '98', '99', '-99', '-98']) {
+    // Different refusals: never more than six at once.
+    for (const v of ['91', '92', '93', '94', '95', '96', '97', '98']) {
       await field(page, 'lambda').fill(v);
       await field(page, 'lambda').press('Enter');
       await settle(page);
     }
-    expect(await page.locator('.notices .notice').count()).toBeLessThanOrEqual(3);
+    expect(await page.locator('.notices .notice').count()).toBeLessThanOrEqual(6);
     expect(errors).toEqual([]);
     await page.context().close();
   });

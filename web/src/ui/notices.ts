@@ -29,7 +29,8 @@ export class Notices {
   /**
    * Adds a dismissible notice; info notices fade after `ttl` ms (errors stay). One message per
    * cause: a notice with the same text, or with the same `cause` (e.g. 'preset'), replaces the
-   * old one, and at most three are shown (the oldest goes first).
+   * old one, and at most six are shown (the oldest goes first: a link with several problems
+   * says each).
    */
   show(message: string, kind: NoticeKind = 'info', ttl = kind === 'info' ? 4000 : 0, cause?: string): void {
     for (const old of [...this.list.children] as HTMLElement[]) {
@@ -50,7 +51,7 @@ export class Notices {
     close.addEventListener('click', () => item.remove());
     item.append(text, close);
     this.list.appendChild(item);
-    while (this.list.childElementCount > 3) this.list.firstElementChild?.remove();
+    while (this.list.childElementCount > 6) this.list.firstElementChild?.remove();
     if (ttl > 0) {
       const timer = window.setTimeout(() => {
         this.timers.delete(timer);
