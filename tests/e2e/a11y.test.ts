@@ -34,6 +34,8 @@ async function open(path: string, viewport = { width: 1280, height: 800 }): Prom
   const page = await context.newPage();
   await page.goto(`${served.url}${path}`);
   await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 60_000 });
+  // The teaching page's formulas, all of them typeset (web/src/teach/lazyMath.ts), are audited too.
+  await page.waitForFunction(() => document.body.dataset.math !== 'pending', null, { timeout: 60_000 });
   await settle(page);
   return page;
 }

@@ -125,6 +125,8 @@ export async function openPage(browser: Browser, url: string, viewport = { width
   });
   await page.goto(url);
   await page.waitForFunction(() => document.body.dataset.ready !== undefined, null, { timeout: 30_000 });
+  // The teaching page typesets its formulas in the background (web/src/teach/lazyMath.ts).
+  await page.waitForFunction(() => document.body.dataset.math !== 'pending', null, { timeout: 30_000 });
   return { page, errors };
 }
 

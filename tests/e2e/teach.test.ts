@@ -84,7 +84,7 @@ describe('teaching page', () => {
     const errata = page.locator('.erratum');
     expect(await errata.count()).toBeGreaterThanOrEqual(20);
     expect(await page.locator('.erratum .erratum-row.corrected .katex').count()).toBe(await errata.count());
-    expect(await page.locator('#erratum-beta-squared .printed').innerText()).toContain('β');
+    expect(await page.locator('#erratum-beta-squared .printed').textContent()).toContain('β');
     // KaTeX's fonts come from the bundle and load.
     const fonts = await page.evaluate(async () => {
       await document.fonts.ready;
@@ -219,7 +219,7 @@ describe('teaching page', () => {
     expect(await page.evaluate(() => document.documentElement.lang)).toBe('zh-CN');
     expect(await page.locator('h1').innerText()).toBe('R³ 与 S³ 中带形状参数的样条曲线');
     expect(await page.locator('#s2-2-title').innerText()).toContain('Beta 样条');
-    expect(await page.locator('#erratum-beta-squared .erratum-title').innerText()).toContain('勘误');
+    expect(await page.locator('#erratum-beta-squared .erratum-title').textContent()).toContain('勘误');
     expect(await page.locator('.lang-switch a[aria-current="true"]').innerText()).toBe('中文');
     expect(await page.locator('.site-nav a.nav-link').innerText()).toBe('打开应用');
     expect(await page.locator('.site-nav a.nav-link').getAttribute('href')).toBe('./index.html?lang=zh');
@@ -284,6 +284,39 @@ describe('teaching page', () => {
     expect(s3.errors).toEqual([]);
     await s3.page.context().close();
   }, 180_000);
+
+  it('typesets the first screen before it is ready, the rest in the background, and all of it before printing', async () => {
+    const context = await browser.newContext({ viewport: { width: 1280, height: 800 } });
+    const page = await context.newPage();
+    const errors: string[] = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    // Printing is asked for as soon as the page is built: nothing may be left as TeX on paper.
+    await page.addInitScript(() => {
+      new MutationObserver((_, mo) => {
+        if (document.body?.dataset.ready === undefined) return;
+        mo.disconnect();
+        const w = window as unknown as { atReady: { pendingOnScreen: number; pending: number; typeset: number } };
+        const pend = [...document.querySelectorAll<HTMLElement>('.tex-pending')];
+        w.atReady = {
+          pendingOnScreen: pend.filter((e) => e.getBoundingClientRect().top < innerHeight).length,
+          pending: pend.length,
+          typeset: document.querySelectorAll('.katex').length,
+        };
+        window.dispatchEvent(new Event('beforeprint'));
+      }).observe(document, { attributes: true, subtree: true, childList: true });
+    });
+    await page.goto(`${served.url}teach.html`);
+    await page.waitForFunction(() => document.body.dataset.ready !== undefined);
+    const atReady = await page.evaluate(() => (window as unknown as { atReady: { pendingOnScreen: number; pending: number; typeset: number } }).atReady);
+    // On screen: typeset. Off screen: most still waiting (the page did not typeset all at once).
+    expect(atReady.pendingOnScreen).toBe(0);
+    expect(atReady.typeset).toBeGreaterThan(0);
+    expect(atReady.pending).toBeGreaterThan(200);
+    // beforeprint typeset every one in the same task.
+    expect(await page.evaluate(() => [document.body.dataset.math, document.querySelectorAll('.tex-pending').length, document.querySelectorAll('.katex').length])).toEqual(['done', 0, atReady.pending + atReady.typeset]);
+    expect(errors).toEqual([]);
+    await context.close();
+  });
 
   it('each figure’s “open in the app” link reproduces that figure’s state in the app', async () => {
     const { page, errors } = await openPage(browser, `${served.url}teach.html`);

@@ -10,6 +10,7 @@ import { languageSwitch, navLink } from '../i18n/switch';
 import { figureBlock, type TeachFigure } from '../teach/figures';
 import { SECTIONS } from '../teach/index';
 import { displayMath, rich } from '../teach/render';
+import { typesetNearViewport } from '../teach/lazyMath';
 import type { Block, SectionSpec } from '../teach/types';
 
 export interface TeachPage {
@@ -144,5 +145,6 @@ export function mountTeach(root: HTMLElement): TeachPage {
   // A section anchor in the hash (#s2-1) scrolls there once the page is built.
   const anchor = location.hash.slice(1).split('&').find((p) => /^[\w-]+$/.test(p));
   if (anchor) document.getElementById(anchor)?.scrollIntoView();
+  typesetNearViewport();
   return { lang: lang(), figures };
 }

@@ -9,6 +9,7 @@
  */
 import katex from 'katex';
 import { tt, type TeachKey } from '../i18n/teach';
+import { deferTypeset } from './lazyMath';
 
 /** Replaces `\T{key}` by `\text{<translation>}`. */
 export function localizeTex(tex: string): string {
@@ -16,10 +17,16 @@ export function localizeTex(tex: string): string {
 }
 
 /**
- * Typesets TeX into `el` (KaTeX HTML + MathML). `katex.render` builds DOM nodes directly —
+ * Typesets TeX into `el` (KaTeX HTML + MathML), when its turn comes (teach/lazyMath.ts: at
+ * once near the first screen, otherwise in short background slices). `katex.render` builds DOM nodes directly —
  * no HTML string is parsed. A TeX error is reported, never hidden.
  */
 export function typeset(el: HTMLElement, tex: string, display: boolean): void {
+  deferTypeset(el, tex, (e, t) => typesetNow(e, t, display));
+}
+
+/** Typesets TeX into `el` at once (see {@link typeset}). */
+export function typesetNow(el: HTMLElement, tex: string, display: boolean): void {
   try {
     katex.render(localizeTex(tex), el, { displayMode: display, throwOnError: true, output: 'htmlAndMathml', strict: 'ignore', trust: false });
   } catch (e) {
