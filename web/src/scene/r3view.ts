@@ -1,12 +1,10 @@
 /**
  * The R³ view: a three.js scene with the curve (thick `Line2` fed from wasm memory), its
  * control polygon, draggable control points (mouse and touch, through `DragControls`), an
- * orbit camera, a grid in the z = 0 plane and axes. Renders on demand, not in a loop.
+ * orbit camera, a grid in the z = 0 plane and named axes with tick values (scene/r3axes.ts). Renders on demand, not in a loop.
  */
 import {
-  AxesHelper,
   Color,
-  GridHelper,
   Mesh,
   MeshStandardMaterial,
   AmbientLight,
@@ -26,6 +24,7 @@ import type { CameraState } from '../state/schema';
 import { orbitCameraState, setOrbitCamera } from './orbitCamera';
 import { COMB_COLOR, NET_COLOR, POLYGON_COLOR, SET_COLORS, seriesColor } from '../ui/palette';
 import { WasmLine } from './wasmLine';
+import { R3Axes } from './r3axes';
 import { FrameTask } from '../ui/frameTask';
 import { releaseRenderer, type GpuMemory } from './dispose';
 import { t } from '../i18n';
@@ -52,6 +51,7 @@ export class R3View {
   readonly polygon = new WasmLine(POLYGON_COLOR, 1.5, { opacity: 0.8 });
   readonly net = new WasmLine(NET_COLOR, 1.2, { opacity: 0.9 });
   readonly comb = new WasmLine(COMB_COLOR, 1, { opacity: 0.85 });
+  private readonly axes = new R3Axes();
   private readonly jointLabels: CSS2DObject[] = [];
   private selected = -1;
   private readonly orbit: OrbitControls;
@@ -77,15 +77,7 @@ export class R3View {
     this.labels.domElement.className = 'labels';
     container.appendChild(this.labels.domElement);
 
-    const grid = new GridHelper(12, 12, 0xb0b7c3, 0xe2e6ec);
-    grid.rotation.x = Math.PI / 2; // the thesis's planar figures live in z = 0
-    const axes = new AxesHelper(1.5);
-    // Drawn first and without depth writes: planar curves in z = 0 must not z-fight the grid.
-    for (const helper of [grid, axes]) {
-      helper.renderOrder = -1;
-      for (const m of [helper.material].flat()) m.depthWrite = false;
-    }
-    this.scene.add(grid, axes);
+    this.scene.add(this.axes.object);
     this.scene.add(new AmbientLight(0xffffff, 1.6));
     const sun = new DirectionalLight(0xffffff, 1.6);
     sun.position.set(3, 5, 8);
@@ -290,6 +282,8 @@ export class R3View {
 
   renderNow(): void {
     this.renderer.render(this.scene, this.camera);
+    const size = this.renderer.domElement;
+    this.axes.update(this.camera, size.clientWidth, size.clientHeight);
     this.labels.render(this.scene, this.camera);
     // The first frame that shows a curve is marked (time-to-first-frame benchmark).
     if (!this.firstFrameMarked && this.curves[0]!.object.visible) {
