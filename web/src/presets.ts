@@ -7,7 +7,7 @@
  * thesis prints no coordinates for these figures; the polygons are ours.
  */
 import type { Vec3 } from './core/api';
-import type { DisplayState, ParamSet } from './state/schema';
+import type { CameraState, DisplayState, ParamSet } from './state/schema';
 
 export interface PresetState {
   family: string;
@@ -17,6 +17,10 @@ export interface PresetState {
   /** Parameter sets A–D; missing per-segment / per-joint lists take the defaults. */
   sets: Partial<ParamSet>[];
   display?: Partial<DisplayState>;
+  /** The direction to look from (a camera whose distance the figure then fits to the polygon);
+   * without it the current direction is kept. Spatial polygons are shown obliquely, so that
+   * they do not look planar. */
+  camera?: CameraState;
 }
 
 export interface Preset {
@@ -41,10 +45,13 @@ const SPATIAL: Vec3[] = [
   [3, -1, 1],
 ];
 
+/** An oblique view (from the right and below the head-on one): a spatial polygon's depth shows, its outline stays recognisable. */
+const OBLIQUE: CameraState = { position: [4.5, -3.5, 8], target: [0, 0, 0] };
+
 const lambdaMu = (id: string, label: string, points: Vec3[], sets: [number, number][]): Preset => ({
   id,
   label,
-  state: { family: 'lambda_mu', degree: 3, points, sets: sets.map((g) => ({ global: [...g] })) },
+  state: { family: 'lambda_mu', degree: 3, points, sets: sets.map((g) => ({ global: [...g] })), ...(points.some((p) => p[2] !== 0) ? { camera: OBLIQUE } : {}) },
 });
 
 /** Gamma-spline example (after 2.1.3, example 1): λ of segments 1 and 2 varied over 0, 1, 3. */

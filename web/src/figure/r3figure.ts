@@ -328,6 +328,8 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
   });
 
   function applyPreset(p: PresetState): void {
+    // A preset's own viewing direction, then the fit to its polygon (load).
+    if (p.camera) view.setCamera(p.camera);
     state = withPreset(registry, state, p);
     load(true);
     changed();
