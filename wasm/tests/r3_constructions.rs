@@ -5,10 +5,7 @@
 #![cfg(target_arch = "wasm32")]
 
 use js_sys::{Array, Float64Array, Reflect};
-use shape_splines::js::r3_constructions::{
-    beta_joint, beta_spline_quantities, gamma_spline_quantities, joint_continuity,
-    lambda_mu_end_curvatures, segment_basis_values, spline_bezier_points, spline_geometry,
-};
+use shape_splines::js::r3_constructions::{beta_joint, segment_basis_values, R3Spline};
 use shape_splines::registry::{Scope, Topology, FAMILIES};
 use wasm_bindgen::{JsCast, JsValue};
 use wasm_bindgen_test::*;
@@ -100,13 +97,23 @@ fn every_construction_returns_a_value_or_a_typed_error() {
         let j = scoped(&mut r, Scope::Joint, joints);
         let us: Vec<f64> = (0..4).map(|_| r.value(0.0, segs as f64)).collect();
         let (d, id) = (n as i32, f.id);
+        // The spline of `family` at `degree` on these inputs (the Gamma- and Beta-splines' on
+        // every family's polygon and parameters too).
+        let on = |family: &str, degree: i32| {
+            typed(R3Spline::new(family, degree, &pts, closed, &g, &s, &j))
+        };
+        let spline = on(id, d);
+        let with = |sp: &Option<R3Spline>, f: &dyn Fn(&R3Spline) -> Result<JsValue, JsValue>| {
+            sp.as_ref().and_then(|sp| typed(f(sp)))
+        };
+        let (gamma, beta) = (on("gamma", 3), on("beta", 3));
         let results = [
-            typed(spline_bezier_points(id, d, &pts, closed, &g, &s, &j)),
-            typed(spline_geometry(id, d, &pts, closed, &g, &s, &j, &us)),
-            typed(lambda_mu_end_curvatures(id, d, &pts, closed, &g, &s, &j)),
-            typed(joint_continuity(id, d, &pts, closed, &g, &s, &j)),
-            typed(gamma_spline_quantities(&pts, closed, &s, &j)),
-            typed(beta_spline_quantities(&pts, closed, &s, &j)),
+            with(&spline, &|sp| sp.bezier_points()),
+            with(&spline, &|sp| sp.geometry(&us)),
+            with(&spline, &|sp| sp.end_curvatures()),
+            with(&spline, &|sp| Ok(sp.continuity())),
+            with(&gamma, &|sp| sp.gamma_quantities()),
+            with(&beta, &|sp| sp.beta_quantities()),
             typed(beta_joint(
                 &pts[..9.min(pts.len())],
                 r.value(-3.0, 5.0),
@@ -122,6 +129,9 @@ fn every_construction_returns_a_value_or_a_typed_error() {
                 err += 1;
             }
         }
+        // Another family's own quantities: a typed error, never a panic.
+        let _ = with(&spline, &|sp| sp.gamma_quantities());
+        let _ = with(&spline, &|sp| sp.beta_quantities());
         let _ = typed(segment_basis_values(
             id,
             d,

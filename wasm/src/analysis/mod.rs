@@ -14,6 +14,9 @@
 //!   (point, curvature vector, τ, polyline length).
 //! - [`spline_geometry`] — a piecewise curve at its global parameter: derivatives of order
 //!   1–3 (the third exact, from the segments' Bézier form), curvature vector, torsion.
+//! - [`spline`] — a registry family's spline built once from its flat inputs, and every
+//!   quantity the R³ constructions of the library API report (Bézier forms, geometry, end
+//!   curvatures, the Gamma- and Beta-splines' constructions, joint continuity).
 //! - [`viewer`] — the R³ viewer's sampler: a registry family's curve, its samples, comb,
 //!   joints and basis plot in reused buffers (the facade hands them to JS as views).
 
@@ -23,6 +26,7 @@ mod closed_form_tests;
 pub mod continuity;
 pub mod frames;
 pub mod sampling;
+pub mod spline;
 pub mod spline_geometry;
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod test_curves;

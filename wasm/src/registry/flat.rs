@@ -4,7 +4,7 @@
 //! a list of delegates to these.
 
 use super::{bezier_curve, control_points, family};
-use crate::basis::GenBernstein;
+use crate::basis::{GenBernstein, SharedBasis};
 use crate::curve::batch::{check_order, check_ts};
 use crate::curve::{elevate, ParamCurve3};
 use crate::error::CurveError;
@@ -52,7 +52,28 @@ pub fn basis_values(
     ts: &[f64],
     order: u32,
 ) -> Result<Vec<f64>, CurveError> {
-    let basis = family(id)?.basis(degree as i64, params)?;
+    rows(&family(id)?.basis(degree as i64, params)?, ts, order)
+}
+
+/// One segment's basis values (order 0) or derivatives at each t, from that segment's
+/// parameters ([`super::FamilySpec::segment_basis`]: any family, a spline's segment basis
+/// too): one row of values per t.
+pub fn segment_basis_values(
+    id: &str,
+    degree: i32,
+    params: &[f64],
+    ts: &[f64],
+    order: u32,
+) -> Result<Vec<f64>, CurveError> {
+    rows(
+        &family(id)?.segment_basis(degree as i64, params)?,
+        ts,
+        order,
+    )
+}
+
+/// The values (order 0) or derivatives of every function of `basis` at each t: a row per t.
+fn rows(basis: &SharedBasis, ts: &[f64], order: u32) -> Result<Vec<f64>, CurveError> {
     let order = check_order(order)?;
     check_ts(ts)?;
     let k = basis.count();

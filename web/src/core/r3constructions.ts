@@ -242,23 +242,29 @@ const f64 = (a: ArrayLike<number>): Float64Array => (a instanceof Float64Array ?
 /** The R³ constructions over the library module (`web/pkg/lib`, loaded). */
 export function r3ConstructionsOn(lib: LibModule): R3Constructions {
   const registry = Registry.fromJson(lib.families());
-  const inputs = (s: SplineSpec) => flatInputs(registry, s);
-  const geometry = (s: SplineSpec, u: ArrayLike<number>): SplineGeometry => lib.splineGeometry(...inputs(s), f64(u)) as SplineGeometry;
-  const named = (family: 'gamma' | 'beta', s: NamedSplineSpec) => {
-    const [, , points, closed, , segment, joint] = inputs({ ...s, family });
-    return [points, closed, segment, joint] as const;
+  /** `f` on the spline `s` (validated and built once in wasm), freed after. */
+  const on = <T>(s: SplineSpec, f: (spline: Lib.R3Spline) => unknown): T => {
+    const spline = new lib.R3Spline(...flatInputs(registry, s));
+    try {
+      return f(spline) as T;
+    } finally {
+      spline.free();
+    }
   };
+  const geometry = (s: SplineSpec, u: ArrayLike<number>): SplineGeometry => on(s, (c) => c.geometry(f64(u)));
+  /** A Gamma- or Beta-spline: cubic, no global parameters. */
+  const named = (family: 'gamma' | 'beta', s: NamedSplineSpec): SplineSpec => ({ ...s, family, degree: 3, global: [] });
   return {
-    bezierPoints: (s) => lib.splineBezierPoints(...inputs(s)) as SplineSegment[],
+    bezierPoints: (s) => on(s, (c) => c.bezierPoints()),
     geometry,
     derivative: (s, u, order) => geometry(s, u)[(['d1', 'd2', 'd3'] as const)[order - 1]!],
     curvatureVector: (s, u) => geometry(s, u).curvatureVector,
     torsion: (s, u) => geometry(s, u).torsion,
     segmentBasis: (family, degree, params, t, order = 0) => lib.segmentBasisValues(family, degree, Float64Array.from(params), f64(t), order),
-    endCurvatures: (s) => lib.lambdaMuEndCurvatures(...inputs(s)) as EndCurvatures[],
-    gammaSpline: (s) => lib.gammaSplineQuantities(...named('gamma', s)) as GammaQuantities,
-    betaSpline: (s) => lib.betaSplineQuantities(...named('beta', s)) as BetaQuantities,
+    endCurvatures: (s) => on(s, (c) => c.endCurvatures()),
+    gammaSpline: (s) => on(named('gamma', s), (c) => c.gammaQuantities()),
+    betaSpline: (s) => on(named('beta', s), (c) => c.betaQuantities()),
     betaJoint: (j) => lib.betaJoint(flat(j.points), j.mu1, j.lambda2, j.beta1, j.beta2) as BetaJointConstruction,
-    joints: (s) => lib.jointContinuity(...inputs(s)) as JointContinuity[],
+    joints: (s) => on(s, (c) => c.continuity()),
   };
 }
