@@ -45,18 +45,6 @@ impl R3Batch {
         self.0.set_r3(family, degree, params, points).map_err(to_js)
     }
 
-    /// Capacity of the control point input, in points.
-    #[wasm_bindgen(js_name = maxPoints)]
-    pub fn max_points(&self) -> usize {
-        MAX_FUNCTIONS
-    }
-
-    /// Capacity of the parameter input, in values.
-    #[wasm_bindgen(js_name = maxParams)]
-    pub fn max_params(&self) -> usize {
-        MAX_R3_PARAMS
-    }
-
     /// Room for `count` parameter values t; returns the pointer to write them at (valid until
     /// the next call that may allocate: `tsPtr` with a larger count or `evaluate`).
     #[wasm_bindgen(js_name = tsPtr)]
@@ -70,6 +58,14 @@ impl R3Batch {
         self.0.evaluate_r3(order, count).map_err(to_js)
     }
 }
+
+getters!(R3Batch {
+    "Capacity of the control point input, in points."
+    max_points maxPoints -> usize = |_s| MAX_FUNCTIONS;
+    "Capacity of the parameter input, in values."
+    max_params maxParams -> usize = |_s| MAX_R3_PARAMS;
+});
+
 buffer_views!(R3Batch {
     "Pointer to the control points: xyz per point, room for the largest family."
     points: f64 => control_ptr controlPtr;

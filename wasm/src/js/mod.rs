@@ -37,6 +37,26 @@ macro_rules! buffer_views {
     };
 }
 
+/// The read-only getters of a facade type: each entry `"doc" name jsName -> T = |s| expr;`
+/// makes `name(&self) -> T` (documented by "doc", exported as `jsName`) returning `expr` with
+/// `s` bound to `&self` — a count, a flag or a statistic of the core value it wraps, read
+/// after an update. (The docs are plain string literals, as in [`buffer_views!`].)
+macro_rules! getters {
+    ($ty:ty { $( $($doc:literal)+ $name:ident $js:ident -> $ret:ty = |$s:ident| $body:expr ; )* }) => {
+        #[wasm_bindgen]
+        impl $ty {
+            $(
+                $(#[doc = $doc])+
+                #[wasm_bindgen(js_name = $js)]
+                pub fn $name(&self) -> $ret {
+                    let $s = self;
+                    $body
+                }
+            )*
+        }
+    };
+}
+
 /// The impls of a facade type wrapping a core type, Graphite's `WasmBezier(Bezier)` shape
 /// (`#[wasm_bindgen] pub struct Name(Core);`, declared beside the call so that its doc
 /// comment reaches the `.d.ts` as written): `Deref` to the core type (so that

@@ -73,18 +73,6 @@ impl S3Batch {
             .map_err(to_js)
     }
 
-    /// Capacity of the point input, in points (4096).
-    #[wasm_bindgen(js_name = maxPoints)]
-    pub fn max_points(&self) -> usize {
-        MAX_DATA_POINTS
-    }
-
-    /// Capacity of the parameter input, in values (3·4096).
-    #[wasm_bindgen(js_name = maxParams)]
-    pub fn max_params(&self) -> usize {
-        3 * MAX_DATA_POINTS
-    }
-
     /// Room for `count` parameter values t; returns the pointer to write them at (valid until
     /// the next call that may allocate: `tsPtr` with a larger count or `evaluate`).
     #[wasm_bindgen(js_name = tsPtr)]
@@ -98,6 +86,13 @@ impl S3Batch {
         self.0.evaluate_s3(order, count).map_err(to_js)
     }
 }
+
+getters!(S3Batch {
+    "Capacity of the point input, in points (4096)."
+    max_points maxPoints -> usize = |_s| MAX_DATA_POINTS;
+    "Capacity of the parameter input, in values (3·4096)."
+    max_params maxParams -> usize = |_s| 3 * MAX_DATA_POINTS;
+});
 
 buffer_views!(S3Batch {
     "Pointer to the points: wxyz per point (normalised when read), room for 4096."

@@ -40,55 +40,6 @@ impl Sampler {
         self.0.set_topology(points as usize, closed).map_err(to_js)
     }
 
-    /// Number of control points of the current polygon.
-    #[wasm_bindgen(js_name = pointCount)]
-    pub fn point_count(&self) -> usize {
-        self.0.point_count()
-    }
-
-    /// Number of segments of the current polygon.
-    #[wasm_bindgen(js_name = segmentCount)]
-    pub fn segment_count(&self) -> usize {
-        self.0.segment_count()
-    }
-
-    /// Number of joints of the current polygon.
-    #[wasm_bindgen(js_name = jointCount)]
-    pub fn joint_count(&self) -> usize {
-        self.0.joint_count()
-    }
-
-    /// Number of global shape parameters.
-    #[wasm_bindgen(js_name = paramCount)]
-    pub fn param_count(&self) -> usize {
-        self.param_counts()[0]
-    }
-
-    /// Number of parameters per segment.
-    #[wasm_bindgen(js_name = segmentParamCount)]
-    pub fn segment_param_count(&self) -> usize {
-        self.param_counts()[1]
-    }
-
-    /// Number of parameters per joint.
-    #[wasm_bindgen(js_name = jointParamCount)]
-    pub fn joint_param_count(&self) -> usize {
-        self.param_counts()[2]
-    }
-
-    /// Current capacity of the control-polygon input, in points (grows with `setTopology`
-    /// up to the registry's MAX_POINTS).
-    #[wasm_bindgen(js_name = maxPoints)]
-    pub fn max_points(&self) -> usize {
-        self.points_in.len() / 3
-    }
-
-    /// Current capacity of the segment- and joint-parameter inputs, in f64 values.
-    #[wasm_bindgen(js_name = scopedCapacity)]
-    pub fn scoped_capacity(&self) -> usize {
-        self.segment_in.len()
-    }
-
     /// Validates the inputs and samples: `samples` points per segment (2..=100 000, at most
     /// 400 000 in all) with curvature, comb (teeth of length `comb_scale`·κ) and arc length, the
     /// polygon and control nets, and `plot_samples` values (2..=4096) of every basis function
@@ -104,13 +55,6 @@ impl Sampler {
         self.0
             .update(samples, plot_samples, b, comb_scale)
             .map_err(to_js)
-    }
-
-    /// Whether every output of the last update is finite (no NaN or ±∞ can reach a GPU
-    /// buffer or a plot): the invariant the fuzz suite and the browser tests check.
-    #[wasm_bindgen(js_name = outputsFinite)]
-    pub fn outputs_finite(&self) -> bool {
-        self.0.outputs_finite()
     }
 
     /// Writes control point `i` (for callers that do not use the input views).
@@ -132,50 +76,42 @@ impl Sampler {
     pub fn sample_points(&mut self, samples: u32) -> Result<(), JsValue> {
         self.0.sample_points(samples).map_err(to_js)
     }
-
-    /// Number of parameters (any scope) outside their non-negativity range, last update.
-    #[wasm_bindgen(js_name = warningCount)]
-    pub fn warning_count(&self) -> usize {
-        self.0.warning_count
-    }
-
-    /// The messages for the out-of-range parameters (allocates: call when the count is > 0).
-    pub fn warnings(&self) -> Vec<String> {
-        self.family.warnings_for(&self.inputs(), super::num)
-    }
-
-    /// The labels of the parameters [`Sampler::warnings`] speaks of (with their segment or
-    /// joint), in the same order, for messages composed in another language.
-    #[wasm_bindgen(js_name = warningLabels)]
-    pub fn warning_labels(&self) -> Vec<String> {
-        self.warning_fields().0
-    }
-
-    /// Three values per warning, in the order of [`Sampler::warnings`]: the parameter's value
-    /// and its non-negativity range.
-    #[wasm_bindgen(js_name = warningValues)]
-    pub fn warning_values(&self) -> Vec<f64> {
-        self.warning_fields().1
-    }
-
-    /// Largest curvature over the samples.
-    #[wasm_bindgen(js_name = maxCurvature)]
-    pub fn max_curvature(&self) -> f64 {
-        self.0.max_curvature
-    }
-
-    /// Number of samples where the curvature is undefined (r′ = 0).
-    #[wasm_bindgen(js_name = undefinedCurvature)]
-    pub fn undefined_curvature(&self) -> usize {
-        self.0.undefined_curvature
-    }
-
-    /// Number of functions of the plotted basis.
-    #[wasm_bindgen(js_name = basisFunctions)]
-    pub fn basis_functions(&self) -> usize {
-        self.0.basis_functions()
-    }
 }
+
+getters!(Sampler {
+    "Number of control points of the current polygon."
+    point_count pointCount -> usize = |s| s.0.point_count();
+    "Number of segments of the current polygon."
+    segment_count segmentCount -> usize = |s| s.0.segment_count();
+    "Number of joints of the current polygon."
+    joint_count jointCount -> usize = |s| s.0.joint_count();
+    "Number of global shape parameters."
+    param_count paramCount -> usize = |s| s.param_counts()[0];
+    "Number of parameters per segment."
+    segment_param_count segmentParamCount -> usize = |s| s.param_counts()[1];
+    "Number of parameters per joint."
+    joint_param_count jointParamCount -> usize = |s| s.param_counts()[2];
+    "Current capacity of the control-polygon input, in points (grows with `setTopology` up to the registry's MAX_POINTS)."
+    max_points maxPoints -> usize = |s| s.points_in.len() / 3;
+    "Current capacity of the segment- and joint-parameter inputs, in f64 values."
+    scoped_capacity scopedCapacity -> usize = |s| s.segment_in.len();
+    "Whether every output of the last update is finite (no NaN or ±∞ can reach a GPU buffer or a plot): the invariant the fuzz suite and the browser tests check."
+    outputs_finite outputsFinite -> bool = |s| s.0.outputs_finite();
+    "Number of parameters (any scope) outside their non-negativity range, last update."
+    warning_count warningCount -> usize = |s| s.0.warning_count;
+    "The messages for the out-of-range parameters (allocates: call when the count is > 0)."
+    warnings warnings -> Vec<String> = |s| s.family.warnings_for(&s.inputs(), super::num);
+    "The labels of the parameters [`Sampler::warnings`] speaks of (with their segment or joint), in the same order, for messages composed in another language."
+    warning_labels warningLabels -> Vec<String> = |s| s.warning_fields().0;
+    "Three values per warning, in the order of [`Sampler::warnings`]: the parameter's value and its non-negativity range."
+    warning_values warningValues -> Vec<f64> = |s| s.warning_fields().1;
+    "Largest curvature over the samples."
+    max_curvature maxCurvature -> f64 = |s| s.0.max_curvature;
+    "Number of samples where the curvature is undefined (r′ = 0)."
+    undefined_curvature undefinedCurvature -> usize = |s| s.0.undefined_curvature;
+    "Number of functions of the plotted basis."
+    basis_functions basisFunctions -> usize = |s| s.0.basis_functions();
+});
 
 buffer_views!(Sampler {
     "Pointer to the control-polygon input: 3·`maxPoints` f64 (xyz per point)."

@@ -57,30 +57,6 @@ impl S3Sampler {
         self.0.configure(kind, points as usize).map_err(to_js)
     }
 
-    /// Number of points (control or data points).
-    #[wasm_bindgen(js_name = pointCount)]
-    pub fn point_count(&self) -> usize {
-        self.0.point_count()
-    }
-
-    /// Number of shape parameters of the current kind and point count.
-    #[wasm_bindgen(js_name = paramCount)]
-    pub fn param_count(&self) -> usize {
-        self.0.params().len()
-    }
-
-    /// Capacity of the point input, in quaternions (64).
-    #[wasm_bindgen(js_name = maxPoints)]
-    pub fn max_points(&self) -> usize {
-        MAX_S3_POINTS
-    }
-
-    /// Capacity of the parameter input (192).
-    #[wasm_bindgen(js_name = maxParams)]
-    pub fn max_params(&self) -> usize {
-        MAX_S3_PARAMS
-    }
-
     /// Sets the spline's tangent scale s ∈ [0, 4] (1: the thesis; 1/3: Catmull-Rom).
     #[wasm_bindgen(js_name = setTangentScale)]
     pub fn set_tangent_scale(&mut self, s: f64) -> Result<(), JsValue> {
@@ -136,18 +112,6 @@ impl S3Sampler {
         self.0.set_clip(clip_radius, max_chord).map_err(to_js)
     }
 
-    /// The clip radius.
-    #[wasm_bindgen(js_name = clipRadius)]
-    pub fn clip_radius(&self) -> f64 {
-        self.projector.options.clip_radius
-    }
-
-    /// The longest segment drawn.
-    #[wasm_bindgen(js_name = maxChord)]
-    pub fn max_chord(&self) -> f64 {
-        self.projector.options.max_chord
-    }
-
     /// Validates the inputs, builds the curve and samples it (`samples` uniform parameter
     /// values, 2..8192). On invalid input it throws a CurveError and keeps the previous curve
     /// and outputs; if sampling itself fails (extreme parameters), the outputs are emptied.
@@ -179,41 +143,6 @@ impl S3Sampler {
     #[wasm_bindgen(js_name = hiddenRadius)]
     pub fn hidden_radius(&self, index: usize) -> f64 {
         self.0.hidden_radius(index)
-    }
-
-    /// The end of the parameter domain (1, or the spline's last knot t_m).
-    #[wasm_bindgen(js_name = domainEnd)]
-    pub fn domain_end(&self) -> f64 {
-        self.0.domain_end()
-    }
-
-    /// Largest |‖q‖ − 1| over the sampled quaternions.
-    #[wasm_bindgen(js_name = normError)]
-    pub fn norm_error(&self) -> f64 {
-        self.0.norm_error
-    }
-
-    /// Largest |ω| over the samples.
-    #[wasm_bindgen(js_name = maxOmega)]
-    pub fn max_omega(&self) -> f64 {
-        self.0.max_omega
-    }
-
-    /// Number of separate polylines of the projected curve (more than 1 where it was split).
-    pub fn runs(&self) -> usize {
-        self.stats.runs
-    }
-
-    /// The longest segment of the projected curve.
-    #[wasm_bindgen(js_name = longestSegment)]
-    pub fn longest_segment(&self) -> f64 {
-        self.stats.longest
-    }
-
-    /// Number of parameters outside their non-negativity box (last successful update).
-    #[wasm_bindgen(js_name = warningCount)]
-    pub fn warning_count(&self) -> usize {
-        self.0.warning_count
     }
 
     /// The messages for those parameters (allocates: call when the count is > 0).
@@ -248,6 +177,33 @@ impl S3Sampler {
         out
     }
 }
+
+getters!(S3Sampler {
+    "Number of points (control or data points)."
+    point_count pointCount -> usize = |s| s.0.point_count();
+    "Number of shape parameters of the current kind and point count."
+    param_count paramCount -> usize = |s| s.0.params().len();
+    "Capacity of the point input, in quaternions (64)."
+    max_points maxPoints -> usize = |_s| MAX_S3_POINTS;
+    "Capacity of the parameter input (192)."
+    max_params maxParams -> usize = |_s| MAX_S3_PARAMS;
+    "The clip radius."
+    clip_radius clipRadius -> f64 = |s| s.projector.options.clip_radius;
+    "The longest segment drawn."
+    max_chord maxChord -> f64 = |s| s.projector.options.max_chord;
+    "The end of the parameter domain (1, or the spline's last knot t_m)."
+    domain_end domainEnd -> f64 = |s| s.0.domain_end();
+    "Largest |‖q‖ − 1| over the sampled quaternions."
+    norm_error normError -> f64 = |s| s.0.norm_error;
+    "Largest |ω| over the samples."
+    max_omega maxOmega -> f64 = |s| s.0.max_omega;
+    "Number of separate polylines of the projected curve (more than 1 where it was split)."
+    runs runs -> usize = |s| s.stats.runs;
+    "The longest segment of the projected curve."
+    longest_segment longestSegment -> f64 = |s| s.stats.longest;
+    "Number of parameters outside their non-negativity box (last successful update)."
+    warning_count warningCount -> usize = |s| s.0.warning_count;
+});
 
 buffer_views!(S3Sampler {
     "Pointer to the point input: 4·64 f64, wxyz per point (normalised when read)."

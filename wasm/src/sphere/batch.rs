@@ -235,8 +235,9 @@ pub fn sample_bezier(
     SphereBezier::from_flat(points, params)?.sample_uniform(samples, out)
 }
 
-/// The curve of kind `kind` ([`S3Curve::from_flat`]) at each t of `ts` in one batch
-/// ([`S3Curve::values_at`]): 4 values (wxyz) per t, the errors of `s3Evaluate`.
+/// The curve of kind `kind` at each t of `ts` in one batch ([`S3Curve::values_at`]): 4
+/// values (wxyz) per t, validated as `s3Evaluate` ([`super::flat::curve_at`]). The fast
+/// form of [`super::flat::evaluate`], which stays as the exact reference it is tested against.
 pub fn evaluate(
     kind: &str,
     points: &[f64],
@@ -245,8 +246,7 @@ pub fn evaluate(
     ts: &[f64],
     order: u32,
 ) -> Result<Vec<f64>, CurveError> {
-    let c = S3Curve::from_flat(kind, points, params, tangent_scale)?;
-    c.check_ts(ts)?;
+    let c = super::flat::curve_at(kind, points, params, tangent_scale, ts)?;
     let mut out = vec![0.0; 4 * ts.len()];
     c.values_at(ts, order, &mut out)?;
     Ok(out)

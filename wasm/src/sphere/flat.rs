@@ -61,8 +61,25 @@ pub fn check_order(order: u32, max: usize) -> Result<usize, CurveError> {
     Ok(order as usize)
 }
 
+/// The curve of kind `kind` on flat arrays ([`S3Curve::from_flat`]) with the parameters `ts`
+/// it is to be evaluated at checked ([`S3Curve::check_ts`]): the validation every evaluation
+/// at caller-given t shares (this module's, and the fast [`super::batch`]'s).
+pub fn curve_at(
+    kind: &str,
+    points: &[f64],
+    params: &[f64],
+    tangent_scale: f64,
+    ts: &[f64],
+) -> Result<S3Curve, CurveError> {
+    let c = S3Curve::from_flat(kind, points, params, tangent_scale)?;
+    c.check_ts(ts)?;
+    Ok(c)
+}
+
 /// Points (order 0), first (1) or second (2, cumulative only) derivatives of the curve of
-/// kind `kind` at each t, by the exact one-t-at-a-time formulas: 4 values (wxyz) per t.
+/// kind `kind` at each t, by the exact one-t-at-a-time formulas: 4 values (wxyz) per t. (The
+/// reference `s3Evaluate`; `s3EvaluateBatch` is [`super::batch::evaluate`], the fast
+/// kernels, kept beside it on purpose: a different algorithm, checked against this one.)
 pub fn evaluate(
     kind: &str,
     points: &[f64],
@@ -71,9 +88,8 @@ pub fn evaluate(
     ts: &[f64],
     order: u32,
 ) -> Result<Vec<f64>, CurveError> {
-    let c = S3Curve::from_flat(kind, points, params, tangent_scale)?;
+    let c = curve_at(kind, points, params, tangent_scale, ts)?;
     let order = check_order(order, 2)?;
-    c.check_ts(ts)?;
     let mut out = Vec::with_capacity(4 * ts.len());
     for &t in ts {
         let q = match order {
@@ -94,8 +110,7 @@ pub fn angular_velocity(
     tangent_scale: f64,
     ts: &[f64],
 ) -> Result<Vec<f64>, CurveError> {
-    let c = S3Curve::from_flat(kind, points, params, tangent_scale)?;
-    c.check_ts(ts)?;
+    let c = curve_at(kind, points, params, tangent_scale, ts)?;
     let mut out = Vec::with_capacity(3 * ts.len());
     for &t in ts {
         let w = c.angular_velocity(t)?;

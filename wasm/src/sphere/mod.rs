@@ -36,7 +36,8 @@
 //! - [`curve`] — [`curve::S3Curve`], one curve of any kind, with the spline's chain rule.
 //! - [`drag`] — the point of S³ under a dragged pointer; [`grid`] — arcs and reference grid.
 //! - [`viewer`] — the viewer's allocation-free sampler of one curve and its outputs.
-//! - [`flat`] — the stateless entry points on flat scalar-first arrays (the API's functions).
+//! - [`flat`] — the stateless entry points on flat scalar-first arrays (the API's functions);
+//!   [`constructions`] — the same for the constructions of chapter 3 (the library's `s3c`).
 //! - [`examples`] — the data of the thesis's examples 1–3 (3.3).
 //!
 //! Every curve implements [`SphereCurve`], against which sampling is written once.
@@ -44,6 +45,7 @@
 #[cfg(feature = "api")]
 pub mod batch;
 pub mod bezier;
+pub mod constructions;
 pub mod cumulative;
 pub mod curve;
 pub mod drag;
