@@ -22,7 +22,7 @@
 use glam::DVec3;
 use wasm_bindgen::prelude::*;
 
-use super::error::to_js;
+use super::error::{coded_error, set_field, to_js};
 #[cfg(all(doc, feature = "api"))]
 use crate::sphere::bezier::SphereBezier;
 use crate::sphere::examples;
@@ -161,21 +161,6 @@ impl S3Sampler {
             .map(|w| w.label)
             .collect()
     }
-
-    /// Five values per warning, in the order of [`S3Sampler::warnings`]: value, min, max of
-    /// the non-negativity box, and the index i and value of the slerp weight w_i that leaves
-    /// [0, 1] (NaN, NaN for the cumulative curve).
-    #[wasm_bindgen(js_name = warningValues)]
-    pub fn warning_values(&self) -> Vec<f64> {
-        let mut out = Vec::new();
-        for w in self.0.warning_fields() {
-            let (i, wi) = w
-                .weight
-                .map_or((f64::NAN, f64::NAN), |(i, x)| (i as f64, x));
-            out.extend_from_slice(&[w.value, w.min, w.max, i, wi]);
-        }
-        out
-    }
 }
 
 getters!(S3Sampler {
@@ -203,6 +188,10 @@ getters!(S3Sampler {
     longest_segment longestSegment -> f64 = |s| s.stats.longest;
     "Number of parameters outside their non-negativity box (last successful update)."
     warning_count warningCount -> usize = |s| s.0.warning_count;
+    "Five values per warning, in the order of [`S3Sampler::warnings`]: value, min, max of the"
+    "non-negativity box, and the index i and value of the slerp weight w_i that leaves [0, 1]"
+    "(NaN, NaN for the cumulative curve)."
+    warning_values warningValues -> Vec<f64> = |s| s.0.warning_values();
 });
 
 buffer_views!(S3Sampler {
@@ -240,16 +229,10 @@ buffer_views!(S3Sampler {
 // ---------------------------------------------------------------------------------------
 
 /// A JS `Error` named `CurveError` with a `code` and the `index` of the offending entry, for
-/// the two projection failures that are not [`CurveError`]s of the core.
+/// the two projection failures that are not [`crate::error::CurveError`]s of the core.
 fn projection_error(code: &str, message: String, index: usize) -> JsValue {
-    let err = js_sys::Error::new(&message);
-    err.set_name("CurveError");
-    let _ = js_sys::Reflect::set(&err, &JsValue::from_str("code"), &JsValue::from_str(code));
-    let _ = js_sys::Reflect::set(
-        &err,
-        &JsValue::from_str("index"),
-        &JsValue::from_f64(index as f64),
-    );
+    let err = coded_error(&message, code);
+    set_field(&err, "index", JsValue::from_f64(index as f64));
     err.into()
 }
 

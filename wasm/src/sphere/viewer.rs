@@ -461,6 +461,20 @@ impl ViewSampler {
     pub fn warning_fields(&self) -> Vec<ParamWarning> {
         warning_fields(self.kind, self.count, self.param_slice())
     }
+
+    /// The warnings as flat numbers, five per warning: value, min, max of the non-negativity
+    /// box, and the index i and value of the slerp weight w_i that leaves [0, 1] (NaN, NaN
+    /// where no weight is named).
+    pub fn warning_values(&self) -> Vec<f64> {
+        let mut out = Vec::new();
+        for w in self.warning_fields() {
+            let (i, wi) = w
+                .weight
+                .map_or((f64::NAN, f64::NAN), |(i, x)| (i as f64, x));
+            out.extend_from_slice(&[w.value, w.min, w.max, i, wi]);
+        }
+        out
+    }
 }
 
 #[cfg(all(test, not(target_arch = "wasm32")))]
