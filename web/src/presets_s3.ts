@@ -176,7 +176,7 @@ export function buildS3Presets(ex: S3Examples): S3Preset[] {
         points: keyframes(),
         sets: [
           { label: 'A: λ = 0', params: Array.from({ length: 5 }, () => [0, 0, 0]) },
-          { label: 'B: λ = (1, 3, 1)', params: Array.from({ length: 5 }, () => [1, 3, 1]) },
+          { label: 'B: λ = (−3, 3, −3)', params: Array.from({ length: 5 }, () => [-3, 3, -3]) },
         ],
         projection: 'stereo-neg',
         tangentScale: 1 / 3,

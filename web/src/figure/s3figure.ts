@@ -764,6 +764,9 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       state.projection = id;
       state.sets.forEach((_, i) => samplerFor(i).setProjection(id));
       recompute();
+      // The same points land elsewhere in another projection: framed again (same direction).
+      view.frame(shownControl);
+      state.camera = quantizeCamera(view.cameraState());
       changed();
     },
     onRotation(plane, degrees, final) {

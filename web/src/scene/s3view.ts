@@ -53,6 +53,9 @@ const HANDLE_RADIUS = 0.045;
 /** Emissive colour of a flagged point (where a curve is undefined). */
 const FLAG_COLOR = 0xb91c1c;
 
+/** Coordinates beyond which a point does not count for the camera's framing (near the pole). */
+const FRAME_LIMIT = 6;
+
 /** What the three axes of R³ show, per projection. */
 const AXIS_NAMES: Record<ProjectionId, [string, string, string]> = {
   'stereo-neg': ['x', 'y', 'z'],
@@ -312,9 +315,13 @@ export class S3View {
   }
 
   /**
-   * Fits the camera to the visible points and the unit sphere. With `aim`, it looks from the
-   * side of the points' centroid (slightly from above), so that a curve on the far side of the
-   * sphere is seen in front; otherwise it keeps the viewing direction.
+   * Fits the camera to the unit sphere (the image of w = 0 under the stereographic projection,
+   * or the w = 0 ball), the visible control points and the drawn curves: their bounding
+   * sphere — centred on their box, with the unit sphere counted as a ball, not as its box —
+   * fills the narrower field of view. Points beyond {@link FRAME_LIMIT} (near the projection's
+   * pole) are left out, or one of them would shrink the rest to a corner. With `aim`, it
+   * looks from the side of the points' centroid (slightly from above), so that a curve on the
+   * far side of the sphere is seen in front; otherwise it keeps the viewing direction.
    */
   frame(control: Float32Array, aim = false): void {
     const lo = new Vector3(-1, -1, -1);
@@ -322,23 +329,40 @@ export class S3View {
     const p = new Vector3();
     const mean = new Vector3();
     let n = 0;
-    for (let i = 0; i + 3 < control.length; i += 4) {
-      if (control[i + 3]! <= 0) continue;
-      p.set(control[i]!, control[i + 1]!, control[i + 2]!);
+    const pts: number[] = [];
+    const take = (x: number, y: number, z: number): void => {
+      if (!(Math.abs(x) <= FRAME_LIMIT && Math.abs(y) <= FRAME_LIMIT && Math.abs(z) <= FRAME_LIMIT)) return;
+      p.set(x, y, z);
       lo.min(p);
       hi.max(p);
-      mean.add(p);
+      pts.push(x, y, z);
+    };
+    for (let i = 0; i + 3 < control.length; i += 4) {
+      if (control[i + 3]! <= 0) continue;
+      take(control[i]!, control[i + 1]!, control[i + 2]!);
+      mean.add(p.set(control[i]!, control[i + 1]!, control[i + 2]!));
       n++;
     }
+    for (const c of this.curves) {
+      const a = c.object.visible ? (c.geometry.getAttribute('instanceStart') as { data?: { array: ArrayLike<number> } } | undefined) : undefined;
+      const arr = a?.data?.array;
+      if (!arr) continue;
+      // Segment layout (start xyz, end xyz): every start, at most ~512 of them per curve.
+      const segs = Math.floor(arr.length / 6);
+      const step = Math.max(1, Math.floor(segs / 512));
+      for (let k = 0; k < segs; k += step) take(arr[6 * k]!, arr[6 * k + 1]!, arr[6 * k + 2]!);
+    }
     const centre = lo.clone().add(hi).multiplyScalar(0.5);
-    const radius = Math.max(1.2, hi.distanceTo(lo) / 2);
+    let radius = centre.length() + 1;
+    for (let i = 0; i < pts.length; i += 3) radius = Math.max(radius, p.set(pts[i]!, pts[i + 1]!, pts[i + 2]!).distanceTo(centre));
+    radius *= 1.08;
     let dir = this.camera.position.clone().sub(this.orbit.target).normalize();
     if (aim && n > 0 && mean.length() / n > 0.2) {
       dir = mean.normalize().add(new Vector3(0.25, 0.45, 0.25)).normalize();
     }
     const half = (this.camera.fov * Math.PI) / 360;
     const halfH = Math.atan(Math.tan(half) * this.camera.aspect);
-    const dist = (radius / Math.sin(Math.min(half, halfH))) * 1.05;
+    const dist = radius / Math.sin(Math.min(half, halfH));
     this.orbit.target.copy(centre);
     this.camera.position.copy(centre).addScaledVector(dir, dist);
     this.orbit.update();
