@@ -1,6 +1,7 @@
 /// <reference types="vitest/config" />
 import { fileURLToPath } from 'node:url';
 import { build, defineConfig, type Plugin, type ResolvedConfig } from 'vite';
+import { teachMath } from './build/teachMath.js';
 
 const here = fileURLToPath(new URL('.', import.meta.url));
 
@@ -82,7 +83,7 @@ function elementBuild(): Plugin {
 
 export default defineConfig({
   root: 'web',
-  plugins: [contentSecurityPolicy(), elementBuild()],
+  plugins: [contentSecurityPolicy(), elementBuild(), teachMath()],
   // lil-gui's stylesheet (its package exports only the script): imported by style.css.
   resolve: { alias: { 'lil-gui/lil-gui.css': fileURLToPath(new URL('node_modules/lil-gui/dist/lil-gui.css', import.meta.url)) } },
   // Relative base: the built site works from any static host under any sub-path.

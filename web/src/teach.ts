@@ -1,11 +1,14 @@
 /** Entry of the teaching page (teach.html). */
 import './style.css';
 import 'katex/dist/katex.min.css';
+// The formulas' own styles (build/teachMath.ts: KaTeX's style attributes as classes).
+import 'virtual:teach-math.css';
 import './teach.css';
 // The S³ figure's styles (a stylesheet of the page, not of the lazily loaded figure module).
 import './s3.css';
 import { mountTeach, type TeachPage } from './pages/teach';
-import { loadTables, t } from './i18n';
+import { lang, loadTables, t } from './i18n';
+import { loadMath } from './teach/mathTable';
 import { catchUncaught } from './ui/pageErrors';
 import { langNotice, noticeText } from './state/notice';
 
@@ -16,8 +19,10 @@ declare global {
   }
 }
 
-// The page's language tables (Chinese is a chunk of its own) before anything is rendered.
+// The page's language tables and its formulas, typeset at build time (Chinese: chunks of
+// their own), before anything is rendered.
 await loadTables();
+await loadMath(lang());
 
 const messages = catchUncaught();
 const badLang = langNotice(location.hash);

@@ -1,15 +1,16 @@
 /**
- * Text and formulas of the teaching page. Formulas are typeset by KaTeX from the bundled
- * package (no network), which builds their DOM nodes itself from this page's static TeX;
- * prose is inserted as text nodes. No HTML string is ever parsed.
+ * Text and formulas of the teaching page. Formulas were typeset by KaTeX at build time
+ * (build/teachMath.ts) from this page's own static TeX — never from anything a user or a link
+ * supplies — and their HTML is inserted as it comes into view; prose is inserted as text
+ * nodes. No other HTML string is parsed.
  *
  * - Prose: `$…$` is inline TeX, `**…**` bold; everything else is text.
  * - TeX: `\T{key}` is a word of the current language (`\text{…}` of the teaching table's key),
  *   so that display formulas need no per-language copies.
  */
-import katex from 'katex';
 import { tt, type TeachKey } from '../i18n/teach';
 import { deferTypeset } from './lazyMath';
+import { mathHtml } from './mathTable';
 
 /** Replaces `\T{key}` by `\text{<translation>}`. */
 export function localizeTex(tex: string): string {
@@ -25,15 +26,18 @@ export function typeset(el: HTMLElement, tex: string, display: boolean): void {
   deferTypeset(el, tex, (e, t) => typesetNow(e, t, display));
 }
 
-/** Typesets TeX into `el` at once (see {@link typeset}). */
+/** Puts the build-time typesetting of `tex` into `el` at once (see {@link typeset}). A formula
+ * missing from the table (not in the sources the build reads) is reported, never hidden. */
 export function typesetNow(el: HTMLElement, tex: string, display: boolean): void {
-  try {
-    katex.render(localizeTex(tex), el, { displayMode: display, throwOnError: true, output: 'htmlAndMathml', strict: 'ignore', trust: false });
-  } catch (e) {
+  const html = mathHtml(tex, display);
+  if (html === undefined) {
     el.textContent = tex;
     el.classList.add('tex-error');
-    console.error(`KaTeX could not typeset ${JSON.stringify(tex)}: ${e instanceof Error ? e.message : String(e)}`);
+    console.error(`the formula ${JSON.stringify(tex)} was not typeset at build time (build/teachMath.ts reads the sections and the teaching tables)`);
+    return;
   }
+  // KaTeX's output of the page's own TeX, made at build time with trust: false.
+  el.innerHTML = html;
 }
 
 /** Splits prose into text, bold and inline-math pieces. */

@@ -1,0 +1,6 @@
+/** The teaching page's formulas typeset at build time (build/teachMath.ts). */
+declare module 'virtual:teach-math/*' {
+  const table: Readonly<Record<string, string>>;
+  export default table;
+}
+declare module 'virtual:teach-math.css';
