@@ -15,8 +15,7 @@
 //! undefined and the lane is reported (the exact path's [`crate::error::CurveError::Antipodal`]).
 
 use super::fast_trig::{
-    atan_reduced, chord_angle, sin_cos_double, Consts, K_MIN_POSITIVE, K_ONE, K_QUARTER,
-    K_TAN_PI_8, K_USER,
+    atan_reduced, chord_angle, sin_cos_double, Consts, K_ONE, K_QUARTER, K_TAN_PI_8, K_USER,
 };
 use super::lanes::Lanes;
 use super::ANTIPODAL_TOLERANCE;
@@ -25,15 +24,14 @@ use super::ANTIPODAL_TOLERANCE;
 pub const SMALL_CHORD: f64 = 1e-9;
 
 const K_ANTIPODAL_SQ: usize = K_USER;
-const K_SMALL_CHORD_SQ: usize = K_USER + 1;
+/// Lower clamp of σ = |b − a|·|b + a| in [`slerp`]: σ at a chord of [`SMALL_CHORD`].
+pub const SIGMA_MIN: f64 = 2.0 * SMALL_CHORD;
+const K_SIGMA_MIN: usize = K_USER + 1;
 
 /// The constants of the slerp kernels (make once per sampling call, outside the t loop).
 #[inline(always)]
 pub fn constants<L: Lanes>() -> Consts<L> {
-    Consts::new([
-        ANTIPODAL_TOLERANCE * ANTIPODAL_TOLERANCE,
-        SMALL_CHORD * SMALL_CHORD,
-    ])
+    Consts::new([ANTIPODAL_TOLERANCE * ANTIPODAL_TOLERANCE, SIGMA_MIN])
 }
 
 /// A point of S³ as four lanes of its w, x, y, z components.
@@ -123,6 +121,11 @@ impl<L: Lanes> FixedArc<L> {
 /// σ = √(d₋d₊) = S·C = 2 sin θ, the atan argument of [`chord_angle`] is
 /// m/M = σ/max(d₋, d₊), or reduced (m − M)/(m + M) = (min − max)/(d₋ + d₊ + 2σ); one
 /// reciprocal ρ = 1/(den·σ) gives both num/den = num·σ·ρ and 1/σ = den·ρ.
+///
+/// Short chords need no case of their own: σ is clamped to [`SIGMA_MIN`], the σ of a chord of
+/// [`SMALL_CHORD`]. Below it the kernel evaluates the slerp of a fictitious angle θ′ ≈ 1e-9
+/// with the true cos θ, which is a(1 − t) + bt to O(θ′²) ≈ 1e-18 — the chord, as wanted; above
+/// it, the absolute error ε of sin tθ enters the point only as |b − a cos θ|·ε/σ ≤ ε.
 #[inline(always)]
 pub fn slerp<L: Lanes>(
     a: &Q4<L>,
@@ -135,19 +138,17 @@ pub fn slerp<L: Lanes>(
     let (m, p) = (|i: usize| b[i] - a[i], |i: usize| b[i] + a[i]);
     let dm = (sq(m(0)) + sq(m(1))) + (sq(m(2)) + sq(m(3)));
     let dp = (sq(p(0)) + sq(p(1))) + (sq(p(2)) + sq(p(3)));
-    let chord = dm.lt(k.k(K_SMALL_CHORD_SQ));
     *antipodal = L::or(*antipodal, dp.lt(k.k(K_ANTIPODAL_SQ)));
-    let one = k.k(K_ONE);
-    let sigma = (dm * dp).sqrt().max(k.k(K_MIN_POSITIVE));
+    let sigma = (dm * dp).sqrt().max(k.k(K_SIGMA_MIN));
     let (lo, hi) = (dm.min(dp), dm.max(dp));
     let reduce = (hi * k.k(K_TAN_PI_8)).lt(sigma);
     let num = L::select(reduce, lo - hi, sigma);
     let den = L::select(reduce, (lo + hi) + (sigma + sigma), hi);
-    let rho = one / (den * sigma);
+    let rho = k.k(K_ONE) / (den * sigma);
     let half = atan_reduced(num * sigma * rho, reduce, dp.lt(dm), k);
     let (st, ct) = sin_cos_double(t * half, k);
-    let kb = L::select(chord, t, (st + st) * den * rho);
-    let ka = L::select(chord, one - t, ct - (dp - dm) * k.k(K_QUARTER) * kb);
+    let kb = (st + st) * den * rho;
+    let ka = ct - (dp - dm) * k.k(K_QUARTER) * kb;
     core::array::from_fn(|i| a[i] * ka + b[i] * kb)
 }
 

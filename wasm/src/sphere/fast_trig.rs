@@ -80,8 +80,9 @@ pub const K_ONE: usize = K_TAN_PI_8 + 5;
 const K_HALF: usize = K_TAN_PI_8 + 6;
 /// Index of 1/4 in [`Consts`].
 pub const K_QUARTER: usize = K_TAN_PI_8 + 7;
+const K_MINUS_TWO: usize = K_TAN_PI_8 + 8;
 /// First index free for the callers' own constants.
-pub const K_USER: usize = K_TAN_PI_8 + 8;
+pub const K_USER: usize = K_TAN_PI_8 + 9;
 /// Number of constants.
 const COUNT: usize = K_USER + 2;
 
@@ -109,6 +110,7 @@ impl<L: Lanes> Consts<L> {
         v[K_ONE] = 1.0;
         v[K_HALF] = 0.5;
         v[K_QUARTER] = 0.25;
+        v[K_MINUS_TWO] = -2.0;
         v[K_USER..].copy_from_slice(&user);
         Consts { v: v.map(L::splat) }
     }
@@ -136,8 +138,9 @@ pub fn sin_cos_double<L: Lanes>(h: L, k: &Consts<L>) -> (L, L) {
     let p = |i| c(K_C + i);
     let cy = (c(K_ONE) - c(K_HALF) * z)
         + (z * z) * (p(0) + z * (p(1) + z * (p(2) + z * (p(3) + z * (p(4) + z * p(5))))));
-    let twice = cy + cy;
-    ((cy - sy) * (cy + sy), -(twice * sy))
+    // −2cs as (−2c)·s: the same value as −(2c·s), without a negation (three instructions
+    // for an f64x2 in V8: the sign mask is built, then xored).
+    ((cy - sy) * (cy + sy), (cy * c(K_MINUS_TWO)) * sy)
 }
 
 /// atan w for |w| ≤ tan(π/8) (fdlibm's form, even and odd powers of z in two chains).
@@ -155,7 +158,7 @@ fn atan_kernel<L: Lanes>(w: L, k: &Consts<L>) -> L {
 /// where `reduced`, reflected to π/2 − · where `steep` (s > c).
 #[inline(always)]
 pub fn atan_reduced<L: Lanes>(w: L, reduced: L::Mask, steep: L::Mask, k: &Consts<L>) -> L {
-    let a = atan_kernel(w, k) + L::select(reduced, k.k(K_PI_4), k.k(K_ZERO));
+    let a = atan_kernel(w, k) + L::keep(reduced, k.k(K_PI_4));
     L::select(steep, k.k(K_PI_2) - a, a)
 }
 

@@ -42,6 +42,8 @@ pub trait Lanes:
     fn eq(self, o: Self) -> Self::Mask;
     /// Lane-wise `m ? a : b`.
     fn select(m: Self::Mask, a: Self, b: Self) -> Self;
+    /// Lane-wise `m ? a : 0` (one bitwise and on SIMD, where `select` takes three).
+    fn keep(m: Self::Mask, a: Self) -> Self;
     /// Lane-wise or of masks.
     fn or(a: Self::Mask, b: Self::Mask) -> Self::Mask;
     /// Lane-wise and of masks.
@@ -109,6 +111,14 @@ impl Lanes for f64 {
             a
         } else {
             b
+        }
+    }
+    #[inline(always)]
+    fn keep(m: bool, a: f64) -> f64 {
+        if m {
+            a
+        } else {
+            0.0
         }
     }
     #[inline(always)]
@@ -219,6 +229,10 @@ mod simd {
             F64x2(v128_bitselect(a.0, b.0, m))
         }
         #[inline(always)]
+        fn keep(m: v128, a: F64x2) -> F64x2 {
+            F64x2(v128_and(a.0, m))
+        }
+        #[inline(always)]
         fn or(a: v128, b: v128) -> v128 {
             v128_or(a, b)
         }
@@ -316,6 +330,10 @@ impl<L: Lanes, const N: usize> Lanes for Chains<L, N> {
     #[inline(always)]
     fn select(m: Self::Mask, a: Self, b: Self) -> Self {
         Chains(core::array::from_fn(|i| L::select(m[i], a.0[i], b.0[i])))
+    }
+    #[inline(always)]
+    fn keep(m: Self::Mask, a: Self) -> Self {
+        Chains(core::array::from_fn(|i| L::keep(m[i], a.0[i])))
     }
     #[inline(always)]
     fn or(a: Self::Mask, b: Self::Mask) -> Self::Mask {
