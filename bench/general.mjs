@@ -183,10 +183,14 @@ function r3Rows(api, r) {
   const copy = () => api.r3.evaluate(spec, ts);
   const out = new Float64Array(3 * N);
   const js = () => lambdaMuJsAt(P, l, m, ts, out);
+  // For reference, not a target: the same loop returning a fresh array per call, as the
+  // copying call does (its cost is allocating and first touching 2.4 MB; docs/PERFORMANCE.md).
+  const jsFresh = () => lambdaMuJsAt(P, l, m, ts, new Float64Array(3 * N));
   const ref = Float64Array.from(js());
-  const e = Math.max(maxDiff(zc(), ref), maxDiff(copy(), ref));
-  const [tz, tc, tj] = [time(zc, WARM), time(copy, WARM), time(js, WARM)].map((x) => x / N);
-  return { label: 'R³ λμ-B (λ = 1, μ = −2)', peer: 'plain JS f64 (same formula)', rows: [['zero copy (R3Batching)', tz, 2], ['copied (library ShapeSplines.evaluate)', tc, 1]], tp: tj, e, e3: 0 };
+  const e = Math.max(maxDiff(zc(), ref), maxDiff(copy(), ref), maxDiff(jsFresh(), ref));
+  const [tz, tc, tj, tf] = [time(zc, WARM), time(copy, WARM), time(js, WARM), time(jsFresh, WARM)].map((x) => x / N);
+  const rows = [['zero copy (R3Batching)', tz, 2], ['copied (library ShapeSplines.evaluate)', tc, 1], ['plain JS f64, a fresh output per call', tf, null]];
+  return { label: 'R³ λμ-B (λ = 1, μ = −2)', peer: 'plain JS f64 (same formula, output reused)', rows, tp: tj, e, e3: 0 };
 }
 
 function s3Rows(api, viewer, r, kind, count) {
