@@ -11,8 +11,10 @@
 //! with θ = 2·atan2(S, C), S = |b − a|, C = |b + a| ([`chord_angle`]), sin θ = S·C/2 and
 //! cos θ = (C² − S²)/4 — all from the two chords, so accurate at both ends. Below
 //! θ ≈ [`SMALL_CHORD`] the chord is used (a + t(b − a), within θ²/8 < 2e-19 of the arc,
-//! no normalisation needed); within [`ANTIPODAL_TOLERANCE`] of antipodal the great circle is
-//! undefined and the lane is reported (the exact path's [`crate::error::CurveError::Antipodal`]).
+//! no normalisation needed): [`FixedArc`] by a case of its own, [`slerp`] by clamping σ to
+//! [`SIGMA_MIN`], which evaluates that chord without a per-lane select; within
+//! [`ANTIPODAL_TOLERANCE`] of antipodal the great circle is undefined and the lane is
+//! reported (the exact path's [`crate::error::CurveError::Antipodal`]).
 
 use super::fast_trig::{
     atan_reduced, chord_angle, sin_cos_double, Consts, K_ONE, K_QUARTER, K_TAN_PI_8, K_USER,
@@ -174,7 +176,9 @@ mod tests {
         for th in [
             0.0,
             1e-12,
+            5e-10,
             1e-9,
+            1.5e-9,
             2e-9,
             1e-6,
             0.1,
