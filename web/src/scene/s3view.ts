@@ -32,6 +32,7 @@ import { orbitCameraState, setOrbitCamera } from './orbitCamera';
 import { NET_COLOR, POLYGON_COLOR, SET_COLORS, seriesColor } from '../ui/palette';
 import { WasmLine } from './wasmLine';
 import { FrameTask } from '../ui/frameTask';
+import { planeNormal } from './facing';
 import { releaseRenderer, type GpuMemory } from './dispose';
 import { t } from '../i18n';
 
@@ -320,8 +321,9 @@ export class S3View {
    * sphere — centred on their box, with the unit sphere counted as a ball, not as its box —
    * fills the narrower field of view. Points beyond {@link FRAME_LIMIT} (near the projection's
    * pole) are left out, or one of them would shrink the rest to a corner. With `aim`, it
-   * looks from the side of the points' centroid (slightly from above), so that a curve on the
-   * far side of the sphere is seen in front; otherwise it keeps the viewing direction.
+   * looks face-on at the plane the points nearly lie in (scene/facing.ts), from their side and
+   * slightly from above, so that the curves' shape shows and a curve on the far side of the
+   * sphere is seen in front; otherwise it keeps the viewing direction.
    */
   frame(control: Float32Array, aim = false): void {
     const lo = new Vector3(-1, -1, -1);
@@ -357,8 +359,13 @@ export class S3View {
     for (let i = 0; i < pts.length; i += 3) radius = Math.max(radius, p.set(pts[i]!, pts[i + 1]!, pts[i + 2]!).distanceTo(centre));
     radius *= 1.08;
     let dir = this.camera.position.clone().sub(this.orbit.target).normalize();
-    if (aim && n > 0 && mean.length() / n > 0.2) {
-      dir = mean.normalize().add(new Vector3(0.25, 0.45, 0.25)).normalize();
+    if (aim && n > 0) {
+      // Face-on to the plane the points nearly lie in (seen from their side, a little from
+      // above); without one, from the side of their centroid.
+      const towards = mean.length() / n > 0.2 ? mean.clone().normalize() : dir;
+      const normal = planeNormal(pts, [towards.x, towards.y, towards.z]);
+      if (normal) dir = new Vector3(...normal).add(new Vector3(0, 0.3, 0)).normalize();
+      else if (mean.length() / n > 0.2) dir = mean.normalize().add(new Vector3(0.25, 0.45, 0.25)).normalize();
     }
     const half = (this.camera.fov * Math.PI) / 360;
     const halfH = Math.atan(Math.tan(half) * this.camera.aspect);
