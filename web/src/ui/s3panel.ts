@@ -12,61 +12,19 @@ import GUI, { type Controller } from 'lil-gui';
 import { PROJECTIONS, S3_KINDS, type ProjectionId, type S3Kind, type S3ParamSpec } from '../core/s3api';
 import { t, type UiKey } from '../i18n';
 import type { S3Preset } from '../presets_s3';
-import type { S3ExportKind } from '../figure/s3io';
 import { rawNumberEntry } from './rawNumber';
-import { ANGLE, ROTATION_PLANES, S3_MAX_SETS, S3_SAMPLES, SPEED, TANGENT_SCALE, paramShape, type S3Display, type S3State } from '../state/s3';
+import { ANGLE, ROTATION_PLANES, S3_MAX_SETS, S3_SAMPLES, SPEED, TANGENT_SCALE, paramShape, type S3State } from '../state/s3';
+import type { S3PanelEvents } from './s3panelEvents';
+import { DEFAULT_POLE, PROJECTION_KEYS, kindLabel } from './s3names';
+import { addS3ExportMenu } from './s3exportMenu';
 
-export interface S3PanelEvents {
-  onKind(kind: S3Kind): void;
-  onDegree(n: number): void;
-  onPreset(id: string): void;
-  onProjection(id: ProjectionId): void;
-  /** Component c (w, x, y, z) of the pole of `stereo-pole` typed in; the figure normalises. */
-  onPole(component: number, value: number): void;
-  /** The pole of `stereo-pole` := the selected point. */
-  onPoleFromPoint(): void;
-  onRotation(plane: number, degrees: number, final: boolean): void;
-  onResetRotation(): void;
-  onDisplay(change: Partial<S3Display>): void;
-  onSamples(n: number, final: boolean): void;
-  /** Parameter k of the active set's current list (bezier: λk+1; spline: of the selected segment, or all; cumulative: λ, μ). */
-  onParam(k: number, value: number, final: boolean): void;
-  onTangentScale(s: number, final: boolean): void;
-  onSegment(i: number): void;
-  onAllAtOnce(all: boolean): void;
-  onActiveSet(i: number): void;
-  onLabel(text: string): void;
-  onAddSet(): void;
-  onRemoveSet(): void;
-  onPointSelect(i: number): void;
-  onPointComponent(component: number, value: number): void;
-  onPointAction(action: 'add' | 'insert' | 'delete'): void;
-  onPlay(): void;
-  onScrub(t: number, final: boolean): void;
-  onSpeed(v: number, final: boolean): void;
-  onKeyframe(i: number): void;
-  onShare(): void;
-  onResetView(): void;
-  onExport(kind: S3ExportKind): void;
-  /** The Embed dialog (shown only when the page offers it: `configure({ embed })`). */
-  onEmbed(): void;
-}
+export type { S3PanelEvents } from './s3panelEvents';
+export { kindLabel } from './s3names';
 
 type Model = Record<string, number | string | boolean | (() => void)>;
 
 const fmt = (x: number): string => String(Number(x.toPrecision(6)));
 const COMPONENTS = ['w', 'x', 'y', 'z'] as const;
-const KIND_KEYS: Record<S3Kind, UiKey> = { bezier: 's3.kind.bezier', spline: 's3.kind.spline', cumulative: 's3.kind.cumulative' };
-const PROJECTION_KEYS: Record<ProjectionId, UiKey> = {
-  'stereo-neg': 's3.proj.stereoNeg',
-  'stereo-pos': 's3.proj.stereoPos',
-  'stereo-pole': 's3.proj.stereoPole',
-  w0: 's3.proj.w0',
-};
-/** The pole of `stereo-pole` when the state has none. */
-const DEFAULT_POLE = [-1, 0, 0, 0] as const;
-/** A curve kind's display name in the current language. */
-export const kindLabel = (kind: S3Kind): string => t(KIND_KEYS[kind]);
 
 export class S3Panel {
   readonly gui: GUI;
@@ -243,24 +201,7 @@ export class S3Panel {
       'speed',
     );
 
-    const io = this.gui.addFolder(t('panel.io'));
-    const actions: [S3ExportKind, UiKey][] = [
-      ['json', 'panel.saveJson'],
-      ['open', 'panel.openJson'],
-      ['csv', 's3.panel.exportCsv'],
-      ['png', 's3.panel.exportPng'],
-      ['png-body', 's3.panel.exportPngBody'],
-      ['svg', 's3.panel.exportSvg'],
-      ['glb', 's3.panel.exportGlb'],
-    ];
-    for (const [kind, label] of actions) {
-      const key = `export-${kind}`;
-      m[key] = () => events.onExport(kind);
-      tag(io.add(m, key).name(t(label)), key);
-    }
-    m.embed = () => events.onEmbed();
-    this.embedC = tag(io.add(m, 'embed').name(t('panel.embed')), 'export-embed');
-    io.close();
+    this.embedC = addS3ExportMenu(this.gui, m, events);
     m.share = () => events.onShare();
     m.resetView = () => events.onResetView();
     this.shareC = tag(this.gui.add(m, 'share').name(t('panel.share')), 'share');
