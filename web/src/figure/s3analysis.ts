@@ -1,16 +1,28 @@
 /**
- * What the S³ figure writes beside its curves, as text: the sets legend's lines, the analysis
+ * What the S³ figure writes beside its curves, as text: the kind's summary, the sets legend's lines, the analysis
  * box (normalisation error, G¹ residuals and knots of a spline, how the curve is drawn) and the
  * warnings (undefined curves, parameters beyond their range, vanishing or broken joints, the
  * w = 0 view of a cumulative curve, a curve cut at the pole).
  */
+import { S3_KINDS, type S3Kind } from '../core/s3api';
 import type { S3CurveSampler } from '../core/s3sampler';
-import { t } from '../i18n';
+import { t, type UiKey } from '../i18n';
+import { kindLabel } from '../ui/s3names';
 import { S3_SET_NAMES, type S3State } from '../state/s3';
 import { brokenJoints } from './s3joints';
 
 /** Drawn segments at most this long, points within this radius of the origin. */
 export const S3_CLIP_RADIUS = 12;
+
+const SUMMARIES: Record<S3Kind, UiKey> = {
+  bezier: 's3.summary.bezier',
+  spline: 's3.summary.spline',
+  cumulative: 's3.summary.cumulative',
+};
+
+/** The one-line description of a curve kind (its name, section and summary). */
+export const s3Summary = (kind: S3Kind): string =>
+  t('app.summary', { name: kindLabel(kind), section: S3_KINDS.find((k) => k.id === kind)!.section, summary: t(SUMMARIES[kind]) });
 
 const e1 = (x: number): string => (x < 0 ? t('figure.undefined') : x === 0 ? '0' : x.toExponential(1));
 

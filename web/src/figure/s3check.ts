@@ -9,7 +9,9 @@ import { isCurveError } from '../core/errors';
 import { S3CurveSampler } from '../core/s3sampler';
 import { errorMessage } from '../i18n/errors';
 import { t } from '../i18n';
-import { S3_SAMPLES, S3_SET_NAMES, flatSet, type S3State } from '../state/s3';
+import type { S3Api } from '../core/s3api';
+import { S3_SAMPLES, S3_SET_NAMES, fallbackPoints, flatSet, normalizeQuat, type Quat4, type S3State } from '../state/s3';
+import type { S3Core } from './s3actions';
 
 /** A check over a spare sampler of its own (free it with `free()`). */
 export function s3Check(): { check(s: S3State, sets: readonly number[], sampling: boolean): string | undefined; free(): void } {
@@ -44,5 +46,32 @@ export function s3Check(): { check(s: S3State, sets: readonly number[], sampling
       return undefined;
     },
     free: () => sm.free(),
+  };
+}
+
+/** The `S3Core` `updateS3` takes, over the S³ API and a spare sampler of its own (free it with `free()`). */
+export function s3Core(api: S3Api): S3Core & { free(): void } {
+  const { check, free } = s3Check();
+  /** Points resampled to `count` along the control polygon (piecewise slerp by index). */
+  function resample(points: readonly Quat4[], count: number): Quat4[] {
+    if (points.length === count) return points.map((q) => [...q] as Quat4);
+    if (points.length < 2) return fallbackPoints(count);
+    try {
+      return Array.from({ length: count }, (_, j) => {
+        const u = (j / (count - 1)) * (points.length - 1);
+        const k = Math.min(points.length - 2, Math.floor(u));
+        return normalizeQuat(api.slerpPoints(points[k]!, points[k + 1]!, [u - k]))!;
+      });
+    } catch {
+      return fallbackPoints(count);
+    }
+  }
+
+  return {
+    listSpecs: (kind, count) => api.params(kind, count),
+    resample,
+    slerp: (a, b, f) => Array.from(api.slerpPoints(a, b, [f])) as Quat4,
+    check,
+    free,
   };
 }

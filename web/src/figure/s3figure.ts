@@ -21,106 +21,33 @@
  * points concerned are marked, everything else stays drawn, and the curve comes back as soon
  * as the points move apart.
  */
-import { loadS3, type S3Api, S3_KINDS } from '../core/s3api';
+import { loadS3 } from '../core/s3api';
 // The samplers' warnings in the page's language (installed into the core's samplers).
 import '../i18n/warnings';
-import { t, type UiKey } from '../i18n';
+import { t } from '../i18n';
 import type { S3CurveSampler } from '../core/s3sampler';
-import { buildS3Presets, defaultS3State, s3Env, type S3Preset } from '../presets_s3';
-import { BodyView, LOOP_SECONDS, prefersReducedMotion } from '../scene/body';
-import { attachS3Io, parseS3File } from './s3io';
+import { buildS3Presets, defaultS3State, s3Env } from '../presets_s3';
+import { BodyView, prefersReducedMotion } from '../scene/body';
 import { S3View } from '../scene/s3view';
-import type { GpuMemory } from '../scene/dispose';
 import { MAX_IMPORT_BYTES } from '../export/json';
-import { quantize } from '../state/schema';
-import { S3_DEFAULT_CAMERA, fallbackPoints, normalizeQuat, type Quat4, type S3State } from '../state/s3';
+import type { S3State } from '../state/s3';
 import { addUndoButtons } from '../ui/undoButtons';
-import type { LinkNotice } from '../state/notice';
-import { S3Panel, kindLabel } from '../ui/s3panel';
-import { quantizeCamera, updateS3, type S3Action, type S3Core } from './s3actions';
-import { s3Check } from './s3check';
-import { s3Renderer } from './s3render';
-import { s3Player } from './s3player';
+import { S3Panel } from '../ui/s3panel';
+import { quantizeCamera, updateS3, type S3Action } from './s3actions';
+import { s3Summary } from './s3analysis';
+import { s3Core } from './s3check';
+import { s3Handle, type S3Figure, type S3FigureOptions } from './s3handle';
+import { attachS3Io, parseS3File } from './s3io';
 import { s3Keys } from './s3keys';
+import { s3PanelEvents } from './s3panelActions';
+import { s3Player } from './s3player';
+import { s3Renderer } from './s3render';
 import { figureShell } from './shell';
 
+export type { S3Figure, S3FigureOptions } from './s3handle';
 export { S3_CLIP_RADIUS, setHead } from './s3analysis';
 export { S3_MAX_CHORD } from './s3render';
 export { S3_KEY_STEP } from './s3keys';
-
-export interface S3Figure {
-  state(): S3State;
-  /** Replaces the whole state (a pasted link, a preset). */
-  setState(s: S3State, frameCamera?: boolean): void;
-  /** Sampled quaternions q(t_k) (wxyz, f64) of parameter set `set` (default: the active set), at t_k = k/(samples − 1) of the domain. */
-  sampledQuaternions(set?: number): number[];
-  /** Keyframe times as fractions of the domain (spline: the chord-length knots t_i/t_m; otherwise i/n), active set. */
-  keyframeTimes(): number[];
-  /** The spline's knots t_0..t_m of the active set (empty for other kinds). */
-  knots(): number[];
-  /**
-   * The orientation track of set `set` (default: the active set) as the player shows it, for
-   * exporters (e.g. a glTF rotation channel — note glTF stores quaternions as xyzw): one loop
-   * lasts `seconds` (6 s at speed 1); `times` (s) and `quaternions` (wxyz, continuous on S³:
-   * no sign flips between samples) are the sampled curve; `keyTimes` (s) and `keyframes`
-   * (wxyz, normalised) are its points (for a spline the data points, at their chord-length knots).
-   */
-  animation(set?: number): { seconds: number; times: number[]; quaternions: number[]; keyTimes: number[]; keyframes: number[] };
-  /** The body's orientation [w, x, y, z]. */
-  bodyQuaternion(): [number, number, number, number];
-  play(): void;
-  pause(): void;
-  readonly playing: boolean;
-  /** Moves the player to t ∈ [0, 1] (pauses, leaves keyframe editing). */
-  scrub(t: number): void;
-  /** Sets parameter k of the active set as its slider would (spline: of the selected segment, or all). */
-  setParam(k: number, value: number): void;
-  /** Draws now what an update scheduled for the next frame (the |ω| plot). */
-  flush(): void;
-  notify(message: string, kind?: 'error' | 'info' | 'warning'): void;
-  /** Frees everything the figure holds (as `R3Figure.destroy`; both views' renderers summed). */
-  destroy(): GpuMemory;
-  /** Enables the panel's Undo and Redo buttons (when the figure has them). */
-  showHistory(canUndo: boolean, canRedo: boolean): void;
-  /** The WebGL views (projection, orientation), each with a render-now. */
-  readonly views: readonly { renderer: { domElement: HTMLCanvasElement }; renderNow(): void }[];
-  view: S3View;
-  body: BodyView;
-  samplers: S3CurveSampler[];
-  api: S3Api;
-  presets: readonly S3Preset[];
-  root: HTMLElement;
-}
-
-export interface S3FigureOptions {
-  initial: S3State;
-  /** What was wrong with the link (or how an older one was read), shown at once in the page's language. */
-  notices?: readonly LinkNotice[];
-  /** 'full' panel, or only the listed controls (data-control ids, e.g. ['lambda1', 'proj', 'play', 't']). */
-  controls?: 'full' | readonly string[];
-  /** Which plots to show (default all). */
-  plots?: readonly 'omega'[];
-  /** Show the orientation view (default true). */
-  body?: boolean;
-  /** Fit the camera to the points on mount. */
-  frameCamera?: boolean;
-  /** Called after every state change (debounce on the caller's side); `loaded`: a file was opened. */
-  onChange?(s: S3State, final: boolean, loaded?: boolean): void;
-  /** Undo / redo (the Figure contract's history): with it the panel shows the two buttons. */
-  history?: { undo(): void; redo(): void };
-  /** The Share action; without it the Share button is hidden. */
-  onShare?(): void;
-  /** The Embed action (the app's Embed dialog); without it the Embed button is hidden. */
-  onEmbed?(): void;
-  /** Receives the one-line description of the current curve kind. */
-  onSummary?(text: string): void;
-}
-
-const SUMMARIES: Record<S3State['kind'], UiKey> = {
-  bezier: 's3.summary.bezier',
-  spline: 's3.summary.spline',
-  cumulative: 's3.summary.cumulative',
-};
 
 const f3 = (x: number): string => (Math.abs(x) < 5e-4 ? '0.000' : x.toFixed(3));
 const dot4 = (a: readonly number[], b: readonly number[]): number => a[0]! * b[0]! + a[1]! * b[1]! + a[2]! * b[2]! + a[3]! * b[3]!;
@@ -167,13 +94,8 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
   viewport.appendChild(live);
 
   const samplers: S3CurveSampler[] = [];
-  const check = s3Check();
-  const core: S3Core = {
-    listSpecs: (kind, count) => api.params(kind, count),
-    resample,
-    slerp: (a, b, f) => Array.from(api.slerpPoints(a, b, [f])) as Quat4,
-    check: check.check,
-  };
+  const core = s3Core(api);
+  const check = core;
   const names = (): string[] => renderer.names(state);
   const defined = (i: number): boolean => renderer.defined(i);
 
@@ -277,21 +199,6 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     live.textContent = t(state.keyframe === i ? 's3.figure.keyframeSelected' : 's3.figure.pointSelected', { name: names()[i]!, q: q.map(f3).join(', ') });
   }
 
-  /** Points resampled to `count` along the control polygon (piecewise slerp by index). */
-  function resample(points: readonly Quat4[], count: number): Quat4[] {
-    if (points.length === count) return points.map((q) => [...q] as Quat4);
-    if (points.length < 2) return fallbackPoints(count);
-    try {
-      return Array.from({ length: count }, (_, j) => {
-        const u = (j / (count - 1)) * (points.length - 1);
-        const k = Math.min(points.length - 2, Math.floor(u));
-        return normalizeQuat(api.slerpPoints(points[k]!, points[k + 1]!, [u - k]))!;
-      });
-    } catch {
-      return fallbackPoints(count);
-    }
-  }
-
   /** Fits the projection view's camera to the drawn points (the camera is part of the state). */
   function frameCamera(): void {
     view.frame(renderer.shownControl, true);
@@ -305,90 +212,30 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     changed();
   }
 
-  const panel = new S3Panel(shell.panelHost, presets, {
-    onKind(curve) {
-      apply({ kind: 'curveKind', curve });
-      body.setEditing(false);
-      changed();
-    },
-    onDegree(degree) {
-      if (state.kind !== 'bezier') return;
-      apply({ kind: 'degree', degree });
-      body.setEditing(false);
-      changed();
-    },
-    onPreset(id) {
-      const p = presets.find((x) => x.id === id);
-      if (!p || !apply({ kind: 'preset', preset: p })) return;
-      if (p.state.camera) view.setCamera(state.camera);
-      else frameCamera();
-      body.setEditing(false);
-      changed();
-      // One preset's note at a time (older messages are about the previous scene).
-      notices.clear();
-      notices.show(p.note, 'info', 9000);
-    },
-    onProjection: (projection) => dispatch({ kind: 'projection', projection }),
-    onRotation: (plane, degrees, final) => dispatch({ kind: 'rotation', plane, degrees }, final),
-    onPole(c, value) {
-      const q: number[] = [...(state.pole ?? [-1, 0, 0, 0])];
-      q[c] = value;
-      dispatch({ kind: 'pole', pole: q });
-    },
-    onPoleFromPoint: () => dispatch({ kind: 'pole', pole: state.points[panel.selectedPoint] ?? [] }),
-    onResetRotation: () => dispatch({ kind: 'resetRotation' }),
-    onDisplay: (change) => dispatch({ kind: 'display', change }),
-    onSamples: (samples, final) => dispatch({ kind: 'samples', samples }, final),
-    onParam: (index, value, final) => dispatch({ kind: 'param', index, value }, final),
-    onTangentScale: (value, final) => dispatch({ kind: 'tangentScale', value }, final),
-    onSegment: (index) => dispatch({ kind: 'segment', index }),
-    onAllAtOnce: (all) => dispatch({ kind: 'allAtOnce', all }),
-    onActiveSet: (index) => dispatch({ kind: 'activeSet', index }),
-    onLabel(text) {
-      dispatch({ kind: 'label', text });
-      panel.sync(state, renderer.listSpecs(state), names());
-    },
-    onAddSet: () => dispatch({ kind: 'addSet' }),
-    onRemoveSet: () => dispatch({ kind: 'removeSet' }),
-    onPointSelect(i) {
-      pick(i);
-      announce(i);
-      changed();
-    },
-    onPointComponent(c, value) {
-      const i = panel.selectedPoint;
-      const q = [...state.points[i]!];
-      q[c] = value;
-      dispatch({ kind: 'movePoint', index: i, to: q });
-      panel.showPoint(state, i);
-    },
-    onPointAction: editPoints,
-    onPlay() {
-      player.setPlaying(!player.playing);
-      changed();
-    },
-    onScrub: (t, final) => player.scrub(t, final),
-    onSpeed: (v, final) => player.setSpeed(v, final),
-    onKeyframe: (i) => player.setKeyframe(i),
-    onShare() {
-      opts.onShare?.();
-    },
-    onEmbed() {
-      opts.onEmbed?.();
-    },
-    onExport(kind) {
-      if (kind === 'glb' && !defined(state.active)) {
-        notices.show(t('s3.figure.undefinedCurve', { message: renderer.why(state.active) }), 'error');
-        return;
-      }
-      exportAs(kind);
-    },
-    onResetView() {
-      view.setCamera(S3_DEFAULT_CAMERA);
-      view.frame(renderer.shownControl);
-      dispatch({ kind: 'camera', camera: view.cameraState() });
-    },
-  });
+  const panel: S3Panel = new S3Panel(
+    shell.panelHost,
+    presets,
+    s3PanelEvents({
+      state: () => state,
+      apply,
+      dispatch,
+      changed,
+      panel: () => panel,
+      player,
+      body,
+      view,
+      renderer: () => renderer,
+      notices,
+      presets,
+      frameCamera,
+      editPoints,
+      pick,
+      announce,
+      exportAs: (kind) => exportAs(kind),
+      onShare: () => opts.onShare?.(),
+      onEmbed: () => opts.onEmbed?.(),
+    }),
+  );
   const undoButtons = opts.history ? addUndoButtons(panel.gui, opts.history) : undefined;
   panel.configure({ controls: opts.controls ?? 'full', share: opts.onShare !== undefined, embed: opts.onEmbed !== undefined });
 
@@ -397,7 +244,7 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
   /** Sets everything up for the whole state; false when a sampler refuses it. */
   function load(frame: boolean): boolean {
     if (!renderer.layout(state)) return false;
-    opts.onSummary?.(t('app.summary', { name: kindLabel(state.kind), section: S3_KINDS.find((k) => k.id === state.kind)!.section, summary: t(SUMMARIES[state.kind]) }));
+    opts.onSummary?.(s3Summary(state.kind));
     if (frame) frameCamera();
     return true;
   }
@@ -488,40 +335,20 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
   view.renderer.domElement.setAttribute('aria-label', t('s3.figure.canvasLabel', { name: names()[panel.selectedPoint] ?? '' }));
   changed();
 
-  const handle: S3Figure = {
-    state: () => structuredClone(state),
-    setState(s, frame = false) {
-      start(s, frame);
-    },
-    sampledQuaternions: (set = state.active) => (set < state.sets.length && defined(set) ? Array.from(samplers[set]?.quats ?? []) : []),
-    animation(set = state.active) {
-      const i = Math.min(set, state.sets.length - 1);
-      const sm = samplers[i]!;
-      const seconds = LOOP_SECONDS / state.speed;
-      // An undefined curve has no track (its sampler still holds the last curve's).
-      const n = defined(i) ? sm.quats.length / 4 : 0;
-      return {
-        seconds,
-        times: Array.from({ length: n }, (_, k) => (n > 1 ? (seconds * k) / (n - 1) : 0)),
-        quaternions: n > 0 ? Array.from(sm.quats) : [],
-        keyTimes: n > 0 ? Array.from(sm.keyTimes, (f) => f * seconds) : [],
-        keyframes: state.points.flatMap((q) => normalizeQuat(q) ?? q),
-      };
-    },
-    keyframeTimes: () => (defined(state.active) ? Array.from(samplers[state.active]!.keyTimes) : []),
-    knots: () => (defined(state.active) ? Array.from(samplers[state.active]!.knots) : []),
-    bodyQuaternion: () => body.orientation(),
-    play: () => player.setPlaying(true),
-    pause: () => player.setPlaying(false),
-    get playing() {
-      return player.playing;
-    },
-    scrub(t) {
-      player.scrub(Math.min(1, Math.max(0, t)), true, true);
-    },
+  const handle = s3Handle({
+    state: () => state,
+    start,
+    samplers,
+    defined,
+    player,
+    body,
+    view,
+    api,
+    presets,
+    root: shell.root,
     setParam: (k, v) => dispatch({ kind: 'param', index: k, value: v }),
     flush: () => renderer.flushPlot(),
-    notify: (m, kind = 'info') => notices.show(m, kind),
+    notify: (m, kind) => notices.show(m, kind),
     showHistory: (canUndo, canRedo) => undoButtons?.show(canUndo, canRedo),
     destroy() {
       if (destroyed) return { geometries: 0, textures: 0 };
@@ -537,13 +364,6 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
       shell.destroy();
       return { geometries: a.geometries + b.geometries, textures: a.textures + b.textures };
     },
-    views: [view, body],
-    view,
-    body,
-    samplers,
-    api,
-    presets,
-    root: shell.root,
-  };
+  });
   return handle;
 }
