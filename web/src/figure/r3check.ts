@@ -12,15 +12,20 @@ import type { Registry } from '../families';
 import { SET_NAMES } from '../state/schema';
 import type { R3Core } from './r3actions';
 
-/** An `R3Core` over a spare sampler of its own (free it with `free()`). */
+/**
+ * An `R3Core` over a spare sampler of its own (free it with `free()`). The sampler is made at
+ * the first check, not at mount: a mount allocates in wasm memory only what it draws from
+ * (growing the memory detaches every view on it, other figures' included).
+ */
 export function r3Check(registry: Registry): R3Core & { free(): void } {
-  const sm = new CurveSampler();
+  let spare: CurveSampler | undefined;
   /** What the spare sampler was last set up for (setFamily / setTopology reallocate). */
   let layout = '';
   return {
     registry,
     check(s, sets, sampling) {
       let at = -1;
+      const sm = (spare ??= new CurveSampler());
       try {
         const key = `${s.family}/${s.degree}/${s.points.length}/${s.closed}`;
         if (key !== layout) {
@@ -47,6 +52,6 @@ export function r3Check(registry: Registry): R3Core & { free(): void } {
       }
       return undefined;
     },
-    free: () => sm.free(),
+    free: () => spare?.free(),
   };
 }

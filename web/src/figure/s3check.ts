@@ -13,12 +13,13 @@ import type { S3Api } from '../core/s3api';
 import { S3_SAMPLES, S3_SET_NAMES, fallbackPoints, flatSet, normalizeQuat, type Quat4, type S3State } from '../state/s3';
 import type { S3Core } from './s3actions';
 
-/** A check over a spare sampler of its own (free it with `free()`). */
+/** A check over a spare sampler of its own, made at the first check (as `r3Check`'s); free it with `free()`. */
 export function s3Check(): { check(s: S3State, sets: readonly number[], sampling: boolean): string | undefined; free(): void } {
-  const sm = new S3CurveSampler();
+  let spare: S3CurveSampler | undefined;
   return {
     check(s, sets, sampling) {
       let at = -1;
+      const sm = (spare ??= new S3CurveSampler());
       try {
         sm.configure(s.kind, s.points.length);
         sm.setPoints(s.points);
@@ -45,7 +46,7 @@ export function s3Check(): { check(s: S3State, sets: readonly number[], sampling
       }
       return undefined;
     },
-    free: () => sm.free(),
+    free: () => spare?.free(),
   };
 }
 

@@ -12,6 +12,7 @@ import { PRESETS } from '../presets';
 import { COMB_SCALE, MAX_SETS, SAMPLES, SET_NAMES, type ViewState } from '../state/schema';
 import { familyName, presetLabel, t } from '../i18n';
 import { rawNumberEntry } from './rawNumber';
+import { addExportMenu } from './exportMenu';
 
 export interface PanelEvents {
   onFamily(id: string): void;
@@ -130,21 +131,19 @@ export class Panel {
       .onChange((id: string) => {
         if (id) events.onPreset(id);
       });
-    const io = this.gui.addFolder(t('panel.io'));
-    const actions: [string, string, Parameters<PanelEvents['onExport']>[0]][] = [
-      ['saveJson', t('panel.saveJson'), 'json'],
-      ['openJson', t('panel.openJson'), 'open'],
-      ['csv', t('panel.csv'), 'csv'],
-      ['png', t('panel.png'), 'png'],
-      ['svg', t('panel.svg'), 'svg'],
-      ['embed', t('panel.embed'), 'embed'],
-    ];
-    for (const [key, name, kind] of actions) {
-      m[key] = () => events.onExport(kind);
-      const c = io.add(m, key).name(name);
-      c.domElement.dataset.control = `export-${kind}`;
-    }
-    io.close();
+    addExportMenu(
+      this.gui,
+      m,
+      [
+        ['json', 'panel.saveJson'],
+        ['open', 'panel.openJson'],
+        ['csv', 'panel.csv'],
+        ['png', 'panel.png'],
+        ['svg', 'panel.svg'],
+        ['embed', 'panel.embed'],
+      ] as const,
+      (kind) => events.onExport(kind),
+    );
     m.share = () => events.onShare();
     m.resetPoints = () => events.onResetPoints();
     m.resetView = () => events.onResetView();

@@ -10,13 +10,13 @@
  */
 import GUI, { type Controller } from 'lil-gui';
 import { PROJECTIONS, S3_KINDS, type ProjectionId, type S3Kind, type S3ParamSpec } from '../core/s3api';
-import { t, type UiKey } from '../i18n';
+import { t } from '../i18n';
 import type { S3Preset } from '../presets_s3';
 import { rawNumberEntry } from './rawNumber';
 import { ANGLE, ROTATION_PLANES, S3_MAX_SETS, S3_SAMPLES, SPEED, TANGENT_SCALE, paramShape, type S3State } from '../state/s3';
 import type { S3PanelEvents } from './s3panelEvents';
-import { DEFAULT_POLE, PROJECTION_KEYS, kindLabel } from './s3names';
-import { addS3ExportMenu } from './s3exportMenu';
+import { DEFAULT_POLE, PROJECTION_KEYS, S3_EXPORTS, kindLabel } from './s3names';
+import { addExportMenu } from './exportMenu';
 
 export type { S3PanelEvents } from './s3panelEvents';
 export { kindLabel } from './s3names';
@@ -201,7 +201,8 @@ export class S3Panel {
       'speed',
     );
 
-    this.embedC = addS3ExportMenu(this.gui, m, events);
+    const io = addExportMenu(this.gui, m, S3_EXPORTS, (kind) => (kind === 'embed' ? events.onEmbed() : events.onExport(kind)));
+    this.embedC = io[io.length - 1]!;
     m.share = () => events.onShare();
     m.resetView = () => events.onResetView();
     this.shareC = tag(this.gui.add(m, 'share').name(t('panel.share')), 'share');
