@@ -11,8 +11,10 @@ import { STATE_VERSION, type ViewState } from '../state/schema';
 import { hashToState, type ParsedState } from '../state/url';
 
 export const FORMAT = 'shape-splines';
-/** Largest accepted file (bytes). */
-export const MAX_IMPORT_BYTES = 1 << 20;
+
+import { MAX_IMPORT_BYTES } from './limits';
+
+export { MAX_IMPORT_BYTES };
 
 export function stateToJson(s: ViewState): string {
   return JSON.stringify({ format: FORMAT, version: STATE_VERSION, space: 'r3', state: s }, null, 2);

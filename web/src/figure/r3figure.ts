@@ -21,7 +21,8 @@ import { addUndoButtons } from '../ui/undoButtons';
 import { Panel } from '../ui/panel';
 import { sampledCsv } from '../export/csv';
 import { download } from '../export/download';
-import { MAX_IMPORT_BYTES, jsonToState, stateToJson } from '../export/json';
+// The JSON reader and writer load when a file is opened or saved (the app's entry budget).
+import { MAX_IMPORT_BYTES } from '../export/limits';
 import { presetLabel, t } from '../i18n';
 import { updateR3, type R3Action } from './r3actions';
 import { r3Check } from './r3check';
@@ -105,7 +106,8 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     views: [{ className: 'viewport', label: t('figure.view') }],
     notices: opts.notices,
     maxFileBytes: MAX_IMPORT_BYTES,
-    parse(text) {
+    async parse(text) {
+      const { jsonToState } = await import('../export/json');
       const r = jsonToState(text, registry);
       return r.ok ? { ok: true, state: r.parsed.state, notices: r.parsed.notices } : { ok: false, error: r.error };
     },
@@ -246,7 +248,10 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
 
   // Export / import (JSON, CSV, PNG, SVG); drag-and-drop of a state file is the shell's.
   function exportAs(kind: 'json' | 'open' | 'csv' | 'png' | 'svg' | 'embed'): void {
-    if (kind === 'json') download('shape-splines-state.json', stateToJson(state), 'application/json');
+    if (kind === 'json') {
+      const s = state;
+      void import('../export/json').then(({ stateToJson }) => download('shape-splines-state.json', stateToJson(s), 'application/json'));
+    }
     else if (kind === 'open') shell.fileInput.click();
     else if (kind === 'csv') download('shape-splines-samples.csv', sampledCsv(state, samplers), 'text/csv');
     else if (kind === 'png') shell.png(view, 'shape-splines-view.png');

@@ -29,7 +29,7 @@ import type { S3CurveSampler } from '../core/s3sampler';
 import { buildS3Presets, defaultS3State, s3Env } from '../presets_s3';
 import { BodyView, prefersReducedMotion } from '../scene/body';
 import { S3View } from '../scene/s3view';
-import { MAX_IMPORT_BYTES } from '../export/json';
+import { MAX_IMPORT_BYTES } from '../export/limits';
 import type { S3State } from '../state/s3';
 import { addUndoButtons } from '../ui/undoButtons';
 import { S3Panel } from '../ui/s3panel';

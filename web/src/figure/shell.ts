@@ -26,10 +26,13 @@ export interface ShellOptions<S> {
   /** Largest state file read. */
   maxFileBytes: number;
   /** Reads a state file's text: the state, or why it cannot be read. */
-  parse(text: string): { ok: true; state: S; notices: readonly LinkNotice[] } | { ok: false; error: string };
+  parse(text: string): ParseResult<S> | Promise<ParseResult<S>>;
   /** Takes an opened file's state; false (the state kept) when it cannot be drawn. */
   open(state: S): boolean;
 }
+
+/** A state file's reading: its state and notices, or why it cannot be read. */
+export type ParseResult<S> = { ok: true; state: S; notices: readonly LinkNotice[] } | { ok: false; error: string };
 
 export interface FigureShell {
   readonly root: HTMLElement;
@@ -102,7 +105,8 @@ export function figureShell<S>(host: HTMLElement, opts: ShellOptions<S>): Figure
       return;
     }
     if (destroyed) return;
-    const result = opts.parse(text);
+    const result = await opts.parse(text);
+    if (destroyed) return;
     if (!result.ok) say(result.error);
     else if (!opts.open(result.state)) say(t('io.notDrawable'));
     else {
