@@ -108,11 +108,16 @@ export function r3Renderer(p: R3RenderParts): R3Renderer {
       }
     }
     view.setControlPoints(state.points);
-    for (let i = 0; i < MAX_SETS; i++) view.setCurve(i, i < state.sets.length ? samplers[i]!.line : null);
+    // Each line with its source: a view detached by wasm memory growth is taken again (WasmLine.revive).
+    for (let i = 0; i < MAX_SETS; i++) {
+      const sm = samplers[i];
+      view.setCurve(i, i < state.sets.length ? sm!.line : null, () => sm!.line);
+    }
     const active = samplers[state.active]!;
-    view.setPolygon(samplers[0]!.polygon);
-    view.setNet(state.display.net ? active.net : null);
-    view.setComb(state.display.comb ? active.comb : null);
+    const first = samplers[0]!;
+    view.setPolygon(first.polygon, () => first.polygon);
+    view.setNet(state.display.net ? active.net : null, () => active.net);
+    view.setComb(state.display.comb ? active.comb : null, () => active.comb);
     plots.schedule(state);
     view.setJoints(jointBadges(active.jointRecords, active.segmentCount));
     const warnings: string[] = [];

@@ -197,10 +197,15 @@ export function s3Renderer(p: S3RenderParts): S3Renderer {
     const drawn = s.sets.findIndex((_, i) => defined(i));
     const shape = drawn >= 0 ? samplers[drawn]! : undefined;
     shownControl = shape ? shape.control : projectedPoints(s);
-    for (let i = 0; i < S3_MAX_SETS; i++) view.setCurve(i, i < s.sets.length && defined(i) ? samplers[i]!.line : null, i === s.active);
-    view.setPolygon(s.display.polygon && shape ? shape.polygon : null);
-    view.setNet(s.display.net && ok ? a.net : null);
-    view.setGrid(s.display.grid ? (shape ? shape.grid : bareGrid(s)) : null);
+    // Each line with its source: a view detached by wasm memory growth is taken again (WasmLine.revive).
+    for (let i = 0; i < S3_MAX_SETS; i++) {
+      const sm = samplers[i];
+      view.setCurve(i, i < s.sets.length && defined(i) ? sm!.line : null, i === s.active, () => sm!.line);
+    }
+    view.setPolygon(s.display.polygon && shape ? shape.polygon : null, () => shape!.polygon);
+    view.setNet(s.display.net && ok ? a.net : null, () => a.net);
+    const grid = s.display.grid ? (shape ? shape.grid : bareGrid(s)) : null;
+    view.setGrid(grid, shape ? () => shape.grid : undefined);
     view.setControlPoints(shownControl, names(s));
     view.flagPoints(undefinedWhy.some((w) => w) ? antipodalPoints(s) : NONE);
     // From a chosen pole the axes are those after the pole's rotation: primed.

@@ -180,30 +180,30 @@ export class R3View {
   }
 
   /** Points curve `set` at a sampler's current wasm buffer (null hides it). */
-  setCurve(set: number, line: Float32Array | null): void {
+  setCurve(set: number, line: Float32Array | null, source?: () => Float32Array): void {
     const c = this.curves[set];
     if (!c) return;
     c.object.visible = line !== null && line.length > 0;
-    if (line && line.length) c.update(line);
+    if (line && line.length) c.update(line, source);
     this.requestRender();
   }
 
-  setPolygon(polygon: Float32Array): void {
-    this.polygon.update(polygon);
+  setPolygon(polygon: Float32Array, source?: () => Float32Array): void {
+    this.polygon.update(polygon, source);
     this.requestRender();
   }
 
   /** The segments' control nets (null hides them). */
-  setNet(net: Float32Array | null): void {
+  setNet(net: Float32Array | null, source?: () => Float32Array): void {
     this.net.object.visible = net !== null && net.length > 0;
-    if (net && net.length) this.net.update(net);
+    if (net && net.length) this.net.update(net, source);
     this.requestRender();
   }
 
   /** The curvature comb (null hides it). */
-  setComb(comb: Float32Array | null): void {
+  setComb(comb: Float32Array | null, source?: () => Float32Array): void {
     this.comb.object.visible = comb !== null && comb.length > 0;
-    if (comb && comb.length) this.comb.update(comb);
+    if (comb && comb.length) this.comb.update(comb, source);
     this.requestRender();
   }
 
@@ -281,6 +281,7 @@ export class R3View {
   private firstFrameMarked = false;
 
   renderNow(): void {
+    for (const l of [...this.curves, this.polygon, this.net, this.comb]) l.revive();
     this.renderer.render(this.scene, this.camera);
     const size = this.renderer.domElement;
     this.axes.update(this.camera, size.clientWidth, size.clientHeight);

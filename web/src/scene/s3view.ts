@@ -273,30 +273,30 @@ export class S3View {
     this.select(this.selected);
   }
 
-  private show(line: WasmLine, data: Float32Array | null): void {
+  private show(line: WasmLine, data: Float32Array | null, source?: () => Float32Array): void {
     line.object.visible = data !== null && data.length > 0;
-    if (data && data.length) line.update(data);
+    if (data && data.length) line.update(data, source);
     this.requestRender();
   }
 
   /** Curve of parameter set `set` (null hides it); the active set is drawn thicker. */
-  setCurve(set: number, line: Float32Array | null, active = false): void {
+  setCurve(set: number, line: Float32Array | null, active = false, source?: () => Float32Array): void {
     const c = this.curves[set];
     if (!c) return;
     c.material.linewidth = active ? 4 : 2.5;
-    this.show(c, line);
+    this.show(c, line, source);
   }
 
-  setPolygon(line: Float32Array | null): void {
-    this.show(this.polygon, line);
+  setPolygon(line: Float32Array | null, source?: () => Float32Array): void {
+    this.show(this.polygon, line, source);
   }
 
-  setNet(line: Float32Array | null): void {
-    this.show(this.net, line);
+  setNet(line: Float32Array | null, source?: () => Float32Array): void {
+    this.show(this.net, line, source);
   }
 
-  setGrid(line: Float32Array | null): void {
-    this.show(this.grid, line);
+  setGrid(line: Float32Array | null, source?: () => Float32Array): void {
+    this.show(this.grid, line, source);
   }
 
   /** The point q(t) of the player (hidden when not visible in this projection). */
@@ -381,6 +381,7 @@ export class S3View {
   }
 
   renderNow(): void {
+    for (const l of [...this.curves, this.polygon, this.net, this.grid]) l.revive();
     this.renderer.render(this.scene, this.camera);
     this.labels.render(this.scene, this.camera);
   }

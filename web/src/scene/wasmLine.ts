@@ -14,6 +14,8 @@ export class WasmLine {
   readonly material: LineMaterial;
   readonly object: Line2;
   private buffer: InstancedInterleavedBuffer | undefined;
+  /** Where the view came from (a sampler's getter): asked again when the view was detached. */
+  private source: (() => Float32Array) | undefined;
 
   constructor(color: string, linewidth: number, opts: { opacity?: number } = {}) {
     this.material = new LineMaterial({
@@ -27,8 +29,12 @@ export class WasmLine {
     this.object.frustumCulled = false;
   }
 
-  /** Points the line at `segments` (6 floats per segment: start xyz, end xyz). */
-  update(segments: Float32Array): void {
+  /**
+   * Points the line at `segments` (6 floats per segment: start xyz, end xyz); `source` gives
+   * the same data again as a fresh view (see {@link revive}).
+   */
+  update(segments: Float32Array, source?: () => Float32Array): void {
+    this.source = source;
     if (!this.buffer || this.buffer.array !== segments) {
       // Drop the GPU buffers of the old attributes before replacing them.
       if (this.buffer) this.geometry.dispose();
@@ -39,6 +45,18 @@ export class WasmLine {
       this.buffer.needsUpdate = true;
     }
     this.geometry.instanceCount = segments.length / 6;
+  }
+
+  /**
+   * Before a draw: when wasm memory grew since the last update (any figure's allocation on
+   * the page detaches every view on the old buffer), the GPU would upload from a detached,
+   * empty view and draw nothing. The data are still in wasm memory at the same place: the
+   * line takes a fresh view of them from its source.
+   */
+  revive(): void {
+    if (!this.source || !this.buffer || !this.object.visible || this.buffer.array.byteLength !== 0) return;
+    const fresh = this.source();
+    if (fresh.length) this.update(fresh, this.source);
   }
 
   setResolution(width: number, height: number): void {
