@@ -2,29 +2,18 @@
 // The S³ figure's styles (a stylesheet of the page, not of the lazily loaded figure module).
 import './s3.css';
 import { mountEmbed } from './pages/embed';
-import type { R3Figure } from './figure/r3figure';
-import type { S3Figure } from './figure/s3figure';
 import { loadTables, t } from './i18n';
 import { catchUncaught } from './ui/pageErrors';
-
-declare global {
-  interface Window {
-    /** Automation hook for the end-to-end tests: the R³ figure of an R³ embed. */
-    shapeSplinesEmbed?: R3Figure;
-    /** The same for an S³ embed. */
-    shapeSplinesEmbedS3?: S3Figure;
-  }
-}
 
 // The page's language tables (Chinese is a chunk of its own) before anything is rendered.
 await loadTables();
 
 catchUncaught();
 const root = document.getElementById('app')!;
-mountEmbed(root).then(
-  (embedded) => {
-    if (embedded.space === 's3') window.shapeSplinesEmbedS3 = embedded.figure;
-    else window.shapeSplinesEmbed = embedded.figure;
+// The figure is exposed to scripts as on the app page: `window.shapeSplinesFigure` (figure/scripting.ts).
+Promise.all([mountEmbed(root), import('./figure/scripting')]).then(
+  ([embedded, { exposeFigure }]) => {
+    window.shapeSplinesFigure = embedded.space === 's3' ? exposeFigure(embedded.figure) : exposeFigure(embedded.figure);
     document.body.dataset.ready = 'true';
   },
   (e: unknown) => {

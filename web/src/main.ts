@@ -4,9 +4,6 @@
  * remembering its last link for the session; a hash that changes the space reloads the page
  * into the other app.
  */
-import type { R3Figure } from './figure/r3figure';
-import type { S3Figure } from './figure/s3figure';
-import type { Figure } from './figure/contract';
 import { loadTables, stripHashLang, t } from './i18n';
 import { mountApp } from './pages/app';
 import { unpackHash } from './state/link';
@@ -16,13 +13,8 @@ import { catchUncaught } from './ui/pageErrors';
 
 declare global {
   interface Window {
-    /** Automation hook for the end-to-end tests and for scripting the R³ app from the console. */
-    shapeSplines?: R3Figure;
-    /** The same for the S³ app (set when the page shows `#space=s3`). */
-    shapeSplinesS3?: S3Figure;
+    /** Why the app could not start (set with `<body data-ready="error">`). */
     shapeSplinesError?: string;
-    /** The app's figure under the Figure contract (figure/contract.ts): getState, setState, change events. */
-    shapeSplinesFigure?: Figure<unknown>;
   }
 }
 
@@ -76,17 +68,16 @@ for (const tab of document.querySelectorAll<HTMLAnchorElement>('[data-space-tab]
 
 catchUncaught();
 const root = document.getElementById('app')!;
+// The figure is exposed to scripts as `window.shapeSplinesFigure` (figure/scripting.ts, loaded
+// beside the figure rather than with this entry): the contract and its scripting handle.
+const scripting = import('./figure/scripting');
 const started: Promise<unknown> =
   space === 's3'
-    ? import('./pages/s3app')
-        .then((m) => m.mountS3App(root))
-        .then((app) => {
-          window.shapeSplinesFigure = app as unknown as Figure<unknown>;
-          window.shapeSplinesS3 = app.inner;
-        })
-    : mountApp(root).then((app) => {
-        window.shapeSplinesFigure = app as unknown as Figure<unknown>;
-        window.shapeSplines = app.inner;
+    ? Promise.all([import('./pages/s3app').then((m) => m.mountS3App(root)), scripting]).then(([app, { exposeFigure }]) => {
+        window.shapeSplinesFigure = exposeFigure(app);
+      })
+    : Promise.all([mountApp(root), scripting]).then(([app, { exposeFigure }]) => {
+        window.shapeSplinesFigure = exposeFigure(app);
       });
 started.then(
   () => {

@@ -4,17 +4,10 @@ import 'katex/dist/katex.min.css';
 import './teach.css';
 // The S³ figure's styles (a stylesheet of the page, not of the lazily loaded figure module).
 import './s3.css';
-import { mountTeach, type TeachPage } from './pages/teach';
+import { mountTeach } from './pages/teach';
 import { loadTables, t } from './i18n';
 import { catchUncaught } from './ui/pageErrors';
 import { langNotice, noticeText } from './state/notice';
-
-declare global {
-  interface Window {
-    /** Automation hook for the end-to-end tests: the page's language and figures. */
-    shapeSplinesTeach?: TeachPage;
-  }
-}
 
 // The page's language tables (Chinese is a chunk of its own) before anything is rendered.
 await loadTables();
@@ -24,7 +17,8 @@ const badLang = langNotice(location.hash);
 if (badLang) messages.show(noticeText(badLang), 'warning');
 const root = document.getElementById('teach')!;
 try {
-  window.shapeSplinesTeach = mountTeach(root);
+  // Each figure is exposed to scripts on its <figure> element, as `figure` (teach/figures.ts).
+  mountTeach(root);
   document.body.dataset.ready = 'true';
 } catch (e) {
   const box = document.createElement('div');

@@ -21,10 +21,11 @@ import { packHash, unpackHash } from '../state/link';
 import { langNotice, noticeText, type LinkNotice } from '../state/notice';
 import { connectParent, type Connection } from './embedMessages';
 import { isS3Hash } from '../state/space';
-import type { R3Figure } from '../figure/r3figure';
-import type { S3Figure } from '../figure/s3figure';
+import type { R3FigureHandle } from '../figure/mountR3';
+import type { S3FigureHandle } from '../figure/mountS3';
 
-export type Embedded = { space: 'r3'; figure: R3Figure } | { space: 's3'; figure: S3Figure };
+/** The embedded figure under the Figure contract. */
+export type Embedded = { space: 'r3'; figure: R3FigureHandle } | { space: 's3'; figure: S3FigureHandle };
 
 export const R3_PLOTS = ['basis', 'curvature', 'torsion'] as const;
 export const S3_PANES = ['body', 'omega'] as const;
@@ -68,7 +69,7 @@ export async function mountEmbed(root: HTMLElement): Promise<Embedded> {
 
 type Unpacked = ReturnType<typeof unpackHash>;
 
-async function mountR3(host: HTMLElement, unpacked: Unpacked, controls: string[] | undefined, plotIds: string[], setLink: (hash: string) => void): Promise<R3Figure> {
+async function mountR3(host: HTMLElement, unpacked: Unpacked, controls: string[] | undefined, plotIds: string[], setLink: (hash: string) => void): Promise<R3FigureHandle> {
   const [{ loadShapeSplines }, { mountR3 }, { hashToState, stateToHash }] = await Promise.all([
     import('../core/api'),
     import('../figure/mountR3'),
@@ -111,10 +112,10 @@ async function mountR3(host: HTMLElement, unpacked: Unpacked, controls: string[]
       return shown(figure, u.notice ? [u.notice, ...p.notices] : p.notices);
     },
   });
-  return figure;
+  return handle;
 }
 
-async function mountS3(host: HTMLElement, unpacked: Unpacked, controls: string[] | undefined, plotIds: string[], setLink: (hash: string) => void): Promise<S3Figure> {
+async function mountS3(host: HTMLElement, unpacked: Unpacked, controls: string[] | undefined, plotIds: string[], setLink: (hash: string) => void): Promise<S3FigureHandle> {
   const [{ loadS3 }, { mountS3 }, { s3Env }, { hashToS3State, s3StateToHash }] = await Promise.all([
     import('../core/s3api'),
     import('../figure/mountS3'),
@@ -161,7 +162,7 @@ async function mountS3(host: HTMLElement, unpacked: Unpacked, controls: string[]
       return shown(figure, u.notice ? [u.notice, ...p.notices] : p.notices);
     },
   });
-  return figure;
+  return handle;
 }
 
 /** Shows a state's notices in the figure (as a link's are) and returns their text. */

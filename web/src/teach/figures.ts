@@ -9,6 +9,7 @@ import { errorMessage } from '../i18n/errors';
 import type { R3Figure } from '../figure/r3figure';
 import type { S3Figure } from '../figure/s3figure';
 import type { R3FigureHandle } from '../figure/mountR3';
+import type { FigureElement } from '../figure/scripting';
 import type { S3FigureHandle } from '../figure/mountS3';
 import { lang, pageLink } from '../i18n';
 import { tt } from '../i18n/teach';
@@ -152,8 +153,13 @@ export function figureBlock(spec: FigureSpec, registry: TeachFigure[]): HTMLElem
     if (handle.status !== 'pending') return;
     setStatus('mounting');
     try {
-      if (spec.space === 'r3') await mountR3(spec, host, handle, link, markChoice);
-      else await mountS3(spec, host, handle, link, markChoice);
+      const [{ exposeFigure }] = await Promise.all([
+        import('../figure/scripting'),
+        spec.space === 'r3' ? mountR3(spec, host, handle, link, markChoice) : mountS3(spec, host, handle, link, markChoice),
+      ]);
+      // Scripts (and the tests) reach the figure through the contract, on its element.
+      const f = handle.figure!;
+      (el as FigureElement).figure = f.space === 'r3' ? exposeFigure(f as R3FigureHandle) : exposeFigure(f as S3FigureHandle);
       placeholder.remove();
       // The figure's landmarks (view, controls) named after the figure: several on one page stay distinguishable.
       for (const l of host.querySelectorAll<HTMLElement>('section[aria-label], aside[aria-label]')) l.setAttribute('aria-label', `${l.getAttribute('aria-label')} (${tt('page.figure', { n })})`);
