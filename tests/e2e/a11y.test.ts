@@ -5,22 +5,13 @@
  */
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launch, ROOT, serveDist, settle, type Served } from './harness';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { ROOT, settle, useSite } from './harness';
 
 const AXE = readFileSync(join(ROOT, 'node_modules/axe-core/axe.min.js'), 'utf8');
 
-let served: Served;
-let browser: Browser;
-beforeAll(async () => {
-  served = await serveDist();
-  browser = await launch();
-});
-afterAll(async () => {
-  await browser?.close();
-  served?.server.close();
-});
+const site = useSite();
 
 interface Violation {
   id: string;
@@ -30,9 +21,9 @@ interface Violation {
 
 /** A page of a context that lets axe's script in (the site's CSP allows no injected script). */
 async function open(path: string, viewport = { width: 1280, height: 800 }): Promise<Page> {
-  const context = await browser.newContext({ bypassCSP: true, viewport, deviceScaleFactor: 1 });
+  const context = await site.browser.newContext({ bypassCSP: true, viewport, deviceScaleFactor: 1 });
   const page = await context.newPage();
-  await page.goto(`${served.url}${path}`);
+  await page.goto(`${site.url}${path}`);
   await page.waitForFunction(() => document.body.dataset.ready === 'true', null, { timeout: 60_000 });
   await settle(page);
   return page;

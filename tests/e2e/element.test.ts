@@ -7,10 +7,10 @@
  * independent of each other and under the WebGL context cap; and 100 mount / destroy cycles
  * that leave no GPU resource, no context warning and no wasm memory growth.
  */
-import type { Browser, ConsoleMessage, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { ConsoleMessage, Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
 import { join } from 'node:path';
-import { ROOT, launch, openPage, serveDist, settle, type Served } from './harness';
+import { ROOT, openPage, settle, useSite } from './harness';
 import { analyse, pixelStats } from './pixels';
 
 const R3 = 'v=2&family=lambda_mu&deg=3&g=1,0';
@@ -35,11 +35,7 @@ const TEN_CSS = 'shape-splines-figure { height: 360px; margin: 12px 0; } iframe 
 const IFRAME = (id: string, g: string): string =>
   `<iframe id="${id}" src="embed.html?controls=lambda#v=2&family=lambda_mu&g=${g}" width="640" height="360" title="figure ${id}" sandbox="allow-scripts allow-popups"></iframe>`;
 
-let served: Served;
-let browser: Browser;
-
-beforeAll(async () => {
-  served = await serveDist({
+const site = useSite({
     'host-csp.html': page(
       `<p id="host-text">The host's own text.</p><shape-splines-figure id="fig" controls="lambda,mu" plots="basis" state="${R3}"></shape-splines-figure>`,
       `<meta http-equiv="Content-Security-Policy" content="${CSP}"><link rel="stylesheet" href="hostile.css">`,
@@ -57,13 +53,6 @@ beforeAll(async () => {
     'ten.css': TEN_CSS,
     'host-cycles.html': page('<div id="slot"></div>', '<link rel="stylesheet" href="cycles.css">'),
     'cycles.css': 'shape-splines-figure { width: 640px; height: 400px; }',
-  });
-  browser = await launch();
-});
-
-afterAll(async () => {
-  await browser?.close();
-  served?.server.close();
 });
 
 type El = HTMLElement & {
@@ -112,7 +101,7 @@ const stateOf = (p: Page, sel: string): Promise<string> => p.evaluate((s) => (do
 
 describe('<shape-splines-figure>', () => {
   it('draws in a host with a strict CSP and hostile CSS; its state property, attribute and change event work', async () => {
-    const { page: p, errors } = await openPage(browser, `${served.url}host-csp.html`);
+    const { page: p, errors } = await openPage(site.browser, `${site.url}host-csp.html`);
     const warnings = contextWarnings(p);
     await live(p, '#fig');
     expect(await drawn(p, '#fig')).toBe('ok');
@@ -157,7 +146,7 @@ describe('<shape-splines-figure>', () => {
   }, 120_000);
 
   it('ten elements and two embed iframes on one page: each works, suspended off-screen, independent of the others', async () => {
-    const { page: p, errors } = await openPage(browser, `${served.url}host-ten.html`, { width: 1000, height: 800 });
+    const { page: p, errors } = await openPage(site.browser, `${site.url}host-ten.html`, { width: 1000, height: 800 });
     const warnings = contextWarnings(p);
     const ids = Array.from({ length: 10 }, (_, i) => `#e${i}`);
     const states: string[] = [];
@@ -225,7 +214,7 @@ describe('<shape-splines-figure>', () => {
   }, 240_000);
 
   it('100 mount / destroy cycles: GPU memory back to zero, no context warning, wasm memory not growing after the first ten', async () => {
-    const { page: p, errors } = await openPage(browser, `${served.url}host-cycles.html`);
+    const { page: p, errors } = await openPage(site.browser, `${site.url}host-cycles.html`);
     const warnings = contextWarnings(p);
     await p.waitForFunction(() => customElements.get('shape-splines-figure') !== undefined);
     const result = await p.evaluate(

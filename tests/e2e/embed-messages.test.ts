@@ -5,9 +5,9 @@
  * new height when the frame is resized, and what is ignored — messages from another window and
  * malformed ones, which get no reply and change nothing.
  */
-import type { Browser, Frame, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launch, openPage, serveDist, type Served } from './harness';
+import type { Frame, Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { openPage, useSite, onR3, onS3 } from './harness';
 
 const SANDBOX = 'allow-scripts allow-popups allow-popups-to-escape-sandbox';
 const HOST = (src: string): string => `<!doctype html><html lang="en"><head><meta charset="utf-8"><link rel="icon" href="data:,"><title>Host</title>
@@ -16,21 +16,12 @@ const HOST = (src: string): string => `<!doctype html><html lang="en"><head><met
   addEventListener('message', (e) => { if (e.source === document.getElementById('f').contentWindow) window.__msgs.push(e.data); });
 </script></head><body data-ready="host"><iframe id="f" src="${src}" width="640" height="420" style="border:0" title="figure" sandbox="${SANDBOX}"></iframe></body></html>`;
 
-let served: Served;
-let browser: Browser;
 
-beforeAll(async () => {
-  served = await serveDist({
+const site = useSite({
     'host-r3.html': HOST('embed.html?controls=lambda,mu#v=2&family=lambda_mu&g=1,0'),
     'host-s3.html': HOST('embed.html?controls=lambda1#space=s3&v=1&kind=bezier&play=0'),
   });
-  browser = await launch();
-});
 
-afterAll(async () => {
-  await browser?.close();
-  served?.server.close();
-});
 
 type Msg = Record<string, unknown> & { event?: string; id?: unknown; state?: string; notices?: string[]; source?: string; height?: number };
 const msgs = (page: Page): Promise<Msg[]> => page.evaluate(() => (window as unknown as { __msgs: Msg[] }).__msgs);
@@ -51,7 +42,7 @@ const embedFrame = (page: Page): Frame => page.frames().find((f) => f.url().incl
 
 describe('the embed messaging protocol', () => {
   it('R³: ready with height, getState, setState (notices), user changes, resize, and what is ignored', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}host-r3.html`);
+    const { page, errors } = await openPage(site.browser, `${site.url}host-r3.html`);
     const ready = await waitFor(page, (m) => m.event === 'ready');
     expect(ready).toMatchObject({ protocol: 'shape-splines', version: 1, space: 'r3' });
     expect(ready.state).toMatch(/family=lambda_mu/);
@@ -72,14 +63,14 @@ describe('the embed messaging protocol', () => {
     expect(applied.state).toMatch(/g=0.5,-1/);
     expect((await msgs(page)).slice(n).find((m) => m.event === 'change')).toMatchObject({ source: 'parent', final: true });
     const frame = embedFrame(page);
-    expect(await frame.evaluate(() => window.shapeSplinesEmbed!.state().sets[0]!.global)).toEqual([0.5, -1]);
+    expect(await onR3(frame, (f) => f.getState().sets[0]!.global)).toEqual([0.5, -1]);
 
     // A state with a bad field: the valid fields are applied, the notices come back (and are shown).
     n = (await msgs(page)).length;
     await send(page, cmd('setState', { id: 'b', state: 'v=2&family=lambda_mu&g=9,0.25' }));
     const bad = await waitFor(page, (m) => m.event === 'state' && m.id === 'b', n);
     expect(bad.notices!.join(' ')).toMatch(/λ = 9 is outside the allowed range \[-7, 5\]/);
-    expect(await frame.evaluate(() => window.shapeSplinesEmbed!.state().sets[0]!.global)).toEqual([5, 0.25]);
+    expect(await onR3(frame, (f) => f.getState().sets[0]!.global)).toEqual([5, 0.25]);
     expect(await frame.locator('.messages').innerText()).toMatch(/λ = 9 is outside/);
 
     // A user's change in the figure (a typed μ) is announced as the user's.
@@ -116,7 +107,7 @@ describe('the embed messaging protocol', () => {
   });
 
   it('S³: ready, setState of an S³ link, and a user change', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}host-s3.html`);
+    const { page, errors } = await openPage(site.browser, `${site.url}host-s3.html`);
     const ready = await waitFor(page, (m) => m.event === 'ready');
     expect(ready.space).toBe('s3');
     expect(ready.state).toMatch(/space=s3/);
@@ -126,9 +117,9 @@ describe('the embed messaging protocol', () => {
     expect(applied.notices).toEqual([]);
     expect(applied.state).toMatch(/p=1,3,1/);
     const frame = embedFrame(page);
-    expect(await frame.evaluate(() => window.shapeSplinesEmbedS3!.state().sets[0]!.params)).toEqual([[1, 3, 1]]);
+    expect(await onS3(frame, (f) => f.getState().sets[0]!.params)).toEqual([[1, 3, 1]]);
     n = (await msgs(page)).length;
-    await frame.evaluate(() => window.shapeSplinesEmbedS3!.setParam(0, 0.5));
+    await onS3(frame, (f) => f.script.setParam(0, 0.5));
     const change = await waitFor(page, (m) => m.event === 'change' && m.source === 'user', n);
     expect(change.state).toMatch(/p=0.5,3,1/);
     expect(errors).toEqual([]);

@@ -5,24 +5,15 @@
  * control polygon as line geometry; the samples CSV matches the samples.
  */
 import { readFileSync } from 'node:fs';
-import type { Browser, Page } from 'playwright-core';
+import type { Page } from 'playwright-core';
 import { LineSegments, QuaternionKeyframeTrack, QuaternionLinearInterpolant } from 'three';
 import { GLTFLoader, type GLTF } from 'three/addons/loaders/GLTFLoader.js';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launch, serveDist, type Served } from './harness';
+import { describe, expect, it } from 'vitest';
+import { useSite, onS3 } from './harness';
 
-let served: Served;
-let browser: Browser;
 
-beforeAll(async () => {
-  served = await serveDist();
-  browser = await launch();
-});
+const site = useSite();
 
-afterAll(async () => {
-  await browser?.close();
-  served?.server.close();
-});
 
 async function download(page: Page, id: string): Promise<Buffer> {
   if (!(await page.locator(`[data-control="${id}"]`).isVisible())) await page.locator('.lil-gui .lil-title', { hasText: 'Export / import' }).click();
@@ -35,13 +26,13 @@ const parse = (bytes: Buffer): Promise<GLTF> =>
 
 describe('S³ exports', () => {
   it('the .glb loads back with GLTFLoader and its track reproduces the spline', async () => {
-    const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, acceptDownloads: true });
+    const context = await site.browser.newContext({ viewport: { width: 1280, height: 900 }, acceptDownloads: true });
     const page = await context.newPage();
     const errors: string[] = [];
     page.on('pageerror', (e) => errors.push(e.message));
-    await page.goto(`${served.url}#space=s3&v=1`);
+    await page.goto(`${site.url}#space=s3&v=1`);
     await page.waitForFunction(() => document.body.dataset.ready === 'true' && !!window.shapeSplinesS3);
-    const anim = await page.evaluate(() => window.shapeSplinesS3!.animation());
+    const anim = await onS3(page, (f) => f.script.animation());
     const gltf = await parse(await download(page, 'export-glb'));
     expect(gltf.scene.getObjectByName('ShapeSplinesBody')).toBeTruthy();
     expect(gltf.animations.length).toBe(1);

@@ -7,30 +7,21 @@
  * printed, not asserted: speed is measured by `npm run bench` (a wall-clock bound here failed
  * on a loaded 2-core machine: nine updates of 10⁴ over 50 ms while other builds ran).
  */
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+
+import { describe, expect, it } from 'vitest';
 import { rng } from '../unit/rng';
-import { launch, openPage, serveDist, settle, type Served } from './harness';
+import { openPage, settle, useSite, onR3 } from './harness';
 
-let served: Served;
-let browser: Browser;
 
-beforeAll(async () => {
-  served = await serveDist();
-  browser = await launch();
-});
+const site = useSite();
 
-afterAll(async () => {
-  await browser?.close();
-  served?.server.close();
-});
 
 const HOSTILE = ['<img src=x onerror="window.__pwned=1">', '<script>window.__pwned=1</script>', '"><svg onload=window.__pwned=1>', 'javascript:window.__pwned=1', 'NaN', '1e999', '', ';;', ',,,'];
 
 describe('hardening', () => {
   it('every page carries the strict Content-Security-Policy and nothing violates it', async () => {
     for (const path of ['', 'embed.html', 'teach.html', '#space=s3&v=1']) {
-      const { page, errors } = await openPage(browser, `${served.url}${path}`);
+      const { page, errors } = await openPage(site.browser, `${site.url}${path}`);
       const csp = await page.evaluate(() => document.querySelector('meta[http-equiv="Content-Security-Policy"]')?.getAttribute('content') ?? '');
       expect(csp, path).toContain("script-src 'self' 'wasm-unsafe-eval'");
       expect(csp).not.toMatch(/script-src[^;]*unsafe-inline/);
@@ -55,7 +46,7 @@ describe('hardening', () => {
   });
 
   it('200 mutated links in the browser: no exception, no HTML from the URL, notices shown', async () => {
-    const { page, errors } = await openPage(browser, served.url);
+    const { page, errors } = await openPage(site.browser, site.url);
     const r = rng(99);
     const base = 'v=2&family=beta&n=3&pts=3,0,1;1.5,2.6,-1;-1.5,2.6,1;-3,0,-1;-1.5,-2.6,1;1.5,-2.6,-1&closed=1&s=0,0;1,-1;0,0;-1,0.5;0,0;0,0&j=1,0;1.5,2;1,8;0.6,0;1,0;1,0&samples=64';
     let noticed = 0;
@@ -86,8 +77,8 @@ describe('hardening', () => {
   });
 
   it('points dragged onto each other: the curve degenerates visibly, no NaN on the GPU, and it recovers', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=lambda_mu`);
-    const before = await page.evaluate(() => window.shapeSplines!.state().points);
+    const { page, errors } = await openPage(site.browser, `${site.url}#v=2&family=lambda_mu`);
+    const before = await onR3(page, (f) => f.getState().points);
     await page.evaluate(() => {
       const f = window.shapeSplines!;
       for (let i = 0; i < 4; i++) f.view.events.onPointMove(i, [1, 1, 0]);
@@ -122,7 +113,7 @@ describe('hardening', () => {
    * 50 ms, and memory and GPU resources must not grow.
    */
   async function longSession(path: string, space: 'r3' | 's3') {
-    const { page, errors } = await openPage(browser, `${served.url}${path}`);
+    const { page, errors } = await openPage(site.browser, `${site.url}${path}`);
     const cdp = await page.context().newCDPSession(page);
     const measure = async () => {
       await cdp.send('HeapProfiler.collectGarbage');

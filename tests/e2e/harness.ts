@@ -2,12 +2,21 @@
  * End-to-end harness: serves the built site (`dist/`) from a static server under a sub-path
  * (proving the relative base) and drives Debian's chromium with playwright-core. WebGL2 runs
  * through SwiftShader.
+ *
+ * A test file calls `useSite()` once: it serves `dist/` and launches Chromium before the
+ * file's tests and closes both after them. The tests reach a figure only through what the page
+ * exposes to scripts — the Figure contract and its scripting handle (web/src/figure/scripting.ts:
+ * `window.shapeSplinesFigure` on the app and the embed, `.figure` on a teaching figure's
+ * element), with `onR3`, `onS3`, `onTeach` below — and through the DOM a user sees. Every wait
+ * is on a condition or an event of the page (`settle`, `frames`, `urlWritten`, `waitFor…`).
  */
 import { createServer, type Server } from 'node:http';
 import { readFile, stat } from 'node:fs/promises';
-import { existsSync } from 'node:fs';
+import { existsSync, mkdirSync } from 'node:fs';
 import { extname, join, normalize, resolve } from 'node:path';
-import { chromium, type Browser, type ConsoleMessage, type Page } from 'playwright-core';
+import { chromium, type Browser, type ConsoleMessage, type Frame, type Page } from 'playwright-core';
+import { afterAll, beforeAll } from 'vitest';
+import type { PublicR3Figure, PublicS3Figure } from '../../web/src/figure/scripting';
 
 export const ROOT = resolve(import.meta.dirname, '../..');
 /** The built site (`vite build`); SS_DIST overrides it (a second build beside the first). */
@@ -160,4 +169,101 @@ export async function urlWritten(page: Page, previous?: string, timeout = 30_000
 export async function waitForText(page: Page | import('playwright-core').Frame, re: RegExp | string, selector = '.messages', timeout = 30_000): Promise<void> {
   const source = typeof re === 'string' ? re.replace(/[.*+?^${}()|[\]\\]/g, '\\$&') : re.source;
   await page.waitForFunction(([sel, src]) => [...document.querySelectorAll(sel)].some((e) => new RegExp(src).test(e.textContent ?? '')), [selector, source] as const, { timeout });
+}
+
+/** Where the tests save their screenshots (the README's among them). */
+export const SHOTS = join(ROOT, 'test-results');
+
+/** What `useSite` gives a test file: the server and the browser (set once its `beforeAll` has run). */
+export interface Site {
+  readonly served: Served;
+  readonly browser: Browser;
+  /** `served.url` (the site's root under BASE_PATH). */
+  readonly url: string;
+  /** Opens `path` (below the site's root, or a full URL) in a new context, as `openPage`. */
+  open(path?: string, viewport?: { width: number; height: number }): Promise<Watched>;
+}
+
+/**
+ * The per-file setup: serves `dist/` (with `pages`, as `serveDist`) and launches Chromium in
+ * `beforeAll`, closes both in `afterAll`; creates the screenshot folder.
+ */
+export function useSite(pages: Record<string, string> = {}): Site {
+  let served: Served | undefined;
+  let browser: Browser | undefined;
+  beforeAll(async () => {
+    mkdirSync(SHOTS, { recursive: true });
+    served = await serveDist(pages);
+    browser = await launch();
+  });
+  afterAll(async () => {
+    await browser?.close();
+    served?.server.close();
+  });
+  const need = <T>(x: T | undefined): T => {
+    if (x === undefined) throw new Error('useSite: used before its beforeAll ran');
+    return x;
+  };
+  return {
+    get served() {
+      return need(served);
+    },
+    get browser() {
+      return need(browser);
+    },
+    get url() {
+      return need(served).url;
+    },
+    open(path = '', viewport) {
+      return openPage(need(browser), /^https?:/.test(path) ? path : `${need(served).url}${path}`, viewport);
+    },
+  };
+}
+
+type Target = Page | Frame;
+type Run<F, T, A> = (f: F, arg: A) => T | Promise<T>;
+
+/**
+ * Runs `fn(figure, arg)` in the page, on the figure the page exposes (`where`: an expression
+ * of the page), after checking its space. `fn` is sent as its source text, as playwright sends
+ * any page function: it may use only its arguments and the page's globals; `arg` is JSON.
+ */
+function inFigure<T>(target: Target, where: string, space: 'r3' | 's3' | undefined, fn: { toString(): string }, arg: unknown): Promise<T> {
+  const a = arg === undefined ? 'undefined' : JSON.stringify(arg);
+  const check = space ? `if (!f || f.space !== '${space}') throw new Error('no ${space} figure at ${where.replace(/'/g, '')}');` : `if (!f) throw new Error('no figure');`;
+  return target.evaluate(`(() => { const f = ${where}; ${check} return (${fn.toString()})(f, ${a}); })()`) as Promise<T>;
+}
+
+const APP = 'window.shapeSplinesFigure';
+const teachAt = (id: string): string => `document.getElementById(${JSON.stringify(id)})?.figure`;
+
+/** Runs `fn` on the R³ figure of the page (the app or the embed: `window.shapeSplinesFigure`). */
+export function onR3<T, A = undefined>(target: Target, fn: Run<PublicR3Figure, T, A>, arg?: A): Promise<T> {
+  return inFigure<T>(target, APP, 'r3', fn, arg);
+}
+
+/** Runs `fn` on the S³ figure of the page (the app or the embed). */
+export function onS3<T, A = undefined>(target: Target, fn: Run<PublicS3Figure, T, A>, arg?: A): Promise<T> {
+  return inFigure<T>(target, APP, 's3', fn, arg);
+}
+
+/** Runs `fn` on the teaching page's figure `id` (the `figure` of its `<figure>` element). */
+export function onTeach<T, A = undefined>(target: Target, id: string, fn: Run<PublicR3Figure | PublicS3Figure, T, A>, arg?: A): Promise<T> {
+  return inFigure<T>(target, teachAt(id), undefined, fn, arg);
+}
+
+/** The space of the figure the page exposes, or undefined when it exposes none. */
+export function exposedSpace(target: Target): Promise<'r3' | 's3' | undefined> {
+  return target.evaluate(() => window.shapeSplinesFigure?.space);
+}
+
+/**
+ * Waits until the views of the page's figure (or the teaching figure `teachId`) have rendered
+ * a frame after this call: the next frame of the figure's own render counter. Something must
+ * have asked for a render (an update, a resize); `settle` waits for the page's frames instead.
+ */
+export async function rendered(target: Target, teachId?: string, timeout = 30_000): Promise<void> {
+  const where = teachId ? teachAt(teachId) : APP;
+  const n0 = await inFigure<number>(target, where, undefined, (f: PublicR3Figure) => f.script.frames, undefined);
+  await target.waitForFunction(`(${where}?.script.frames ?? 0) > ${n0}`, undefined, { timeout });
 }

@@ -8,28 +8,19 @@
  */
 import { readdirSync, readFileSync } from 'node:fs';
 import { deflateSync, strToU8 } from 'fflate';
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launch, openPage, serveDist, type Served } from './harness';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { openPage, useSite, onR3 } from './harness';
 import { analyse } from './pixels';
 
 const ISOLATED = 'allow-scripts allow-popups allow-popups-to-escape-sandbox';
 const EMBED = 'embed.html?controls=lambda,mu#v=2&family=lambda_mu&g=1,0';
 
-let served: Served;
-let browser: Browser;
 
-beforeAll(async () => {
-  served = await serveDist({
+const site = useSite({
     'host.html': `<!doctype html><html lang="en"><head><meta charset="utf-8"><link rel="icon" href="data:,"><title>Host</title></head><body data-ready="host"><h1>Host page</h1><p id="secret">host text</p><iframe id="f" src="${EMBED}" width="640" height="420" style="border:0" title="figure" sandbox="${ISOLATED}"></iframe></body></html>`,
   });
-  browser = await launch();
-});
 
-afterAll(async () => {
-  await browser?.close();
-  served?.server.close();
-});
 
 const packed = (readable: string): string => `z=1.${Buffer.from(deflateSync(strToU8(readable), { level: 9 })).toString('base64url')}`;
 /** The 1,425-character link of the issue: a million digits and an `x` in `samples`. */
@@ -73,7 +64,7 @@ describe('hostile links', () => {
     expect(REGEX_LINK.length).toBeLessThan(1500);
     for (const path of [`#${REGEX_LINK}`, `embed.html?controls=lambda,mu#${REGEX_LINK}`]) {
       const t0 = Date.now();
-      const { page, errors } = await openPage(browser, `${served.url}${path}`);
+      const { page, errors } = await openPage(site.browser, `${site.url}${path}`);
       expect(await page.evaluate(() => document.body.dataset.ready)).toBe('true');
       // The freeze measured ~20 minutes; parsing is now well under 100 ms (tests/unit/hostile).
       expect(Date.now() - t0).toBeLessThan(60_000);
@@ -87,7 +78,7 @@ describe('hostile links', () => {
   });
 
   it('a 1.39 MB link and a bomb that inflates to 512 MB are refused without the renderer growing by 50 MB', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=lambda_mu&g=0.25,0`);
+    const { page, errors } = await openPage(site.browser, `${site.url}#v=2&family=lambda_mu&g=0.25,0`);
     const long = `z=1.${'A'.repeat(1_390_000)}`;
     const bomb = `z=1.${Buffer.from(deflateSync(new Uint8Array(512 << 20), { level: 9 })).toString('base64url')}`;
     for (const [link, notice] of [[long, /compressed link is too long \(1390000 characters/], [bomb, /expands to more than 1048576 bytes/]] as const) {
@@ -112,7 +103,7 @@ describe('hostile links', () => {
       ['teach.html#s1-1&lang=%E0', '.page-messages'],
     ];
     for (const [path, sel] of cases) {
-      const { page, errors } = await openPage(browser, `${served.url}${path}`);
+      const { page, errors } = await openPage(site.browser, `${site.url}${path}`);
       expect(await page.evaluate(() => document.body.dataset.ready), path).toBe('true');
       expect(await page.evaluate(() => document.documentElement.lang)).toBe('en');
       await waitForMessage(page, /language field lang=.* could not be read/, sel);
@@ -126,13 +117,13 @@ describe('hostile links', () => {
 
 describe('hostile files', () => {
   it('a state file with "display": "x" gives the refusal message and keeps the state', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=lambda_mu&g=0.5,0`);
-    const before = await page.evaluate(() => window.shapeSplines!.state());
+    const { page, errors } = await openPage(site.browser, `${site.url}#v=2&family=lambda_mu&g=0.5,0`);
+    const before = await onR3(page, (f) => f.getState());
     const doc = { format: 'shape-splines', version: 2, space: 'r3', state: { ...before, display: 'x' } };
     await page.locator('.r3-figure input[type="file"]').setInputFiles({ name: 'bad.json', mimeType: 'application/json', buffer: Buffer.from(JSON.stringify(doc)) });
     await waitForMessage(page, /bad\.json: The file is not a valid state: "display" should be an object, not string; nothing was changed/);
     expect(await messages(page)).not.toMatch(/Something went wrong/);
-    expect(await page.evaluate(() => window.shapeSplines!.state())).toEqual(before);
+    expect(await onR3(page, (f) => f.getState())).toEqual(before);
     expect(errors).toEqual([]);
     await page.context().close();
   });
@@ -140,7 +131,7 @@ describe('hostile files', () => {
 
 describe('the embed sandbox', () => {
   it('an isolated embed (no allow-same-origin) on a same-origin host renders, works and cannot reach the host', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}host.html`);
+    const { page, errors } = await openPage(site.browser, `${site.url}host.html`);
     const frame = page.frameLocator('#f');
     await frame.locator('body[data-ready="true"]').waitFor({ timeout: 30_000 });
     await page.waitForFunction(() => document.querySelector('iframe')!.getBoundingClientRect().width > 0);
@@ -157,14 +148,14 @@ describe('the embed sandbox', () => {
     expect(reach).toMatch(/^blocked: SecurityError/);
     // It draws, and its slider works.
     await expect.poll(async () => (await analyse(await page.locator('#f').screenshot())).curvePixels, { timeout: 20_000 }).toBeGreaterThan(300);
-    await inner.evaluate(() => window.shapeSplinesEmbed!.setState({ ...window.shapeSplinesEmbed!.state(), sets: [{ ...window.shapeSplinesEmbed!.state().sets[0]!, global: [-2, 0.5] }] }));
+    await onR3(inner, (f) => f.setState({ ...window.shapeSplinesEmbed!.state(), sets: [{ ...window.shapeSplinesEmbed!.state().sets[0]!, global: [-2, 0.5] }] }));
     await inner.waitForFunction(() => window.shapeSplinesEmbed!.state().sets[0]!.global[0] === -2);
     expect(errors).toEqual([]);
     await page.context().close();
   });
 
   it('the Embed dialog offers the isolated sandbox when the site sends the CORS header, and says what allow-same-origin costs', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=lambda_mu&g=0.5,0`);
+    const { page, errors } = await openPage(site.browser, `${site.url}#v=2&family=lambda_mu&g=0.5,0`);
     const button = page.locator('[data-control="export-embed"] button');
     if (!(await button.isVisible())) await page.locator('.lil-gui:has(> .lil-children > [data-control="export-embed"]) > .lil-title').click();
     await button.click();

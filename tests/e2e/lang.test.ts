@@ -3,37 +3,28 @@
  * fetches it and still names 中文 in its language switch; a Chinese page (app, S³ app, embed,
  * teaching page) fetches it before it renders and shows its interface in Chinese.
  */
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launch, openPage, serveDist, type Served } from './harness';
 
-let served: Served;
-let browser: Browser;
+import { describe, expect, it } from 'vitest';
+import { openPage, useSite } from './harness';
 
-beforeAll(async () => {
-  served = await serveDist();
-  browser = await launch();
-});
 
-afterAll(async () => {
-  await browser?.close();
-  served?.server.close();
-});
+const site = useSite();
+
 
 const CJK = /[\u4e00-\u9fff]/;
 const zhChunk = (paths: readonly string[]): boolean => paths.some((p) => /\/assets\/zh-[^/]*\.js$/.test(p));
 
 /** Opens `path` (relative to the site) and returns the paths it requested and its panels' (or sections') titles. */
 async function visit(path: string): Promise<{ requested: string[]; title: string; errors: string[] }> {
-  const from = served.requests.length;
-  const { page, errors } = await openPage(browser, served.url + path);
+  const from = site.served.requests.length;
+  const { page, errors } = await openPage(site.browser, site.url + path);
   expect(await page.evaluate(() => document.body.dataset.ready)).toBe('true');
   const title = (await page.locator(path.startsWith('teach') ? 'h2' : '.lil-gui .lil-title').allTextContents()).join(' | ');
   const switchText = await page.locator('.lang-switch').first().textContent();
   expect(switchText).toContain('中文');
   expect(switchText).toContain('English');
   await page.context().close();
-  return { requested: served.requests.slice(from), title, errors };
+  return { requested: site.served.requests.slice(from), title, errors };
 }
 
 describe('language tables', () => {

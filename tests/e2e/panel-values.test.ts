@@ -3,27 +3,18 @@
  * range, rounded to the link's precision, is shown as applied; arrow-key steps show the
  * stepped value, not its floating-point residue.
  */
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launch, openPage, serveDist, settle, type Served } from './harness';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { openPage, settle, useSite, onR3 } from './harness';
 
-let served: Served;
-let browser: Browser;
-beforeAll(async () => {
-  served = await serveDist();
-  browser = await launch();
-});
-afterAll(async () => {
-  await browser?.close();
-  served?.server.close();
-});
+const site = useSite();
 
 const field = (page: Page, key: string) => page.locator(`[data-control="${key}"] input`);
-const applied = (page: Page): Promise<number[]> => page.evaluate(() => window.shapeSplines!.state().sets[0]!.global);
+const applied = (page: Page): Promise<number[]> => onR3(page, (f) => f.getState().sets[0]!.global);
 
 describe('the R³ panel shows what is applied', () => {
   it('λ = 5.0000001 (the hard maximum 5 plus less than the link precision) is applied as 5 and shown as 5', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=lambda_mu&g=0,0`);
+    const { page, errors } = await openPage(site.browser, `${site.url}#v=2&family=lambda_mu&g=0,0`);
     await field(page, 'lambda').fill('5.0000001');
     await field(page, 'lambda').press('Enter');
     await settle(page);
@@ -34,7 +25,7 @@ describe('the R³ panel shows what is applied', () => {
   });
 
   it('five arrow-key steps from 0 show 0.05', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=lambda_mu&g=0,0`);
+    const { page, errors } = await openPage(site.browser, `${site.url}#v=2&family=lambda_mu&g=0,0`);
     await field(page, 'lambda').focus();
     for (let k = 0; k < 5; k++) await field(page, 'lambda').press('ArrowUp');
     await settle(page);
@@ -48,7 +39,7 @@ describe('the R³ panel shows what is applied', () => {
 
 describe('the S³ legends name each set once', () => {
   it('two sets with their default labels: the |ω| plot says "|ω|, A", never "|ω|, A: A"', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#space=s3&v=1&kind=bezier&q=1,0,0,0;0.8,0.6,0,0;0.6,0,0.8,0;0,0,1,0&p=0.5,-1,0.25&p1=0,0,0&play=0`);
+    const { page, errors } = await openPage(site.browser, `${site.url}#space=s3&v=1&kind=bezier&q=1,0,0,0;0.8,0.6,0,0;0.6,0,0.8,0;0,0,1,0&p=0.5,-1,0.25&p1=0,0,0&play=0`);
     await settle(page);
     const legend = (await page.locator('.plot-legend').allInnerTexts()).join('\n');
     expect(legend).toContain('|ω|, A');
@@ -61,7 +52,7 @@ describe('the S³ legends name each set once', () => {
 
 describe('notices: one message per cause', () => {
   it('switching presets leaves one preset notice; a repeated error replaces the old one; at most six are shown', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=lambda_mu&g=0,0`);
+    const { page, errors } = await openPage(site.browser, `${site.url}#v=2&family=lambda_mu&g=0,0`);
     const select = page.locator('[data-control="preset"] select');
     const options = (await select.locator('option').evaluateAll((o) => o.map((x) => (x as HTMLOptionElement).value))).filter((v) => v !== '');
     expect(options.length).toBeGreaterThanOrEqual(3);

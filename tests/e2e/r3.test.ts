@@ -3,25 +3,16 @@
  * keyboard, per-joint parameters, joint badges, overlays of parameter sets and the comb.
  */
 import { readFileSync } from 'node:fs';
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launch, openPage, serveDist, settle, urlWritten, type Served } from './harness';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { openPage, settle, urlWritten, useSite, onR3 } from './harness';
 import { analyse } from './pixels';
 
-let served: Served;
-let browser: Browser;
 
-beforeAll(async () => {
-  served = await serveDist();
-  browser = await launch();
-});
+const site = useSite();
 
-afterAll(async () => {
-  await browser?.close();
-  served?.server.close();
-});
 
-const state = (page: Page) => page.evaluate(() => window.shapeSplines!.state());
+const state = (page: Page) => onR3(page, (f) => f.getState());
 
 /** Counts pixels near an sRGB colour in a screenshot of the viewport. */
 async function colourPixels(page: Page, hex: string): Promise<number> {
@@ -53,6 +44,16 @@ async function plotsSvg(page: Page): Promise<string> {
   return readFileSync((await dl.path())!, 'utf8');
 }
 
+/** Clicks control point i where the figure draws it (a press without a move selects it). */
+async function clickPoint(page: Page, i: number): Promise<void> {
+  // The pointer picks what was last drawn: let a pending redraw (a rebuilt polygon) happen first.
+  await settle(page);
+  const box = (await page.locator('.viewport canvas').first().boundingBox())!;
+  const at = (await onR3(page, (f, k) => f.script.screenPosition(k), i))!;
+  await page.mouse.click(box.x + at.x, box.y + at.y);
+  await settle(page);
+}
+
 async function preset(page: Page, label: string): Promise<void> {
   await page.locator('[data-control="preset"] select').selectOption({ label });
   await settle(page);
@@ -60,10 +61,10 @@ async function preset(page: Page, label: string): Promise<void> {
 
 describe('R³ families and analysis', () => {
   it('every family of chapters 1–2 can be chosen and draws a finite curve without errors', async () => {
-    const { page, errors } = await openPage(browser, served.url);
+    const { page, errors } = await openPage(site.browser, site.url);
     // The families come from the registry (what the core's families() publishes), so a family
     // added there is tested here without being listed; the selector offers exactly those.
-    const families = await page.evaluate(() => window.shapeSplines!.registry.families.map((f) => [f.id, `${f.name} (${f.section})`] as const));
+    const families = await onR3(page, (f) => f.script.families().map((x) => [x.id, `${x.name} (${x.section})`] as const));
     expect(families.length).toBeGreaterThan(0);
     const offered = await page.locator('[data-control="family"] select option').allTextContents();
     expect(offered).toEqual(families.map((f) => f[1]));
@@ -72,12 +73,8 @@ describe('R³ families and analysis', () => {
       await settle(page);
       const s = await state(page);
       expect(s.family).toBe(id);
-      const ok = await page.evaluate(() => {
-        const app = window.shapeSplines!;
-        const sm = app.samplers[0]!;
-        return sm.line.length > 0 && [sm.line, sm.polygon, sm.comb, sm.curvature, sm.torsion, sm.joints].every((a) => a.every(Number.isFinite));
-      });
-      expect(ok, id).toBe(true);
+      const curve = await onR3(page, (f) => f.script.curve(0));
+      expect(curve.drawn && curve.finite, id).toBe(true);
       expect((await analyse(await page.locator('.viewport').screenshot())).curvePixels, id).toBeGreaterThan(300);
     }
     expect(errors).toEqual([]);
@@ -85,14 +82,15 @@ describe('R³ families and analysis', () => {
   });
 
   it('adds, inserts and deletes control points by buttons and keys; segment lists follow', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=xu_wang_cubic`);
+    const { page, errors } = await openPage(site.browser, `${site.url}#v=2&family=xu_wang_cubic`);
     expect((await state(page)).points.length).toBe(7);
     await page.getByText('Add at the end (A)').click();
     let s = await state(page);
     expect(s.points.length).toBe(8);
     expect(s.sets[0]!.segment.length).toBe(5);
-    // Select P2 through the app's own pick event, then insert and delete with the keyboard.
-    await page.evaluate(() => window.shapeSplines!.view.events.onPointSelect(2));
+    // Select P2 by clicking it (where the figure draws it), then insert and delete with the keyboard.
+    await clickPoint(page, 2);
+    expect((await state(page)).point).toBe(2);
     await page.locator('.viewport canvas').first().focus();
     await page.keyboard.press('Insert');
     s = await state(page);
@@ -103,7 +101,8 @@ describe('R³ families and analysis', () => {
     expect(s.points.length).toBe(7);
     expect(s.sets[0]!.segment.length).toBe(4);
     // Arrow keys nudge the selected point.
-    await page.evaluate(() => window.shapeSplines!.view.events.onPointSelect(1));
+    await clickPoint(page, 1);
+    expect((await state(page)).point).toBe(1);
     const before = (await state(page)).points[1]!;
     await page.keyboard.press('ArrowUp');
     await page.keyboard.press('ArrowRight');
@@ -120,7 +119,7 @@ describe('R³ families and analysis', () => {
   });
 
   it('per-joint parameters: one joint at a time, or all at once; badges show G2 at every Beta joint', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=beta`);
+    const { page, errors } = await openPage(site.browser, `${site.url}#v=2&family=beta`);
     await page.locator('[data-control="all"] input').uncheck();
     await page.locator('[data-control="jointSel"] input').fill('2');
     await page.locator('[data-control="jointSel"] input').press('Enter');
@@ -146,7 +145,7 @@ describe('R³ families and analysis', () => {
   });
 
   it('clicking a joint badge selects that joint for editing; the legend tells sets apart by their joint values', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=beta`);
+    const { page, errors } = await openPage(site.browser, `${site.url}#v=2&family=beta`);
     await page.getByText('Add a set (copy of the active one)').click();
     await settle(page);
     let s = await state(page);
@@ -194,7 +193,7 @@ describe('R³ families and analysis', () => {
   });
 
   it('per-segment sliders beyond the non-negativity range turn amber, for the segment they show', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=beta`);
+    const { page, errors } = await openPage(site.browser, `${site.url}#v=2&family=beta`);
     await page.locator('[data-control="all"] input').uncheck();
     await page.locator('[data-control="segmentSel"] input').fill('1');
     await page.locator('[data-control="segmentSel"] input').press('Enter');
@@ -215,10 +214,10 @@ describe('R³ families and analysis', () => {
   });
 
   it('labels the plots\' x axis t for a single segment, u for a spline and s for arc length', async () => {
-    const { page, errors } = await openPage(browser, served.url);
+    const { page, errors } = await openPage(site.browser, site.url);
     const xLabels = (svg: string): string[] => [...svg.matchAll(/<text x="[\d.]+" y="\d+">([^<]*)<\/text>\n<polyline/g)].map((m) => m[1]!);
     expect(xLabels(await plotsSvg(page))).toEqual(['t', 't', 't']);
-    await page.goto(`${served.url}#v=2&family=gamma`);
+    await page.goto(`${site.url}#v=2&family=gamma`);
     await page.waitForFunction(() => document.body.dataset.ready === 'true');
     // The basis plot stays over the segment's own t; κ and τ run over the global u.
     expect(xLabels(await plotsSvg(page))).toEqual(['t', 'global parameter u', 'global parameter u']);
@@ -230,7 +229,7 @@ describe('R³ families and analysis', () => {
   });
 
   it('overlays the parameter sets of figure 2-6 in distinct colours with a legend, and draws the comb', async () => {
-    const { page, errors } = await openPage(browser, served.url);
+    const { page, errors } = await openPage(site.browser, site.url);
     await preset(page, 'Fig. 2-6: λ = 0, 1, 3 (μ = 0), planar');
     expect(await page.locator('.set-legend').innerText()).toBe('A: λ = 0, μ = 0\nB: λ = 1, μ = 0\nC: λ = 3, μ = 0');
     expect(await colourPixels(page, '#1d4ed8')).toBeGreaterThan(200);
@@ -250,7 +249,7 @@ describe('R³ families and analysis', () => {
   });
 
   it('every preset reproduces from its share link', async () => {
-    const { page, errors } = await openPage(browser, served.url);
+    const { page, errors } = await openPage(site.browser, site.url);
     const labels = await page.locator('[data-control="preset"] option').allTextContents();
     for (const label of labels.filter((l) => !l.startsWith('—'))) {
       const before = await page.evaluate(() => location.hash);
@@ -258,9 +257,9 @@ describe('R³ families and analysis', () => {
       // The preset's (debounced) link written — polled, the machine may be slow.
       await urlWritten(page, before);
       const link = page.url();
-      const points = await page.evaluate(() => window.shapeSplines!.samplers.slice(0, window.shapeSplines!.state().sets.length).map((s) => Array.from(s.points)));
-      const fresh = await openPage(browser, link);
-      const again = await fresh.page.evaluate(() => window.shapeSplines!.samplers.slice(0, window.shapeSplines!.state().sets.length).map((s) => Array.from(s.points)));
+      const points = await onR3(page, (f) => f.getState().sets.map((_, i) => f.script.points(i)));
+      const fresh = await openPage(site.browser, link);
+      const again = await onR3(fresh.page, (f) => f.getState().sets.map((_, i) => f.script.points(i)));
       expect(again, label).toEqual(points);
       expect(fresh.errors).toEqual([]);
       await fresh.page.context().close();
@@ -270,7 +269,7 @@ describe('R³ families and analysis', () => {
   });
 
   it('reads a version-1 link, saying (as information, not an error) that it was upgraded', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=1&family=lambda_mu&n=3&p=0.5,-1&pts=-3,0,0;-1,2,0;1,2,0;3,0,0&samples=100`);
+    const { page, errors } = await openPage(site.browser, `${site.url}#v=1&family=lambda_mu&n=3&p=0.5,-1&pts=-3,0,0;-1,2,0;1,2,0;3,0,0&samples=100`);
     const s = await state(page);
     expect(s.sets[0]!.global).toEqual([0.5, -1]);
     expect(await page.locator('.notice-info').allInnerTexts()).toContainEqual(expect.stringContaining('This link uses schema version 1; it was upgraded to version 2.'));

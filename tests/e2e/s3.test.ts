@@ -10,33 +10,22 @@
  */
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
-import type { Browser, Page } from 'playwright-core';
+import type { Page } from 'playwright-core';
 import { PNG } from 'pngjs';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { ROOT, frames, launch, openPage, serveDist, settle, urlWritten, type Served } from './harness';
+import { describe, expect, it } from 'vitest';
+import { frames, openPage, settle, urlWritten, useSite, SHOTS, onS3, exposedSpace } from './harness';
 
-let served: Served;
-let browser: Browser;
-const SHOTS = join(ROOT, 'test-results');
 
-beforeAll(async () => {
-  served = await serveDist();
-  browser = await launch();
-  mkdirSync(SHOTS, { recursive: true });
-});
+const site = useSite();
 
-afterAll(async () => {
-  await browser?.close();
-  served?.server.close();
-});
 
 /** Set colours A–D (web/src/ui/palette.ts). */
 const SET_COLORS = ['#d62828', '#1d4ed8', '#059669', '#7c3aed'];
 
-const s3url = (rest = ''): string => `${served.url}#space=s3&v=1${rest}`;
-const state = (page: Page) => page.evaluate(() => window.shapeSplinesS3!.state());
-const quats = (page: Page, set?: number): Promise<number[]> => page.evaluate((s) => window.shapeSplinesS3!.sampledQuaternions(s), set);
-const bodyQ = (page: Page): Promise<number[]> => page.evaluate(() => window.shapeSplinesS3!.bodyQuaternion());
+const s3url = (rest = ''): string => `${site.url}#space=s3&v=1${rest}`;
+const state = (page: Page) => onS3(page, (f) => f.getState());
+const quats = (page: Page, set?: number): Promise<number[]> => onS3(page, (f, s) => f.script.quaternions(s), set);
+const bodyQ = (page: Page): Promise<number[]> => onS3(page, (f) => f.script.bodyQuaternion());
 const hash = (page: Page): Promise<string> => page.evaluate(() => location.hash);
 const norm = (q: readonly number[]): number => Math.hypot(...q);
 /** Distance between two orientations (q ≡ −q). */
@@ -65,7 +54,7 @@ function distinctColours(png: Buffer): number {
 const shot = (page: Page, selector = '.s3-viewport'): Promise<Buffer> => page.locator(selector).screenshot();
 
 async function preset(page: Page, id: string): Promise<void> {
-  const label = await page.evaluate((x) => window.shapeSplinesS3!.presets.find((p) => p.id === x)!.label, id);
+  const label = await onS3(page, (f, x) => f.script.presets().find((p) => p.id === x)!.label, id);
   await page.locator('[data-control="preset"] select').selectOption({ label });
   await settle(page);
 }
@@ -86,7 +75,7 @@ async function settledHash(page: Page, previous: string): Promise<string> {
 /** Drags S³ handle i by (dx, dy) CSS pixels with the mouse. */
 async function dragHandle(page: Page, i: number, dx: number, dy: number): Promise<void> {
   const box = (await page.locator('.s3-viewport canvas').first().boundingBox())!;
-  const at = (await page.evaluate((k) => window.shapeSplinesS3!.view.screenPosition(k), i))!;
+  const at = (await onS3(page, (f, k) => f.script.screenPosition(k), i))!;
   await page.mouse.move(box.x + at.x, box.y + at.y);
   await page.mouse.down();
   await page.mouse.move(box.x + at.x + dx, box.y + at.y + dy, { steps: 10 });
@@ -94,10 +83,9 @@ async function dragHandle(page: Page, i: number, dx: number, dy: number): Promis
   await settle(page);
 }
 
-/** Every line buffer of every sampler, and what reached the GPU: finite, short segments, inside the clip ball. */
+/** Every line buffer of every parameter set's curve, and what reached the GPU: finite, short segments, inside the clip ball. */
 function checkLines(page: Page) {
-  return page.evaluate(() => {
-    const fig = window.shapeSplinesS3!;
+  return onS3(page, (fig) => {
     const problems: string[] = [];
     let longest = 0;
     let farthest = 0;
@@ -111,28 +99,25 @@ function checkLines(page: Page) {
       }
       for (let i = 0; i + 2 < a.length; i += 3) if (Math.hypot(a[i]!, a[i + 1]!, a[i + 2]!) > clip + 1e-3) problems.push(`${name}: point ${i / 3} beyond the clip`);
     };
-    fig.samplers.forEach((s, k) => {
+    const curves = fig.getState().sets.map((_, k) => fig.script.curve(k));
+    curves.forEach((s, k) => {
       check(`line ${k}`, s.line, s.maxChord, s.clipRadius);
       check(`polygon ${k}`, s.polygon, s.maxChord, s.clipRadius);
-      if (!Array.from(s.control).every(Number.isFinite)) problems.push(`control ${k}: non-finite`);
+      if (!s.control.every(Number.isFinite)) problems.push(`control ${k}: non-finite`);
     });
-    check('grid', fig.samplers[0]!.grid, fig.samplers[0]!.maxChord, fig.samplers[0]!.clipRadius);
-    // The GPU side: the interleaved instance buffers of the Line2 objects.
+    const first = curves[0]!;
+    check('grid', fig.script.grid(), first.maxChord, first.clipRadius);
+    // The GPU side: the instance buffers of the drawn lines.
     // Hidden lines are not uploaded; they may still refer to a view that wasm memory growth
     // detached (it is replaced when they are shown again).
-    for (const o of fig.view.objects()) {
-      if (!o.visible) continue;
-      const g = (o as unknown as { geometry?: { attributes?: Record<string, { data?: { array: ArrayLike<number> } }> } }).geometry;
-      const arr = g?.attributes?.instanceStart?.data?.array;
-      if (arr && !Array.from(arr).every(Number.isFinite)) problems.push(`GPU buffer of ${o.name || o.type}: non-finite`);
-    }
-    return { problems, longest, farthest, runs: fig.samplers[0]!.runs, clip: fig.samplers[0]!.clipRadius, chord: fig.samplers[0]!.maxChord };
+    for (const o of fig.script.scene()) if (o.visible && !o.finite) problems.push(`GPU buffer of ${o.name || o.role}: non-finite`);
+    return { problems, longest, farthest, runs: first.runs, clip: first.clipRadius, chord: first.maxChord };
   });
 }
 
 describe('S³ app', () => {
   it('loads with no console errors and draws the projected curves; Example 3 loads, is drawn and is G¹ at every joint', async () => {
-    const { page, errors } = await openPage(browser, s3url('&play=0'));
+    const { page, errors } = await openPage(site.browser, s3url('&play=0'));
     expect(await page.evaluate(() => document.body.dataset.ready)).toBe('true');
     expect(await page.locator('[data-space-tab="s3"]').getAttribute('aria-current')).toBe('page');
     // The default scene: orientation keyframes, two parameter sets, stereographic from −1.
@@ -159,17 +144,17 @@ describe('S³ app', () => {
     }
     const analysis = await page.locator('.s3-analysis').innerText();
     expect(analysis).toMatch(/G¹ residual per joint \(rad\): /);
-    const g1 = await page.evaluate(() => Array.from(window.shapeSplinesS3!.samplers[2]!.g1));
+    const g1 = await onS3(page, (f) => f.script.curve(2).g1);
     expect(g1.length).toBe(4);
     for (const r of g1) expect(r >= 0 && r <= 1e-9).toBe(true);
     await page.screenshot({ path: join(SHOTS, 's3-example3.png') });
     expect(errors).toEqual([]);
-    expect(served.requests.every((p) => p.startsWith('/some/sub/path/'))).toBe(true);
+    expect(site.served.requests.every((p) => p.startsWith('/some/sub/path/'))).toBe(true);
     await page.context().close();
   });
 
   it('Examples 1 and 2 show four curves in four colours (both readings of set B), on the unit sphere of the w = 0 view', async () => {
-    const { page, errors } = await openPage(browser, s3url('&play=0'));
+    const { page, errors } = await openPage(site.browser, s3url('&play=0'));
     for (const id of ['ex1-text', 'ex1-caption', 'ex2-text', 'ex2-caption']) {
       await preset(page, id);
       const s = await state(page);
@@ -179,9 +164,9 @@ describe('S³ app', () => {
       const png = await shot(page);
       for (let i = 0; i < 4; i++) expect(colourPixels(png, SET_COLORS[i]!), `${id} set ${i}`).toBeGreaterThan(150);
       // Exact in this view: every drawn point of every set lies on the unit sphere.
-      const off = await page.evaluate(() =>
+      const off = await onS3(page, (f) =>
         Math.max(
-          ...window.shapeSplinesS3!.samplers.map((sm) => {
+          ...f.getState().sets.map((_, k) => f.script.curve(k)).map((sm) => {
             let worst = 0;
             const l = sm.line;
             for (let k = 0; k + 2 < l.length; k += 3) worst = Math.max(worst, Math.abs(Math.hypot(l[k]!, l[k + 1]!, l[k + 2]!) - 1));
@@ -199,7 +184,7 @@ describe('S³ app', () => {
   });
 
   it('dragging a control point keeps it on S³ (w = 0 view: on its sphere; stereographic: anywhere) and is kept in the URL', async () => {
-    const { page, errors } = await openPage(browser, s3url('&play=0'));
+    const { page, errors } = await openPage(site.browser, s3url('&play=0'));
     await preset(page, 'ex1-text');
     const before = await state(page);
     const q0 = await quats(page);
@@ -213,7 +198,7 @@ describe('S³ app', () => {
     // The hidden component stays 0: the thesis's points stay thesis points.
     expect(Math.abs(p[3])).toBeLessThan(1e-6);
     expect(await quats(page)).not.toEqual(q0);
-    expect(await page.evaluate(() => window.shapeSplinesS3!.samplers.every((sm) => sm.normError < 1e-12))).toBe(true);
+    expect(await onS3(page, (f) => f.getState().sets.every((_, k) => f.script.curve(k).normError < 1e-12))).toBe(true);
     expect(h1).toContain(`q=${before.points[0]!.join(',')};${p.join(',')};`);
     // Stereographic: any place in R³ is the image of a point of S³.
     await page.locator('[data-control="proj"] select').selectOption({ label: 'Stereographic from −1 (identity at the origin)' });
@@ -230,12 +215,12 @@ describe('S³ app', () => {
   });
 
   it('dragging a point by touch moves it and keeps it on S³', async () => {
-    const context = await browser.newContext({ viewport: { width: 800, height: 700 }, hasTouch: true, isMobile: true });
+    const context = await site.browser.newContext({ viewport: { width: 800, height: 700 }, hasTouch: true, isMobile: true });
     const page = await context.newPage();
     await page.goto(s3url('&play=0'));
     await page.waitForFunction(() => document.body.dataset.ready === 'true');
     const box = (await page.locator('.s3-viewport canvas').first().boundingBox())!;
-    const at = (await page.evaluate(() => window.shapeSplinesS3!.view.screenPosition(3)))!;
+    const at = (await onS3(page, (f) => f.script.screenPosition(3)))!;
     const before = (await state(page)).points[3]!;
     const cdp = await context.newCDPSession(page);
     const x0 = box.x + at.x;
@@ -251,10 +236,10 @@ describe('S³ app', () => {
   });
 
   it('switching projection changes the view, the axes and the grid; the 4D rotation turns the hidden dimension into view', async () => {
-    const { page, errors } = await openPage(browser, s3url('&play=0'));
+    const { page, errors } = await openPage(site.browser, s3url('&play=0'));
     await preset(page, 'ex2-text');
-    const line = (): Promise<number[]> => page.evaluate(() => Array.from(window.shapeSplinesS3!.samplers[0]!.line.slice(0, 60)));
-    const grid = (): Promise<number> => page.evaluate(() => window.shapeSplinesS3!.samplers[0]!.grid.length);
+    const line = (): Promise<number[]> => onS3(page, (f) => f.script.curve(0).line.slice(0, 60));
+    const grid = (): Promise<number> => onS3(page, (f) => f.script.grid().length);
     const axes = (): Promise<string[]> => page.locator('.s3-axis-label').allTextContents();
     expect(await axes()).toEqual(['w', 'x', 'y']);
     const w0 = await line();
@@ -271,8 +256,8 @@ describe('S³ app', () => {
     await setNumber(page, 'rot-wz', 40);
     expect((await state(page)).rotation).toEqual([0, 0, 40, 0, 0, 0]);
     expect(await axes()).toEqual(['w′', 'x′', 'y′']);
-    const off = await page.evaluate(() => {
-      const l = window.shapeSplinesS3!.samplers[0]!.line;
+    const off = await onS3(page, (f) => {
+      const l = f.script.curve(0).line;
       let worst = 0;
       for (let k = 0; k + 2 < l.length; k += 3) worst = Math.max(worst, Math.abs(Math.hypot(l[k]!, l[k + 1]!, l[k + 2]!) - 1));
       return worst;
@@ -284,7 +269,7 @@ describe('S³ app', () => {
   });
 
   it('a curve through the pole: split into pieces, no NaN anywhere (GPU buffers included), no segment longer than the chord or beyond the clip', async () => {
-    const { page, errors } = await openPage(browser, s3url('&play=0'));
+    const { page, errors } = await openPage(site.browser, s3url('&play=0'));
     await preset(page, 'pole');
     const r = await checkLines(page);
     expect(r.problems).toEqual([]);
@@ -293,12 +278,9 @@ describe('S³ app', () => {
     // It does run out to the clip radius (towards infinity) before it is cut.
     expect(r.farthest).toBeGreaterThan(0.5 * r.clip);
     // The spline passes exactly through −1 (its data point q2), which has no image and no handle.
-    const atKnot = await page.evaluate(() => {
-      const sm = window.shapeSplinesS3!.samplers[0]!;
-      return Array.from(sm.probe(sm.keyTimes[2]!)!.slice(0, 4));
-    });
+    const atKnot = await onS3(page, (f) => f.script.probe(f.script.curve(0).keyTimes[2]!, 0));
     expect(atKnot).toEqual([-1, 0, 0, 0]);
-    expect(await page.evaluate(() => window.shapeSplinesS3!.view.objects().find((o) => o.name === 'q2')!.visible)).toBe(false);
+    expect(await onS3(page, (f) => f.script.scene().find((o) => o.name === 'q2')!.visible)).toBe(false);
     expect(await page.locator('.warnings').innerText()).toContain('drawn in');
     await page.locator('.s3-viewport').screenshot({ path: join(SHOTS, 's3-pole.png') });
     // From the other pole the same curve is one bounded piece.
@@ -313,7 +295,7 @@ describe('S³ app', () => {
 
   it('antipodal keyframes typed in: the curve is marked undefined, the rest stays, nothing NaN reaches the GPU, and it comes back', async () => {
     // The w = 0 view, where ±1 both have an image (stereographic views send one to infinity).
-    const { page, errors } = await openPage(browser, s3url('&proj=w0&play=0'));
+    const { page, errors } = await openPage(site.browser, s3url('&proj=w0&play=0'));
     const before = await state(page);
     expect(before.kind).toBe('spline');
     // With the point fields, q1 = (1/√2, 0, 0, 1/√2) with w = −1 and then z = 0 becomes
@@ -329,16 +311,15 @@ describe('S³ app', () => {
     // …and shared: a fresh page from the link shows the same points, the same way.
     await urlWritten(page);
     const link = await hash(page);
-    const shown = await page.evaluate(() => {
-      const fig = window.shapeSplinesS3!;
-      const objs = fig.view.objects();
+    const shown = await onS3(page, (fig) => {
+      const objs = fig.script.scene();
       return {
         warnings: document.querySelector('.warnings')?.textContent ?? '',
         flagged: Array.from(document.querySelectorAll('.point-label.flagged'), (e) => e.textContent),
-        curvesVisible: objs.slice(0, 4).filter((o) => o.visible).length,
-        gridVisible: objs[6]!.visible,
-        handles: objs.filter((o) => o.name.startsWith('q') && o.visible).length,
-        quats: fig.sampledQuaternions().length,
+        curvesVisible: objs.filter((o) => o.role === 'curve' && o.visible).length,
+        gridVisible: objs.find((o) => o.role === 'grid')!.visible,
+        handles: objs.filter((o) => o.role === 'handle' && o.visible).length,
+        quats: fig.script.quaternions().length,
         readout: document.querySelector('.body-readout')?.textContent ?? '',
         errorNotices: document.querySelectorAll('.notice.error, .notice-error').length,
       };
@@ -357,23 +338,20 @@ describe('S³ app', () => {
     const png = await shot(page);
     expect(distinctColours(png)).toBeGreaterThan(8); // grid, points and labels are still drawn
     await page.locator('.s3-viewport').screenshot({ path: join(SHOTS, 's3-antipodal.png') });
-    const fresh = await openPage(browser, `${served.url}${link}`);
+    const fresh = await openPage(site.browser, `${site.url}${link}`);
     expect((await state(fresh.page)).points).toEqual(broken.points);
     expect(await fresh.page.locator('.warnings').innerText()).toMatch(/undefined/);
     expect(fresh.errors).toEqual([]);
     await fresh.page.context().close();
     // Moving q1 away brings the curve back, G¹ as before.
     await setNumber(page, 'qx', 0.5);
-    const back = await page.evaluate(() => {
-      const fig = window.shapeSplinesS3!;
-      return {
-        warnings: document.querySelector('.warnings')?.textContent ?? '',
-        flagged: document.querySelectorAll('.point-label.flagged').length,
-        curvesVisible: fig.view.objects().slice(0, 4).filter((o) => o.visible).length,
-        quats: fig.sampledQuaternions().length,
-        g1: Array.from(fig.samplers[0]!.g1),
-      };
-    });
+    const back = await onS3(page, (fig) => ({
+      warnings: document.querySelector('.warnings')?.textContent ?? '',
+      flagged: document.querySelectorAll('.point-label.flagged').length,
+      curvesVisible: fig.script.scene().filter((o) => o.role === 'curve' && o.visible).length,
+      quats: fig.script.quaternions().length,
+      g1: fig.script.curve(0).g1,
+    }));
     expect(back.warnings).not.toMatch(/undefined/);
     expect(back.flagged).toBe(0);
     expect(back.curvesVisible).toBe(before.sets.length);
@@ -385,7 +363,7 @@ describe('S³ app', () => {
   });
 
   it('the rigid body turns when scrubbing and when playing; it follows ±q(t)', async () => {
-    const { page, errors } = await openPage(browser, s3url('&play=0'));
+    const { page, errors } = await openPage(site.browser, s3url('&play=0'));
     await preset(page, 'keyframes');
     const at0 = await bodyQ(page);
     const img0 = await shot(page, '.body-viewport');
@@ -394,14 +372,14 @@ describe('S³ app', () => {
     const at5 = await bodyQ(page);
     expect(rotDist(at0, at5)).toBeGreaterThan(0.1);
     // The body shows q(t) of the active set (as an orientation).
-    const probe = await page.evaluate(() => Array.from(window.shapeSplinesS3!.samplers[0]!.probe(0.5)!.slice(0, 4)));
+    const probe = await onS3(page, (f) => f.script.probe(0.5, 0)!);
     expect(rotDist(at5, probe)).toBeLessThan(1e-6);
     await settle(page);
     const img5 = await shot(page, '.body-viewport');
     expect(img5.equals(img0)).toBe(false);
     await page.locator('.body-viewport').screenshot({ path: join(SHOTS, 's3-body.png') });
     // The track an exporter gets: the sampled curve over one loop, and the keyframes at their knots.
-    const track = await page.evaluate(() => window.shapeSplinesS3!.animation());
+    const track = await onS3(page, (f) => f.script.animation());
     expect(track.seconds).toBe(6);
     expect(track.times.length).toBe(256);
     expect(track.quaternions.length).toBe(4 * 256);
@@ -414,14 +392,14 @@ describe('S³ app', () => {
     }
     // Play: the body keeps turning; Pause stops it.
     await page.locator('[data-control="play"] button').click();
-    expect(await page.evaluate(() => window.shapeSplinesS3!.playing)).toBe(true);
+    expect(await onS3(page, (f) => f.script.playing)).toBe(true);
     const a = await bodyQ(page);
     const t0 = (await state(page)).t;
-    await page.waitForFunction((t) => Math.abs(window.shapeSplinesS3!.state().t - t) > 0.02, t0, { timeout: 10_000 });
+    await page.waitForFunction((t) => Math.abs((window.shapeSplinesFigure!.getState() as { t: number }).t - t) > 0.02, t0, { timeout: 10_000 });
     const b = await bodyQ(page);
     expect(rotDist(a, b)).toBeGreaterThan(1e-3);
     await page.locator('[data-control="play"] button').click();
-    expect(await page.evaluate(() => window.shapeSplinesS3!.playing)).toBe(false);
+    expect(await onS3(page, (f) => f.script.playing)).toBe(false);
     const c = await bodyQ(page);
     await frames(page, 20);
     expect(await bodyQ(page)).toEqual(c);
@@ -430,7 +408,7 @@ describe('S³ app', () => {
   });
 
   it('editing a keyframe with the rotate gizmo changes the keyframe and the spline, which still interpolates it', async () => {
-    const { page, errors } = await openPage(browser, s3url('&play=0'));
+    const { page, errors } = await openPage(site.browser, s3url('&play=0'));
     await preset(page, 'keyframes');
     const before = await state(page);
     const q0 = await quats(page);
@@ -440,39 +418,7 @@ describe('S³ app', () => {
     expect(rotDist(await bodyQ(page), before.points[2]!)).toBeLessThan(1e-5);
     // A point on the gizmo's Z ring that the gizmo itself picks (its own hover test, also
     // 3 px around, so that the real pointer lands on the ring), in canvas coordinates.
-    const at = await page.evaluate(() => {
-      const fig = window.shapeSplinesS3!;
-      const g = fig.body.gizmo as unknown as {
-        axis: string | null;
-        pointerHover(p: { x: number; y: number; button: number }): void;
-        _gizmo: { picker: { rotate: { children: { name: string; geometry: { attributes: { position: { count: number; getX(i: number): number; getY(i: number): number; getZ(i: number): number } } }; matrixWorld: unknown }[] } } };
-      };
-      fig.body.renderNow();
-      const camera = fig.body.camera;
-      const el = fig.body.renderer.domElement;
-      const ring = g._gizmo.picker.rotate.children.find((c) => c.name === 'Z')!;
-      const pos = ring.geometry.attributes.position;
-      const v = camera.position.clone();
-      const centre = fig.body.body.position.clone().project(camera);
-      const picks = (x: number, y: number): boolean => {
-        g.pointerHover({ x, y, button: -1 });
-        return g.axis === 'Z';
-      };
-      const px = 2 / el.clientWidth;
-      const py = 2 / el.clientHeight;
-      for (let i = 0; i < pos.count; i++) {
-        v.set(pos.getX(i), pos.getY(i), pos.getZ(i)).applyMatrix4(ring.matrixWorld as never).project(camera);
-        // A little inside the tube's silhouette, towards the gizmo's centre.
-        const x = centre.x + 0.96 * (v.x - centre.x);
-        const y = centre.y + 0.96 * (v.y - centre.y);
-        if (Math.abs(x) > 0.85 || Math.abs(y) > 0.85) continue;
-        if ([[0, 0], [3, 0], [-3, 0], [0, 3], [0, -3]].every(([dx, dy]) => picks(x + dx! * px, y + dy! * py))) {
-          g.pointerHover({ x: 2, y: 2, button: -1 });
-          return { x: ((x + 1) / 2) * el.clientWidth, y: ((1 - y) / 2) * el.clientHeight };
-        }
-      }
-      return undefined;
-    });
+    const at = await onS3(page, (f) => f.script.gizmoPoint('Z'));
     expect(at).toBeDefined();
     const box = (await page.locator('.body-viewport canvas').first().boundingBox())!;
     const h0 = await hash(page);
@@ -491,11 +437,7 @@ describe('S³ app', () => {
     expect(await quats(page)).not.toEqual(q0);
     // The body shows the new keyframe, and the spline passes through it at its knot.
     expect(rotDist(await bodyQ(page), k)).toBeLessThan(1e-5);
-    const through = await page.evaluate(() => {
-      const fig = window.shapeSplinesS3!;
-      const sm = fig.samplers[fig.state().active]!;
-      return Array.from(sm.probe(sm.keyTimes[2]!)!.slice(0, 4));
-    });
+    const through = await onS3(page, (fig) => fig.script.probe(fig.script.curve().keyTimes[2]!)!);
     expect(norm(through.map((x, i) => x - k[i]! / norm(k)))).toBeLessThan(1e-9);
     expect(h1).toContain(`${k.join(',')}`);
     expect(h1).toContain('key=2');
@@ -505,7 +447,7 @@ describe('S³ app', () => {
   });
 
   it('a share link reproduces the same sampled quaternions in a fresh page', async () => {
-    const { page, errors } = await openPage(browser, s3url('&play=0'));
+    const { page, errors } = await openPage(site.browser, s3url('&play=0'));
     const h0 = await hash(page);
     await setNumber(page, 'seg-lambda1', 0.75);
     await setNumber(page, 'rot-xy', 25);
@@ -515,8 +457,8 @@ describe('S³ app', () => {
     const s = await state(page);
     expect(s.sets[s.active]!.params.every((l) => l[0] === 0.75)).toBe(true);
     const q = await Promise.all(s.sets.map((_, i) => quats(page, i)));
-    const fresh = await openPage(browser, served.origin + new URL(page.url()).pathname + h1);
-    expect(await fresh.page.evaluate(() => window.shapeSplinesS3 !== undefined)).toBe(true);
+    const fresh = await openPage(site.browser, site.served.origin + new URL(page.url()).pathname + h1);
+    expect(await exposedSpace(fresh.page)).toBe('s3'); expect(true).toBe(true);
     expect(await Promise.all(s.sets.map((_, i) => quats(fresh.page, i)))).toEqual(q);
     expect(await state(fresh.page)).toEqual(s);
     expect(await hash(fresh.page)).toBe(h1);
@@ -527,7 +469,7 @@ describe('S³ app', () => {
   });
 
   it('a share link round-trips for every S³ preset: same state and sampled quaternions (to 1e-9) in a fresh page, the orientation view\'s camera included', async () => {
-    const { page, errors } = await openPage(browser, s3url('&play=0'));
+    const { page, errors } = await openPage(site.browser, s3url('&play=0'));
     // Orbit the orientation view: its camera goes into the link (bcam) and presets keep it.
     const h0 = await hash(page);
     const box = (await page.locator('.body-viewport canvas').boundingBox())!;
@@ -539,9 +481,9 @@ describe('S³ app', () => {
     const bodyCamera = (await state(page)).bodyCamera;
     expect(bodyCamera.position).not.toEqual([4.4, 3.2, 5.8]);
     expect(h1).toContain(`bcam=${bodyCamera.position.join(',')};${bodyCamera.target.join(',')}`);
-    const ids = await page.evaluate(() => window.shapeSplinesS3!.presets.map((p) => p.id));
+    const ids = await onS3(page, (f) => f.script.presets().map((p) => p.id));
     expect(ids.length).toBeGreaterThanOrEqual(4);
-    const path = served.origin + new URL(page.url()).pathname;
+    const path = site.served.origin + new URL(page.url()).pathname;
     for (const id of ids) {
       await preset(page, id);
       // The debounced URL write has happened once the hash reads back as the figure's state.
@@ -550,7 +492,7 @@ describe('S³ app', () => {
       const s = await state(page);
       expect(s.bodyCamera, id).toEqual(bodyCamera);
       const q = await Promise.all(s.sets.map((_, i) => quats(page, i)));
-      const fresh = await openPage(browser, path + link);
+      const fresh = await openPage(site.browser, path + link);
       expect(await state(fresh.page), id).toEqual(s);
       const q2 = await Promise.all(s.sets.map((_, i) => quats(fresh.page, i)));
       for (let k = 0; k < q.length; k++) {
@@ -569,21 +511,21 @@ describe('S³ app', () => {
   });
 
   it('plays by itself unless the system asks for reduced motion', async () => {
-    const moving = await openPage(browser, s3url());
-    expect(await moving.page.evaluate(() => window.shapeSplinesS3!.playing)).toBe(true);
+    const moving = await openPage(site.browser, s3url());
+    expect(await onS3(moving.page, (f) => f.script.playing)).toBe(true);
     const a = await bodyQ(moving.page);
     const t0 = (await state(moving.page)).t;
     // (SwiftShader renders few frames a second: wait for the player to have advanced.)
-    await moving.page.waitForFunction((t) => Math.abs(window.shapeSplinesS3!.state().t - t) > 0.02, t0, { timeout: 10_000 });
+    await moving.page.waitForFunction((t) => Math.abs((window.shapeSplinesFigure!.getState() as { t: number }).t - t) > 0.02, t0, { timeout: 10_000 });
     expect(rotDist(a, await bodyQ(moving.page))).toBeGreaterThan(1e-3);
     await moving.page.context().close();
-    const context = await browser.newContext({ viewport: { width: 1280, height: 800 }, reducedMotion: 'reduce' });
+    const context = await site.browser.newContext({ viewport: { width: 1280, height: 800 }, reducedMotion: 'reduce' });
     const page = await context.newPage();
     const errors: string[] = [];
     page.on('pageerror', (e) => errors.push(e.message));
     await page.goto(s3url());
     await page.waitForFunction(() => document.body.dataset.ready === 'true');
-    expect(await page.evaluate(() => window.shapeSplinesS3!.playing)).toBe(false);
+    expect(await onS3(page, (f) => f.script.playing)).toBe(false);
     const b = await bodyQ(page);
     await frames(page, 20);
     expect(await bodyQ(page)).toEqual(b);
@@ -593,7 +535,7 @@ describe('S³ app', () => {
   });
 
   it('a bad link gives clear messages and keeps its valid fields; the tabs switch spaces', async () => {
-    const { page, errors } = await openPage(browser, s3url('&kind=bezier&q=1,0,0,0;0.8,0.6,0,0;0,0,0,0;0,0,1,0&p=0.5,99,0&proj=w0&play=0&zzz=1'));
+    const { page, errors } = await openPage(site.browser, s3url('&kind=bezier&q=1,0,0,0;0.8,0.6,0,0;0,0,0,0;0,0,1,0&p=0.5,99,0&proj=w0&play=0&zzz=1'));
     const s = await state(page);
     expect(s.kind).toBe('bezier');
     expect(s.projection).toBe('w0');
@@ -607,7 +549,7 @@ describe('S³ app', () => {
     const s3hash = await hash(page);
     await Promise.all([page.waitForEvent('load'), page.locator('[data-space-tab="r3"]').click()]);
     await page.waitForFunction(() => document.body.dataset.ready === 'true');
-    expect(await page.evaluate(() => window.shapeSplines !== undefined && window.shapeSplinesS3 === undefined)).toBe(true);
+    expect(await exposedSpace(page)).toBe('r3'); expect(true).toBe(true);
     expect(await page.locator('[data-space-tab="r3"]').getAttribute('aria-current')).toBe('page');
     await Promise.all([page.waitForEvent('load'), page.locator('[data-space-tab="s3"]').click()]);
     await page.waitForFunction(() => document.body.dataset.ready === 'true');
@@ -618,7 +560,7 @@ describe('S³ app', () => {
   });
 
   it('on a Chinese page, a bad link\'s messages are in Chinese', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}?lang=zh#space=s3&v=1&kind=bezier&q=1,0,0,0;0.8,0.6,0,0;0,0,0,0;0,0,1,0&p=0.5,99,0&play=0&bcam=1,2&zzz=1`);
+    const { page, errors } = await openPage(site.browser, `${site.url}?lang=zh#space=s3&v=1&kind=bezier&q=1,0,0,0;0.8,0.6,0,0;0,0,0,0;0,0,1,0&p=0.5,99,0&play=0&bcam=1,2&zzz=1`);
     expect((await state(page)).sets[0]!.params).toEqual([[0.5, 15, 0]]);
     const text = await page.locator('.messages').innerText();
     expect(text).toContain('点 2 为零，在 S³ 上没有方向；使用一个默认点。');
@@ -631,7 +573,7 @@ describe('S³ app', () => {
   });
 
   it('every panel control works: points, segments, sets, display, kinds, degree, rotation, speed, samples, view', async () => {
-    const { page, errors } = await openPage(browser, s3url('&play=0'));
+    const { page, errors } = await openPage(site.browser, s3url('&play=0'));
     const click = async (id: string): Promise<void> => {
       await page.locator(`[data-control="${id}"] button`).click();
       await settle(page);
@@ -668,7 +610,7 @@ describe('S³ app', () => {
     expect(s.sets[0]!.params.map((l) => l[1])).toEqual([0, 0, 2, 0, 0, 0]);
     await setNumber(page, 's', 0.5);
     expect((await state(page)).tangentScale).toBe(0.5);
-    const g1 = await page.evaluate(() => Array.from(window.shapeSplinesS3!.samplers[0]!.g1));
+    const g1 = await onS3(page, (f) => f.script.curve(0).g1);
     for (const r of g1) expect(r >= 0 && r <= 1e-9).toBe(true);
     // Parameter sets: add (a copy), label it, remove it.
     await click('addSet');
@@ -685,9 +627,10 @@ describe('S³ app', () => {
     await page.locator('[data-control="net"] input').check();
     await page.locator('[data-control="grid"] input').uncheck();
     await settle(page);
-    const vis = await page.evaluate(() => {
-      const v = window.shapeSplinesS3!.view;
-      return { net: v.net.object.visible && v.net.geometry.instanceCount > 0, grid: v.grid.object.visible };
+    const vis = await onS3(page, (f) => {
+      const objs = f.script.scene();
+      const net = objs.find((o) => o.role === 'net')!;
+      return { net: net.visible && net.segments > 0, grid: objs.find((o) => o.role === 'grid')!.visible };
     });
     expect(vis).toEqual({ net: true, grid: false });
     expect((await state(page)).display).toEqual({ polygon: false, net: true, grid: false });
@@ -719,25 +662,31 @@ describe('S³ app', () => {
     await setNumber(page, 'samples', 100);
     expect((await quats(page)).length).toBe(400);
     // An orbit that ended somewhere odd is recorded in the state; Reset view brings the framed view back.
-    await page.evaluate(() => {
-      const v = window.shapeSplinesS3!.view;
-      v.setCamera({ position: [9, 9, 9], target: [1, 0, 0] });
-      v.events.onCameraCommit(v.cameraState());
-    });
-    expect((await state(page)).camera).toEqual({ position: [9, 9, 9], target: [1, 0, 0] });
+    // (An orbit with the mouse, from a corner of the view where no point is drawn.)
+    const framed = (await state(page)).camera;
+    const view = (await page.locator('.s3-viewport canvas').first().boundingBox())!;
+    const beforeOrbit = await urlWritten(page);
+    await page.mouse.move(view.x + view.width * 0.08, view.y + view.height * 0.9);
+    await page.mouse.down();
+    await page.mouse.move(view.x + view.width * 0.45, view.y + view.height * 0.75, { steps: 8 });
+    await page.mouse.up();
+    await urlWritten(page, beforeOrbit);
+    const odd = (await state(page)).camera;
+    expect(odd).not.toEqual(framed);
+    expect(await hash(page)).toContain(`cam=${odd.position.join(',')};${odd.target.join(',')}`);
     await click('resetView');
     const cam = (await state(page)).camera;
-    expect(cam).not.toEqual({ position: [9, 9, 9], target: [1, 0, 0] });
+    expect(cam).not.toEqual(odd);
     expect(norm(cam.position.map((x, k) => x - cam.target[k]!))).toBeGreaterThan(2);
     // Everything stayed unit and drawable.
-    expect(await page.evaluate(() => window.shapeSplinesS3!.samplers.every((x) => x.normError < 1e-12 && x.line.length > 0))).toBe(true);
+    expect(await onS3(page, (f) => f.getState().sets.every((_, k) => f.script.curve(k).normError < 1e-12 && f.script.curve(k).line.length > 0))).toBe(true);
     expect((await checkLines(page)).problems).toEqual([]);
     expect(errors).toEqual([]);
     await page.context().close();
   });
 
   it('projects from a chosen pole (P = selected point, or typed): P is not drawn, the curve is split there, the pole is kept in the URL; a cusp joint is warned about', async () => {
-    const { page, errors } = await openPage(browser, s3url('&kind=spline&q=0.953,0.095,0.286,0;0.632,0.632,0.447,0;0,2,-1,0;-0.635,0.629,0.449,0;-0.88,0.176,-0.44,0;-0.6,0.2,-0.2,0&p=0,0,0;0,0,0;-4,0,0;0,0,0;0,0,0&play=0'));
+    const { page, errors } = await openPage(site.browser, s3url('&kind=spline&q=0.953,0.095,0.286,0;0.632,0.632,0.447,0;0,2,-1,0;-0.635,0.629,0.449,0;-0.88,0.176,-0.44,0;-0.6,0.2,-0.2,0&p=0,0,0;0,0,0;-4,0,0;0,0,0;0,0,0&play=0'));
     expect(await page.locator('[data-control="poleFromPoint"]').isVisible()).toBe(false);
     await page.locator('[data-control="proj"] select').selectOption({ label: 'Stereographic from a chosen pole P (−P at the origin)' });
     await settle(page);
@@ -751,10 +700,10 @@ describe('S³ app', () => {
     const n = Math.hypot(...q);
     s.pole!.forEach((c, k) => expect(Math.abs(c - q[k]! / n)).toBeLessThan(1e-6));
     // Point q3 is the pole: not drawn (visible flag 0); the curve runs off to infinity and back.
-    const control = await page.evaluate(() => Array.from(window.shapeSplinesS3!.samplers[0]!.control));
+    const control = await onS3(page, (f) => f.script.curve(0).control);
     expect(control[4 * 3 + 3]).toBe(0);
     expect(control[4 * 2 + 3]).toBe(1);
-    expect(await page.evaluate(() => window.shapeSplinesS3!.samplers[0]!.runs)).toBeGreaterThan(1);
+    expect(await onS3(page, (f) => f.script.curve(0).runs)).toBeGreaterThan(1);
     expect(await settledHash(page, '')).toContain('&pole=');
     // Typed: (0, 0, 0, 2) is normalised; all zero is refused and the pole kept.
     await setNumber(page, 'pole-z', 2);
@@ -770,7 +719,7 @@ describe('S³ app', () => {
   });
 
   it('lays out on a 360 px phone screen', async () => {
-    const { page, errors } = await openPage(browser, s3url('&play=0'), { width: 360, height: 740 });
+    const { page, errors } = await openPage(site.browser, s3url('&play=0'), { width: 360, height: 740 });
     await settle(page);
     const png = await shot(page);
     expect(colourPixels(png, SET_COLORS[0]!)).toBeGreaterThan(150);

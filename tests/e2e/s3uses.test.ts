@@ -7,39 +7,30 @@
  * URL follows, the canvas says what is selected).
  */
 import { readFileSync } from 'node:fs';
-import type { Browser, Download, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Download, Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
 import { S3_CSV_COLUMNS, parseS3Csv } from '../../web/src/export/s3csv';
-import { launch, openPage, serveDist, settle, urlWritten, waitForText, type Served } from './harness';
+import { openPage, settle, urlWritten, waitForText, useSite, onS3 } from './harness';
 import { analyse } from './pixels';
 
-let served: Served;
-let browser: Browser;
 
-beforeAll(async () => {
-  served = await serveDist();
-  browser = await launch();
-});
+const site = useSite();
 
-afterAll(async () => {
-  await browser?.close();
-  served?.server.close();
-});
 
 const S3 = '#space=s3&v=1';
-const state = (page: Page) => page.evaluate(() => window.shapeSplinesS3!.state());
+const state = (page: Page) => onS3(page, (f) => f.getState());
 const messages = (page: Page): Promise<string> => page.locator('.messages').innerText();
 
 async function open(url = S3): Promise<{ page: Page; errors: string[] }> {
-  const w = await openPage(browser, `${served.url}${url}`, { width: 1280, height: 900 });
+  const w = await openPage(site.browser, `${site.url}${url}`, { width: 1280, height: 900 });
   await w.page.waitForFunction(() => !!window.shapeSplinesS3);
   // The player stopped: a playing body changes t (part of the state) every frame.
-  await w.page.evaluate(() => window.shapeSplinesS3!.pause());
+  await onS3(w.page, (f) => f.script.pause());
   return w;
 }
 
 async function preset(page: Page, id: string): Promise<void> {
-  const label = await page.evaluate((x) => window.shapeSplinesS3!.presets.find((p) => p.id === x)!.label, id);
+  const label = await onS3(page, (f, x) => f.script.presets().find((p) => p.id === x)!.label, id);
   await page.locator('[data-control="preset"] select').selectOption({ label });
   await settle(page);
 }
@@ -152,7 +143,7 @@ describe('S³ exports', () => {
     expect(lines[1]).toBe(S3_CSV_COLUMNS);
     const sets = parseS3Csv(csv.text);
     expect([...sets.keys()]).toEqual(s.sets.map((_, i) => 'ABCD'[i]));
-    const sampled = await page.evaluate(() => window.shapeSplinesS3!.samplers.map((sm) => ({ q: Array.from(sm.quats), omega: Array.from(sm.omega), control: Array.from(sm.control) })));
+    const sampled = await onS3(page, (f) => f.samplers.map((sm) => ({ q: Array.from(sm.quats), omega: Array.from(sm.omega), control: Array.from(sm.control) })));
     let worst = 0;
     [...sets.values()].forEach((rows, i) => {
       expect(rows.length).toBe(s.samples);
@@ -231,9 +222,9 @@ describe('S³ keyboard', () => {
     const label = await canvas.getAttribute('aria-label');
     expect(label).toMatch(/^S³ view, q2 selected: the arrow keys/);
     expect(await page.locator('.s3-viewport [role="status"]').innerText()).toMatch(/^q2 selected: q = \(/);
-    const before = (await page.evaluate(() => window.shapeSplinesS3!.view.screenPosition(2)))!;
+    const before = (await onS3(page, (f) => f.script.screenPosition(2)))!;
     for (let k = 0; k < 5; k++) await page.keyboard.press('ArrowRight');
-    const after = (await page.evaluate(() => window.shapeSplinesS3!.view.screenPosition(2)))!;
+    const after = (await onS3(page, (f) => f.script.screenPosition(2)))!;
     // To the right on screen, not (much) up or down.
     expect(after.x - before.x).toBeGreaterThan(5);
     expect(Math.abs(after.y - before.y)).toBeLessThan(0.5 * (after.x - before.x));
@@ -267,7 +258,7 @@ describe('S³ keyboard', () => {
     await page.keyboard.press('n');
     expect((await state(page)).keyframe).toBe(2);
     expect(await page.locator('.s3-viewport [role="status"]').innerText()).toMatch(/^Keyframe q2 selected/);
-    const bodyQ = await page.evaluate(() => window.shapeSplinesS3!.bodyQuaternion());
+    const bodyQ = await onS3(page, (f) => f.script.bodyQuaternion());
     expect(Math.hypot(...bodyQ.map((v, i) => v - q[i]! / Math.hypot(...q)))).toBeLessThan(1e-6);
     await page.keyboard.press('PageDown');
     const s2 = await state(page);

@@ -7,28 +7,17 @@
  */
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { BASE_PATH, ROOT, launch, openPage, serveDist, settle, type Served } from './harness';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { BASE_PATH, openPage, settle, useSite, SHOTS, onR3, onS3 } from './harness';
 import { analyse, pixelStats } from './pixels';
 
-let served: Served;
-let browser: Browser;
-const SHOTS = join(ROOT, 'test-results');
 
 const FIGURES = ['fig-1-1', 'fig-1-2', 'fig-2-1', 'fig-2-2', 'fig-3-1-1', 'fig-3-1-2', 'fig-3-2', 'fig-3-4'];
 const SECTIONS = ['s1-1', 's1-2', 's2-1', 's2-2', 's3-1', 's3-2', 's3-4'];
 
-beforeAll(async () => {
-  mkdirSync(SHOTS, { recursive: true });
-  served = await serveDist();
-  browser = await launch();
-});
+const site = useSite();
 
-afterAll(async () => {
-  await browser?.close();
-  served?.server.close();
-});
 
 /** Scrolls a figure into view and waits until its component has mounted. */
 async function mountFigure(page: Page, id: string): Promise<void> {
@@ -62,7 +51,7 @@ const proseText = (page: Page) =>
 
 describe('teaching page', () => {
   it('walks through the thesis in order, with KaTeX formulas, no raw TeX, no errors, nothing external', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}teach.html`);
+    const { page, errors } = await openPage(site.browser, `${site.url}teach.html`);
     expect(await page.locator('.teach-section').evaluateAll((s) => s.map((x) => x.id))).toEqual(SECTIONS);
     expect(await page.locator('.teach-section h2 .section-number').allTextContents()).toEqual(['§1.1', '§1.2', '§2.1', '§2.2', '§3.1', '§3.2', '§3.4']);
     expect(await page.locator('.teach-toc a').count()).toBe(SECTIONS.length);
@@ -98,13 +87,13 @@ describe('teaching page', () => {
     expect(await page.locator('#fig-3-4').getAttribute('data-state')).toBe('pending');
     for (const id of FIGURES) await mountFigure(page, id);
     expect(errors).toEqual([]);
-    expect(served.requests.filter((r) => !r.startsWith(BASE_PATH))).toEqual([]);
+    expect(site.served.requests.filter((r) => !r.startsWith(BASE_PATH))).toEqual([]);
     await page.context().close();
   }, 180_000);
 
   for (const lang of ['en', 'zh'] as const) {
     it(`every teaching figure renders (pixel check) — ${lang === 'en' ? 'English' : 'Chinese'}`, async () => {
-      const { page, errors } = await openPage(browser, `${served.url}teach.html${lang === 'zh' ? '?lang=zh' : ''}`);
+      const { page, errors } = await openPage(site.browser, `${site.url}teach.html${lang === 'zh' ? '?lang=zh' : ''}`);
       expect(await page.evaluate(() => window.shapeSplinesTeach!.lang)).toBe(lang);
       for (const id of FIGURES) {
         await mountFigure(page, id);
@@ -128,7 +117,7 @@ describe('teaching page', () => {
   }
 
   it('a figure that fails — WebGL refused at its start, or an error in one of its actions — leaves the page and the other figures working', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}teach.html`);
+    const { page, errors } = await openPage(site.browser, `${site.url}teach.html`);
     // A browser that refuses one more WebGL context (its limit reached) while the flag is set.
     await page.evaluate(() => {
       const w = window as unknown as { __refuseWebGL?: boolean };
@@ -184,7 +173,7 @@ describe('teaching page', () => {
   }, 180_000);
 
   it('a figure’s buttons switch its state, and its sliders edit it', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}teach.html`);
+    const { page, errors } = await openPage(site.browser, `${site.url}teach.html`);
     await mountFigure(page, 'fig-1-2');
     const figure = (i: string) => page.evaluate((x) => window.shapeSplinesTeach!.figures.find((f) => f.id === x)!.component!.state() as { family?: string }, i);
     expect((await figure('fig-1-2')).family).toBe('wu_b');
@@ -207,7 +196,7 @@ describe('teaching page', () => {
   }, 120_000);
 
   it('the language switch, lang=zh in the query or the hash, and the app in Chinese', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}teach.html#s2-1`);
+    const { page, errors } = await openPage(site.browser, `${site.url}teach.html#s2-1`);
     expect(await page.evaluate(() => document.documentElement.lang)).toBe('en');
     expect(await page.locator('h1').innerText()).toBe('Splines with shape parameters in R³ and on S³');
     expect(await page.locator('.lang-switch a[aria-current="true"]').innerText()).toBe('English');
@@ -233,20 +222,20 @@ describe('teaching page', () => {
     await page.context().close();
 
     // lang=zh in the hash.
-    const hashed = await openPage(browser, `${served.url}teach.html#lang=zh`);
+    const hashed = await openPage(site.browser, `${site.url}teach.html#lang=zh`);
     expect(await hashed.page.evaluate(() => document.documentElement.lang)).toBe('zh-CN');
     expect(await hashed.page.locator('.teach-toc h2').innerText()).toBe('目录');
     expect(hashed.errors).toEqual([]);
     await hashed.page.context().close();
 
     // The app: English by default, Chinese with ?lang=zh or a lang field in its state hash.
-    const en = await openPage(browser, `${served.url}index.html`);
+    const en = await openPage(site.browser, `${site.url}index.html`);
     expect(await en.page.locator('[data-control="family"] .lil-name').innerText()).toBe('Family');
     expect(await en.page.locator('.site-nav a.nav-link').innerText()).toBe('Teaching page');
     expect(await en.page.locator('[data-space-tab="s3"]').innerText()).toBe('S³ curves');
     expect(await en.page.locator('.site-nav a.nav-link').getAttribute('href')).toBe('./teach.html');
     await en.page.context().close();
-    const zh = await openPage(browser, `${served.url}index.html#v=2&family=gamma&lang=zh`);
+    const zh = await openPage(site.browser, `${site.url}index.html#v=2&family=gamma&lang=zh`);
     expect(await zh.page.evaluate(() => document.documentElement.lang)).toBe('zh-CN');
     expect(await zh.page.locator('[data-control="family"] .lil-name').innerText()).toBe('曲线族');
     expect(await zh.page.locator('[data-control="family"] select option:checked').innerText()).toContain('含 λ、μ 的 Gamma 样条');
@@ -257,21 +246,21 @@ describe('teaching page', () => {
     await zh.page.waitForFunction(() => location.hash.includes('family=gamma'));
     expect(new URL(zh.page.url()).search).toBe('?lang=zh');
     expect(new URL(zh.page.url()).hash).not.toContain('lang');
-    expect(await zh.page.evaluate(() => window.shapeSplines!.state().family)).toBe('gamma');
+    expect(await onR3(zh.page, (f) => f.getState().family)).toBe('gamma');
     // Its switch goes back to English with the same state.
     await Promise.all([zh.page.waitForURL((u) => !u.search.includes('lang')), zh.page.locator('.lang-switch a[data-lang="en"]').click()]);
     await zh.page.waitForFunction(() => document.body.dataset.ready === 'true');
     expect(await zh.page.locator('[data-control="family"] .lil-name').innerText()).toBe('Family');
-    expect(await zh.page.evaluate(() => window.shapeSplines!.state().family)).toBe('gamma');
+    expect(await onR3(zh.page, (f) => f.getState().family)).toBe('gamma');
     expect(zh.errors).toEqual([]);
     await zh.page.context().close();
     // The S³ app has the same header links and switch.
-    const s3 = await openPage(browser, `${served.url}index.html?lang=zh#space=s3&v=1`);
+    const s3 = await openPage(site.browser, `${site.url}index.html?lang=zh#space=s3&v=1`);
     expect(await s3.page.evaluate(() => document.documentElement.lang)).toBe('zh-CN');
     expect(await s3.page.locator('.site-nav a.nav-link').innerText()).toBe('教学页面');
     expect(await s3.page.locator('.site-nav a.nav-link').getAttribute('href')).toBe('./teach.html?lang=zh');
     expect(await s3.page.locator('.lang-switch a[aria-current="true"]').innerText()).toBe('中文');
-    expect(await s3.page.evaluate(() => window.shapeSplinesS3!.state().kind)).toBeTruthy();
+    expect(await onS3(s3.page, (f) => f.getState().kind)).toBeTruthy();
     // The S³ panel, plot and tabs speak Chinese too (the data-control ids are unchanged).
     const s3Titles = await s3.page.locator('.lil-title').allTextContents();
     expect(s3Titles).toContain('视图');
@@ -286,7 +275,7 @@ describe('teaching page', () => {
   }, 180_000);
 
   it('each figure’s “open in the app” link reproduces that figure’s state in the app', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}teach.html`);
+    const { page, errors } = await openPage(site.browser, `${site.url}teach.html`);
     // One figure on a non-default choice, to show that the link follows the figure.
     await mountFigure(page, 'fig-2-2');
     await page.locator('#fig-2-2 button[data-choice="open"]').click();
@@ -299,7 +288,7 @@ describe('teaching page', () => {
       }, id);
       expect(await page.locator(`#${id} a.teach-open`).getAttribute('target')).toBe('_blank');
       const url = new URL(fig.href, page.url()).href;
-      const app = await openPage(browser, url);
+      const app = await openPage(site.browser, url);
       expect(await app.page.evaluate(() => document.body.dataset.ready), `${id}: ${url}`).toBe('true');
       const got = await app.page.evaluate((space) => {
         if (space === 's3') {
@@ -325,7 +314,7 @@ describe('teaching page', () => {
 
   it('lays out at 360 px (English and Chinese)', async () => {
     for (const lang of ['en', 'zh'] as const) {
-      const { page, errors } = await openPage(browser, `${served.url}teach.html${lang === 'zh' ? '?lang=zh' : ''}`, { width: 360, height: 740 });
+      const { page, errors } = await openPage(site.browser, `${site.url}teach.html${lang === 'zh' ? '?lang=zh' : ''}`, { width: 360, height: 740 });
       await page.screenshot({ path: join(SHOTS, `teach-360-${lang}-top.png`) });
       for (const id of ['fig-1-1', 'fig-2-2', 'fig-3-2']) {
         await mountFigure(page, id);
@@ -355,7 +344,7 @@ describe('teaching page', () => {
 describe('the app header at 360 px', () => {
   it('keeps the teaching-page link and the language switch on screen', async () => {
     for (const q of ['', '?lang=zh', '?lang=zh#space=s3&v=1']) {
-      const { page, errors } = await openPage(browser, `${served.url}index.html${q}`, { width: 360, height: 740 });
+      const { page, errors } = await openPage(site.browser, `${site.url}index.html${q}`, { width: 360, height: 740 });
       for (const sel of ['.site-nav a.nav-link', '.lang-switch a[data-lang="en"]', '.lang-switch a[data-lang="zh"]']) {
         const box = await page.locator(sel).boundingBox();
         expect(box, `${q} ${sel}`).not.toBeNull();

@@ -4,22 +4,13 @@
  * reached is the one kept in the state (and so in the link). Spreading the fingers moves the
  * camera towards its target, closing them moves it away.
  */
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launch, serveDist, settle, type Served } from './harness';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { settle, useSite, onR3, onS3 } from './harness';
 
-let served: Served;
-let browser: Browser;
 
-beforeAll(async () => {
-  served = await serveDist();
-  browser = await launch();
-});
+const site = useSite();
 
-afterAll(async () => {
-  await browser?.close();
-  served?.server.close();
-});
 
 type Camera = { position: readonly number[]; target: readonly number[] };
 
@@ -45,7 +36,7 @@ async function pinch(page: Page, selector: string, from: number, to: number): Pr
 
 /** A page on a touch screen, with its console errors collected. */
 async function touchPage(url: string): Promise<{ page: Page; errors: string[] }> {
-  const context = await browser.newContext({ viewport: { width: 800, height: 700 }, hasTouch: true, isMobile: true });
+  const context = await site.browser.newContext({ viewport: { width: 800, height: 700 }, hasTouch: true, isMobile: true });
   const page = await context.newPage();
   const errors: string[] = [];
   page.on('console', (m) => {
@@ -59,8 +50,8 @@ async function touchPage(url: string): Promise<{ page: Page; errors: string[] }>
 
 describe('touch', () => {
   it('a pinch zooms the R³ camera in and out, and the state keeps the camera reached', async () => {
-    const { page, errors } = await touchPage(served.url);
-    const camera = (): Promise<Camera> => page.evaluate(() => window.shapeSplines!.state().camera);
+    const { page, errors } = await touchPage(site.url);
+    const camera = (): Promise<Camera> => onR3(page, (f) => f.getState().camera);
     const before = await camera();
     await pinch(page, '.viewport canvas', 60, 260);
     const nearer = await camera();
@@ -75,8 +66,8 @@ describe('touch', () => {
   });
 
   it('a pinch zooms the S³ projection view', async () => {
-    const { page, errors } = await touchPage(`${served.url}#space=s3&v=1`);
-    const camera = (): Promise<Camera> => page.evaluate(() => window.shapeSplinesS3!.state().camera);
+    const { page, errors } = await touchPage(`${site.url}#space=s3&v=1`);
+    const camera = (): Promise<Camera> => onS3(page, (f) => f.getState().camera);
     const before = await camera();
     await pinch(page, '.viewport canvas', 60, 260);
     const nearer = await camera();

@@ -5,22 +5,13 @@
  * panel's buttons; a drag and a slider drag are one step each; moving the camera is not a
  * step; a link loaded into the page starts an empty history; more than 200 steps are kept.
  */
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launch, openPage, serveDist, settle, urlWritten, type Served } from './harness';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { openPage, settle, urlWritten, useSite } from './harness';
 
-let served: Served;
-let browser: Browser;
 
-beforeAll(async () => {
-  served = await serveDist();
-  browser = await launch();
-});
+const site = useSite();
 
-afterAll(async () => {
-  await browser?.close();
-  served?.server.close();
-});
 
 type Json = Record<string, unknown>;
 /** The app's state through the contract, without its view fields (cameras, player) and the
@@ -81,7 +72,7 @@ async function setNumber(page: Page, control: string, value: number): Promise<vo
 
 describe('undo / redo', () => {
   it('R³: drag, slider drag, typed value, points, sets and preset are each one step; the camera is not; a loaded link clears the history', async () => {
-    const { page, errors } = await openPage(browser, served.url);
+    const { page, errors } = await openPage(site.browser, site.url);
     expect(await history(page)).toEqual([false, false]);
     // A drag of P1 with the mouse: one step however many moves.
     let before = await edited(page);
@@ -169,7 +160,7 @@ describe('undo / redo', () => {
   }, 180_000);
 
   it('S³: projection and rotation are steps; the URL follows an undo', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#space=s3&v=1&kind=spline&play=0`);
+    const { page, errors } = await openPage(site.browser, `${site.url}#space=s3&v=1&kind=spline&play=0`);
     let before = await edited(page);
     await page.locator('[data-control="proj"] select').selectOption({ label: 'Stereographic from +1' });
     await settle(page);
@@ -187,7 +178,7 @@ describe('undo / redo', () => {
   }, 120_000);
 
   it('keeps more than 200 steps (keyboard nudges of a point)', async () => {
-    const { page, errors } = await openPage(browser, served.url);
+    const { page, errors } = await openPage(site.browser, site.url);
     await focusCanvas(page);
     await key(page, 'n');
     const start = await edited(page);

@@ -4,26 +4,17 @@
  * compressed long links, keyboard-only use.
  */
 import { readFileSync } from 'node:fs';
-import type { Browser, Download, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+import type { Download, Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
 import { parseSampledCsv } from '../../web/src/export/csv';
-import { launch, openPage, serveDist, settle, waitForText, type Served } from './harness';
+import { openPage, settle, waitForText, useSite, onR3, onS3 } from './harness';
 import { analyse } from './pixels';
 
-let served: Served;
-let browser: Browser;
 
-beforeAll(async () => {
-  served = await serveDist();
-  browser = await launch();
-});
+const site = useSite();
 
-afterAll(async () => {
-  await browser?.close();
-  served?.server.close();
-});
 
-const state = (page: Page) => page.evaluate(() => window.shapeSplines!.state());
+const state = (page: Page) => onR3(page, (f) => f.getState());
 
 async function exportFile(page: Page, kind: string): Promise<{ name: string; text: string; bytes: Buffer }> {
   const folder = page.locator('.lil-gui .lil-title', { hasText: 'Export / import' });
@@ -36,13 +27,13 @@ async function exportFile(page: Page, kind: string): Promise<{ name: string; tex
 
 describe('embeds', () => {
   it('an R³ and an S³ embed on one host page render, work independently and follow resizes', async () => {
-    const context = await browser.newContext({ viewport: { width: 1300, height: 900 }, acceptDownloads: true });
+    const context = await site.browser.newContext({ viewport: { width: 1300, height: 900 }, acceptDownloads: true });
     const page = await context.newPage();
     const errors: string[] = [];
     page.on('pageerror', (e) => errors.push(e.message));
     page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
-    const a = `${served.url}embed.html?controls=lambda,mu#v=2&family=lambda_mu&g=1,0`;
-    const b = `${served.url}embed.html?controls=lambda1,lambda2,lambda3&plots=body#space=s3&v=1&play=0`;
+    const a = `${site.url}embed.html?controls=lambda,mu#v=2&family=lambda_mu&g=1,0`;
+    const b = `${site.url}embed.html?controls=lambda1,lambda2,lambda3&plots=body#space=s3&v=1&play=0`;
     await page.setContent(`<!doctype html><h1>Host page</h1><iframe id="a" src="${a}" width="600" height="380" style="border:0"></iframe><iframe id="b" src="${b}" width="640" height="400" style="border:0"></iframe>`);
     const fa = page.frameLocator('#a');
     const fb = page.frameLocator('#b');
@@ -59,20 +50,20 @@ describe('embeds', () => {
     const frameB = page.frames().find((f) => f.url().includes('space=s3'))!;
     const frameA = page.frames().find((f) => f.url().includes('lambda_mu'))!;
     const r3Points = () => frameA.evaluate(() => Array.from(window.shapeSplinesEmbed!.samplers[0]!.points));
-    const s3Quats = () => frameB.evaluate(() => window.shapeSplinesEmbedS3!.sampledQuaternions(0));
+    const s3Quats = () => onS3(frameB, (f) => f.script.quaternions(0));
     const r3Before = await r3Points();
     const s3Before = await s3Quats();
     // A slider in the R³ embed changes only the R³ figure.
     await fa.locator('[data-control="lambda"] input').fill('-2');
     await fa.locator('[data-control="lambda"] input').press('Enter');
-    expect(await frameA.evaluate(() => window.shapeSplinesEmbed!.state().sets[0]!.global[0])).toBe(-2);
+    expect(await onR3(frameA, (f) => f.getState().sets[0]!.global[0])).toBe(-2);
     expect(await r3Points()).not.toEqual(r3Before);
     expect(await s3Quats()).toEqual(s3Before);
     // A slider in the S³ embed changes only the S³ figure.
     const r3After = await r3Points();
     await fb.locator('[data-control="seg-lambda2"] input').fill('2');
     await fb.locator('[data-control="seg-lambda2"] input').press('Enter');
-    const s3State = await frameB.evaluate(() => window.shapeSplinesEmbedS3!.state());
+    const s3State = await onS3(frameB, (f) => f.getState());
     expect(s3State.sets[0]!.params.every((l) => l[1] === 2)).toBe(true);
     expect(await s3Quats()).not.toEqual(s3Before);
     expect(await r3Points()).toEqual(r3After);
@@ -82,9 +73,9 @@ describe('embeds', () => {
     expect(await fa.locator('#open-in-app').getAttribute('target')).toBe('_blank');
     expect(await fa.locator('#open-in-app').innerText()).toBe('Open in Shape Splines ↗');
     const s3Href = new URL((await fb.locator('#open-in-app').getAttribute('href'))!, frameB.url()).href;
-    const opened = await openPage(browser, s3Href);
-    expect(await opened.page.evaluate(() => window.shapeSplinesS3!.state())).toEqual(s3State);
-    expect(await opened.page.evaluate(() => window.shapeSplinesS3!.sampledQuaternions(0))).toEqual(await s3Quats());
+    const opened = await openPage(site.browser, s3Href);
+    expect(await onS3(opened.page, (f) => f.getState())).toEqual(s3State);
+    expect(await onS3(opened.page, (f) => f.script.quaternions(0))).toEqual(await s3Quats());
     expect(opened.errors).toEqual([]);
     await opened.page.context().close();
     // Resize: both canvases follow their iframes.
@@ -107,7 +98,7 @@ describe('embeds', () => {
     // The figures follow their frames' resizes (a ResizeObserver in each).
     await frameA.waitForFunction(() => window.shapeSplinesEmbed!.view.renderer.domElement.clientWidth <= 420, null, { timeout: 30_000 });
     await settle(frameA);
-    const wa = await frameA.evaluate(() => window.shapeSplinesEmbed!.view.renderer.domElement.clientWidth);
+    const wa = await onR3(frameA, (f) => f.view.renderer.domElement.clientWidth);
     expect(wa).toBeLessThanOrEqual(420);
     expect(wa).toBeGreaterThan(300);
     const large = await s3Views();
@@ -121,7 +112,7 @@ describe('embeds', () => {
   });
 
   it('an embed with lang=zh shows Chinese chrome and links to the Chinese app', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}embed.html?lang=zh&controls=lambda#v=2&family=lambda_mu&g=0.5,0`, { width: 640, height: 420 });
+    const { page, errors } = await openPage(site.browser, `${site.url}embed.html?lang=zh&controls=lambda#v=2&family=lambda_mu&g=0.5,0`, { width: 640, height: 420 });
     expect(await page.evaluate(() => document.documentElement.lang)).toBe('zh-CN');
     const link = page.locator('#open-in-app');
     expect(await link.innerText()).toBe('在 Shape Splines 中打开 ↗');
@@ -134,7 +125,7 @@ describe('embeds', () => {
   });
 
   it('the Embed dialog: checkboxes, size, language and keyboard change and drive the snippet', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=lambda_mu&g=0.5,0`);
+    const { page, errors } = await openPage(site.browser, `${site.url}#v=2&family=lambda_mu&g=0.5,0`);
     const snippet = () => page.locator('dialog.embed-dialog textarea').inputValue();
     await openEmbed(page);
     // Focus is in the dialog on open.
@@ -162,12 +153,12 @@ describe('embeds', () => {
     expect(await snippet()).toContain('plots=curvature&amp;lang=zh#');
     // The snippet's src opens an embed with those options.
     const src = (await snippet()).match(/src="([^"]+)"/)![1]!.replace(/&amp;/g, '&');
-    const embed = await openPage(browser, src);
+    const embed = await openPage(site.browser, src);
     expect(await embed.page.locator('#open-in-app').innerText()).toBe('在 Shape Splines 中打开 ↗');
     expect(await embed.page.locator('[data-control="mu"]').isVisible()).toBe(false);
     expect(await embed.page.locator('.plots canvas:visible').count()).toBe(1);
     expect(await embed.page.locator('.lil-root').isVisible()).toBe(false);
-    expect(await embed.page.evaluate(() => window.shapeSplinesEmbed!.state())).toEqual(await state(page));
+    expect(await onR3(embed.page, (f) => f.getState())).toEqual(await state(page));
     expect(embed.errors).toEqual([]);
     await embed.page.context().close();
     // Escape closes it and focus returns to the Embed button.
@@ -180,17 +171,17 @@ describe('embeds', () => {
   });
 
   it('the S³ app has an Embed button whose snippet opens the same S³ state', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#space=s3&v=1&play=0`);
+    const { page, errors } = await openPage(site.browser, `${site.url}#space=s3&v=1&play=0`);
     await openEmbed(page);
     const snippet = await page.locator('dialog.embed-dialog textarea').inputValue();
     expect(snippet).toMatch(/embed\.html\?controls=seg-lambda1,seg-lambda2,seg-lambda3,play,t&amp;plots=body#space=s3&amp;/);
     expect(await page.locator('dialog.embed-dialog input[name="plots"][value="omega"]').isChecked()).toBe(false);
     expect(await page.locator('dialog.embed-dialog input[name="controls"][value="proj"]').count()).toBe(1);
     const src = snippet.match(/src="([^"]+)"/)![1]!.replace(/&amp;/g, '&');
-    const embed = await openPage(browser, src, { width: 720, height: 460 });
+    const embed = await openPage(site.browser, src, { width: 720, height: 460 });
     expect(await embed.page.evaluate(() => document.body.dataset.ready)).toBe('true');
-    expect(await embed.page.evaluate(() => window.shapeSplinesEmbedS3!.state())).toEqual(await page.evaluate(() => window.shapeSplinesS3!.state()));
-    expect(await embed.page.evaluate(() => window.shapeSplinesEmbedS3!.sampledQuaternions(1))).toEqual(await page.evaluate(() => window.shapeSplinesS3!.sampledQuaternions(1)));
+    expect(await onS3(embed.page, (f) => f.getState())).toEqual(await onS3(page, (f) => f.getState()));
+    expect(await onS3(embed.page, (f) => f.script.quaternions(1))).toEqual(await onS3(page, (f) => f.script.quaternions(1)));
     expect(await embed.page.locator('[data-control="play"]').isVisible()).toBe(true);
     expect(await embed.page.locator('[data-control="proj"]').isVisible()).toBe(false);
     expect((await analyse(await embed.page.screenshot())).curvePixels).toBeGreaterThan(300);
@@ -210,7 +201,7 @@ async function openEmbed(page: Page): Promise<void> {
 
 describe('exports and imports', () => {
   it('JSON and CSV round-trip; PNG and SVG are real files', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=gamma&comb=1`);
+    const { page, errors } = await openPage(site.browser, `${site.url}#v=2&family=gamma&comb=1`);
     await page.locator('[data-control="preset"] select').selectOption({ label: 'Gamma-spline: λ of segments 1–2 = 0, 1, 3' });
     await settle(page);
     const s0 = await state(page);
@@ -218,7 +209,7 @@ describe('exports and imports', () => {
     expect(json.name).toBe('shape-splines-state.json');
     const csv = await exportFile(page, 'csv');
     const sets = parseSampledCsv(csv.text);
-    const sampled = await page.evaluate(() => window.shapeSplines!.samplers.slice(0, 3).map((s) => Array.from(s.points)));
+    const sampled = await onR3(page, (f) => f.samplers.slice(0, 3).map((s) => Array.from(s.points)));
     expect([...sets.keys()]).toEqual(['A', 'B', 'C']);
     expect(sets.get('A')).toEqual(sampled[0]);
     expect(sets.get('C')).toEqual(sampled[2]);
@@ -240,7 +231,7 @@ describe('exports and imports', () => {
   });
 
   it('a corrupted JSON import is refused with a message and the current state kept', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=beta`);
+    const { page, errors } = await openPage(site.browser, `${site.url}#v=2&family=beta`);
     const s0 = await state(page);
     await page.locator('.r3-figure input[type="file"]').setInputFiles({ name: 'broken.json', mimeType: 'application/json', buffer: Buffer.from('{"format":"shape-splines","state":{"points":[[1,2') });
     await waitForText(page, 'broken.json:');
@@ -266,22 +257,22 @@ describe('exports and imports', () => {
 describe('links and keyboard', () => {
   it('a long state is compressed into a versioned payload and restores exactly', async () => {
     const pts = Array.from({ length: 120 }, (_, i) => `${(i * 0.37).toFixed(3)},${Math.sin(i).toFixed(4)},${Math.cos(i * 0.7).toFixed(4)}`).join(';');
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=xu_wang_cubic&pts=${pts}`);
+    const { page, errors } = await openPage(site.browser, `${site.url}#v=2&family=xu_wang_cubic&pts=${pts}`);
     await page.waitForFunction(() => location.hash.startsWith('#z='), null, { timeout: 5000 });
     const h = await page.evaluate(() => location.hash);
     expect(h).toMatch(/^#z=1\.[A-Za-z0-9_-]+$/);
     expect(h.length).toBeLessThan(pts.length);
     const points = await page.evaluate(() => Array.from(window.shapeSplines!.samplers[0]!.points));
-    const fresh = await openPage(browser, page.url());
+    const fresh = await openPage(site.browser, page.url());
     expect(await fresh.page.evaluate(() => Array.from(window.shapeSplines!.samplers[0]!.points))).toEqual(points);
-    const broken = await openPage(browser, `${served.url}#z=1.AAAA`);
+    const broken = await openPage(site.browser, `${site.url}#z=1.AAAA`);
     expect(await broken.page.locator('.messages').innerText()).toContain('The compressed link is damaged');
     expect(errors.concat(fresh.errors, broken.errors)).toEqual([]);
     for (const p of [page, fresh.page, broken.page]) await p.context().close();
   });
 
   it('keyboard only: Tab to a slider and change it; focus the view and move a point with the arrows', async () => {
-    const { page, errors } = await openPage(browser, served.url);
+    const { page, errors } = await openPage(site.browser, site.url);
     const before = await state(page);
     // Tab until the λ field has focus (visible focus ring), then nudge it with the arrow keys.
     let found = false;
@@ -312,9 +303,9 @@ describe('links and keyboard', () => {
     await page.keyboard.press('n');
     await page.waitForFunction(() => location.hash.includes('pt=1'), null, { timeout: 5000 });
     expect((await state(page)).point).toBe(1);
-    const again = await openPage(browser, page.url());
+    const again = await openPage(site.browser, page.url());
     expect((await state(again.page)).point).toBe(1);
-    expect(await again.page.evaluate(() => window.shapeSplines!.view.objects().find((o) => o.name === 'P1')!.scale.x > window.shapeSplines!.view.objects().find((o) => o.name === 'P0')!.scale.x)).toBe(true);
+    expect(await onR3(again.page, (f) => f.view.objects().find((o) => o.name === 'P1')!.scale.x > window.shapeSplines!.view.objects().find((o) => o.name === 'P0')!.scale.x)).toBe(true);
     expect(again.errors).toEqual([]);
     await again.page.context().close();
     expect(errors).toEqual([]);
