@@ -97,9 +97,10 @@ export async function runBrowser() {
         await page.waitForTimeout(300);
       }
       const res = await page.evaluate(() => {
-        const f = window.shapeSplines;
-        const s = f.state();
-        const scope = f.registry.scoped(f.registry.familyOrDefault(s.family), s.degree, 'global').length ? 'global' : 'segment';
+        // The app's figure through its scripting handle (web/src/figure/scripting.ts).
+        const f = window.shapeSplinesFigure.script;
+        const s = window.shapeSplinesFigure.getState();
+        const scope = s.sets[0].global.length ? 'global' : 'segment';
         const times = [];
         const withRender = [];
         for (let i = 0; i < 500; i++) {
@@ -110,8 +111,7 @@ export async function runBrowser() {
         for (let i = 0; i < 100; i++) {
           const t0 = performance.now();
           f.setParam(scope, 0, 0.5 * Math.cos(i / 10));
-          f.flush();
-          f.view.renderNow();
+          f.render();
           withRender.push(performance.now() - t0);
         }
         return { times, withRender };
@@ -122,9 +122,9 @@ export async function runBrowser() {
     // curve, polygon, net, quaternion buffer, |ω| plot and body recomputed).
     const s3 = await browser.newPage({ viewport: { width: 1280, height: 800 } });
     await s3.goto(`${url}#space=s3&v=1&play=0`);
-    await s3.waitForFunction(() => document.body.dataset.ready === 'true' && window.shapeSplinesS3 !== undefined, null, { timeout: 30_000 });
+    await s3.waitForFunction(() => document.body.dataset.ready === 'true' && window.shapeSplinesFigure?.space === 's3', null, { timeout: 30_000 });
     const r3s = await s3.evaluate(() => {
-      const f = window.shapeSplinesS3;
+      const f = window.shapeSplinesFigure.script;
       const times = [];
       const withRender = [];
       for (let i = 0; i < 500; i++) {
@@ -135,8 +135,7 @@ export async function runBrowser() {
       for (let i = 0; i < 100; i++) {
         const t0 = performance.now();
         f.setParam(0, 0.5 * Math.cos(i / 10));
-        f.flush();
-          f.view.renderNow();
+        f.render();
         withRender.push(performance.now() - t0);
       }
       return { times, withRender };

@@ -31,7 +31,7 @@ describe('S³ exports', () => {
     const errors: string[] = [];
     page.on('pageerror', (e) => errors.push(e.message));
     await page.goto(`${site.url}#space=s3&v=1`);
-    await page.waitForFunction(() => document.body.dataset.ready === 'true' && !!window.shapeSplinesS3);
+    await page.waitForFunction(() => document.body.dataset.ready === 'true' && window.shapeSplinesFigure?.space === 's3');
     const anim = await onS3(page, (f) => f.script.animation());
     const gltf = await parse(await download(page, 'export-glb'));
     expect(gltf.scene.getObjectByName('ShapeSplinesBody')).toBeTruthy();
@@ -58,10 +58,9 @@ describe('S³ exports', () => {
       expect(dot, `keyframe ${i}`).toBeGreaterThan(1 - 1e-5);
     });
     // The projection view's curves (one per set) and polygon, as plain lines, vertex for vertex.
-    const shown = await page.evaluate(() => {
-      const f = window.shapeSplinesS3!;
-      const st = f.state();
-      return { sets: st.sets.length, polygonShown: st.display.polygon, lines: f.samplers.map((sm) => Array.from(sm.line)), polygon: Array.from(f.samplers[0]!.polygon) };
+    const shown = await onS3(page, (f) => {
+      const st = f.getState();
+      return { sets: st.sets.length, polygonShown: st.display.polygon, lines: st.sets.map((_, k) => f.script.curve(k).line), polygon: f.script.curve(0).polygon };
     });
     expect(shown.sets).toBeGreaterThan(1);
     shown.lines.slice(0, shown.sets).forEach((line, i) => {

@@ -59,12 +59,12 @@ describe('hardening', () => {
       if (r() < 0.3) parts.push(`${encodeURIComponent(hostile)}=1`);
       await page.evaluate((h) => (location.hash = h), parts.join('&'));
       await settle(page);
-      const check = await page.evaluate(() => ({
+      const check = await onR3(page, (f) => ({
         pwned: (window as unknown as { __pwned?: number }).__pwned ?? 0,
         injected: document.querySelectorAll('.messages img, .messages script, .messages svg, .set-legend img').length,
         notices: document.querySelectorAll('.notice').length,
-        finite: window.shapeSplines!.samplers.every((s) => s.outputsFinite()),
-        family: window.shapeSplines!.state().family,
+        finite: [0, 1, 2, 3].every((k) => f.script.curve(k).finite),
+        family: f.getState().family,
       }));
       expect(check.pwned).toBe(0);
       expect(check.injected).toBe(0);
@@ -79,24 +79,18 @@ describe('hardening', () => {
   it('points dragged onto each other: the curve degenerates visibly, no NaN on the GPU, and it recovers', async () => {
     const { page, errors } = await openPage(site.browser, `${site.url}#v=2&family=lambda_mu`);
     const before = await onR3(page, (f) => f.getState().points);
-    await page.evaluate(() => {
-      const f = window.shapeSplines!;
-      for (let i = 0; i < 4; i++) f.view.events.onPointMove(i, [1, 1, 0]);
+    // Dragged as the pointer would, without a release (the degenerate state is not committed).
+    await onR3(page, (f) => {
+      for (let i = 0; i < 4; i++) f.script.movePoint(i, [1, 1, 0]);
     });
-    const collapsed = await page.evaluate(() => {
-      const f = window.shapeSplines!;
-      const geo = f.view.curves[0]!.geometry;
-      const attr = geo.getAttribute('instanceStart');
-      const arr = (attr as unknown as { data: { array: Float32Array } }).data.array;
-      return { finite: Array.from(arr).every(Number.isFinite) && f.samplers[0]!.outputsFinite(), warnings: document.querySelector('.warnings')?.textContent ?? '' };
+    const collapsed = await onR3(page, (f) => {
+      const gpu = f.script.scene().find((o) => o.role === 'curve')!;
+      return { finite: gpu.finite && f.script.curve(0).finite, warnings: document.querySelector('.warnings')?.textContent ?? '' };
     });
     expect(collapsed.finite).toBe(true);
     expect(collapsed.warnings).toContain('degenerate');
-    await page.evaluate((pts) => {
-      const f = window.shapeSplines!;
-      pts.forEach((p, i) => f.view.events.onPointMove(i, p));
-    }, before);
-    const recovered = await page.evaluate(() => ({ warnings: document.querySelector('.warnings')?.textContent ?? '', k: window.shapeSplines!.samplers[0]!.maxCurvature }));
+    await onR3(page, (f, pts) => pts.forEach((p, i) => f.script.movePoint(i, p)), before);
+    const recovered = await onR3(page, (f) => ({ warnings: document.querySelector('.warnings')?.textContent ?? '', k: f.script.curve(0).maxCurvature }));
     expect(recovered.warnings).toBe('');
     expect(recovered.k).toBeGreaterThan(0);
     expect(errors).toEqual([]);
@@ -117,47 +111,44 @@ describe('hardening', () => {
     const cdp = await page.context().newCDPSession(page);
     const measure = async () => {
       await cdp.send('HeapProfiler.collectGarbage');
-      return page.evaluate((s) => {
-        const f = s === 'r3' ? window.shapeSplines! : window.shapeSplinesS3!;
+      return page.evaluate(() => {
+        const f = window.shapeSplinesFigure!;
         const mem = (performance as unknown as { memory?: { usedJSHeapSize: number } }).memory;
-        const info = f.view.renderer.info.memory;
-        return { heap: mem?.usedJSHeapSize ?? 0, wasm: f.samplers[0]!.wasmBytes(), geometries: info.geometries, textures: info.textures };
-      }, space);
+        const info = f.script.gpu();
+        return { heap: mem?.usedJSHeapSize ?? 0, wasm: f.script.wasmBytes(), geometries: info.geometries, textures: info.textures };
+      });
     };
     const run = (n: number) =>
       page.evaluate(
         ([count, s]) => {
           let update: (i: number) => void;
           let render: () => void;
-          if (s === 'r3') {
-            const f = window.shapeSplines!;
-            const home = f.state().points;
+          const f = window.shapeSplinesFigure!;
+          if (s === 'r3' && f.script.space === 'r3') {
+            const r3 = f.script;
+            const home = f.getState().points as [number, number, number][];
             update = (i) => {
-              if (i % 2 === 0) f.setParam('joint', 0, 1 + 0.5 * Math.sin(i / 50));
+              if (i % 2 === 0) r3.setParam('joint', 0, 1 + 0.5 * Math.sin(i / 50));
               else {
                 const k = i % home.length;
                 const h = home[k]!;
-                f.view.events.onPointMove(k, [h[0] + 0.6 * Math.cos(i / 40), h[1] + 0.6 * Math.sin(i / 40), h[2] + 0.4 * Math.sin(i / 30)]);
+                r3.movePoint(k, [h[0] + 0.6 * Math.cos(i / 40), h[1] + 0.6 * Math.sin(i / 40), h[2] + 0.4 * Math.sin(i / 30)]);
               }
             };
-            render = () => f.view.renderNow();
-          } else {
-            const f = window.shapeSplinesS3!;
-            const n = f.state().points.length;
-            const home = Array.from({ length: n }, (_, k) => f.view.objects().find((o) => o.name === `q${k}`)!.position.clone());
+          } else if (s === 's3' && f.script.space === 's3') {
+            const s3 = f.script;
+            const n = f.getState().points.length;
+            const home = Array.from({ length: n }, (_, k) => s3.handlePosition(k)!);
             update = (i) => {
-              if (i % 2 === 0) f.setParam(0, 0.8 * Math.sin(i / 50));
+              if (i % 2 === 0) s3.setParam(0, 0.8 * Math.sin(i / 50));
               else {
                 const k = i % n;
                 const h = home[k]!;
-                f.view.events.onPointMove(k, [h.x + 0.15 * Math.cos(i / 40), h.y + 0.15 * Math.sin(i / 40), h.z + 0.1 * Math.sin(i / 30)]);
+                s3.movePoint(k, [h[0] + 0.15 * Math.cos(i / 40), h[1] + 0.15 * Math.sin(i / 40), h[2] + 0.1 * Math.sin(i / 30)]);
               }
             };
-            render = () => {
-              f.view.renderNow();
-              f.body.renderNow();
-            };
-          }
+          } else throw new Error(`not the ${s} app`);
+          render = () => void f.script.render();
           const slow: number[] = [];
           const times: number[] = [];
           for (let i = 0; i < count; i++) {

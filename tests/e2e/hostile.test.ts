@@ -69,7 +69,7 @@ describe('hostile links', () => {
       // The freeze measured ~20 minutes; parsing is now well under 100 ms (tests/unit/hostile).
       expect(Date.now() - t0).toBeLessThan(60_000);
       await waitForMessage(page, /"samples" is too long/);
-      const state = await page.evaluate(() => (window.shapeSplines ?? window.shapeSplinesEmbed)!.state());
+      const state = await onR3(page, (f) => f.getState());
       expect(state.family).toBe('lambda_mu');
       expect(state.sets[0]!.global).toEqual([0.5, -1]);
       expect(errors).toEqual([]);
@@ -90,7 +90,7 @@ describe('hostile links', () => {
     }
     // The page goes on: a good link after the refused ones is read.
     await page.evaluate(() => (location.hash = '#v=2&family=lambda_mu&g=0.75,0'));
-    await page.waitForFunction(() => window.shapeSplines!.state().sets[0]!.global[0] === 0.75);
+    await page.waitForFunction(() => window.shapeSplinesFigure?.script.space === 'r3' && (window.shapeSplinesFigure.getState() as { sets: { global: number[] }[] }).sets[0]!.global[0] === 0.75);
     expect(errors).toEqual([]);
     await page.context().close();
   });
@@ -136,7 +136,7 @@ describe('the embed sandbox', () => {
     await frame.locator('body[data-ready="true"]').waitFor({ timeout: 30_000 });
     await page.waitForFunction(() => document.querySelector('iframe')!.getBoundingClientRect().width > 0);
     const inner = page.frames().find((f) => f.url().includes('embed.html'))!;
-    await inner.waitForFunction(() => window.shapeSplinesEmbed !== undefined);
+    await inner.waitForFunction(() => window.shapeSplinesFigure?.space === 'r3');
     expect(await inner.evaluate(() => window.origin)).toBe('null');
     const reach = await inner.evaluate(() => {
       try {
@@ -148,8 +148,8 @@ describe('the embed sandbox', () => {
     expect(reach).toMatch(/^blocked: SecurityError/);
     // It draws, and its slider works.
     await expect.poll(async () => (await analyse(await page.locator('#f').screenshot())).curvePixels, { timeout: 20_000 }).toBeGreaterThan(300);
-    await onR3(inner, (f) => f.setState({ ...window.shapeSplinesEmbed!.state(), sets: [{ ...window.shapeSplinesEmbed!.state().sets[0]!, global: [-2, 0.5] }] }));
-    await inner.waitForFunction(() => window.shapeSplinesEmbed!.state().sets[0]!.global[0] === -2);
+    await onR3(inner, (f) => f.setState({ ...f.getState(), sets: [{ ...f.getState().sets[0]!, global: [-2, 0.5] }] }));
+    await inner.waitForFunction(() => (window.shapeSplinesFigure?.getState() as { sets: { global: number[] }[] } | undefined)?.sets[0]!.global[0] === -2);
     expect(errors).toEqual([]);
     await page.context().close();
   });

@@ -23,7 +23,7 @@ const messages = (page: Page): Promise<string> => page.locator('.messages').inne
 
 async function open(url = S3): Promise<{ page: Page; errors: string[] }> {
   const w = await openPage(site.browser, `${site.url}${url}`, { width: 1280, height: 900 });
-  await w.page.waitForFunction(() => !!window.shapeSplinesS3);
+  await w.page.waitForFunction(() => window.shapeSplinesFigure?.space === 's3');
   // The player stopped: a playing body changes t (part of the state) every frame.
   await onS3(w.page, (f) => f.script.pause());
   return w;
@@ -143,7 +143,7 @@ describe('S³ exports', () => {
     expect(lines[1]).toBe(S3_CSV_COLUMNS);
     const sets = parseS3Csv(csv.text);
     expect([...sets.keys()]).toEqual(s.sets.map((_, i) => 'ABCD'[i]));
-    const sampled = await onS3(page, (f) => f.samplers.map((sm) => ({ q: Array.from(sm.quats), omega: Array.from(sm.omega), control: Array.from(sm.control) })));
+    const sampled = await onS3(page, (f) => f.getState().sets.map((_, k) => ({ q: f.script.quaternions(k), omega: f.script.curve(k).omega, control: f.script.curve(k).control })));
     let worst = 0;
     [...sets.values()].forEach((rows, i) => {
       expect(rows.length).toBe(s.samples);
@@ -241,10 +241,7 @@ describe('S³ keyboard', () => {
     expect(angle).toBeLessThan(0.125);
     // The other points are untouched; the spline passes through the moved one at its knot.
     expect(s1.points.filter((_, i) => i !== 2)).toEqual(s0.points.filter((_, i) => i !== 2));
-    const through = await page.evaluate(() => {
-      const f = window.shapeSplinesS3!;
-      return f.samplers.slice(0, f.state().sets.length).map((sm) => Array.from(sm.probe(sm.keyTimes[2]!)!.slice(0, 4)));
-    });
+    const through = await onS3(page, (f) => f.getState().sets.map((_, k) => f.script.probe(f.script.curve(k).keyTimes[2]!, k)!));
     for (const p of through) expect(Math.hypot(...p.map((v, i) => v - q[i]! / Math.hypot(...q)))).toBeLessThan(1e-9);
     // The URL follows (debounced; polled, the machine may be slow): its q field holds the moved point.
     const fromUrl = (): Promise<number[]> => page.evaluate(() => new URLSearchParams(location.hash.slice(1)).get('q')!.split(';')[2]!.split(',').map(Number));

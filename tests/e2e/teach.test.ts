@@ -9,15 +9,13 @@ import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
-import { BASE_PATH, openPage, settle, useSite, SHOTS, onR3, onS3 } from './harness';
+import { BASE_PATH, openPage, settle, useSite, SHOTS, onR3, onS3, onTeach, exposedSpace } from './harness';
 import { analyse, pixelStats } from './pixels';
 
 
 const FIGURES = ['fig-1-1', 'fig-1-2', 'fig-2-1', 'fig-2-2', 'fig-3-1-1', 'fig-3-1-2', 'fig-3-2', 'fig-3-4'];
 const SECTIONS = ['s1-1', 's1-2', 's2-1', 's2-2', 's3-1', 's3-2', 's3-4'];
-
 const site = useSite();
-
 
 /** Scrolls a figure into view and waits until its component has mounted. */
 async function mountFigure(page: Page, id: string): Promise<void> {
@@ -94,7 +92,7 @@ describe('teaching page', () => {
   for (const lang of ['en', 'zh'] as const) {
     it(`every teaching figure renders (pixel check) — ${lang === 'en' ? 'English' : 'Chinese'}`, async () => {
       const { page, errors } = await openPage(site.browser, `${site.url}teach.html${lang === 'zh' ? '?lang=zh' : ''}`);
-      expect(await page.evaluate(() => window.shapeSplinesTeach!.lang)).toBe(lang);
+      expect(await page.evaluate(() => document.documentElement.lang)).toBe(lang === 'zh' ? 'zh-CN' : 'en');
       for (const id of FIGURES) {
         await mountFigure(page, id);
         expect(await drawn(page, id), `${id} (${lang})`).toBe('ok');
@@ -104,7 +102,7 @@ describe('teaching page', () => {
         expect(await page.locator(`#${id} [data-control="kind"]`).isVisible()).toBe(false);
         expect(await page.locator(`#${id} [data-control="share"]`).isVisible()).toBe(false);
         // Each figure overlays its parameter sets and has an "open in the app" link.
-        expect(await page.evaluate((i) => window.shapeSplinesTeach!.figures.find((f) => f.id === i)!.sets(), id)).toBeGreaterThan(0);
+        expect(await onTeach(page, id, (f) => f.getState().sets.length)).toBeGreaterThan(0);
         expect(await page.locator(`#${id} a.teach-open`).getAttribute('href')).toMatch(/^\.\/index\.html/);
       }
       // The figures' panels speak the page's language.
@@ -140,11 +138,16 @@ describe('teaching page', () => {
     // An action of figure 1-2 throws: the page says so, in a message that can be dismissed.
     // (Back near the viewport first: a figure far off-screen is suspended, without a live view.)
     await mountFigure(page, 'fig-1-2');
+    // (Its WebGL draw calls throw: the next render of the figure fails, as a bug in it would.)
     await page.evaluate(() => {
-      const v = window.shapeSplinesTeach!.figures.find((f) => f.id === 'fig-1-2')!.component!.view as unknown as { renderNow(): void };
-      v.renderNow = () => {
-        throw new Error('forced failure in figure 1-2');
-      };
+      const gl = WebGL2RenderingContext.prototype as unknown as Record<string, (...a: unknown[]) => unknown>;
+      for (const name of ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced']) {
+        const original = gl[name]!;
+        gl[name] = function (this: WebGL2RenderingContext, ...a: unknown[]) {
+          if ((this.canvas as HTMLCanvasElement).closest?.('#fig-1-2')) throw new Error('forced failure in figure 1-2');
+          return original.apply(this, a);
+        };
+      }
     });
     await page.locator('#fig-1-2 .figure-choices button[data-choice="liu_tan_quartic"]').click();
     const message = page.locator('.page-messages .notice-error');
@@ -175,15 +178,15 @@ describe('teaching page', () => {
   it('a figure’s buttons switch its state, and its sliders edit it', async () => {
     const { page, errors } = await openPage(site.browser, `${site.url}teach.html`);
     await mountFigure(page, 'fig-1-2');
-    const figure = (i: string) => page.evaluate((x) => window.shapeSplinesTeach!.figures.find((f) => f.id === x)!.component!.state() as { family?: string }, i);
+    const figure = (i: string) => onTeach(page, i, (f) => f.getState() as { family?: string });
     expect((await figure('fig-1-2')).family).toBe('wu_b');
-    const before = await page.evaluate(() => window.shapeSplinesTeach!.figures.find((f) => f.id === 'fig-1-2')!.sampled(0));
+    const before = await onTeach(page, 'fig-1-2', (f) => (f.script.space === 'r3' ? f.script.points(0) : f.script.quaternions(0)));
     await page.locator('#fig-1-2 .figure-choices button[data-choice="liu_tan_quartic"]').click();
     await page.waitForFunction(() => document.getElementById('fig-1-2')!.dataset.choice === 'liu_tan_quartic');
     expect((await figure('fig-1-2')).family).toBe('liu_tan_quartic');
     expect(await page.locator('#fig-1-2 button[data-choice="liu_tan_quartic"]').getAttribute('aria-pressed')).toBe('true');
     expect(await page.locator('#fig-1-2 button[data-choice="wu_b"]').getAttribute('aria-pressed')).toBe('false');
-    expect(await page.evaluate(() => window.shapeSplinesTeach!.figures.find((f) => f.id === 'fig-1-2')!.sampled(0))).not.toEqual(before);
+    expect(await onTeach(page, 'fig-1-2', (f) => (f.script.space === 'r3' ? f.script.points(0) : f.script.quaternions(0)))).not.toEqual(before);
     expect(await page.locator('#fig-1-2 a.teach-open').getAttribute('href')).toContain('family=liu_tan_quartic');
     // The λ slider of the edited set: the curve and the link follow.
     await mountFigure(page, 'fig-1-1');
@@ -282,22 +285,21 @@ describe('teaching page', () => {
     await page.waitForFunction(() => document.getElementById('fig-2-2')!.dataset.choice === 'open');
     for (const id of FIGURES) {
       await mountFigure(page, id);
-      const fig = await page.evaluate((i) => {
-        const f = window.shapeSplinesTeach!.figures.find((x) => x.id === i)!;
-        return { space: f.space, href: f.link(), sets: Array.from({ length: f.sets() }, (_, k) => f.sampled(k)) };
-      }, id);
+      const fig = await onTeach(page, id, (f, i) => ({
+        space: f.space,
+        href: document.querySelector(`#${i} a.teach-open`)!.getAttribute('href')!,
+        sets: f.getState().sets.map((_, k) => (f.script.space === 'r3' ? f.script.points(k) : f.script.quaternions(k))),
+      }), id);
       expect(await page.locator(`#${id} a.teach-open`).getAttribute('target')).toBe('_blank');
       const url = new URL(fig.href, page.url()).href;
       const app = await openPage(site.browser, url);
       expect(await app.page.evaluate(() => document.body.dataset.ready), `${id}: ${url}`).toBe('true');
-      const got = await app.page.evaluate((space) => {
-        if (space === 's3') {
-          const s = window.shapeSplinesS3!;
-          return Array.from({ length: s.state().sets.length }, (_, k) => s.sampledQuaternions(k));
-        }
-        const r = window.shapeSplines!;
-        return Array.from({ length: r.state().sets.length }, (_, k) => r.sampledPoints(k));
-      }, fig.space);
+      expect(await exposedSpace(app.page), id).toBe(fig.space);
+      const got = await app.page.evaluate(() => {
+        const f = window.shapeSplinesFigure!;
+        const s = f.script;
+        return f.getState().sets.map((_, k) => (s.space === 's3' ? s.quaternions(k) : s.points(k)));
+      });
       expect(got.length, `${id}: parameter sets`).toBe(fig.sets.length);
       fig.sets.forEach((pts, k) => {
         expect(pts.length, `${id} set ${k}`).toBeGreaterThan(100);

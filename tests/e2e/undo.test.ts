@@ -7,7 +7,7 @@
  */
 import type { Page } from 'playwright-core';
 import { describe, expect, it } from 'vitest';
-import { openPage, settle, urlWritten, useSite } from './harness';
+import { openPage, settle, urlWritten, useSite, onR3 } from './harness';
 
 
 const site = useSite();
@@ -18,13 +18,13 @@ type Json = Record<string, unknown>;
  * selected point (picking a point is not a step: an undo leaves the selection where it is). */
 const edited = (page: Page): Promise<Json> =>
   page.evaluate(() => {
-    const s = window.shapeSplinesFigure!.getState() as Record<string, unknown>;
+    const s = window.shapeSplinesFigure!.getState() as unknown as Record<string, unknown>;
     for (const k of ['camera', 'bodyCamera', 't', 'play', 'point', 'keyframe']) delete s[k];
     return s;
   });
 const history = (page: Page): Promise<[boolean, boolean]> =>
   page.evaluate(() => {
-    const f = window.shapeSplinesFigure as unknown as { canUndo: boolean; canRedo: boolean };
+    const f = window.shapeSplinesFigure!;
     return [f.canUndo, f.canRedo];
   });
 
@@ -77,13 +77,7 @@ describe('undo / redo', () => {
     // A drag of P1 with the mouse: one step however many moves.
     let before = await edited(page);
     const box = (await page.locator('.viewport canvas').first().boundingBox())!;
-    const at = await page.evaluate(() => {
-      const app = window.shapeSplines!;
-      const handle = app.view.objects().find((o) => o.name === 'P1')!;
-      const v = handle.position.clone().project(app.view.camera);
-      const el = app.view.renderer.domElement;
-      return { x: ((v.x + 1) / 2) * el.clientWidth, y: ((1 - v.y) / 2) * el.clientHeight };
-    });
+    const at = (await onR3(page, (f) => f.script.screenPosition(1)))!;
     await page.mouse.move(box.x + at.x, box.y + at.y);
     await page.mouse.down();
     await page.mouse.move(box.x + at.x + 40, box.y + at.y - 60, { steps: 8 });
@@ -92,13 +86,13 @@ describe('undo / redo', () => {
     await undoRedo(page, before, 'drag');
 
     // Orbiting the camera (a drag on empty canvas) is not a step.
-    const steps = await page.evaluate(() => (window.shapeSplinesFigure as unknown as { steps: { undo: number } }).steps.undo);
+    const steps = await page.evaluate(() => window.shapeSplinesFigure!.steps.undo);
     await page.mouse.move(box.x + 30, box.y + box.height - 30);
     await page.mouse.down();
     await page.mouse.move(box.x + 130, box.y + box.height - 60, { steps: 5 });
     await page.mouse.up();
     await settle(page);
-    expect(await page.evaluate(() => (window.shapeSplinesFigure as unknown as { steps: { undo: number } }).steps.undo)).toBe(steps);
+    expect(await page.evaluate(() => window.shapeSplinesFigure!.steps.undo)).toBe(steps);
 
     // A slider dragged with the mouse: one step.
     before = await edited(page);
@@ -187,7 +181,7 @@ describe('undo / redo', () => {
     const moved = await edited(page);
     expect(moved).not.toEqual(start);
     const left = await page.evaluate(() => {
-      const f = window.shapeSplinesFigure as unknown as { undo(): void; canUndo: boolean };
+      const f = window.shapeSplinesFigure!;
       let n = 0;
       while (f.canUndo) {
         f.undo();

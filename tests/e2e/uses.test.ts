@@ -49,7 +49,7 @@ describe('embeds', () => {
     expect(await fb.locator('.body-viewport').isVisible()).toBe(true);
     const frameB = page.frames().find((f) => f.url().includes('space=s3'))!;
     const frameA = page.frames().find((f) => f.url().includes('lambda_mu'))!;
-    const r3Points = () => frameA.evaluate(() => Array.from(window.shapeSplinesEmbed!.samplers[0]!.points));
+    const r3Points = () => onR3(frameA, (f) => f.script.points(0));
     const s3Quats = () => onS3(frameB, (f) => f.script.quaternions(0));
     const r3Before = await r3Points();
     const s3Before = await s3Quats();
@@ -81,9 +81,10 @@ describe('embeds', () => {
     // Resize: both canvases follow their iframes.
     const s3Views = () =>
       frameB.evaluate(() => {
-        const f = window.shapeSplinesEmbedS3!;
+        const view = document.querySelector<HTMLCanvasElement>('.s3-viewport canvas')!;
+        const body = document.querySelector<HTMLCanvasElement>('.body-viewport canvas')!;
         const side = document.querySelector('.side')!.getBoundingClientRect().width;
-        return { views: f.view.renderer.domElement.clientWidth + f.body.renderer.domElement.clientWidth, side, height: f.view.renderer.domElement.clientHeight };
+        return { views: view.clientWidth + body.clientWidth, side, height: view.clientHeight };
       });
     const small = await s3Views();
     expect(small.views + small.side).toBeGreaterThan(600);
@@ -96,9 +97,9 @@ describe('embeds', () => {
       }
     });
     // The figures follow their frames' resizes (a ResizeObserver in each).
-    await frameA.waitForFunction(() => window.shapeSplinesEmbed!.view.renderer.domElement.clientWidth <= 420, null, { timeout: 30_000 });
+    await frameA.waitForFunction(() => document.querySelector<HTMLCanvasElement>('.viewport canvas')!.clientWidth <= 420, null, { timeout: 30_000 });
     await settle(frameA);
-    const wa = await onR3(frameA, (f) => f.view.renderer.domElement.clientWidth);
+    const wa = await frameA.evaluate(() => document.querySelector<HTMLCanvasElement>('.viewport canvas')!.clientWidth);
     expect(wa).toBeLessThanOrEqual(420);
     expect(wa).toBeGreaterThan(300);
     const large = await s3Views();
@@ -209,7 +210,7 @@ describe('exports and imports', () => {
     expect(json.name).toBe('shape-splines-state.json');
     const csv = await exportFile(page, 'csv');
     const sets = parseSampledCsv(csv.text);
-    const sampled = await onR3(page, (f) => f.samplers.slice(0, 3).map((s) => Array.from(s.points)));
+    const sampled = await onR3(page, (f) => [0, 1, 2].map((k) => f.script.points(k)));
     expect([...sets.keys()]).toEqual(['A', 'B', 'C']);
     expect(sets.get('A')).toEqual(sampled[0]);
     expect(sets.get('C')).toEqual(sampled[2]);
@@ -262,9 +263,9 @@ describe('links and keyboard', () => {
     const h = await page.evaluate(() => location.hash);
     expect(h).toMatch(/^#z=1\.[A-Za-z0-9_-]+$/);
     expect(h.length).toBeLessThan(pts.length);
-    const points = await page.evaluate(() => Array.from(window.shapeSplines!.samplers[0]!.points));
+    const points = await onR3(page, (f) => f.script.points(0));
     const fresh = await openPage(site.browser, page.url());
-    expect(await fresh.page.evaluate(() => Array.from(window.shapeSplines!.samplers[0]!.points))).toEqual(points);
+    expect(await onR3(fresh.page, (f) => f.script.points(0))).toEqual(points);
     const broken = await openPage(site.browser, `${site.url}#z=1.AAAA`);
     expect(await broken.page.locator('.messages').innerText()).toContain('The compressed link is damaged');
     expect(errors.concat(fresh.errors, broken.errors)).toEqual([]);
@@ -305,7 +306,7 @@ describe('links and keyboard', () => {
     expect((await state(page)).point).toBe(1);
     const again = await openPage(site.browser, page.url());
     expect((await state(again.page)).point).toBe(1);
-    expect(await onR3(again.page, (f) => f.view.objects().find((o) => o.name === 'P1')!.scale.x > window.shapeSplines!.view.objects().find((o) => o.name === 'P0')!.scale.x)).toBe(true);
+    expect(await onR3(again.page, (f) => f.script.scene().find((o) => o.name === 'P1')!.scale > f.script.scene().find((o) => o.name === 'P0')!.scale)).toBe(true);
     expect(again.errors).toEqual([]);
     await again.page.context().close();
     expect(errors).toEqual([]);

@@ -22,12 +22,11 @@ afterAll(() => {
 });
 
 const ready = `() => document.body.dataset.ready === 'true'`;
-/** The screen position (viewport px) of the R³ app's control point `name`, from its own camera. */
-const pointOnScreen = `(name) => {
-  const app = window.shapeSplines;
-  const v = app.view.objects().find((o) => o.name === name).position.clone().project(app.view.camera);
-  const r = app.view.renderer.domElement.getBoundingClientRect();
-  return { x: r.left + ((v.x + 1) / 2) * r.width, y: r.top + ((1 - v.y) / 2) * r.height };
+/** The screen position (viewport px) of the R³ app's control point `i`, from its scripting handle (web/src/figure/scripting.ts). */
+const pointOnScreen = `(i) => {
+  const at = window.shapeSplinesFigure.script.screenPosition(i);
+  const r = document.querySelector('.viewport canvas').getBoundingClientRect();
+  return { x: r.left + at.x, y: r.top + at.y };
 }`;
 
 /**
@@ -68,18 +67,18 @@ describe.each(engines)('%s', (_name, start) => {
     await until(e, ready);
     await untilDrawn(e, 'r3');
     const h0 = await e.run<string>('() => location.hash');
-    const at = await e.run<{ x: number; y: number }>(pointOnScreen, 'P1');
+    const at = await e.run<{ x: number; y: number }>(pointOnScreen, 1);
     await e.drag(at.x, at.y, 40, -60);
     const h1 = await until<string>(e, `(h0) => document.documentElement.dataset.urlPending === undefined && location.hash !== h0 && location.hash`, h0);
     expect(h1).not.toContain('pts=-3,-1,0;-2,2,0;');
     await e.typeInto('[data-control="lambda"] input', '0.5');
     const h2 = await until<string>(e, `() => document.documentElement.dataset.urlPending === undefined && /[&#]g=0\\.5,/.test(location.hash) && location.hash`);
-    const moved = await e.run<number[][]>('() => window.shapeSplines.state().points');
+    const moved = await e.run<number[][]>('() => window.shapeSplinesFigure.getState().points');
     // The link round trip: a fresh load of the written link shows the same state.
     await e.goto(`${served.url}?fresh=1${h2}`);
     await until(e, ready);
     await untilDrawn(e, 'r3-link');
-    expect(await e.run<number[][]>('() => window.shapeSplines.state().points')).toEqual(moved);
+    expect(await e.run<number[][]>('() => window.shapeSplinesFigure.getState().points')).toEqual(moved);
     expect(await e.run<string>(`() => document.querySelector('[data-control="lambda"] input').value`)).toBe('0.5');
   });
 

@@ -50,7 +50,7 @@ export interface SceneObject {
 interface CommonScript {
   /** Frames rendered by the figure's WebGL views since it mounted (summed over its views). */
   readonly frames: number;
-  /** Renders every view now (in this task) and returns the frame counter. */
+  /** Draws now what an update scheduled for the next frame (the plots), renders every view in this task, and returns the frame counter. */
   render(): number;
   /** Where control point (R³) or keyframe (S³) `i` is drawn in the main view's canvas; undefined when it is not drawn. */
   screenPosition(i: number): ScreenPoint | undefined;
@@ -102,6 +102,8 @@ export interface S3Curve {
   control: number[];
   /** The keyframe times as fractions of the domain. */
   keyTimes: number[];
+  /** |ω(t)| per sample (the |ω| plot's values). */
+  omega: number[];
 }
 
 /** The S³ figure's handle. */
@@ -221,6 +223,7 @@ export function r3Script(f: Figure<ViewState, R3Figure>): R3Script {
       return frameCount(renderers());
     },
     render() {
+      h().flush();
       h().view.renderNow();
       return frameCount(renderers());
     },
@@ -279,6 +282,7 @@ export function s3Script(f: Figure<S3State, S3Figure>): S3Script {
       return frameCount(renderers());
     },
     render() {
+      h().flush();
       h().view.renderNow();
       h().body.renderNow();
       return frameCount(renderers());
@@ -333,6 +337,7 @@ export function s3Script(f: Figure<S3State, S3Figure>): S3Script {
         polygon: Array.from(s.polygon),
         control: Array.from(s.control),
         keyTimes: Array.from(s.keyTimes),
+        omega: Array.from(s.omega),
       };
     },
     grid: () => Array.from(h().samplers[0]!.grid),
