@@ -26,6 +26,12 @@ import { r3Wasm } from '../core/wasm_r3';
 import { s3Wasm } from '../core/wasm_s3';
 import { mountHashFigure, spaceOfHash, type HashFigure } from './hashFigure';
 import type { GpuMemory } from '../scene/dispose';
+import type { Figure } from '../figure/contract';
+import type { R3Figure } from '../figure/r3figure';
+import type { S3Figure } from '../figure/s3figure';
+import type { PublicR3Figure, PublicS3Figure } from '../figure/scripting';
+import type { ViewState } from '../state/schema';
+import type { S3State } from '../state/s3';
 
 const idList = (raw: string | null): string[] | 'full' | undefined => {
   if (raw === null) return undefined;
@@ -48,6 +54,8 @@ export class ShapeSplinesFigure extends HTMLElement {
   private readonly shadow: ShadowRoot;
   private readonly frame: HTMLDivElement;
   private live: HashFigure | undefined;
+  /** The live figure as scripts see it (the contract and `script`, no internals). */
+  private exposed: PublicR3Figure | PublicS3Figure | undefined;
   /** The state before the figure mounts, or while it remounts. */
   private pending: string | undefined;
   private generation = 0;
@@ -72,9 +80,9 @@ export class ShapeSplinesFigure extends HTMLElement {
     this.shadow.append(link, this.frame);
   }
 
-  /** The figure under the Figure contract (undefined before it mounts). */
-  get figure(): HashFigure['figure'] | undefined {
-    return this.live?.figure;
+  /** The figure under the Figure contract, with its scripting handle (figure/scripting.ts), as the app exposes its own; undefined before it mounts. */
+  get figure(): PublicR3Figure | PublicS3Figure | undefined {
+    return this.live ? this.exposed : undefined;
   }
 
   /** The space of the figure ('r3' or 's3'). */
@@ -133,7 +141,7 @@ export class ShapeSplinesFigure extends HTMLElement {
   }
 
   /** Resumes a suspended figure in its own language, queued like a mount (the strings are the page's). */
-  private resume(f: NonNullable<ShapeSplinesFigure['figure']>): void {
+  private resume(f: HashFigure['figure']): void {
     const lang = this.lang_();
     const generation = this.generation;
     mounting = mounting
@@ -177,12 +185,13 @@ export class ShapeSplinesFigure extends HTMLElement {
       if (generation !== this.generation) return;
       await loadTables(lang);
       setLang(lang);
-      const live = await mountHashFigure(this.frame, hash, { ...opts, controls: opts.controls === 'full' ? 'full' : opts.controls });
+      const [live, { exposeFigure }] = await Promise.all([mountHashFigure(this.frame, hash, { ...opts, controls: opts.controls === 'full' ? 'full' : opts.controls }), import('../figure/scripting')]);
       if (generation !== this.generation) {
         live.figure.destroy();
         return;
       }
       this.live = live;
+      this.exposed = live.space === 'r3' ? exposeFigure(live.figure as Figure<ViewState, R3Figure>) : exposeFigure(live.figure as unknown as Figure<S3State, S3Figure>);
       this.pending = undefined;
       live.figure.inner?.root.classList.add('embedded', 'in-element');
       if (opts.plots.length === 0) live.figure.inner?.root.classList.add('no-plots');
