@@ -16,7 +16,7 @@ import { existsSync, mkdirSync } from 'node:fs';
 import { extname, join, normalize, resolve } from 'node:path';
 import { chromium, type Browser, type ConsoleMessage, type Frame, type Page } from 'playwright-core';
 import { afterAll, beforeAll } from 'vitest';
-import type { PublicR3Figure, PublicS3Figure } from '../../web/src/figure/scripting';
+import type { PublicR3Figure, PublicS3Figure } from '../../web/src/figure/exposeFigure';
 
 export const ROOT = resolve(import.meta.dirname, '../..');
 /** The built site (`vite build`); SS_DIST overrides it (a second build beside the first). */

@@ -10,8 +10,8 @@ await loadTables();
 
 catchUncaught();
 const root = document.getElementById('app')!;
-// The figure is exposed to scripts as on the app page: `window.shapeSplinesFigure` (figure/scripting.ts).
-Promise.all([mountEmbed(root), import('./figure/scripting')]).then(
+// The figure is exposed to scripts as on the app page: `window.shapeSplinesFigure` (figure/exposeFigure.ts).
+Promise.all([mountEmbed(root), import('./figure/exposeFigure')]).then(
   ([embedded, { exposeFigure }]) => {
     window.shapeSplinesFigure = embedded.space === 's3' ? exposeFigure(embedded.figure) : exposeFigure(embedded.figure);
     document.body.dataset.ready = 'true';

@@ -68,9 +68,9 @@ for (const tab of document.querySelectorAll<HTMLAnchorElement>('[data-space-tab]
 
 catchUncaught();
 const root = document.getElementById('app')!;
-// The figure is exposed to scripts as `window.shapeSplinesFigure` (figure/scripting.ts, loaded
+// The figure is exposed to scripts as `window.shapeSplinesFigure` (figure/exposeFigure.ts, loaded
 // beside the figure rather than with this entry): the contract and its scripting handle.
-const scripting = import('./figure/scripting');
+const scripting = import('./figure/exposeFigure');
 const started: Promise<unknown> =
   space === 's3'
     ? Promise.all([import('./pages/s3app').then((m) => m.mountS3App(root)), scripting]).then(([app, { exposeFigure }]) => {

@@ -29,7 +29,7 @@ import type { GpuMemory } from '../scene/dispose';
 import type { Figure } from '../figure/contract';
 import type { R3Figure } from '../figure/r3figure';
 import type { S3Figure } from '../figure/s3figure';
-import type { PublicR3Figure, PublicS3Figure } from '../figure/scripting';
+import type { PublicR3Figure, PublicS3Figure } from '../figure/exposeFigure';
 import type { ViewState } from '../state/schema';
 import type { S3State } from '../state/s3';
 
@@ -80,7 +80,7 @@ export class ShapeSplinesFigure extends HTMLElement {
     this.shadow.append(link, this.frame);
   }
 
-  /** The figure under the Figure contract, with its scripting handle (figure/scripting.ts), as the app exposes its own; undefined before it mounts. */
+  /** The figure under the Figure contract, with its scripting handle (figure/exposeFigure.ts), as the app exposes its own; undefined before it mounts. */
   get figure(): PublicR3Figure | PublicS3Figure | undefined {
     return this.live ? this.exposed : undefined;
   }
@@ -185,7 +185,7 @@ export class ShapeSplinesFigure extends HTMLElement {
       if (generation !== this.generation) return;
       await loadTables(lang);
       setLang(lang);
-      const [live, { exposeFigure }] = await Promise.all([mountHashFigure(this.frame, hash, { ...opts, controls: opts.controls === 'full' ? 'full' : opts.controls }), import('../figure/scripting')]);
+      const [live, { exposeFigure }] = await Promise.all([mountHashFigure(this.frame, hash, { ...opts, controls: opts.controls === 'full' ? 'full' : opts.controls }), import('../figure/exposeFigure')]);
       if (generation !== this.generation) {
         live.figure.destroy();
         return;

@@ -1,8 +1,8 @@
 /**
- * The scripting handle: what a page hands to scripts of a figure (the console, the end-to-end
- * tests, the benchmark) — the Figure contract (figure/contract.ts) and, as `script`, the f64
- * values a script may read and the few things it may do as a user would, but none of the
- * figure's internals (no view, sampler, registry, renderer or three.js object).
+ * The scripting handle, `figure.script`: the f64 values a script of a figure (the console,
+ * the end-to-end tests, the benchmark) may read and the few things it may do as a user would,
+ * but none of the figure's internals (no view, sampler, registry, renderer or three.js
+ * object). A page exposes it with the Figure contract (figure/exposeFigure.ts).
  *
  * ```ts
  * const figure = window.shapeSplinesFigure;            // the app and the embed
@@ -22,7 +22,8 @@ import { S3_KINDS } from '../core/s3kinds';
 import type { GpuMemory } from '../scene/dispose';
 import type { ViewState } from '../state/schema';
 import type { S3State } from '../state/s3';
-import type { ChangeDetail, Figure, Space } from './contract';
+import type { Figure } from './contract';
+import { gizmoPoint } from './gizmoPoint';
 import type { R3Figure } from './r3figure';
 import type { S3Figure } from './s3figure';
 
@@ -142,42 +143,6 @@ export interface S3Script extends CommonScript {
    * where to press to turn the keyframe like a user. Undefined when the gizmo is not shown.
    */
   gizmoPoint(axis: 'X' | 'Y' | 'Z'): ScreenPoint | undefined;
-}
-
-/** The Figure contract as a page exposes it, with its scripting handle. */
-export interface PublicFigure<S, X> {
-  readonly space: Space;
-  getState(): S;
-  setState(s: S): void;
-  addEventListener(type: 'change', listener: (e: CustomEvent<ChangeDetail<S>>) => void): void;
-  addEventListener(type: 'suspend' | 'resume', listener: (e: Event) => void): void;
-  removeEventListener(type: string, listener: (e: never) => void): void;
-  suspend(): void;
-  resume(): Promise<void>;
-  destroy(): GpuMemory;
-  undo(): void;
-  redo(): void;
-  readonly canUndo: boolean;
-  readonly canRedo: boolean;
-  readonly steps: { undo: number; redo: number };
-  readonly suspended: boolean;
-  readonly isDestroyed: boolean;
-  readonly script: X;
-}
-
-export type PublicR3Figure = PublicFigure<ViewState, R3Script>;
-export type PublicS3Figure = PublicFigure<S3State, S3Script>;
-
-declare global {
-  interface Window {
-    /** The page's figure (the app, the embed) as `exposeFigure` gives it; set before `<body data-ready="true">`. */
-    shapeSplinesFigure?: PublicR3Figure | PublicS3Figure;
-  }
-}
-
-/** A teaching figure's `<figure>` element: its figure, once it has mounted (teach/figures.ts). */
-export interface FigureElement extends HTMLElement {
-  figure?: PublicR3Figure | PublicS3Figure;
 }
 
 type Renderers = readonly { info: { render: { frame: number }; memory: GpuMemory } }[];
@@ -343,84 +308,4 @@ export function s3Script(f: Figure<S3State, S3Figure>): S3Script {
     grid: () => Array.from(h().samplers[0]!.grid),
     gizmoPoint: (axis) => gizmoPoint(h(), axis),
   };
-}
-
-/** The gizmo internals `gizmoPoint` reads (three's TransformControls: its picker meshes and hover test). */
-interface Gizmo {
-  axis: string | null;
-  visible?: boolean;
-  pointerHover(p: { x: number; y: number; button: number }): void;
-  _gizmo: { picker: { rotate: { children: { name: string; geometry: { attributes: { position: { count: number; getX(i: number): number; getY(i: number): number; getZ(i: number): number } } }; matrixWorld: unknown }[] } } };
-}
-
-function gizmoPoint(fig: S3Figure, axis: 'X' | 'Y' | 'Z'): ScreenPoint | undefined {
-  const body = fig.body;
-  const g = body.gizmo as unknown as Gizmo;
-  body.renderNow();
-  const camera = body.camera;
-  const el = body.renderer.domElement;
-  const ring = g._gizmo.picker.rotate.children.find((c) => c.name === axis);
-  if (!ring) return undefined;
-  const pos = ring.geometry.attributes.position;
-  const v = camera.position.clone();
-  const centre = body.body.position.clone().project(camera);
-  const picks = (x: number, y: number): boolean => {
-    g.pointerHover({ x, y, button: -1 });
-    return g.axis === axis;
-  };
-  const px = 2 / el.clientWidth;
-  const py = 2 / el.clientHeight;
-  try {
-    for (let i = 0; i < pos.count; i++) {
-      v.set(pos.getX(i), pos.getY(i), pos.getZ(i)).applyMatrix4(ring.matrixWorld as never).project(camera);
-      // A little inside the tube's silhouette, towards the gizmo's centre.
-      const x = centre.x + 0.96 * (v.x - centre.x);
-      const y = centre.y + 0.96 * (v.y - centre.y);
-      if (Math.abs(x) > 0.85 || Math.abs(y) > 0.85) continue;
-      if ([[0, 0], [3, 0], [-3, 0], [0, 3], [0, -3]].every(([dx, dy]) => picks(x + dx! * px, y + dy! * py))) {
-        return { x: ((x + 1) / 2) * el.clientWidth, y: ((1 - y) / 2) * el.clientHeight };
-      }
-    }
-    return undefined;
-  } finally {
-    // Leave the gizmo un-hovered, as the pointer left it.
-    g.pointerHover({ x: 2, y: 2, button: -1 });
-  }
-}
-
-/** The contract of `f` as a page exposes it (no `inner`), with its scripting handle. */
-export function exposeFigure(f: Figure<ViewState, R3Figure>): PublicR3Figure;
-export function exposeFigure(f: Figure<S3State, S3Figure>): PublicS3Figure;
-export function exposeFigure(f: Figure<ViewState, R3Figure> | Figure<S3State, S3Figure>): PublicR3Figure | PublicS3Figure {
-  const script = f.space === 'r3' ? r3Script(f as Figure<ViewState, R3Figure>) : s3Script(f as Figure<S3State, S3Figure>);
-  const g = f as Figure<unknown>;
-  const exposed = {
-    space: f.space,
-    getState: () => g.getState(),
-    setState: (s: unknown) => g.setState(s),
-    addEventListener: (type: string, l: EventListener) => g.addEventListener(type, l),
-    removeEventListener: (type: string, l: EventListener) => g.removeEventListener(type, l),
-    suspend: () => g.suspend(),
-    resume: () => g.resume(),
-    destroy: () => g.destroy(),
-    undo: () => g.undo(),
-    redo: () => g.redo(),
-    get canUndo() {
-      return g.canUndo;
-    },
-    get canRedo() {
-      return g.canRedo;
-    },
-    get steps() {
-      return g.steps;
-    },
-    get suspended() {
-      return g.suspended;
-    },
-    get isDestroyed() {
-      return g.isDestroyed;
-    },
-    script,
-  };
-  return Object.freeze(exposed) as unknown as PublicR3Figure | PublicS3Figure;
 }

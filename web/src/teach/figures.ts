@@ -9,7 +9,7 @@ import { errorMessage } from '../i18n/errors';
 import type { R3Figure } from '../figure/r3figure';
 import type { S3Figure } from '../figure/s3figure';
 import type { R3FigureHandle } from '../figure/mountR3';
-import type { FigureElement } from '../figure/scripting';
+import type { FigureElement } from '../figure/exposeFigure';
 import type { S3FigureHandle } from '../figure/mountS3';
 import { lang, pageLink } from '../i18n';
 import { tt } from '../i18n/teach';
@@ -154,7 +154,7 @@ export function figureBlock(spec: FigureSpec, registry: TeachFigure[]): HTMLElem
     setStatus('mounting');
     try {
       const [{ exposeFigure }] = await Promise.all([
-        import('../figure/scripting'),
+        import('../figure/exposeFigure'),
         spec.space === 'r3' ? mountR3(spec, host, handle, link, markChoice) : mountS3(spec, host, handle, link, markChoice),
       ]);
       // Scripts (and the tests) reach the figure through the contract, on its element.
