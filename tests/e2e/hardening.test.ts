@@ -57,8 +57,23 @@ describe('hardening', () => {
       const hostile = HOSTILE[Math.floor(r() * HOSTILE.length)]!;
       parts[i] = r() < 0.5 ? `${key}=${encodeURIComponent(hostile)}` : parts[i]!.slice(0, Math.floor(r() * parts[i]!.length));
       if (r() < 0.3) parts.push(`${encodeURIComponent(hostile)}=1`);
-      await page.evaluate((h) => (location.hash = h), parts.join('&'));
-      await settle(page);
+      // Waits for the app's own hashchange handler (registered first, so it has run when this
+      // one runs) rather than for frames: 200 drawings in SwiftShader on a loaded machine are slow.
+      await page.evaluate(
+        (h) =>
+          new Promise<void>((done) => {
+            const before = location.hash;
+            const heard = (): void => done();
+            addEventListener('hashchange', heard, { once: true });
+            location.hash = h;
+            // The same hash again (a mutation can repeat one): no event comes.
+            if (location.hash === before) {
+              removeEventListener('hashchange', heard);
+              done();
+            }
+          }),
+        parts.join('&'),
+      );
       const check = await onR3(page, (f) => ({
         pwned: (window as unknown as { __pwned?: number }).__pwned ?? 0,
         injected: document.querySelectorAll('.messages img, .messages script, .messages svg, .set-legend img').length,
@@ -72,6 +87,9 @@ describe('hardening', () => {
       if (check.notices > 0) noticed++;
     }
     expect(noticed).toBeGreaterThan(100);
+    // What a link could have started (an image's onerror, say) has had its frames to run.
+    await settle(page);
+    expect(await page.evaluate(() => (window as unknown as { __pwned?: number }).__pwned ?? 0)).toBe(0);
     expect(errors).toEqual([]);
     await page.context().close();
   });
