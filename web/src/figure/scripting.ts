@@ -162,7 +162,9 @@ const finite = (a: ArrayLike<number>): boolean => {
 
 function describe(o: Drawable, role: SceneObject['role']): SceneObject {
   const arr = o.geometry?.attributes?.instanceStart?.data?.array;
-  return { role, name: o.name, visible: o.visible, scale: o.scale.x, segments: o.geometry?.instanceCount ?? 0, finite: arr ? finite(arr) : true };
+  // A line never given data has three's default instance count, Infinity: it draws nothing.
+  const n = o.geometry?.instanceCount ?? 0;
+  return { role, name: o.name, visible: o.visible, scale: o.scale.x, segments: Number.isFinite(n) ? n : 0, finite: arr ? finite(arr) : true };
 }
 
 const frameCount = (r: Renderers): number => r.reduce((n, x) => n + x.info.render.frame, 0);
