@@ -36,7 +36,7 @@ export interface ScreenPoint {
 /**
  * One drawable of the main view, as a test inspects it: its role, its name (a handle's: `P2`
  * in R³, `q2` in S³), whether it is shown, its scale (a selected handle is larger), how many
- * line segments it draws and whether every value uploaded to the GPU is finite.
+ * line segments it draws, how many values its GPU buffer holds and whether each is finite.
  */
 export interface SceneObject {
   role: 'curve' | 'polygon' | 'net' | 'comb' | 'grid' | 'marker' | 'handle';
@@ -44,6 +44,8 @@ export interface SceneObject {
   visible: boolean;
   scale: number;
   segments: number;
+  /** How many values the buffer it uploads holds (0: none, or a view that wasm memory growth detached). */
+  values: number;
   finite: boolean;
 }
 
@@ -164,7 +166,7 @@ function describe(o: Drawable, role: SceneObject['role']): SceneObject {
   const arr = o.geometry?.attributes?.instanceStart?.data?.array;
   // A line never given data has three's default instance count, Infinity: it draws nothing.
   const n = o.geometry?.instanceCount ?? 0;
-  return { role, name: o.name, visible: o.visible, scale: o.scale.x, segments: Number.isFinite(n) ? n : 0, finite: arr ? finite(arr) : true };
+  return { role, name: o.name, visible: o.visible, scale: o.scale.x, segments: Number.isFinite(n) ? n : 0, values: arr?.length ?? 0, finite: arr ? finite(arr) : true };
 }
 
 const frameCount = (r: Renderers): number => r.reduce((n, x) => n + x.info.render.frame, 0);
