@@ -4,20 +4,11 @@
  * seen end-on, shows neither ticks nor name; from an oblique camera it shows both, and every
  * shown name lies inside the view.
  */
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launch, openPage, serveDist, settle, type Served } from './harness';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { settle, useSite } from './harness';
 
-let served: Served;
-let browser: Browser;
-beforeAll(async () => {
-  served = await serveDist();
-  browser = await launch();
-});
-afterAll(async () => {
-  await browser?.close();
-  served?.server.close();
-});
+const site = useSite();
 
 interface Shown {
   text: string;
@@ -49,7 +40,7 @@ const unevenness = (ls: Shown[], coord: (l: Shown) => number, value: (l: Shown) 
 
 describe('R³ axes', () => {
   it('head-on: x and y named, their ticks ordered and evenly spaced; z hidden', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=lambda_mu&g=0,0`);
+    const { page, errors } = await site.open(`#v=2&family=lambda_mu&g=0,0`);
     await settle(page);
     const { view, labels } = await shown(page);
     const names = labels.filter((l) => l.cls === 'r3-axis-label').map((l) => l.text);
@@ -79,7 +70,7 @@ describe('R³ axes', () => {
   });
 
   it('from an oblique camera the z axis is named, above the origin', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=lambda_mu&g=0,0&cam=7,-9,6;0,0,0`);
+    const { page, errors } = await site.open(`#v=2&family=lambda_mu&g=0,0&cam=7,-9,6;0,0,0`);
     await settle(page);
     const { labels } = await shown(page);
     const z = labels.find((l) => l.cls === 'r3-axis-label' && l.text === 'z');

@@ -4,20 +4,11 @@
  * keyframe / control point label is inside the projection view and together they span a
  * good part of it (not crowded into a corner); after a projection switch too.
  */
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launch, openPage, serveDist, settle, type Served } from './harness';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { settle, useSite } from './harness';
 
-let served: Served;
-let browser: Browser;
-beforeAll(async () => {
-  served = await serveDist();
-  browser = await launch();
-});
-afterAll(async () => {
-  await browser?.close();
-  served?.server.close();
-});
+const site = useSite();
 
 /** The shown point labels against the projection view: inside it, and the share of the
  * view's smaller side that their box spans. */
@@ -41,7 +32,7 @@ const framing = (page: Page) =>
 
 describe('S³ framing', () => {
   it('the app: the default scene, every preset, and after a projection switch', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#space=s3&v=1&play=0`);
+    const { page, errors } = await site.open(`#space=s3&v=1&play=0`);
     await settle(page);
     const check = async (what: string) => {
       const f = await framing(page);
@@ -70,7 +61,7 @@ describe('S³ framing', () => {
   });
 
   it('the 640 × 420 embed', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}embed.html#space=s3&v=1&play=0`, { width: 640, height: 420 });
+    const { page, errors } = await site.open(`embed.html#space=s3&v=1&play=0`, { width: 640, height: 420 });
     await settle(page);
     const f = await framing(page);
     expect(f.outside).toEqual([]);

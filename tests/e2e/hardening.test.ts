@@ -7,30 +7,21 @@
  * printed, not asserted: speed is measured by `npm run bench` (a wall-clock bound here failed
  * on a loaded 2-core machine: nine updates of 10⁴ over 50 ms while other builds ran).
  */
-import type { Browser } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
+
+import { describe, expect, it } from 'vitest';
 import { rng } from '../unit/rng';
-import { launch, openPage, serveDist, settle, type Served } from './harness';
+import { openPage, settle, useSite, onR3 } from './harness';
 
-let served: Served;
-let browser: Browser;
 
-beforeAll(async () => {
-  served = await serveDist();
-  browser = await launch();
-});
+const site = useSite();
 
-afterAll(async () => {
-  await browser?.close();
-  served?.server.close();
-});
 
 const HOSTILE = ['<img src=x onerror="window.__pwned=1">', '<script>window.__pwned=1</script>', '"><svg onload=window.__pwned=1>', 'javascript:window.__pwned=1', 'NaN', '1e999', '', ';;', ',,,'];
 
 describe('hardening', () => {
   it('every page carries the strict Content-Security-Policy and nothing violates it', async () => {
     for (const path of ['', 'embed.html', 'teach.html', '#space=s3&v=1']) {
-      const { page, errors } = await openPage(browser, `${served.url}${path}`);
+      const { page, errors } = await openPage(site.browser, `${site.url}${path}`);
       const csp = await page.evaluate(() => document.querySelector('meta[http-equiv="Content-Security-Policy"]')?.getAttribute('content') ?? '');
       expect(csp, path).toContain("script-src 'self' 'wasm-unsafe-eval'");
       expect(csp).not.toMatch(/script-src[^;]*unsafe-inline/);
@@ -55,7 +46,7 @@ describe('hardening', () => {
   });
 
   it('200 mutated links in the browser: no exception, no HTML from the URL, notices shown', async () => {
-    const { page, errors } = await openPage(browser, served.url);
+    const { page, errors } = await openPage(site.browser, site.url);
     const r = rng(99);
     const base = 'v=2&family=beta&n=3&pts=3,0,1;1.5,2.6,-1;-1.5,2.6,1;-3,0,-1;-1.5,-2.6,1;1.5,-2.6,-1&closed=1&s=0,0;1,-1;0,0;-1,0.5;0,0;0,0&j=1,0;1.5,2;1,8;0.6,0;1,0;1,0&samples=64';
     let noticed = 0;
@@ -66,14 +57,29 @@ describe('hardening', () => {
       const hostile = HOSTILE[Math.floor(r() * HOSTILE.length)]!;
       parts[i] = r() < 0.5 ? `${key}=${encodeURIComponent(hostile)}` : parts[i]!.slice(0, Math.floor(r() * parts[i]!.length));
       if (r() < 0.3) parts.push(`${encodeURIComponent(hostile)}=1`);
-      await page.evaluate((h) => (location.hash = h), parts.join('&'));
-      await settle(page);
-      const check = await page.evaluate(() => ({
+      // Waits for the app's own hashchange handler (registered first, so it has run when this
+      // one runs) rather than for frames: 200 drawings in SwiftShader on a loaded machine are slow.
+      await page.evaluate(
+        (h) =>
+          new Promise<void>((done) => {
+            const before = location.hash;
+            const heard = (): void => done();
+            addEventListener('hashchange', heard, { once: true });
+            location.hash = h;
+            // The same hash again (a mutation can repeat one): no event comes.
+            if (location.hash === before) {
+              removeEventListener('hashchange', heard);
+              done();
+            }
+          }),
+        parts.join('&'),
+      );
+      const check = await onR3(page, (f) => ({
         pwned: (window as unknown as { __pwned?: number }).__pwned ?? 0,
         injected: document.querySelectorAll('.messages img, .messages script, .messages svg, .set-legend img').length,
         notices: document.querySelectorAll('.notice').length,
-        finite: window.shapeSplines!.samplers.every((s) => s.outputsFinite()),
-        family: window.shapeSplines!.state().family,
+        finite: [0, 1, 2, 3].every((k) => f.script.curve(k).finite),
+        family: f.getState().family,
       }));
       expect(check.pwned).toBe(0);
       expect(check.injected).toBe(0);
@@ -81,31 +87,28 @@ describe('hardening', () => {
       if (check.notices > 0) noticed++;
     }
     expect(noticed).toBeGreaterThan(100);
+    // What a link could have started (an image's onerror, say) has had its frames to run.
+    await settle(page);
+    expect(await page.evaluate(() => (window as unknown as { __pwned?: number }).__pwned ?? 0)).toBe(0);
     expect(errors).toEqual([]);
     await page.context().close();
   });
 
   it('points dragged onto each other: the curve degenerates visibly, no NaN on the GPU, and it recovers', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#v=2&family=lambda_mu`);
-    const before = await page.evaluate(() => window.shapeSplines!.state().points);
-    await page.evaluate(() => {
-      const f = window.shapeSplines!;
-      for (let i = 0; i < 4; i++) f.view.events.onPointMove(i, [1, 1, 0]);
+    const { page, errors } = await openPage(site.browser, `${site.url}#v=2&family=lambda_mu`);
+    const before = await onR3(page, (f) => f.getState().points);
+    // Dragged as the pointer would, without a release (the degenerate state is not committed).
+    await onR3(page, (f) => {
+      for (let i = 0; i < 4; i++) f.script.movePoint(i, [1, 1, 0]);
     });
-    const collapsed = await page.evaluate(() => {
-      const f = window.shapeSplines!;
-      const geo = f.view.curves[0]!.geometry;
-      const attr = geo.getAttribute('instanceStart');
-      const arr = (attr as unknown as { data: { array: Float32Array } }).data.array;
-      return { finite: Array.from(arr).every(Number.isFinite) && f.samplers[0]!.outputsFinite(), warnings: document.querySelector('.warnings')?.textContent ?? '' };
+    const collapsed = await onR3(page, (f) => {
+      const gpu = f.script.scene().find((o) => o.role === 'curve')!;
+      return { finite: gpu.finite && f.script.curve(0).finite, warnings: document.querySelector('.warnings')?.textContent ?? '' };
     });
     expect(collapsed.finite).toBe(true);
     expect(collapsed.warnings).toContain('degenerate');
-    await page.evaluate((pts) => {
-      const f = window.shapeSplines!;
-      pts.forEach((p, i) => f.view.events.onPointMove(i, p));
-    }, before);
-    const recovered = await page.evaluate(() => ({ warnings: document.querySelector('.warnings')?.textContent ?? '', k: window.shapeSplines!.samplers[0]!.maxCurvature }));
+    await onR3(page, (f, pts) => pts.forEach((p, i) => f.script.movePoint(i, p)), before);
+    const recovered = await onR3(page, (f) => ({ warnings: document.querySelector('.warnings')?.textContent ?? '', k: f.script.curve(0).maxCurvature }));
     expect(recovered.warnings).toBe('');
     expect(recovered.k).toBeGreaterThan(0);
     expect(errors).toEqual([]);
@@ -122,51 +125,48 @@ describe('hardening', () => {
    * 50 ms, and memory and GPU resources must not grow.
    */
   async function longSession(path: string, space: 'r3' | 's3') {
-    const { page, errors } = await openPage(browser, `${served.url}${path}`);
+    const { page, errors } = await openPage(site.browser, `${site.url}${path}`);
     const cdp = await page.context().newCDPSession(page);
     const measure = async () => {
       await cdp.send('HeapProfiler.collectGarbage');
-      return page.evaluate((s) => {
-        const f = s === 'r3' ? window.shapeSplines! : window.shapeSplinesS3!;
+      return page.evaluate(() => {
+        const f = window.shapeSplinesFigure!;
         const mem = (performance as unknown as { memory?: { usedJSHeapSize: number } }).memory;
-        const info = f.view.renderer.info.memory;
-        return { heap: mem?.usedJSHeapSize ?? 0, wasm: f.samplers[0]!.wasmBytes(), geometries: info.geometries, textures: info.textures };
-      }, space);
+        const info = f.script.gpu();
+        return { heap: mem?.usedJSHeapSize ?? 0, wasm: f.script.wasmBytes(), geometries: info.geometries, textures: info.textures };
+      });
     };
     const run = (n: number) =>
       page.evaluate(
         ([count, s]) => {
           let update: (i: number) => void;
           let render: () => void;
-          if (s === 'r3') {
-            const f = window.shapeSplines!;
-            const home = f.state().points;
+          const f = window.shapeSplinesFigure!;
+          if (s === 'r3' && f.script.space === 'r3') {
+            const r3 = f.script;
+            const home = f.getState().points as [number, number, number][];
             update = (i) => {
-              if (i % 2 === 0) f.setParam('joint', 0, 1 + 0.5 * Math.sin(i / 50));
+              if (i % 2 === 0) r3.setParam('joint', 0, 1 + 0.5 * Math.sin(i / 50));
               else {
                 const k = i % home.length;
                 const h = home[k]!;
-                f.view.events.onPointMove(k, [h[0] + 0.6 * Math.cos(i / 40), h[1] + 0.6 * Math.sin(i / 40), h[2] + 0.4 * Math.sin(i / 30)]);
+                r3.movePoint(k, [h[0] + 0.6 * Math.cos(i / 40), h[1] + 0.6 * Math.sin(i / 40), h[2] + 0.4 * Math.sin(i / 30)]);
               }
             };
-            render = () => f.view.renderNow();
-          } else {
-            const f = window.shapeSplinesS3!;
-            const n = f.state().points.length;
-            const home = Array.from({ length: n }, (_, k) => f.view.objects().find((o) => o.name === `q${k}`)!.position.clone());
+          } else if (s === 's3' && f.script.space === 's3') {
+            const s3 = f.script;
+            const n = f.getState().points.length;
+            const home = Array.from({ length: n }, (_, k) => s3.handlePosition(k)!);
             update = (i) => {
-              if (i % 2 === 0) f.setParam(0, 0.8 * Math.sin(i / 50));
+              if (i % 2 === 0) s3.setParam(0, 0.8 * Math.sin(i / 50));
               else {
                 const k = i % n;
                 const h = home[k]!;
-                f.view.events.onPointMove(k, [h.x + 0.15 * Math.cos(i / 40), h.y + 0.15 * Math.sin(i / 40), h.z + 0.1 * Math.sin(i / 30)]);
+                s3.movePoint(k, [h[0] + 0.15 * Math.cos(i / 40), h[1] + 0.15 * Math.sin(i / 40), h[2] + 0.1 * Math.sin(i / 30)]);
               }
             };
-            render = () => {
-              f.view.renderNow();
-              f.body.renderNow();
-            };
-          }
+          } else throw new Error(`not the ${s} app`);
+          render = () => void f.script.render();
           const slow: number[] = [];
           const times: number[] = [];
           for (let i = 0; i < count; i++) {

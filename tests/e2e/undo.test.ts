@@ -5,35 +5,26 @@
  * panel's buttons; a drag and a slider drag are one step each; moving the camera is not a
  * step; a link loaded into the page starts an empty history; more than 200 steps are kept.
  */
-import type { Browser, Page } from 'playwright-core';
-import { afterAll, beforeAll, describe, expect, it } from 'vitest';
-import { launch, openPage, serveDist, settle, urlWritten, type Served } from './harness';
+import type { Page } from 'playwright-core';
+import { describe, expect, it } from 'vitest';
+import { openPage, settle, urlWritten, useSite, onR3 } from './harness';
 
-let served: Served;
-let browser: Browser;
 
-beforeAll(async () => {
-  served = await serveDist();
-  browser = await launch();
-});
+const site = useSite();
 
-afterAll(async () => {
-  await browser?.close();
-  served?.server.close();
-});
 
 type Json = Record<string, unknown>;
 /** The app's state through the contract, without its view fields (cameras, player) and the
  * selected point (picking a point is not a step: an undo leaves the selection where it is). */
 const edited = (page: Page): Promise<Json> =>
   page.evaluate(() => {
-    const s = window.shapeSplinesFigure!.getState() as Record<string, unknown>;
+    const s = window.shapeSplinesFigure!.getState() as unknown as Record<string, unknown>;
     for (const k of ['camera', 'bodyCamera', 't', 'play', 'point', 'keyframe']) delete s[k];
     return s;
   });
 const history = (page: Page): Promise<[boolean, boolean]> =>
   page.evaluate(() => {
-    const f = window.shapeSplinesFigure as unknown as { canUndo: boolean; canRedo: boolean };
+    const f = window.shapeSplinesFigure!;
     return [f.canUndo, f.canRedo];
   });
 
@@ -81,18 +72,12 @@ async function setNumber(page: Page, control: string, value: number): Promise<vo
 
 describe('undo / redo', () => {
   it('R³: drag, slider drag, typed value, points, sets and preset are each one step; the camera is not; a loaded link clears the history', async () => {
-    const { page, errors } = await openPage(browser, served.url);
+    const { page, errors } = await openPage(site.browser, site.url);
     expect(await history(page)).toEqual([false, false]);
     // A drag of P1 with the mouse: one step however many moves.
     let before = await edited(page);
     const box = (await page.locator('.viewport canvas').first().boundingBox())!;
-    const at = await page.evaluate(() => {
-      const app = window.shapeSplines!;
-      const handle = app.view.objects().find((o) => o.name === 'P1')!;
-      const v = handle.position.clone().project(app.view.camera);
-      const el = app.view.renderer.domElement;
-      return { x: ((v.x + 1) / 2) * el.clientWidth, y: ((1 - v.y) / 2) * el.clientHeight };
-    });
+    const at = (await onR3(page, (f) => f.script.screenPosition(1)))!;
     await page.mouse.move(box.x + at.x, box.y + at.y);
     await page.mouse.down();
     await page.mouse.move(box.x + at.x + 40, box.y + at.y - 60, { steps: 8 });
@@ -101,13 +86,13 @@ describe('undo / redo', () => {
     await undoRedo(page, before, 'drag');
 
     // Orbiting the camera (a drag on empty canvas) is not a step.
-    const steps = await page.evaluate(() => (window.shapeSplinesFigure as unknown as { steps: { undo: number } }).steps.undo);
+    const steps = await page.evaluate(() => window.shapeSplinesFigure!.steps.undo);
     await page.mouse.move(box.x + 30, box.y + box.height - 30);
     await page.mouse.down();
     await page.mouse.move(box.x + 130, box.y + box.height - 60, { steps: 5 });
     await page.mouse.up();
     await settle(page);
-    expect(await page.evaluate(() => (window.shapeSplinesFigure as unknown as { steps: { undo: number } }).steps.undo)).toBe(steps);
+    expect(await page.evaluate(() => window.shapeSplinesFigure!.steps.undo)).toBe(steps);
 
     // A slider dragged with the mouse: one step.
     before = await edited(page);
@@ -169,7 +154,7 @@ describe('undo / redo', () => {
   }, 180_000);
 
   it('S³: projection and rotation are steps; the URL follows an undo', async () => {
-    const { page, errors } = await openPage(browser, `${served.url}#space=s3&v=1&kind=spline&play=0`);
+    const { page, errors } = await openPage(site.browser, `${site.url}#space=s3&v=1&kind=spline&play=0`);
     let before = await edited(page);
     await page.locator('[data-control="proj"] select').selectOption({ label: 'Stereographic from +1' });
     await settle(page);
@@ -187,7 +172,7 @@ describe('undo / redo', () => {
   }, 120_000);
 
   it('keeps more than 200 steps (keyboard nudges of a point)', async () => {
-    const { page, errors } = await openPage(browser, served.url);
+    const { page, errors } = await openPage(site.browser, site.url);
     await focusCanvas(page);
     await key(page, 'n');
     const start = await edited(page);
@@ -196,7 +181,7 @@ describe('undo / redo', () => {
     const moved = await edited(page);
     expect(moved).not.toEqual(start);
     const left = await page.evaluate(() => {
-      const f = window.shapeSplinesFigure as unknown as { undo(): void; canUndo: boolean };
+      const f = window.shapeSplinesFigure!;
       let n = 0;
       while (f.canUndo) {
         f.undo();
