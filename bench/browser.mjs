@@ -94,7 +94,8 @@ export async function runBrowser() {
     for (const [name, preset] of scenes) {
       if (preset) {
         await page.locator('[data-control="preset"] select').selectOption({ label: preset });
-        await page.waitForTimeout(300);
+        // The preset applies on the select's change; two drawn frames later it is on screen.
+        await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
       }
       const res = await page.evaluate(() => {
         // The app's figure through its scripting handle (web/src/figure/scripting.ts).
