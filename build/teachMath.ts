@@ -6,7 +6,7 @@
  * key (`D` or `I` for display or inline, then its TeX as written, `\T{key}` and all) to
  * KaTeX's HTML + MathML for that language (`\T{key}` replaced by the language's word, as
  * web/src/teach/render.ts `localizeTex` does). The page loads the table of its language and
- * inserts each formula's HTML as it comes into view (web/src/teach/lazyMath.ts).
+ * builds each formula's elements as it comes into view (web/src/teach/lazyMath.ts).
  *
  * Every formula of those sources is typeset, with `throwOnError`: a TeX error fails the build.
  */
@@ -18,7 +18,44 @@ const PREFIX = 'virtual:teach-math/';
 /** The stylesheet of the formulas' styles (imported by the page's entry). */
 const CSS_ID = 'virtual:teach-math.css';
 export const LANGS = ['en', 'zh'] as const;
-type Table = Record<string, string>;
+/**
+ * A formula as DOM to build, not HTML to parse (the page parses no HTML string: the
+ * front-end lint forbids every HTML sink): a text, or [tag, attributes or 0, ...children].
+ */
+export type MathNode = string | [string, Record<string, string> | 0, ...MathNode[]];
+type Table = Record<string, MathNode>;
+
+const ENTITIES: Record<string, string> = { amp: '&', lt: '<', gt: '>', quot: '"', apos: "'" };
+const decode = (t: string): string =>
+  t.replace(/&(#x[0-9a-fA-F]+|#[0-9]+|[a-z]+);/g, (m, e: string) =>
+    e[0] === '#' ? String.fromCodePoint(e[1] === 'x' ? parseInt(e.slice(2), 16) : Number(e.slice(1))) : (ENTITIES[e] ?? m),
+  );
+
+/** KaTeX's markup (well-formed: double-quoted attributes, `/>` for empty elements) as a tree. */
+export function markupTree(html: string): MathNode {
+  const root: [string, 0, ...MathNode[]] = ['#root', 0];
+  const stack: unknown[][] = [root];
+  const tag = /<(\/?)([a-zA-Z][\w:-]*)((?:\s+[\w:-]+="[^"]*")*)\s*(\/?)>/g;
+  let at = 0;
+  for (let m = tag.exec(html); m; m = tag.exec(html)) {
+    if (m.index > at) stack.at(-1)!.push(decode(html.slice(at, m.index)));
+    at = m.index + m[0].length;
+    const [, close, name, attrText, selfClose] = m as unknown as [string, string, string, string, string];
+    if (close) {
+      const open = stack.pop() as [string, unknown];
+      if (!open || open[0] !== name) throw new Error(`KaTeX markup: </${name}> closes ${String(open?.[0])}`);
+      continue;
+    }
+    const attrs: Record<string, string> = {};
+    for (const a of attrText.matchAll(/([\w:-]+)="([^"]*)"/g)) attrs[a[1]!] = decode(a[2]!);
+    const el: [string, Record<string, string> | 0, ...MathNode[]] = [name, Object.keys(attrs).length ? attrs : 0];
+    stack.at(-1)!.push(el);
+    if (!selfClose) stack.push(el);
+  }
+  if (at < html.length) stack.at(-1)!.push(decode(html.slice(at)));
+  if (stack.length !== 1 || root.length !== 3) throw new Error('KaTeX markup: not one closed element');
+  return root[2]!;
+}
 
 /** The key of a formula in the tables. */
 export const mathKey = (tex: string, display: boolean): string => `${display ? 'D' : 'I'}${tex}`;
@@ -93,7 +130,7 @@ export function typesetFrom(sections: unknown, words: Record<(typeof LANGS)[numb
         return `\\text{${w}}`;
       });
       const html = katex.renderToString(local, { displayMode: display, throwOnError: true, output: 'htmlAndMathml', strict: 'ignore', trust: false });
-      out[lang][mathKey(tex, display)] = classify(html, styles);
+      out[lang][mathKey(tex, display)] = markupTree(classify(html, styles));
     }
   }
   return { tables: out, css: stylesheet(styles) };

@@ -242,7 +242,7 @@ export function s3Script(f: Figure<S3State, S3Figure>): S3Script {
   const sampler = (set: number | undefined) => {
     const fig = h();
     const s = fig.samplers[set ?? fig.state().active];
-    if (!s) throw new Error(`no parameter set ${set}`);
+    if (!s) throw new RangeError(`set ${set}`);
     return s;
   };
   return {

@@ -1,8 +1,8 @@
 /**
  * Text and formulas of the teaching page. Formulas were typeset by KaTeX at build time
  * (build/teachMath.ts) from this page's own static TeX — never from anything a user or a link
- * supplies — and their HTML is inserted as it comes into view; prose is inserted as text
- * nodes. No other HTML string is parsed.
+ * supplies — and their elements are built as they come into view; prose is inserted as text
+ * nodes. No HTML string is parsed.
  *
  * - Prose: `$…$` is inline TeX, `**…**` bold; everything else is text.
  * - TeX: `\T{key}` is a word of the current language (`\text{…}` of the teaching table's key),
@@ -10,7 +10,7 @@
  */
 import { tt, type TeachKey } from '../i18n/teach';
 import { deferTypeset } from './lazyMath';
-import { mathHtml } from './mathTable';
+import { buildMath, mathTree } from './mathTable';
 
 /** Replaces `\T{key}` by `\text{<translation>}`. */
 export function localizeTex(tex: string): string {
@@ -26,18 +26,18 @@ export function typeset(el: HTMLElement, tex: string, display: boolean): void {
   deferTypeset(el, tex, (e, t) => typesetNow(e, t, display));
 }
 
-/** Puts the build-time typesetting of `tex` into `el` at once (see {@link typeset}). A formula
+/** Builds the build-time typesetting of `tex` into `el` at once (see {@link typeset}). A formula
  * missing from the table (not in the sources the build reads) is reported, never hidden. */
 export function typesetNow(el: HTMLElement, tex: string, display: boolean): void {
-  const html = mathHtml(tex, display);
-  if (html === undefined) {
+  const tree = mathTree(tex, display);
+  if (tree === undefined) {
     el.textContent = tex;
     el.classList.add('tex-error');
     console.error(`the formula ${JSON.stringify(tex)} was not typeset at build time (build/teachMath.ts reads the sections and the teaching tables)`);
     return;
   }
-  // KaTeX's output of the page's own TeX, made at build time with trust: false.
-  el.innerHTML = html;
+  // KaTeX's output of the page's own TeX, made at build time with trust: false, as elements.
+  el.replaceChildren(buildMath(tree));
 }
 
 /** Splits prose into text, bold and inline-math pieces. */
