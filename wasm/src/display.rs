@@ -20,6 +20,16 @@ pub fn f32s3(p: DVec3) -> [f32; 3] {
 /// and a zero direction gives NaN vertices that software rasterizers (SwiftShader) can turn
 /// into screen-filling triangles — seconds per frame.
 pub fn push_segment(out: &mut Vec<f32>, a: DVec3, b: DVec3) {
+    out.extend_from_slice(&segment_f32(a, b));
+}
+
+/// [`push_segment`]'s six f32, written into `out` (six values) in place: a local edit
+/// rewrites its segments' slots of a buffer.
+pub fn put_segment(out: &mut [f32], a: DVec3, b: DVec3) {
+    out.copy_from_slice(&segment_f32(a, b));
+}
+
+fn segment_f32(a: DVec3, b: DVec3) -> [f32; 6] {
     let a = f32s3(a);
     let mut b = f32s3(b);
     if a == b {
@@ -29,7 +39,7 @@ pub fn push_segment(out: &mut Vec<f32>, a: DVec3, b: DVec3) {
             b[0].next_down()
         };
     }
-    out.extend_from_slice(&[a[0], a[1], a[2], b[0], b[1], b[2]]);
+    [a[0], a[1], a[2], b[0], b[1], b[2]]
 }
 
 #[cfg(test)]

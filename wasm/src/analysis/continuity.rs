@@ -201,7 +201,7 @@ pub fn joint_continuity(
     joint_with_scale(curve, incoming, outgoing, tol, scale)
 }
 
-fn joint_with_scale(
+pub(crate) fn joint_with_scale(
     curve: &Piecewise,
     incoming: usize,
     outgoing: usize,

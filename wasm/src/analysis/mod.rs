@@ -35,6 +35,7 @@ mod third_derivative_tests;
 #[cfg(all(test, not(target_arch = "wasm32")))]
 mod torsion_tests;
 pub mod viewer;
+mod viewer_local;
 
 pub use crate::curve::{curvature, third_derivative, torsion, ParamCurve3};
 
@@ -48,8 +49,8 @@ pub use frames::{
     frenet_frame, rmf_along, rotation_minimizing_frames, Frame, RotationMinimizingFrames,
 };
 pub use sampling::{
-    sample_curvature_torsion, sample_locations, sample_rmf, sample_segments, CurvatureSummary,
-    SampleLocation, SegmentSample, SegmentSummary, Spacing,
+    sample_curvature_torsion, sample_locations, sample_rmf, sample_segment, sample_segments,
+    CurvatureSummary, SampleLocation, SegmentSample, SegmentSummary, Spacing,
 };
 pub use third_derivative::numerical_d3;
 pub use torsion::{osculating_cross, torsion};

@@ -26,7 +26,7 @@ use super::arclength::{arclength, solve_in_bracket};
 use super::curvature_vector;
 use super::frames::{Frame, RotationMinimizingFrames};
 use super::ParamCurve3;
-use crate::curve::Piecewise;
+use crate::curve::{BasisBezier, Piecewise};
 
 /// Relative accuracy of arc lengths and of the arc-length inversion in the sampler.
 pub const SAMPLING_REL_TOL: f64 = 1e-11;
@@ -267,7 +267,7 @@ pub fn sample_rmf(
 }
 
 /// One sample of [`sample_segments`].
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct SegmentSample {
     /// Segment index.
     pub segment: usize,
@@ -301,9 +301,45 @@ pub struct SegmentSummary {
 
 /// Calls `f` for `per_segment` samples of every segment in order, at local t = i/(m−1)
 /// (t = 0 alone when m = 1), with the point, curvature vector, κ, τ and the polyline length
-/// (see the module doc); allocates nothing.
+/// (see the module doc); allocates nothing. Each segment is [`sample_segment`]'s walk, its
+/// polyline length offset by the length so far and the chord from the previous segment's
+/// last sample.
 pub fn sample_segments(
     curve: &Piecewise,
+    per_segment: usize,
+    mut f: impl FnMut(&SegmentSample),
+) -> SegmentSummary {
+    let mut sum = SegmentSummary::default();
+    let mut start = 0.0;
+    let mut prev: Option<DVec3> = None;
+    for (segment, seg) in curve.segments.iter().enumerate() {
+        if let Some(q) = prev {
+            start += (seg.point(0.0) - q).length();
+        }
+        let mut last = SegmentSample::default();
+        let s = sample_segment(seg, segment, per_segment, |x| {
+            last = *x;
+            f(&SegmentSample {
+                polyline_length: start + x.polyline_length,
+                ..*x
+            })
+        });
+        start += last.polyline_length;
+        prev = Some(last.point);
+        sum.count += s.count;
+        sum.undefined_curvature += s.undefined_curvature;
+        sum.max_curvature = sum.max_curvature.max(s.max_curvature);
+    }
+    sum
+}
+
+/// One segment's walk of [`sample_segments`]: `per_segment` samples at t = i/(m−1) (t = 0
+/// alone when m = 1), `segment` its index, the polyline length counted from the segment's
+/// first sample. The viewer resamples an edited segment alone with it (a local edit costs
+/// the segments it touches).
+pub fn sample_segment(
+    seg: &BasisBezier,
+    segment: usize,
     per_segment: usize,
     mut f: impl FnMut(&SegmentSample),
 ) -> SegmentSummary {
@@ -315,31 +351,29 @@ pub fn sample_segments(
     let mut sum = SegmentSummary::default();
     let mut length = 0.0;
     let mut prev: Option<DVec3> = None;
-    for (segment, seg) in curve.segments.iter().enumerate() {
-        for index in 0..per_segment {
-            let t = index as f64 * step;
-            let point = seg.point(t);
-            let kv = curvature_vector(seg.d1(t), seg.d2(t));
-            let curvature = kv.map(|v| v.length());
-            match curvature {
-                Some(k) => sum.max_curvature = sum.max_curvature.max(k),
-                None => sum.undefined_curvature += 1,
-            }
-            if let Some(q) = prev {
-                length += (point - q).length();
-            }
-            prev = Some(point);
-            f(&SegmentSample {
-                segment,
-                index,
-                point,
-                curvature_vector: kv,
-                curvature,
-                torsion: kv.and_then(|_| seg.torsion(t)),
-                polyline_length: length,
-            });
-            sum.count += 1;
+    for index in 0..per_segment {
+        let t = index as f64 * step;
+        let point = seg.point(t);
+        let kv = curvature_vector(seg.d1(t), seg.d2(t));
+        let curvature = kv.map(|v| v.length());
+        match curvature {
+            Some(k) => sum.max_curvature = sum.max_curvature.max(k),
+            None => sum.undefined_curvature += 1,
         }
+        if let Some(q) = prev {
+            length += (point - q).length();
+        }
+        prev = Some(point);
+        f(&SegmentSample {
+            segment,
+            index,
+            point,
+            curvature_vector: kv,
+            curvature,
+            torsion: kv.and_then(|_| seg.torsion(t)),
+            polyline_length: length,
+        });
+        sum.count += 1;
     }
     sum
 }

@@ -17,8 +17,7 @@
 
 use glam::DVec3;
 
-use super::continuity::{piecewise_continuity, Residual, Tolerances};
-use super::{sample_segments, ParamCurve3};
+pub use super::viewer_local::LocalState;
 use crate::curve::Piecewise;
 use crate::display::{f32s, push_segment};
 use crate::error::CurveError;
@@ -88,6 +87,9 @@ pub struct ViewSampler {
     pub(crate) max_curvature: f64,
     pub(crate) undefined_curvature: usize,
     pub(crate) warning_count: usize,
+    /// What the local updates need (`analysis::viewer_local`): the build the buffers show,
+    /// its parameters, per-segment summaries and the ranges the last update rewrote.
+    pub(crate) local: LocalState,
 }
 
 impl Default for ViewSampler {
@@ -128,6 +130,7 @@ impl ViewSampler {
             max_curvature: 0.0,
             undefined_curvature: 0,
             warning_count: 0,
+            local: LocalState::default(),
         };
         s.set_counts();
         s
@@ -146,6 +149,7 @@ impl ViewSampler {
         let n = spec.check_degree(degree)?;
         self.family = spec;
         self.degree = n;
+        self.local.layout = None;
         self.set_counts();
         self.closed = false;
         self.point_count = spec.control_points(n);
@@ -167,6 +171,7 @@ impl ViewSampler {
         self.point_count = points;
         self.closed = closed;
         self.segments = segments;
+        self.local.layout = None;
         Ok(segments)
     }
 
@@ -227,14 +232,17 @@ impl ViewSampler {
         }
     }
 
-    /// Reads the polygon from the input buffer and builds the curve (into the reused
-    /// piecewise curve); counts the parameters outside their non-negativity range.
+    /// Reads the polygon from the input buffer and builds the curve (into the reused spare
+    /// piecewise curve, which becomes the current one on success: the previous build is kept
+    /// for the local update's comparison, and a refused input leaves the current curve as it
+    /// was); counts the parameters outside their non-negativity range.
     pub fn rebuild(&mut self) -> Result<(), CurveError> {
         self.scratch.clear();
         for c in self.points_in[..3 * self.point_count].chunks_exact(3) {
             self.scratch.push(DVec3::new(c[0], c[1], c[2]));
         }
-        let mut curve = std::mem::replace(&mut self.curve, Piecewise::uniform(Vec::new(), false));
+        let mut curve =
+            std::mem::replace(&mut self.local.spare, Piecewise::uniform(Vec::new(), false));
         let inputs = self.inputs();
         let result = self.family.build(&inputs, &mut curve);
         let warnings = if result.is_ok() {
@@ -242,7 +250,11 @@ impl ViewSampler {
         } else {
             self.warning_count
         };
-        self.curve = curve;
+        if result.is_ok() {
+            self.local.spare = std::mem::replace(&mut self.curve, curve);
+        } else {
+            self.local.spare = curve;
+        }
         self.warning_count = warnings;
         result
     }
@@ -285,54 +297,6 @@ impl ViewSampler {
         self.plot_basis(basis_segment, plot_samples);
     }
 
-    /// The samples r(t), κ(t) = |k(t)| and τ(t) = (r′×r″)·r‴/|r′×r″|² (0 where undefined:
-    /// cusps, and for τ straight parts and inflections), the polyline length, the curve's
-    /// polyline, and the curvature comb: at each sample a tooth r − s·k (k the curvature
-    /// vector (r″ − (r″·T)T)/|r′|², MATH.md; drawn on the convex side, its length capped at
-    /// the polygon's bounding-box diagonal) and the envelope through the tooth ends (within a
-    /// segment). The thesis's curvature (1.1; continuity of κ at the joints, 2.1–2.2).
-    fn sample_curve(&mut self, per_segment: usize, comb_scale: f64) {
-        let curve = &self.curve;
-        self.samples.clear();
-        self.curvature.clear();
-        self.torsion.clear();
-        self.arclen.clear();
-        self.line.clear();
-        self.comb.clear();
-        // Teeth are capped at the polygon's diagonal: near a cusp κ grows without bound, and a
-        // tooth thousands of polygons long is unreadable and very slow to rasterize.
-        let (lo, hi) = self.scratch[..self.point_count].iter().fold(
-            (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
-            |(a, b), p| (a.min(*p), b.max(*p)),
-        );
-        let max_tooth = (hi - lo).length().max(1e-12);
-        let (mut prev, mut prev_tip) = (DVec3::ZERO, DVec3::ZERO);
-        let summary = sample_segments(curve, per_segment, |s| {
-            let p = s.point;
-            self.samples.extend_from_slice(&[p.x, p.y, p.z]);
-            self.curvature.push(f32s(s.curvature.unwrap_or(0.0)));
-            let tau = s.torsion.filter(|t| t.is_finite()).unwrap_or(0.0);
-            self.torsion.push(f32s(tau));
-            let len = s.polyline_length;
-            self.arclen
-                .push(if len.is_finite() { f32s(len) } else { f32::MAX });
-            let mut tooth = s.curvature_vector.unwrap_or(DVec3::ZERO) * comb_scale;
-            let len = tooth.length();
-            if len > max_tooth {
-                tooth *= max_tooth / len;
-            }
-            let tip = p - tooth;
-            push_segment(&mut self.comb, p, tip);
-            if s.index > 0 {
-                push_segment(&mut self.line, prev, p);
-                push_segment(&mut self.comb, prev_tip, tip);
-            }
-            (prev, prev_tip) = (p, tip);
-        });
-        self.max_curvature = summary.max_curvature;
-        self.undefined_curvature = summary.undefined_curvature;
-    }
-
     /// The control polygon (with its closing edge when closed) and every segment's control
     /// net (for the Gamma- and Beta-splines: their Bézier points, 2.1–2.2).
     fn draw_polygons(&mut self) {
@@ -349,33 +313,6 @@ impl ViewSampler {
             for w in seg.points().windows(2) {
                 push_segment(&mut self.net, w[0], w[1]);
             }
-        }
-    }
-
-    /// Per joint ([`piecewise_continuity`], default tolerances) [`JOINT_STRIDE`] f64: the
-    /// joint point xyz, the position gap (relative), the tangent angle (rad), |ΔS′| and |ΔS″|
-    /// in the global parameter and the curvature-vector difference (relative; −1 where
-    /// undefined), the C and G levels (−1: not even C0/G0, or undefined), the incoming segment.
-    fn analyse_joints(&mut self) {
-        let curve = &self.curve;
-        self.joints.clear();
-        for j in piecewise_continuity(curve, &Tolerances::default()) {
-            let p = curve.segments[j.outgoing].point(0.0);
-            let level = |l: Option<u8>| l.map_or(-1.0, f64::from);
-            let rel = |r: Option<Residual>| r.map_or(-1.0, |r| r.relative);
-            self.joints.extend_from_slice(&[
-                p.x,
-                p.y,
-                p.z,
-                j.position.relative,
-                j.tangent_angle.unwrap_or(-1.0),
-                rel(j.d1),
-                rel(j.d2),
-                rel(j.curvature_vector),
-                level(j.c_level),
-                level(j.g_level),
-                j.incoming as f64,
-            ]);
         }
     }
 
@@ -404,6 +341,7 @@ impl ViewSampler {
     /// buffer or a plot).
     pub fn outputs_finite(&self) -> bool {
         self.samples.iter().all(|v| v.is_finite())
+            && self.local.starts.iter().all(|v| v.is_finite())
             && self.joints.iter().all(|v| v.is_finite())
             && [
                 &self.line,
@@ -412,7 +350,7 @@ impl ViewSampler {
                 &self.comb,
                 &self.curvature,
                 &self.torsion,
-                &self.arclen,
+                &self.local.arclen,
                 &self.basis_plot,
             ]
             .iter()
@@ -466,6 +404,8 @@ impl ViewSampler {
     pub fn sample_points(&mut self, samples: u32) -> Result<(), CurveError> {
         let per = self.per_segment(samples, MAX_TOTAL_SAMPLES)?;
         self.rebuild()?;
+        // The samples' layout is the lean one now: the next update samples every segment.
+        self.local.layout = None;
         let step = 1.0 / (per - 1) as f64;
         self.samples.clear();
         self.samples

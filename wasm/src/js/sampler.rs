@@ -70,6 +70,14 @@ impl Sampler {
         self.0.set_param(scope, at, k, value).map_err(to_js)
     }
 
+    /// Makes the cumulative arc length at `arclenPtr` current and returns its length: it is
+    /// built from the per-segment prefix sums when asked for (a plot over arc length, an
+    /// export), not on every edit.
+    #[wasm_bindgen(js_name = finishArclen)]
+    pub fn finish_arclen(&mut self) -> usize {
+        self.0.arc_lengths().len()
+    }
+
     /// Validates and samples only the points (f64 xyz at `pointsPtr`), `samples` per segment:
     /// the lean path for scripting and benchmarks (no analysis, no display buffers).
     #[wasm_bindgen(js_name = samplePoints)]
@@ -109,6 +117,14 @@ getters!(Sampler {
     max_curvature maxCurvature -> f64 = |s| s.0.max_curvature;
     "Number of samples where the curvature is undefined (r′ = 0)."
     undefined_curvature undefinedCurvature -> usize = |s| s.0.undefined_curvature;
+    "First segment the last update resampled (with `changedEnd`: the segments `changedFirst..changedEnd` of every per-segment buffer were rewritten; none when equal)."
+    changed_first changedFirst -> usize = |s| s.0.local.changed.0;
+    "One past the last segment the last update resampled."
+    changed_end changedEnd -> usize = |s| s.0.local.changed.1;
+    "First joint the last update analysed again (with `changedJointsEnd`, as for the segments)."
+    changed_joints_first changedJointsFirst -> usize = |s| s.0.local.changed_joints.0;
+    "One past the last joint the last update analysed again."
+    changed_joints_end changedJointsEnd -> usize = |s| s.0.local.changed_joints.1;
     "Number of functions of the plotted basis."
     basis_functions basisFunctions -> usize = |s| s.0.basis_functions();
 });
@@ -124,7 +140,7 @@ buffer_views!(Sampler {
     joint_in: f64 => joint_params_ptr jointParamsPtr;
     "Pointer to the torsion at each sample (f32; 0 where undefined)."
     torsion: f32 => torsion_ptr torsionPtr;
-    "Pointer to the cumulative arc length (polyline) at each sample (f32)."
+    "Pointer to the cumulative arc length (polyline) at each sample (f32), current after `finishArclen`."
     arclen: f32 => arclen_ptr arclenPtr;
     "Pointer to the sampled points: f64 xyz, segment after segment (`pointsLen` values)."
     samples: f64 => points_ptr pointsPtr, points_len pointsLen;

@@ -98,6 +98,11 @@ export class CurveSampler {
   private readonly jointsOut = f64View(r3Wasm);
   private readonly basisOut = f32View(r3Wasm);
   private plotSamples = 2;
+  /** Samples per segment of the last update, and the segments it resampled [first, end). */
+  private perSegment = 2;
+  private readonly changedRange: [number, number] = [0, 0];
+  private readonly lineRange: [number, number] = [0, 0];
+  private readonly combRange: [number, number] = [0, 0];
   private messages: string[] = [];
   /** Whether an input changed since the last successful update, and that update's arguments. */
   private dirty = true;
@@ -193,8 +198,14 @@ export class CurveSampler {
    */
   update(samples: number, plotSamples: number, basisSegment = 0, combScale = 0): void {
     const a = this.lastArgs;
-    if (!this.dirty && a[0] === samples && a[1] === plotSamples && a[2] === basisSegment && a[3] === combScale) return;
+    if (!this.dirty && a[0] === samples && a[1] === plotSamples && a[2] === basisSegment && a[3] === combScale) {
+      this.changedRange[0] = this.changedRange[1] = 0;
+      return;
+    }
     this.s.update(samples, plotSamples, basisSegment, combScale);
+    this.perSegment = samples;
+    this.changedRange[0] = this.s.changedFirst();
+    this.changedRange[1] = this.s.changedEnd();
     this.plotSamples = plotSamples;
     // Messages are fetched (allocating) only while some parameter is beyond its range.
     this.messages = r3WarningText(this.s);
@@ -203,6 +214,30 @@ export class CurveSampler {
     a[1] = plotSamples;
     a[2] = basisSegment;
     a[3] = combScale;
+  }
+
+  /**
+   * The segments the last `update` resampled, [first, end) (a local edit: those its window
+   * reaches; everything after a global change; none when it had nothing to do).
+   */
+  get changedSegments(): readonly [number, number] {
+    return this.changedRange;
+  }
+
+  /** The floats of `line` the last update rewrote, [start, end) (for a ranged GPU upload). */
+  get changedLine(): readonly [number, number] {
+    const k = 6 * (this.perSegment - 1);
+    this.lineRange[0] = k * this.changedRange[0];
+    this.lineRange[1] = k * this.changedRange[1];
+    return this.lineRange;
+  }
+
+  /** The floats of `comb` the last update rewrote, [start, end). */
+  get changedComb(): readonly [number, number] {
+    const k = 6 * (2 * this.perSegment - 1);
+    this.combRange[0] = k * this.changedRange[0];
+    this.combRange[1] = k * this.changedRange[1];
+    return this.combRange;
   }
 
   /** Messages for the parameters outside their non-negativity range (last update). */
@@ -259,9 +294,10 @@ export class CurveSampler {
     return jointRecords(this.joints);
   }
 
-  /** Cumulative arc length per sample. */
+  /** Cumulative arc length per sample (made from the per-segment prefix sums when read). */
   get arclen(): Float32Array {
-    return this.arclenOut.get(this.s.arclenPtr(), this.s.curvatureLen());
+    const n = this.s.finishArclen();
+    return this.arclenOut.get(this.s.arclenPtr(), n);
   }
 
   get maxCurvature(): number {

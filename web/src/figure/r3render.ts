@@ -111,13 +111,13 @@ export function r3Renderer(p: R3RenderParts): R3Renderer {
     // Each line with its source: a view detached by wasm memory growth is taken again (WasmLine.revive).
     for (let i = 0; i < MAX_SETS; i++) {
       const sm = samplers[i];
-      view.setCurve(i, i < state.sets.length ? sm!.line : null, () => sm!.line);
+      view.setCurve(i, i < state.sets.length ? sm!.line : null, () => sm!.line, sm?.changedLine);
     }
     const active = samplers[state.active]!;
     const first = samplers[0]!;
     view.setPolygon(first.polygon, () => first.polygon);
     view.setNet(state.display.net ? active.net : null, () => active.net);
-    view.setComb(state.display.comb ? active.comb : null, () => active.comb);
+    view.setComb(state.display.comb ? active.comb : null, () => active.comb, active.changedComb);
     plots.schedule(state);
     view.setJoints(jointBadges(active.jointRecords, active.segmentCount));
     const warnings: string[] = [];

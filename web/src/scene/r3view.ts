@@ -179,12 +179,12 @@ export class R3View {
     this.requestRender();
   }
 
-  /** Points curve `set` at a sampler's current wasm buffer (null hides it). */
-  setCurve(set: number, line: Float32Array | null, source?: () => Float32Array): void {
+  /** Points curve `set` at a sampler's current wasm buffer (null hides it); `changed`: the floats rewritten (WasmLine.update). */
+  setCurve(set: number, line: Float32Array | null, source?: () => Float32Array, changed?: readonly [number, number]): void {
     const c = this.curves[set];
     if (!c) return;
     c.object.visible = line !== null && line.length > 0;
-    if (line && line.length) c.update(line, source);
+    if (line && line.length) c.update(line, source, changed);
     this.requestRender();
   }
 
@@ -201,9 +201,9 @@ export class R3View {
   }
 
   /** The curvature comb (null hides it). */
-  setComb(comb: Float32Array | null, source?: () => Float32Array): void {
+  setComb(comb: Float32Array | null, source?: () => Float32Array, changed?: readonly [number, number]): void {
     this.comb.object.visible = comb !== null && comb.length > 0;
-    if (comb && comb.length) this.comb.update(comb, source);
+    if (comb && comb.length) this.comb.update(comb, source, changed);
     this.requestRender();
   }
 

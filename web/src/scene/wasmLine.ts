@@ -16,6 +16,8 @@ export class WasmLine {
   private buffer: InstancedInterleavedBuffer | undefined;
   /** Where the view came from (a sampler's getter): asked again when the view was detached. */
   private source: (() => Float32Array) | undefined;
+  /** A whole upload is flagged and the GPU has not taken it yet (a range must not narrow it). */
+  private wholePending = false;
 
   constructor(color: string, linewidth: number, opts: { opacity?: number } = {}) {
     this.material = new LineMaterial({
@@ -31,17 +33,30 @@ export class WasmLine {
 
   /**
    * Points the line at `segments` (6 floats per segment: start xyz, end xyz); `source` gives
-   * the same data again as a fresh view (see {@link revive}).
+   * the same data again as a fresh view (see {@link revive}). `changed`, the floats
+   * [start, end) rewritten since the last update (a local edit), uploads only those: three's
+   * `addUpdateRange`, unless a whole upload is still pending; an empty range uploads nothing.
    */
-  update(segments: Float32Array, source?: () => Float32Array): void {
+  update(segments: Float32Array, source?: () => Float32Array, changed?: readonly [number, number]): void {
     this.source = source;
     if (!this.buffer || this.buffer.array !== segments) {
       // Drop the GPU buffers of the old attributes before replacing them.
       if (this.buffer) this.geometry.dispose();
       this.buffer = new InstancedInterleavedBuffer(segments, 6, 1);
+      this.buffer.onUpload(() => {
+        this.wholePending = false;
+      });
+      this.wholePending = true;
       this.geometry.setAttribute('instanceStart', new InterleavedBufferAttribute(this.buffer, 3, 0));
       this.geometry.setAttribute('instanceEnd', new InterleavedBufferAttribute(this.buffer, 3, 3));
+    } else if (changed && !this.wholePending) {
+      if (changed[1] > changed[0]) {
+        this.buffer.addUpdateRange(changed[0], changed[1] - changed[0]);
+        this.buffer.needsUpdate = true;
+      }
     } else {
+      this.buffer.clearUpdateRanges();
+      this.wholePending = true;
       this.buffer.needsUpdate = true;
     }
     this.geometry.instanceCount = segments.length / 6;
