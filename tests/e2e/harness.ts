@@ -269,3 +269,12 @@ export async function rendered(target: Target, teachId?: string, timeout = 30_00
   const n0 = await inFigure<number>(target, where, undefined, (f: PublicR3Figure) => f.script.frames, undefined);
   await target.waitForFunction(`(${where}?.script.frames ?? 0) > ${n0}`, undefined, { timeout });
 }
+
+/**
+ * Waits until the app page shows the figure of `space`, mounted and exposed (`<body
+ * data-ready="true">`): after a space tab, a link into the other space, or back / forward,
+ * which swap the apps in place (web/src/main.ts).
+ */
+export async function waitForSpace(page: Page, space: 'r3' | 's3', timeout = 30_000): Promise<void> {
+  await page.waitForFunction((s) => window.shapeSplinesFigure?.space === s && document.body.dataset.ready === 'true', space, { timeout });
+}

@@ -13,7 +13,7 @@ import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { PNG } from 'pngjs';
 import { describe, expect, it } from 'vitest';
-import { frames, openPage, settle, urlWritten, useSite, SHOTS, onS3, exposedSpace } from './harness';
+import { frames, openPage, settle, urlWritten, useSite, SHOTS, onS3, exposedSpace, waitForSpace } from './harness';
 
 
 const site = useSite();
@@ -547,12 +547,15 @@ describe('S³ app', () => {
     expect(text).toContain('λ2 = 15 is outside [-3, 3]');
     // To R³ and back: each tab remembers its link.
     const s3hash = await hash(page);
-    await Promise.all([page.waitForEvent('load'), page.locator('[data-space-tab="r3"]').click()]);
-    await page.waitForFunction(() => document.body.dataset.ready === 'true');
-    expect(await exposedSpace(page)).toBe('r3'); expect(true).toBe(true);
+    // The tabs swap the apps in place: the page is not reloaded (its globals survive).
+    await page.evaluate(() => ((window as unknown as { marker: number }).marker = 1));
+    await page.locator('[data-space-tab="r3"]').click();
+    await waitForSpace(page, 'r3');
+    expect(await exposedSpace(page)).toBe('r3');
     expect(await page.locator('[data-space-tab="r3"]').getAttribute('aria-current')).toBe('page');
-    await Promise.all([page.waitForEvent('load'), page.locator('[data-space-tab="s3"]').click()]);
-    await page.waitForFunction(() => document.body.dataset.ready === 'true');
+    await page.locator('[data-space-tab="s3"]').click();
+    await waitForSpace(page, 's3');
+    expect(await page.evaluate(() => (window as unknown as { marker?: number }).marker)).toBe(1);
     expect(await hash(page)).toBe(s3hash);
     expect((await state(page)).sets[0]!.params).toEqual([[0.5, 15, 0]]);
     expect(errors).toEqual([]);

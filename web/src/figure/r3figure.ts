@@ -278,8 +278,9 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     },
     sampledPoints: (set = 0) => Array.from(samplers[set]?.points ?? []),
     notify: (m, kind = 'info') => notices.show(m, kind),
+    // As the slider does: a final change, reported (the URL, the history).
     setParam(scope, index, value) {
-      apply({ kind: 'param', scope, index, value });
+      dispatch({ kind: 'param', scope, index, value });
     },
     flush: () => plots.flush(),
     showHistory: (canUndo, canRedo) => undoButtons?.show(canUndo, canRedo),

@@ -8,11 +8,10 @@ import { mountR3, type R3FigureHandle } from '../figure/mountR3';
 import type { ViewState } from '../state/schema';
 import { packHash } from '../state/link';
 import { hashToState, stateToHash } from '../state/url';
-import { figureControls, openEmbedDialog } from '../ui/embedDialog';
 import { t } from '../i18n';
-import { UrlSync, showNotices } from './urlSync';
+import { appPage, UrlSync, showNotices, type AppPage } from './urlSync';
 
-export async function mountApp(root: HTMLElement): Promise<R3FigureHandle> {
+export async function mountApp(root: HTMLElement): Promise<AppPage<R3FigureHandle>> {
   const { registry } = await loadShapeSplines();
   const host = root.querySelector<HTMLElement>('#figure')!;
   const summary = root.querySelector<HTMLElement>('#summary')!;
@@ -31,7 +30,9 @@ export async function mountApp(root: HTMLElement): Promise<R3FigureHandle> {
     onChange: (s, final) => url.changed(s, final),
     // Ctrl+Z anywhere on the page (not only with the focus in the figure).
     keys: document,
-    onEmbed() {
+    // The dialog is loaded when it is first asked for (not with the app's entry).
+    async onEmbed() {
+      const { figureControls, openEmbedDialog } = await import('../ui/embedDialog');
       const s = figure.state();
       const f = registry.familyOrDefault(s.family);
       const controls = [...registry.scoped(f, s.degree, 'global'), ...registry.scoped(f, s.degree, 'segment')].map((p) => p.key);
@@ -54,12 +55,12 @@ export async function mountApp(root: HTMLElement): Promise<R3FigureHandle> {
   url.changed(figure.state(), false);
   url.write();
 
-  // A hash edited by hand (or a pasted link) is read like a fresh load.
-  window.addEventListener('hashchange', () => {
+  // A hash edited by hand (or a pasted link) is read like a fresh load; a link into the other
+  // space is main.ts's business (it swaps the apps before this listener hears it).
+  return appPage(handle, url, () => {
     if (url.isCurrent()) return;
     const p = url.read(location.hash);
     showNotices(p.notices, figure.notify);
     handle.setState(p.state);
   });
-  return handle;
 }

@@ -11,9 +11,9 @@ import { packHash } from '../state/link';
 import { figureControls, openEmbedDialog } from '../ui/embedDialog';
 import { s3Env } from '../presets_s3';
 import { hashToS3State, isS3Hash, s3StateToHash, type S3State } from '../state/s3';
-import { UrlSync, showNotices } from './urlSync';
+import { appPage, UrlSync, showNotices, type AppPage } from './urlSync';
 
-export async function mountS3App(root: HTMLElement): Promise<S3FigureHandle> {
+export async function mountS3App(root: HTMLElement): Promise<AppPage<S3FigureHandle>> {
   const api = await loadS3();
   const env = s3Env(api);
   const host = root.querySelector<HTMLElement>('#figure')!;
@@ -58,12 +58,11 @@ export async function mountS3App(root: HTMLElement): Promise<S3FigureHandle> {
 
   // A hash edited by hand (or a pasted S³ link) is read like a fresh load; switching to R³ is
   // main.ts's business.
-  window.addEventListener('hashchange', () => {
+  return appPage(handle, url, () => {
     if (url.isCurrent()) return;
     if (!isS3Hash(url.readable(location.hash))) return;
     const p = url.read(location.hash);
     showNotices(p.notices, figure.notify);
     handle.setState(p.state, !url.hasCamera(location.hash));
   });
-  return handle;
 }

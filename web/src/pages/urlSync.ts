@@ -20,6 +20,30 @@ export function showNotices(notices: readonly LinkNotice[], notify: (message: st
   for (const n of notices) notify(noticeText(n), n.kind);
 }
 
+/** An app mounted in the page (the R³ or the S³ one), which the space tabs swap in place (main.ts). */
+export interface AppPage<F> {
+  readonly figure: F;
+  /** Writes the latest state to the URL now. */
+  flush(): void;
+  /** Destroys the figure and drops the app's listeners and due write; returns its last link. */
+  close(): string;
+}
+
+/** The `AppPage` of a mounted figure, its URL state and its hashchange listener. */
+export function appPage<F extends { destroy(): unknown }, S>(figure: F, url: UrlSync<S>, onHash: () => void): AppPage<F> {
+  window.addEventListener('hashchange', onHash);
+  return {
+    figure,
+    flush: () => url.write(),
+    close() {
+      window.removeEventListener('hashchange', onHash);
+      url.cancel();
+      figure.destroy();
+      return url.current();
+    },
+  };
+}
+
 export class UrlSync<S> {
   private latest: S | undefined;
   private timer = 0;
@@ -78,6 +102,18 @@ export class UrlSync<S> {
     if (this.latest === undefined) return;
     const hash = this.hashOf(this.latest);
     if (location.hash !== hash) history.replaceState(null, '', hash);
+  }
+
+  /** Drops a write that is due (the page is leaving this space: the link is kept, not written). */
+  cancel(): void {
+    clearTimeout(this.timer);
+    this.timer = 0;
+    delete document.documentElement.dataset.urlPending;
+  }
+
+  /** The hash of the latest state ('' before any). */
+  current(): string {
+    return this.latest === undefined ? '' : this.hashOf(this.latest);
   }
 
   /** Writes the URL and copies it, or shows it for copying by hand. */
