@@ -534,6 +534,32 @@ describe('S³ app', () => {
     await context.close();
   });
 
+  it('the t slider follows the player while it runs, and shows the state\'s t once paused', async () => {
+    const { page, errors } = await openPage(site.browser, s3url());
+    expect(await onS3(page, (f) => f.script.playing)).toBe(true);
+    const slider = page.locator('[data-control="t"] input');
+    const shown = async (): Promise<number> => Number(await slider.first().inputValue());
+    // Two different values above 0, each within the range the player has been through.
+    await page.waitForFunction(() => Number(document.querySelector<HTMLInputElement>('[data-control="t"] input')!.value) > 0, null, { timeout: 15_000 });
+    const v1 = await shown();
+    await page.waitForFunction((v) => Number(document.querySelector<HTMLInputElement>('[data-control="t"] input')!.value) !== v, v1, { timeout: 15_000 });
+    expect(await shown()).not.toBe(v1);
+    await onS3(page, (f) => f.script.pause());
+    await settle(page);
+    expect(await shown()).toBeCloseTo((await state(page)).t, 5);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('a bare `#space=s3` link (the README\'s) opens the S³ app with no notice', async () => {
+    const { page, errors } = await openPage(site.browser, `${site.url}#space=s3`);
+    expect(await exposedSpace(page)).toBe('s3');
+    await settle(page);
+    expect((await page.locator('.messages').innerText()).trim()).toBe('');
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
   it('a bad link gives clear messages and keeps its valid fields; the tabs switch spaces', async () => {
     const { page, errors } = await openPage(site.browser, s3url('&kind=bezier&q=1,0,0,0;0.8,0.6,0,0;0,0,0,0;0,0,1,0&p=0.5,99,0&proj=w0&play=0&zzz=1'));
     const s = await state(page);

@@ -15,6 +15,8 @@ import type { S3Panel } from '../ui/s3panel';
 
 /** The readout is written at most this often while playing (ms). */
 const READOUT_MS = 120;
+/** The t slider follows the player at most this often (ms). */
+const SLIDER_MS = 250;
 const f3 = (x: number): string => (Math.abs(x) < 5e-4 ? '0.000' : x.toFixed(3));
 
 export interface S3PlayerHost {
@@ -56,13 +58,19 @@ export interface S3Player {
 export function s3Player(h: S3PlayerHost): S3Player {
   const { view, body } = h;
   let lastReadout = 0;
+  // The t slider's own clock: the readout's is reset by every readout written, so a test of
+  // it against a longer interval never held (the slider stayed at 0 while playing).
+  let lastSlider = 0;
   let gizmoDragging = false;
   body.gizmo.addEventListener('dragging-changed', (e) => (gizmoDragging = !!e.value));
   const player = new Player((t) => {
     h.state = { ...h.state, t };
     updateBody();
     const now = performance.now();
-    if (now - lastReadout > 250) h.panel().showT(quantize(t));
+    if (now - lastSlider > SLIDER_MS) {
+      lastSlider = now;
+      h.panel().showT(quantize(t));
+    }
   });
   player.speed = h.state.speed;
   player.t = h.state.t;
