@@ -242,6 +242,7 @@ export const UI_EN = {
   // Embeds and the Embed dialog (web/src/pages/embed.ts, web/src/ui/embedDialog.ts)
   'embed.open': 'Open in Shape Splines ↗',
   'embed.openTitle': 'Open this figure with its exact state in the app (new tab)',
+  'embed.toggle': 'Controls',
   'embed.frameTitle': 'Shape Splines figure',
   'embed.fatal': 'This figure could not start: {msg}.',
   'embed.dialogTitle': 'Embed this figure',

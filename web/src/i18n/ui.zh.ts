@@ -230,6 +230,7 @@ export const UI_ZH: Record<keyof typeof UI_EN, string> = {
     '六个姿态（绕刚体各轴的相继转动）由 G¹ 样条插值；按“播放”观看刚体转动，或选择一个关键帧并用旋转控件转动刚体来编辑它。',
   'embed.open': '在 Shape Splines 中打开 ↗',
   'embed.openTitle': '在应用中以完全相同的状态打开此图形（新标签页）',
+  'embed.toggle': '控件',
   'embed.frameTitle': 'Shape Splines 图形',
   'embed.fatal': '此图形无法启动：{msg}。',
   'embed.dialogTitle': '嵌入此图形',

@@ -59,6 +59,9 @@ export async function mountEmbed(root: HTMLElement): Promise<Embedded> {
   const controls = idList(query, 'controls');
   const plots = idList(query, 'plots') ?? [];
   document.body.dataset.space = isS3Hash(unpacked.hash) ? 's3' : 'r3';
+  // The layout's classes before the figure mounts (style.css): it frames its camera in it.
+  host.classList.toggle('no-controls', controls?.length === 0);
+  host.classList.toggle('no-plots', isS3Hash(unpacked.hash) ? !plots.includes('omega') : !plots.some((p) => (R3_PLOTS as readonly string[]).includes(p)));
   if (isS3Hash(unpacked.hash)) {
     const figure = await mountS3(host, unpacked, controls, plots, setLink);
     return { space: 's3', figure };
@@ -100,6 +103,7 @@ async function mountR3(host: HTMLElement, unpacked: Unpacked, controls: string[]
   figure.root.classList.add('embedded');
   if (plots.length === 0) figure.root.classList.add('no-plots');
   if (controls?.length === 0) figure.root.classList.add('no-controls');
+  controlsToggle(figure.root);
   setLink(stateToHash(figure.state()));
   connection = connectParent({
     space: 'r3',
@@ -150,6 +154,7 @@ async function mountS3(host: HTMLElement, unpacked: Unpacked, controls: string[]
   figure.root.classList.add('embedded');
   if (!showOmega) figure.root.classList.add('no-plots');
   if (controls?.length === 0) figure.root.classList.add('no-controls');
+  controlsToggle(figure.root);
   setLink(s3StateToHash(figure.state()));
   connection = connectParent({
     space: 's3',
@@ -163,6 +168,40 @@ async function mountS3(host: HTMLElement, unpacked: Unpacked, controls: string[]
     },
   });
   return handle;
+}
+
+/**
+ * The button that folds the side panel (controls and plots) in frames below 320 × 240, where
+ * it would cover the figure (style.css: the button shows only there; from 320 × 240 up the
+ * panel is a column beside the views). Opened, the panel floats over the figure; Escape in it
+ * closes it. None when the embed shows neither controls nor plots.
+ */
+function controlsToggle(root: HTMLElement): void {
+  const side = root.querySelector<HTMLElement>('.side');
+  if (!side || (root.classList.contains('no-controls') && root.classList.contains('no-plots'))) return;
+  side.id = 'embed-side';
+  const button = document.createElement('button');
+  button.type = 'button';
+  button.className = 'embed-controls-toggle';
+  button.textContent = t('embed.toggle');
+  button.setAttribute('aria-controls', side.id);
+  button.setAttribute('aria-expanded', 'false');
+  const open = (on: boolean): void => {
+    root.classList.toggle('controls-open', on);
+    button.setAttribute('aria-expanded', String(on));
+  };
+  button.addEventListener('click', () => open(!root.classList.contains('controls-open')));
+  // Capture: lil-gui's fields stop the keys they hear.
+  side.addEventListener(
+    'keydown',
+    (e) => {
+      if (e.key !== 'Escape' || !root.classList.contains('controls-open')) return;
+      open(false);
+      button.focus();
+    },
+    true,
+  );
+  root.appendChild(button);
 }
 
 /** Shows a state's notices in the figure (as a link's are) and returns their text. */
