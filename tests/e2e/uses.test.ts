@@ -99,9 +99,11 @@ describe('embeds', () => {
     // The figures follow their frames' resizes (a ResizeObserver in each).
     await frameA.waitForFunction(() => document.querySelector<HTMLCanvasElement>('.viewport canvas')!.clientWidth <= 420, null, { timeout: 30_000 });
     await settle(frameA);
-    const wa = await frameA.evaluate(() => document.querySelector<HTMLCanvasElement>('.viewport canvas')!.clientWidth);
-    expect(wa).toBeLessThanOrEqual(420);
-    expect(wa).toBeGreaterThan(300);
+    // The R³ embed's canvas beside its controls' column: together they fill the frame.
+    const [wa, sideA] = await frameA.evaluate(() => [document.querySelector<HTMLCanvasElement>('.viewport canvas')!.clientWidth, document.querySelector('.side')!.getBoundingClientRect().width]);
+    expect(wa + sideA!).toBeLessThanOrEqual(420);
+    expect(wa + sideA!).toBeGreaterThan(400);
+    expect(wa).toBeGreaterThan(220);
     const large = await s3Views();
     expect(large.views + large.side).toBeGreaterThan(860);
     expect(large.views + large.side).toBeLessThanOrEqual(900);
