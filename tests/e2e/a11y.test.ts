@@ -1,7 +1,8 @@
 /**
  * Accessibility, checked by axe-core (4.14.1, every rule of its default run, violations of
  * any impact): every page in both languages and both spaces — the R³ and S³ apps, the
- * teaching page with every figure mounted, both embeds — and the Embed dialog open.
+ * teaching page with every figure mounted, both embeds (a small one with its controls folded and
+ * opened) — the app after a tab swap, and the Embed dialog open.
  */
 import { readFileSync } from 'node:fs';
 import { join } from 'node:path';
@@ -58,6 +59,24 @@ describe('axe-core: no violations', () => {
       await page.context().close();
     });
   }
+
+  it('a 300 × 200 embed, its controls folded behind their button and opened', async () => {
+    const page = await open('embed.html#space=s3&v=1&play=0', { width: 300, height: 200 });
+    expect(await violations(page)).toEqual([]);
+    await page.getByRole('button', { name: 'Controls' }).click();
+    await settle(page);
+    expect(await violations(page)).toEqual([]);
+    await page.context().close();
+  });
+
+  it('the app once its tabs swapped it to S³ in place', async () => {
+    const page = await open('');
+    await page.locator('[data-space-tab="s3"]').click();
+    await page.waitForFunction(() => window.shapeSplinesFigure?.space === 's3' && document.body.dataset.ready === 'true', null, { timeout: 60_000 });
+    await settle(page);
+    expect(await violations(page)).toEqual([]);
+    await page.context().close();
+  });
 
   for (const lang of ['en', 'zh'] as const) {
     it(`the teaching page (${lang}) with every figure mounted`, async () => {
