@@ -13,7 +13,7 @@ import { join } from 'node:path';
 import type { Page } from 'playwright-core';
 import { PNG } from 'pngjs';
 import { describe, expect, it } from 'vitest';
-import { frames, openPage, settle, urlWritten, useSite, SHOTS, onS3, exposedSpace } from './harness';
+import { frames, openPage, settle, urlWritten, useSite, SHOTS, onS3, exposedSpace, waitForSpace } from './harness';
 
 
 const site = useSite();
@@ -534,6 +534,32 @@ describe('S³ app', () => {
     await context.close();
   });
 
+  it('the t slider follows the player while it runs, and shows the state\'s t once paused', async () => {
+    const { page, errors } = await openPage(site.browser, s3url());
+    expect(await onS3(page, (f) => f.script.playing)).toBe(true);
+    const slider = page.locator('[data-control="t"] input');
+    const shown = async (): Promise<number> => Number(await slider.first().inputValue());
+    // Two different values above 0, each within the range the player has been through.
+    await page.waitForFunction(() => Number(document.querySelector<HTMLInputElement>('[data-control="t"] input')!.value) > 0, null, { timeout: 15_000 });
+    const v1 = await shown();
+    await page.waitForFunction((v) => Number(document.querySelector<HTMLInputElement>('[data-control="t"] input')!.value) !== v, v1, { timeout: 15_000 });
+    expect(await shown()).not.toBe(v1);
+    await onS3(page, (f) => f.script.pause());
+    await settle(page);
+    expect(await shown()).toBeCloseTo((await state(page)).t, 5);
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
+  it('a bare `#space=s3` link (the README\'s) opens the S³ app with no notice', async () => {
+    const { page, errors } = await openPage(site.browser, `${site.url}#space=s3`);
+    expect(await exposedSpace(page)).toBe('s3');
+    await settle(page);
+    expect((await page.locator('.messages').innerText()).trim()).toBe('');
+    expect(errors).toEqual([]);
+    await page.context().close();
+  });
+
   it('a bad link gives clear messages and keeps its valid fields; the tabs switch spaces', async () => {
     const { page, errors } = await openPage(site.browser, s3url('&kind=bezier&q=1,0,0,0;0.8,0.6,0,0;0,0,0,0;0,0,1,0&p=0.5,99,0&proj=w0&play=0&zzz=1'));
     const s = await state(page);
@@ -547,12 +573,15 @@ describe('S³ app', () => {
     expect(text).toContain('λ2 = 15 is outside [-3, 3]');
     // To R³ and back: each tab remembers its link.
     const s3hash = await hash(page);
-    await Promise.all([page.waitForEvent('load'), page.locator('[data-space-tab="r3"]').click()]);
-    await page.waitForFunction(() => document.body.dataset.ready === 'true');
-    expect(await exposedSpace(page)).toBe('r3'); expect(true).toBe(true);
+    // The tabs swap the apps in place: the page is not reloaded (its globals survive).
+    await page.evaluate(() => ((window as unknown as { marker: number }).marker = 1));
+    await page.locator('[data-space-tab="r3"]').click();
+    await waitForSpace(page, 'r3');
+    expect(await exposedSpace(page)).toBe('r3');
     expect(await page.locator('[data-space-tab="r3"]').getAttribute('aria-current')).toBe('page');
-    await Promise.all([page.waitForEvent('load'), page.locator('[data-space-tab="s3"]').click()]);
-    await page.waitForFunction(() => document.body.dataset.ready === 'true');
+    await page.locator('[data-space-tab="s3"]').click();
+    await waitForSpace(page, 's3');
+    expect(await page.evaluate(() => (window as unknown as { marker?: number }).marker)).toBe(1);
     expect(await hash(page)).toBe(s3hash);
     expect((await state(page)).sets[0]!.params).toEqual([[0.5, 15, 0]]);
     expect(errors).toEqual([]);
