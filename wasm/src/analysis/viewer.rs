@@ -232,14 +232,22 @@ impl ViewSampler {
         }
     }
 
-    /// Reads the polygon from the input buffer and builds the curve (into the reused spare
-    /// piecewise curve, which becomes the current one on success: the previous build is kept
-    /// for the local update's comparison, and a refused input leaves the current curve as it
-    /// was); counts the parameters outside their non-negativity range.
+    /// Reads the polygon from the input buffer and builds the curve — a B-spline-like
+    /// family's edited segments alone, in place (`build_locally`), else every segment into
+    /// the reused spare piecewise curve, which becomes the current one on success (the
+    /// previous build is kept for the local update's comparison, and a refused input leaves
+    /// the current curve as it was); counts the parameters outside their non-negativity range.
     pub fn rebuild(&mut self) -> Result<(), CurveError> {
         self.scratch.clear();
         for c in self.points_in[..3 * self.point_count].chunks_exact(3) {
             self.scratch.push(DVec3::new(c[0], c[1], c[2]));
+        }
+        self.local.in_place = false;
+        if let Some(result) = self.build_locally() {
+            if result.is_ok() {
+                self.warning_count = self.family.warning_count(&self.inputs());
+            }
+            return result;
         }
         let mut curve =
             std::mem::replace(&mut self.local.spare, Piecewise::uniform(Vec::new(), false));

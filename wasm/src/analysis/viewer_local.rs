@@ -22,8 +22,11 @@ use glam::DVec3;
 use super::continuity::{joint_with_scale, polygon_size, Residual, Tolerances};
 use super::viewer::{ViewSampler, JOINT_STRIDE, MAX_GLOBAL};
 use super::{sample_segment, ParamCurve3};
-use crate::curve::Piecewise;
+use crate::basis::MAX_FUNCTIONS;
+use crate::curve::{BasisBezier, Piecewise};
 use crate::display::{f32s, put_segment};
+use crate::error::CurveError;
+use crate::registry::{Construction, Topology};
 
 /// One segment's summary of its last sampling.
 #[derive(Clone, Copy, Debug, Default)]
@@ -54,11 +57,19 @@ pub struct LocalState {
     arclen_current: bool,
     max_tooth: f64,
     joint_scale: f64,
-    /// Segments `first..end` were resampled by the last update.
+    /// Segments `first..end` were resampled by the last update (the range round them all:
+    /// an edit of a closed polygon's first points resamples the first and the last ones).
     pub(crate) changed: (usize, usize),
+    /// How many segments the last update resampled.
+    pub(crate) resampled: usize,
     /// Joints `first..end` were analysed again by the last update (for a closed curve the
     /// closing joint is the last).
     pub(crate) changed_joints: (usize, usize),
+    /// The polygon the buffers show.
+    points: Vec<DVec3>,
+    /// The last build was local ([`ViewSampler::build_locally`]): `marks` names its segments.
+    pub(crate) in_place: bool,
+    marks: Vec<bool>,
 }
 
 impl Default for LocalState {
@@ -75,7 +86,11 @@ impl Default for LocalState {
             max_tooth: 0.0,
             joint_scale: 0.0,
             changed: (0, 0),
+            resampled: 0,
             changed_joints: (0, 0),
+            points: Vec::new(),
+            in_place: false,
+            marks: Vec::new(),
         }
     }
 }
@@ -107,7 +122,7 @@ impl ViewSampler {
         let ks = self.counts[1];
         let full = self.local.layout != Some(key)
             || self.local.global[..] != self.global_in[..]
-            || self.local.spare.segments.len() != n;
+            || (!self.local.in_place && self.local.spare.segments.len() != n);
         if full {
             self.samples.resize(3 * per * n, 0.0);
             self.curvature.resize(per * n, 0.0);
@@ -120,17 +135,22 @@ impl ViewSampler {
         let cap = self.local.max_tooth.min(max_tooth);
         let cap_moved = self.local.max_tooth.to_bits() != max_tooth.to_bits();
         let (mut first, mut end) = (n, 0);
+        self.local.resampled = 0;
         for j in 0..n {
-            let redo = full || {
-                let (a, b) = (&self.curve.segments[j], &self.local.spare.segments[j]);
-                a.points() != b.points()
-                    || self.curve.spans[j].to_bits() != self.local.spare.spans[j].to_bits()
-                    || self.segment_in[j * ks..(j + 1) * ks]
-                        != self.local.segment[j * ks..(j + 1) * ks]
-                    || (cap_moved && self.local.stats[j].longest_tooth > cap)
-            };
+            let redo = full
+                || (cap_moved && self.local.stats[j].longest_tooth > cap)
+                || if self.local.in_place {
+                    self.local.marks[j]
+                } else {
+                    let (a, b) = (&self.curve.segments[j], &self.local.spare.segments[j]);
+                    a.points() != b.points()
+                        || self.curve.spans[j].to_bits() != self.local.spare.spans[j].to_bits()
+                        || self.segment_in[j * ks..(j + 1) * ks]
+                            != self.local.segment[j * ks..(j + 1) * ks]
+                };
             if redo {
                 self.sample_one(j, per, comb_scale, max_tooth);
+                self.local.resampled += 1;
                 first = first.min(j);
                 end = j + 1;
             }
@@ -143,7 +163,78 @@ impl ViewSampler {
         self.local
             .segment
             .extend_from_slice(&self.segment_in[..ks * n]);
+        self.local.points.clear();
+        self.local
+            .points
+            .extend_from_slice(&self.scratch[..self.point_count]);
         self.summarise(per);
+    }
+
+    /// The local build: for a B-spline-like family (`Construction::Segments`: segment i is
+    /// its own parameters' basis on the window of points i, i + 1, …, mod the count when
+    /// closed, 1.2.3–1.2.4), when the layout is the one the buffers show, only the segments
+    /// whose window holds a moved point or whose parameters changed are built again, in
+    /// place (the inputs validated first: a refused input changes nothing). `None` when it
+    /// does not apply: the caller builds every segment.
+    pub(crate) fn build_locally(&mut self) -> Option<Result<(), CurveError>> {
+        let Construction::Segments(basis) = self.family.construction else {
+            return None;
+        };
+        let Topology::Spline {
+            window, step: 1, ..
+        } = self.family.topology
+        else {
+            return None;
+        };
+        let (n, m) = (self.segments, self.point_count);
+        let (_, _, laid, closed) = self.local.layout?;
+        if laid != n
+            || closed != self.closed
+            || self.curve.segments.len() != n
+            || self.local.points.len() != m
+            || self.local.global[..] != self.global_in[..]
+        {
+            return None;
+        }
+        if let Err(e) = self.family.validate_inputs(&self.inputs()) {
+            return Some(Err(e));
+        }
+        let ks = self.counts[1];
+        let marks = &mut self.local.marks;
+        marks.clear();
+        marks.resize(n, false);
+        for p in 0..m {
+            if self.scratch[p] == self.local.points[p] {
+                continue;
+            }
+            // Segment i reads points i..i + window (mod m when closed).
+            for k in 0..window {
+                let i = if closed {
+                    (p + m - k % m) % m
+                } else if p >= k {
+                    p - k
+                } else {
+                    break;
+                };
+                if i < n {
+                    marks[i] = true;
+                }
+            }
+        }
+        for (j, mark) in marks.iter_mut().enumerate() {
+            let range = j * ks..(j + 1) * ks;
+            *mark |= self.segment_in[range.clone()] != self.local.segment[range];
+        }
+        let mut local = [DVec3::ZERO; MAX_FUNCTIONS];
+        for j in (0..n).filter(|&j| self.local.marks[j]) {
+            for (k, q) in local.iter_mut().enumerate().take(window) {
+                *q = self.scratch[(j + k) % m];
+            }
+            let b = basis(&self.segment_in[j * ks..(j + 1) * ks]);
+            self.curve.segments[j] = BasisBezier::with_shared(b, &local[..window]);
+        }
+        self.local.in_place = true;
+        Some(Ok(()))
     }
 
     /// Samples segment `j` into its slots (`per` samples: xyz, κ, τ, local length; `per − 1`
@@ -447,6 +538,58 @@ mod tests {
             checked >= 6 * 4,
             "only {checked} rounds: too few spline families"
         );
+    }
+
+    /// A closed B-spline-like polygon (its last segments read the first points again): a
+    /// move of point 0 or of the last point is built and resampled locally, wrapping round,
+    /// and every output equals a fresh sampler's.
+    #[test]
+    fn a_closed_polygon_edit_wraps_round_and_equals_a_fresh_sampling() {
+        for id in ["xu_wang_cubic", "liu_tan_quartic"] {
+            let count = 24;
+            let mut pts: Vec<[f64; 3]> = (0..count)
+                .map(|i| {
+                    let a = i as f64 * std::f64::consts::TAU / count as f64;
+                    [4.0 * a.cos(), 3.0 * a.sin(), (3.0 * a).sin()]
+                })
+                .collect();
+            let fresh = |pts: &[[f64; 3]]| {
+                let mut s = ViewSampler::new();
+                let f = crate::registry::family(id).unwrap();
+                s.set_family(id, f.default_degree as i64).unwrap();
+                let n = s.degree;
+                s.set_topology(pts.len(), true).unwrap();
+                for (i, p) in pts.iter().enumerate() {
+                    s.set_point(i as u32, *p).unwrap();
+                }
+                let sp = s.family.scoped(n, Scope::Segment);
+                for j in 0..s.segment_count() {
+                    for (k, p) in sp.iter().enumerate() {
+                        s.segment_in[j * sp.len() + k] = p.default;
+                    }
+                }
+                s.update(20, 8, 0, 0.6).unwrap();
+                s
+            };
+            let mut s = fresh(&pts);
+            let segs = s.segment_count();
+            for (round, i) in [0, count - 1, 5, 0].into_iter().enumerate() {
+                pts[i][2] += 0.25;
+                s.set_point(i as u32, pts[i]).unwrap();
+                s.update(20, 8, 0, 0.6).unwrap();
+                assert!(s.local.in_place, "{id}: built locally");
+                let k = s.local.resampled;
+                assert!(
+                    (1..=4).contains(&k),
+                    "{id} round {round}: {k} of {segs} resampled"
+                );
+                assert_eq!(
+                    outputs(&mut s),
+                    outputs(&mut fresh(&pts)),
+                    "{id} round {round}"
+                );
+            }
+        }
     }
 
     /// A global change (a global parameter, the sample count, the comb scale) resamples every
