@@ -24,14 +24,11 @@ import type { ViewState } from '../state/schema';
 import type { S3State } from '../state/s3';
 import type { Figure } from './contract';
 import { gizmoPoint } from './gizmoPoint';
+import { curveBox, labels, toScreen, type ScreenBox, type ScreenLabel, type ScreenPoint } from './screen';
 import type { R3Figure } from './r3figure';
 import type { S3Figure } from './s3figure';
 
-/** A screen position in CSS pixels, relative to the top left corner of a canvas. */
-export interface ScreenPoint {
-  x: number;
-  y: number;
-}
+export type { ScreenBox, ScreenLabel, ScreenPoint };
 
 /**
  * One drawable of the main view, as a test inspects it: its role, its name (a handle's: `P2`
@@ -68,6 +65,13 @@ interface CommonScript {
   movePoint(i: number, p: readonly [number, number, number], final?: boolean): void;
   /** The drawables of the main view. */
   scene(): SceneObject[];
+  /**
+   * The screen box of the curves the main view draws (every sample of every shown set,
+   * projected; the part inside the canvas), after a render; undefined when none is drawn.
+   */
+  curveBox(): ScreenBox | undefined;
+  /** The point labels shown in the main view (their points' handles shown), after a render. */
+  labels(): ScreenLabel[];
   /** What the figure's renderers hold (three's `renderer.info.memory`, summed): a debugging member for leak tests. */
   gpu(): GpuMemory;
   /** The size of the wasm linear memory (bytes): a debugging member for leak tests. */
@@ -172,13 +176,6 @@ function describe(o: Drawable, role: SceneObject['role']): SceneObject {
 const frameCount = (r: Renderers): number => r.reduce((n, x) => n + x.info.render.frame, 0);
 const memory = (r: Renderers): GpuMemory => r.reduce((m, x) => ({ geometries: m.geometries + x.info.memory.geometries, textures: m.textures + x.info.memory.textures }), { geometries: 0, textures: 0 });
 
-/** Projects a scene position through a view's camera into its canvas (CSS px). */
-function toScreen(p: { clone(): { project(c: unknown): { x: number; y: number; z: number } } }, camera: unknown, canvas: HTMLCanvasElement): ScreenPoint | undefined {
-  const v = p.clone().project(camera);
-  if (v.z > 1) return undefined;
-  return { x: ((v.x + 1) / 2) * canvas.clientWidth, y: ((1 - v.y) / 2) * canvas.clientHeight };
-}
-
 const handleOf = (objects: readonly Drawable[], name: string): (Drawable & { position: { x: number; y: number; z: number; clone(): never } }) | undefined =>
   objects.find((o) => o.name === name) as never;
 
@@ -217,6 +214,14 @@ export function r3Script(f: Figure<ViewState, R3Figure>): R3Script {
       ).map(([o, role]) => describe(o as never, role));
       const handles = (v.objects() as unknown as Drawable[]).filter((o) => /^P\d+$/.test(o.name)).map((o) => describe(o, 'handle'));
       return [...lines, ...handles];
+    },
+    curveBox() {
+      this.render();
+      return curveBox(h().view as never);
+    },
+    labels() {
+      this.render();
+      return labels(h().view as never, /^P\d+$/);
     },
     gpu: () => memory(renderers()),
     wasmBytes: () => h().samplers[0]!.wasmBytes(),
@@ -273,6 +278,14 @@ export function s3Script(f: Figure<S3State, S3Figure>): S3Script {
       ).map(([o, role]) => describe(o as never, role));
       const handles = (v.objects() as unknown as Drawable[]).filter((o) => /^q\d+$/.test(o.name)).map((o) => describe(o, 'handle'));
       return [...lines, ...handles];
+    },
+    curveBox() {
+      this.render();
+      return curveBox(h().view as never);
+    },
+    labels() {
+      this.render();
+      return labels(h().view as never, /^q\d+$/);
     },
     gpu: () => memory(renderers()),
     wasmBytes: () => h().samplers[0]!.wasmBytes(),

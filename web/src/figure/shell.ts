@@ -1,6 +1,6 @@
 /**
  * The frame both figures (R³ and S³) are built in: the DOM skeleton (views, side panel, plots,
- * message area), the notices (the link's at once), the sets legend over the first view, the
+ * the message tray at the top of the side panel), the notices (the link's at once), the sets legend over the first view, the
  * ways in for a state file (file picker and drag-and-drop, with its messages) and the PNG
  * export of a view. A figure fills the panel host, the plots and the views; the shell owns the
  * rest and removes it all on `destroy`.
@@ -80,10 +80,12 @@ export function figureShell<S>(host: HTMLElement, opts: ShellOptions<S>): Figure
   side.setAttribute('aria-label', t('figure.side'));
   const panelHost = el('div', 'panel');
   const plots = el('div', 'plots');
-  side.append(panelHost, ...(opts.side ?? []), plots);
-  main.append(...box, side);
+  // The message tray heads the side panel: beside the views (below them on a phone), never
+  // over a curve, and a notice coming or going never resizes a view.
   const messages = el('div', 'messages');
-  root.append(main, messages);
+  side.append(messages, panelHost, ...(opts.side ?? []), plots);
+  main.append(...box, side);
+  root.append(main);
   host.appendChild(root);
   const notices = new Notices(messages);
   const legend = el('ol', 'set-legend');

@@ -100,6 +100,7 @@ async function mountR3(host: HTMLElement, unpacked: Unpacked, controls: string[]
   figure.root.classList.add('embedded');
   if (plots.length === 0) figure.root.classList.add('no-plots');
   if (controls?.length === 0) figure.root.classList.add('no-controls');
+  placeTray(figure.root, false);
   setLink(stateToHash(figure.state()));
   connection = connectParent({
     space: 'r3',
@@ -150,6 +151,7 @@ async function mountS3(host: HTMLElement, unpacked: Unpacked, controls: string[]
   figure.root.classList.add('embedded');
   if (!showOmega) figure.root.classList.add('no-plots');
   if (controls?.length === 0) figure.root.classList.add('no-controls');
+  placeTray(figure.root, showOmega || controls?.length !== 0);
   setLink(s3StateToHash(figure.state()));
   connection = connectParent({
     space: 's3',
@@ -163,6 +165,16 @@ async function mountS3(host: HTMLElement, unpacked: Unpacked, controls: string[]
     },
   });
   return handle;
+}
+
+/**
+ * Where an embed shows its messages: in the side panel's tray when the side is a column beside
+ * the views (S³ with controls or a plot); otherwise in a strip under the views, which covers
+ * nothing (the R³ side floats over the view; a side with nothing in it is hidden).
+ */
+function placeTray(root: HTMLElement, besideViews: boolean): void {
+  const tray = root.querySelector('.messages');
+  if (tray && !besideViews) root.append(tray);
 }
 
 /** Shows a state's notices in the figure (as a link's are) and returns their text. */
