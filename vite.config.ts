@@ -114,7 +114,7 @@ export default defineConfig({
       {
         extends: true,
         // Generated-input suites (10⁴ links each) take seconds on a loaded 2-core machine.
-        test: { name: 'unit', include: ['tests/unit/**/*.test.ts'], environment: 'node', testTimeout: 60_000 },
+        test: { name: 'unit', include: ['tests/unit/**/*.test.ts'], setupFiles: ['tests/unit/setup.ts'], environment: 'node', testTimeout: 60_000 },
       },
       {
         extends: true,

@@ -10,7 +10,7 @@ import { mountTeach } from './pages/teach';
 import { lang, loadTables, t } from './i18n';
 import { loadMath } from './teach/mathTable';
 import { catchUncaught } from './ui/pageErrors';
-import { langNotice, noticeText } from './state/notice';
+import { langNotice, loadLinkTables, noticeText } from './state/notice';
 
 // The page's language tables and its formulas, typeset at build time (Chinese: chunks of
 // their own), before anything is rendered.
@@ -19,7 +19,7 @@ await loadMath(lang());
 
 const messages = catchUncaught();
 const badLang = langNotice(location.hash);
-if (badLang) messages.show(noticeText(badLang), 'warning');
+if (badLang) void loadLinkTables().then(() => messages.show(noticeText(badLang), 'warning'));
 const root = document.getElementById('teach')!;
 try {
   // Each figure is exposed to scripts on its <figure> element, as `figure` (teach/figures.ts).

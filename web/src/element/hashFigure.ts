@@ -5,7 +5,7 @@
  * hash. Changing the space of a mounted figure (an R³ hash given to an S³ figure) remounts it.
  */
 import { packHash, unpackHash } from '../state/link';
-import { noticeText, type LinkNotice } from '../state/notice';
+import { loadLinkTables, noticeText, type LinkNotice } from '../state/notice';
 import { isS3Hash } from '../state/space';
 import type { Figure, Space } from '../figure/contract';
 
@@ -48,6 +48,7 @@ async function mountR3Hash(host: HTMLElement, unpacked: Unpacked, opts: HashFigu
     import('../core/api'),
     import('../figure/mountR3'),
     import('../state/url'),
+    loadLinkTables(), // setState answers with its notices' text at once
   ]);
   const { registry } = await loadShapeSplines();
   const parsed = hashToState(unpacked.hash, registry);
@@ -88,6 +89,7 @@ async function mountS3Hash(host: HTMLElement, unpacked: Unpacked, opts: HashFigu
     import('../figure/mountS3'),
     import('../presets_s3'),
     import('../state/s3'),
+    loadLinkTables(),
   ]);
   const api = await loadS3();
   const env = s3Env(api);

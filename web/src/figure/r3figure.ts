@@ -16,7 +16,7 @@ import { PRESETS } from '../presets';
 import { R3View } from '../scene/r3view';
 import type { GpuMemory } from '../scene/dispose';
 import { DEFAULT_CAMERA, quantize, type ViewState } from '../state/schema';
-import type { LinkNotice } from '../state/notice';
+import { loadLinkTables, type LinkNotice } from '../state/notice';
 import { addUndoButtons } from '../ui/undoButtons';
 import { Panel } from '../ui/panel';
 import { sampledCsv } from '../export/csv';
@@ -96,7 +96,8 @@ const clamped = (s: ViewState): ViewState => (s.point >= s.points.length ? { ...
 
 /** Builds the figure's DOM inside `host` and returns its handle. */
 export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): Promise<R3Figure> {
-  const ss = await loadShapeSplines();
+  // A link's notices are shown at once: their text tables first (a chunk of their own).
+  const [ss] = await Promise.all([loadShapeSplines(), opts.notices?.length ? loadLinkTables() : undefined]);
   const registry = ss.registry;
   let state = clamped(structuredClone(opts.initial));
   let destroyed = false;

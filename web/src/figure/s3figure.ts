@@ -42,6 +42,7 @@ import { s3Keys } from './s3keys';
 import { s3PanelEvents } from './s3panelActions';
 import { s3Player } from './s3player';
 import { s3Renderer } from './s3render';
+import { loadLinkTables } from '../state/notice';
 import { figureShell } from './shell';
 
 export type { S3Figure, S3FigureOptions } from './s3handle';
@@ -54,7 +55,8 @@ const dot4 = (a: readonly number[], b: readonly number[]): number => a[0]! * b[0
 
 /** Builds the figure's DOM inside `host` and returns its handle. */
 export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): Promise<S3Figure> {
-  const api = await loadS3();
+  // A link's notices are shown at once: their text tables first (a chunk of their own).
+  const [api] = await Promise.all([loadS3(), opts.notices?.length ? loadLinkTables() : undefined]);
   const presets = buildS3Presets(api.examples);
   const env = s3Env(api, presets);
   let state: S3State = structuredClone(opts.initial);

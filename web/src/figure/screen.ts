@@ -3,7 +3,7 @@
  * position projected into a view's canvas, the box of the curves a view draws, and the point
  * labels a user sees. CSS pixels, relative to the canvas's top left corner.
  */
-import { Vector3, type Camera, type Matrix4, type Object3D } from 'three';
+import type { Camera, Matrix4, Object3D } from 'three';
 
 /** A screen position in CSS pixels, relative to the top left corner of a canvas. */
 export interface ScreenPoint {
@@ -42,6 +42,15 @@ interface ScreenView {
 }
 type CurveObject = Object3D & { matrixWorld: Matrix4; geometry: { instanceCount?: number; attributes: { instanceStart?: { data: { array: ArrayLike<number> } } } } };
 
+/** The product a · b of two column-major 4 × 4 matrices. */
+const times = (a: ArrayLike<number>, b: ArrayLike<number>): number[] =>
+  Array.from({ length: 16 }, (_, i) => {
+    const [col, row] = [Math.floor(i / 4), i % 4];
+    let sum = 0;
+    for (let k = 0; k < 4; k++) sum += a[4 * k + row]! * b[4 * col + k]!;
+    return sum;
+  });
+
 /** Whether an object and all its ancestors are shown. */
 const shown = (o: Object3D | null): boolean => {
   for (let x = o; x; x = x.parent) if (!x.visible) return false;
@@ -52,19 +61,23 @@ const shown = (o: Object3D | null): boolean => {
 export function curveBox(view: ScreenView): ScreenBox | undefined {
   const canvas = view.renderer.domElement;
   const [w, h] = [canvas.clientWidth, canvas.clientHeight];
-  const v = new Vector3();
+  // Model → clip space (column-major 4 × 4, as three's elements), without three's classes
+  // (imported here, they would cost the page's entry a chunk split).
   let box: ScreenBox | undefined;
   for (const c of view.curves) {
     const o = c.object as CurveObject;
     const a = o.geometry.attributes.instanceStart?.data.array;
     const n = o.geometry.instanceCount ?? 0;
     if (!shown(o) || !a || !Number.isFinite(n)) continue;
+    const m = times(times(view.camera.projectionMatrix.elements, view.camera.matrixWorldInverse.elements), o.matrixWorld.elements);
     // Segment layout: start xyz, end xyz; both ends of each drawn segment.
     for (let k = 0; k < Math.min(2 * n, a.length / 3); k++) {
-      v.set(a[3 * k]!, a[3 * k + 1]!, a[3 * k + 2]!).applyMatrix4(o.matrixWorld).project(view.camera);
-      if (!(Math.abs(v.z) <= 1)) continue;
-      const x = Math.min(w, Math.max(0, ((v.x + 1) / 2) * w));
-      const y = Math.min(h, Math.max(0, ((1 - v.y) / 2) * h));
+      const [px, py, pz] = [a[3 * k]!, a[3 * k + 1]!, a[3 * k + 2]!];
+      const c = [0, 1, 2, 3].map((r) => m[r]! * px + m[4 + r]! * py + m[8 + r]! * pz + m[12 + r]!);
+      const [nx, ny, nz] = [c[0]! / c[3]!, c[1]! / c[3]!, c[2]! / c[3]!];
+      if (!(Math.abs(nz) <= 1)) continue;
+      const x = Math.min(w, Math.max(0, ((nx + 1) / 2) * w));
+      const y = Math.min(h, Math.max(0, ((1 - ny) / 2) * h));
       box = box ? { left: Math.min(box.left, x), top: Math.min(box.top, y), right: Math.max(box.right, x), bottom: Math.max(box.bottom, y) } : { left: x, top: y, right: x, bottom: y };
     }
   }

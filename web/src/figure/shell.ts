@@ -8,7 +8,7 @@
 import { errorMessage } from '../i18n/errors';
 import { t } from '../i18n';
 import { download } from '../export/download';
-import { noticeText, type LinkNotice } from '../state/notice';
+import { loadLinkTables, noticeText, type LinkNotice } from '../state/notice';
 import { acceptStateFiles } from '../ui/fileDrop';
 import { Notices } from '../ui/notices';
 import { SET_COLORS } from '../ui/palette';
@@ -21,7 +21,7 @@ export interface ShellOptions<S> {
   wrap?: string;
   /** Boxes of the side panel between the parameter panel and the plots (the S³ analysis). */
   side?: readonly HTMLElement[];
-  /** What was wrong with the link, shown at once. */
+  /** What was wrong with the link, shown at once (the link tables loaded: `loadLinkTables`). */
   notices?: readonly LinkNotice[];
   /** Largest state file read. */
   maxFileBytes: number;
@@ -112,6 +112,7 @@ export function figureShell<S>(host: HTMLElement, opts: ShellOptions<S>): Figure
     if (!result.ok) say(result.error);
     else if (!opts.open(result.state)) say(t('io.notDrawable'));
     else {
+      if (result.notices.length) await loadLinkTables();
       for (const n of result.notices) say(noticeText(n), n.kind, 0);
       notices.show(t('figure.opened', { file: file.name }), 'info');
     }

@@ -15,7 +15,7 @@
  * (a missing key falls back to English).
  */
 import { UI_EN } from './ui.en';
-import { LINK_EN } from './link.en';
+import type { LINK_EN } from './link.en';
 
 export type Lang = 'en' | 'zh';
 export const LANGS: readonly Lang[] = ['en', 'zh'];
@@ -108,8 +108,22 @@ export function translator<K extends string>(tables: Tables<K>): (key: K, vars?:
 
 export const UI: Tables<UiKey> = { en: UI_EN, zh: {} };
 export type LinkKey = keyof typeof LINK_EN;
-/** The link parsers' notices (state/notice.ts). */
-export const LINK: Tables<LinkKey> = { en: LINK_EN, zh: {} };
+/**
+ * The link parsers' notices (state/notice.ts): English once `loadLinkTables` has loaded it (a
+ * chunk of its own, fetched only when a page has a notice to show), Chinese with `loadTables`.
+ */
+export const LINK: Tables<LinkKey> = { en: {} as Record<LinkKey, string>, zh: {} };
+let linkLoaded: Promise<void> | undefined;
+/** Loads the English link-notice table (see `LINK`); never rejects (a later call retries). */
+export function loadLinkTables(): Promise<void> {
+  linkLoaded ??= import('./link.en').then(
+    (m) => void Object.assign(LINK.en, m.LINK_EN),
+    () => {
+      linkLoaded = undefined;
+    },
+  );
+  return linkLoaded;
+}
 /** Chinese names of the families (by id) and the presets (by id), once loaded. */
 const FAMILY_ZH: Record<string, { name: string; summary: string } | undefined> = {};
 const PRESET_ZH: Record<string, string | undefined> = {};

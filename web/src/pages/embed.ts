@@ -18,7 +18,7 @@
  */
 import { applyDocumentLang, pageLink, stripHashLang, t } from '../i18n';
 import { packHash, unpackHash } from '../state/link';
-import { langNotice, noticeText, type LinkNotice } from '../state/notice';
+import { langNotice, loadLinkTables, noticeText, type LinkNotice } from '../state/notice';
 import { connectParent, type Connection } from './embedMessages';
 import { isS3Hash } from '../state/space';
 import type { R3FigureHandle } from '../figure/mountR3';
@@ -70,10 +70,12 @@ export async function mountEmbed(root: HTMLElement): Promise<Embedded> {
 type Unpacked = ReturnType<typeof unpackHash>;
 
 async function mountR3(host: HTMLElement, unpacked: Unpacked, controls: string[] | undefined, plotIds: string[], setLink: (hash: string) => void): Promise<R3FigureHandle> {
+  // The link tables too: a parent's setState is answered with its notices' text at once.
   const [{ loadShapeSplines }, { mountR3 }, { hashToState, stateToHash }] = await Promise.all([
     import('../core/api'),
     import('../figure/mountR3'),
     import('../state/url'),
+    loadLinkTables(),
   ]);
   const { registry } = await loadShapeSplines();
   const parsed = hashToState(unpacked.hash, registry);
@@ -122,6 +124,7 @@ async function mountS3(host: HTMLElement, unpacked: Unpacked, controls: string[]
     import('../figure/mountS3'),
     import('../presets_s3'),
     import('../state/s3'),
+    loadLinkTables(),
   ]);
   const api = await loadS3();
   const env = s3Env(api);

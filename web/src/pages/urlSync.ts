@@ -6,7 +6,7 @@
  */
 import { stripHashLang, t } from '../i18n';
 import { packHash, unpackHash } from '../state/link';
-import { langNotice, noticeText, type LinkNotice } from '../state/notice';
+import { langNotice, loadLinkTables, noticeText, type LinkNotice } from '../state/notice';
 
 export const URL_DEBOUNCE_MS = 250;
 
@@ -17,7 +17,7 @@ export interface Parsed<S> {
 
 /** Shows a link's notices in the page's language, each as its kind (info or warning). */
 export function showNotices(notices: readonly LinkNotice[], notify: (message: string, kind: 'info' | 'warning') => void): void {
-  for (const n of notices) notify(noticeText(n), n.kind);
+  if (notices.length) void loadLinkTables().then(() => notices.forEach((n) => notify(noticeText(n), n.kind)));
 }
 
 export class UrlSync<S> {

@@ -19,6 +19,7 @@ import {
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { DragControls } from 'three/addons/controls/DragControls.js';
 import { CSS2DObject, CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
+import { spreadLabels } from './labelLayout';
 import type { Vec3 } from '../core/api';
 import type { CameraState } from '../state/schema';
 import { orbitCameraState, setOrbitCamera } from './orbitCamera';
@@ -286,6 +287,7 @@ export class R3View {
     const size = this.renderer.domElement;
     this.axes.update(this.camera, size.clientWidth, size.clientHeight);
     this.labels.render(this.scene, this.camera);
+    spreadLabels(this.handles, this.camera, size.clientWidth, size.clientHeight);
     // The first frame that shows a curve is marked (time-to-first-frame benchmark).
     if (!this.firstFrameMarked && this.curves[0]!.object.visible) {
       this.firstFrameMarked = true;

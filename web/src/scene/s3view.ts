@@ -26,6 +26,7 @@ import {
 import { DragControls } from 'three/addons/controls/DragControls.js';
 import { OrbitControls } from 'three/addons/controls/OrbitControls.js';
 import { CSS2DObject, CSS2DRenderer } from 'three/addons/renderers/CSS2DRenderer.js';
+import { spreadLabels } from './labelLayout';
 import type { ProjectionId } from '../core/s3api';
 import type { CameraState } from '../state/schema';
 import { orbitCameraState, setOrbitCamera } from './orbitCamera';
@@ -384,6 +385,7 @@ export class S3View {
     for (const l of [...this.curves, this.polygon, this.net, this.grid]) l.revive();
     this.renderer.render(this.scene, this.camera);
     this.labels.render(this.scene, this.camera);
+    spreadLabels(this.handles, this.camera, this.renderer.domElement.clientWidth, this.renderer.domElement.clientHeight);
   }
 
   /** Screen position (CSS px in the canvas) of handle i, for tests and tooltips. */

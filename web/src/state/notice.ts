@@ -8,10 +8,10 @@
  * `show`), a phrase (another key with its own values: "segment 2 of set B") or a family (its
  * name is shown in the page's language).
  */
-import { familyName, LINK, translator, unreadableHashLang, type LinkKey } from '../i18n';
+import { familyName, LINK, loadLinkTables, translator, unreadableHashLang, type LinkKey } from '../i18n';
 import { show } from './fields';
 
-export { LINK, type LinkKey };
+export { LINK, loadLinkTables, type LinkKey };
 const lt = translator(LINK);
 
 /** A phrase placed inside a notice. */
@@ -46,7 +46,7 @@ function valueText(v: NoticeValue): string | number {
   return noticeText(v);
 }
 
-/** The text of a notice (or phrase) in the page's language. */
+/** The text of a notice (or phrase) in the page's language (once `loadLinkTables` has resolved). */
 export function noticeText(n: Phrase): string {
   const vars: Record<string, string | number> = {};
   for (const [k, v] of Object.entries(n.vars ?? {})) vars[k] = valueText(v);
