@@ -5,7 +5,8 @@
  * the box of the drawn curves of the main view, no two point labels overlap, and every
  * labelled point and its label are inside the canvas. The curves' box and the labels come
  * from the scripting handle (`curveBox()`, `labels()`); the message boxes from the DOM a user
- * sees. One page per size and page; screenshots go to test-results/layout/.
+ * sees. One page per size and page; the two embeds whose side is not a column beside the views
+ * at the README's 640 × 420. Screenshots go to test-results/layout/.
  */
 import { mkdirSync } from 'node:fs';
 import { join } from 'node:path';
@@ -103,8 +104,26 @@ describe('layout: messages beside the curve, labels apart and inside', () => {
   for (const size of SIZES) {
     // A bad link field: its message stays while the presets change (each adds its own note).
     it(`every R³ preset in the app at ${tag(size)}`, () => presets('r3', '#v=2&family=lambda_mu&g=99,0', size), 90_000);
-    it(`every S³ preset in the app at ${tag(size)}`, () => presets('s3', '#space=s3&v=1&kind=nope', size), 90_000);
+    it(`every S³ preset in the app at ${tag(size)}`, () => presets('s3', '#space=s3&v=1&play=0&kind=nope', size), 90_000);
   }
+
+  it('the embeds: R³ (its side floats over the view) and S³ without controls or plots (no side): the message under the views', async () => {
+    mkdirSync(DIR, { recursive: true });
+    const failures: string[] = [];
+    for (const [name, link] of [
+      ['r3', 'embed.html#v=2&family=lambda_mu&g=99,0'],
+      ['s3-bare', 'embed.html?controls=&plots=#space=s3&v=1&play=0&kind=nope'],
+    ] as const) {
+      const { page, errors } = await site.open(link, { width: 640, height: 420 });
+      await settle(page);
+      const s = await seen(page, APP, '.figure');
+      for (const p of problems(s, true)) failures.push(`${name}: ${p}`);
+      await page.screenshot({ path: join(DIR, `embed-${name}-640x420.png`) });
+      expect(errors, name).toEqual([]);
+      await page.context().close();
+    }
+    expect(failures).toEqual([]);
+  });
 
   for (const size of SIZES) {
     it(`every teaching figure, with a refused value, at ${tag(size)}`, async () => {
@@ -114,13 +133,17 @@ describe('layout: messages beside the curve, labels apart and inside', () => {
       for (const id of FIGURES) {
         await page.locator(`#${id}`).scrollIntoViewIfNeeded();
         await page.waitForFunction((i) => document.getElementById(i)!.dataset.state === 'ready', id, { timeout: 30_000 });
+        // The player paused (the layout is the same; the machine's time is not spent drawing it).
+        const where = `document.getElementById(${JSON.stringify(id)}).figure`;
+        await page.evaluate(`(() => { const f = ${where}; if (f.script.space === 's3') f.script.pause(); })()`);
         // A value beyond every range typed into the figure's first number field: refused, with a message.
-        const input = page.locator(`#${id} .panel .lil-controller.lil-number input >> visible=true`).first();
+        // (a shape parameter: its name shows its range, e.g. "λ [-3, 1]").
+        const input = page.locator(`#${id} .panel .lil-controller.lil-number`).filter({ has: page.locator('.lil-name', { hasText: '[' }) }).locator('input >> visible=true').first();
         await input.fill('1e9');
         await input.press('Enter');
         await page.waitForFunction((i) => document.querySelector(`#${i} :is(.notice, .warning)`) !== null, id, { timeout: 10_000 });
         await settle(page);
-        const s = await seen(page, `document.getElementById(${JSON.stringify(id)}).figure`, `#${id}`);
+        const s = await seen(page, where, `#${id}`);
         for (const p of problems(s, true)) failures.push(`${id}: ${p}`);
         await page.locator(`#${id}`).screenshot({ path: join(DIR, `teach-${id}-${tag(size)}.png`) });
       }
