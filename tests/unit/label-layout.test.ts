@@ -73,6 +73,20 @@ describe('point labels', () => {
     shown.forEach((a, i) => shown.slice(i + 1).forEach((b) => expect(apart(a, b)).toBe(true)));
   });
 
+  it('a label keeps clear of a joint badge when another side of its point is free', () => {
+    const p = point('P1', 100, 50);
+    const layer = { getBoundingClientRect: () => ({ left: 10, top: 20, right: 210, bottom: 120 }) };
+    (p.tag as Tag & { parentElement: unknown }).parentElement = layer;
+    // A badge over the label's first place (up and to the right of its point), in page px.
+    const badge: [number, number, number, number] = [100, 30, 140, 55];
+    const el = { style: { display: '' }, isConnected: true, getBoundingClientRect: () => ({ left: badge[0] + 10, top: badge[1] + 20, right: badge[2] + 10, bottom: badge[3] + 20 }) };
+    expect(apart(box(p.tag)!, badge)).toBe(false);
+    spreadLabels([p], camera, W, H, [el as never]);
+    const b = box(p.tag)!;
+    expect(apart(b, badge)).toBe(true);
+    expect(inside(b)).toBe(true);
+  });
+
   it('a label already hidden (behind the camera) stays hidden and takes no room', () => {
     const [a, b] = [point('P0', 100, 50), point('P1', 100, 50)];
     a.tag.style.display = 'none';

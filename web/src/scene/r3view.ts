@@ -287,7 +287,7 @@ export class R3View {
     const size = this.renderer.domElement;
     this.axes.update(this.camera, size.clientWidth, size.clientHeight);
     this.labels.render(this.scene, this.camera);
-    spreadLabels(this.handles, this.camera, size.clientWidth, size.clientHeight);
+    spreadLabels(this.handles, this.camera, size.clientWidth, size.clientHeight, this.jointLabels.map((o) => o.element));
     // The first frame that shows a curve is marked (time-to-first-frame benchmark).
     if (!this.firstFrameMarked && this.curves[0]!.object.visible) {
       this.firstFrameMarked = true;
