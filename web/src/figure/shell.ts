@@ -1,6 +1,6 @@
 /**
  * The frame both figures (R³ and S³) are built in: the DOM skeleton (views, side panel, plots,
- * message area), the notices (the link's at once), the sets legend over the first view, the
+ * the message tray at the top of the side panel), the notices (the link's at once), the sets legend over the first view, the
  * ways in for a state file (file picker and drag-and-drop, with its messages) and the PNG
  * export of a view. A figure fills the panel host, the plots and the views; the shell owns the
  * rest and removes it all on `destroy`.
@@ -8,7 +8,7 @@
 import { errorMessage } from '../i18n/errors';
 import { t } from '../i18n';
 import { download } from '../export/download';
-import { noticeText, type LinkNotice } from '../state/notice';
+import { loadLinkTables, noticeText, type LinkNotice } from '../state/notice';
 import { acceptStateFiles } from '../ui/fileDrop';
 import { Notices } from '../ui/notices';
 import { SET_COLORS } from '../ui/palette';
@@ -21,7 +21,7 @@ export interface ShellOptions<S> {
   wrap?: string;
   /** Boxes of the side panel between the parameter panel and the plots (the S³ analysis). */
   side?: readonly HTMLElement[];
-  /** What was wrong with the link, shown at once. */
+  /** What was wrong with the link, shown at once (the link tables loaded: `loadLinkTables`). */
   notices?: readonly LinkNotice[];
   /** Largest state file read. */
   maxFileBytes: number;
@@ -80,10 +80,12 @@ export function figureShell<S>(host: HTMLElement, opts: ShellOptions<S>): Figure
   side.setAttribute('aria-label', t('figure.side'));
   const panelHost = el('div', 'panel');
   const plots = el('div', 'plots');
-  side.append(panelHost, ...(opts.side ?? []), plots);
-  main.append(...box, side);
+  // The message tray heads the side panel: beside the views (below them on a phone), never
+  // over a curve, and a notice coming or going never resizes a view.
   const messages = el('div', 'messages');
-  root.append(main, messages);
+  side.append(messages, panelHost, ...(opts.side ?? []), plots);
+  main.append(...box, side);
+  root.append(main);
   host.appendChild(root);
   const notices = new Notices(messages);
   const legend = el('ol', 'set-legend');
@@ -110,6 +112,7 @@ export function figureShell<S>(host: HTMLElement, opts: ShellOptions<S>): Figure
     if (!result.ok) say(result.error);
     else if (!opts.open(result.state)) say(t('io.notDrawable'));
     else {
+      if (result.notices.length) await loadLinkTables();
       for (const n of result.notices) say(noticeText(n), n.kind, 0);
       notices.show(t('figure.opened', { file: file.name }), 'info');
     }

@@ -18,7 +18,7 @@
  */
 import { applyDocumentLang, pageLink, stripHashLang, t } from '../i18n';
 import { packHash, unpackHash } from '../state/link';
-import { langNotice, noticeText, type LinkNotice } from '../state/notice';
+import { langNotice, loadLinkTables, noticeText, type LinkNotice } from '../state/notice';
 import { connectParent, type Connection } from './embedMessages';
 import { isS3Hash } from '../state/space';
 import type { R3FigureHandle } from '../figure/mountR3';
@@ -73,10 +73,12 @@ export async function mountEmbed(root: HTMLElement): Promise<Embedded> {
 type Unpacked = ReturnType<typeof unpackHash>;
 
 async function mountR3(host: HTMLElement, unpacked: Unpacked, controls: string[] | undefined, plotIds: string[], setLink: (hash: string) => void): Promise<R3FigureHandle> {
+  // The link tables too: a parent's setState is answered with its notices' text at once.
   const [{ loadShapeSplines }, { mountR3 }, { hashToState, stateToHash }] = await Promise.all([
     import('../core/api'),
     import('../figure/mountR3'),
     import('../state/url'),
+    loadLinkTables(),
   ]);
   const { registry } = await loadShapeSplines();
   const parsed = hashToState(unpacked.hash, registry);
@@ -104,6 +106,7 @@ async function mountR3(host: HTMLElement, unpacked: Unpacked, controls: string[]
   if (plots.length === 0) figure.root.classList.add('no-plots');
   if (controls?.length === 0) figure.root.classList.add('no-controls');
   controlsToggle(figure.root);
+  placeTray(figure.root);
   setLink(stateToHash(figure.state()));
   connection = connectParent({
     space: 'r3',
@@ -125,6 +128,7 @@ async function mountS3(host: HTMLElement, unpacked: Unpacked, controls: string[]
     import('../figure/mountS3'),
     import('../presets_s3'),
     import('../state/s3'),
+    loadLinkTables(),
   ]);
   const api = await loadS3();
   const env = s3Env(api);
@@ -155,6 +159,7 @@ async function mountS3(host: HTMLElement, unpacked: Unpacked, controls: string[]
   if (!showOmega) figure.root.classList.add('no-plots');
   if (controls?.length === 0) figure.root.classList.add('no-controls');
   controlsToggle(figure.root);
+  placeTray(figure.root);
   setLink(s3StateToHash(figure.state()));
   connection = connectParent({
     space: 's3',
@@ -202,6 +207,16 @@ function controlsToggle(root: HTMLElement): void {
     true,
   );
   root.appendChild(button);
+}
+
+/**
+ * Where an embed shows its messages: in the side panel's tray when the side is a column beside
+ * the views (controls or a plot shown); otherwise in a strip under the views, which covers
+ * nothing (a side with nothing in it is hidden). Below 320 × 240 the tray folds with the panel.
+ */
+function placeTray(root: HTMLElement): void {
+  const tray = root.querySelector('.messages');
+  if (tray && root.classList.contains('no-controls') && root.classList.contains('no-plots')) root.append(tray);
 }
 
 /** Shows a state's notices in the figure (as a link's are) and returns their text. */
