@@ -42,6 +42,7 @@
 //!
 //! Every curve implements [`SphereCurve`], against which sampling is written once.
 
+pub mod arena;
 #[cfg(feature = "api")]
 pub mod batch;
 pub mod bezier;
