@@ -369,3 +369,79 @@ fn the_s3_facade_never_panics_and_its_outputs_are_finite_and_unit() {
         "the fuzzer must reach both outcomes: ok {ok}, err {err}"
     );
 }
+
+#[wasm_bindgen_test]
+fn the_arena_never_panics_and_its_output_is_finite() {
+    use shape_splines::js::arena::s3_arena;
+    use shape_splines::sphere::arena::METHODS;
+    let mut r = Rng(0x9E37_79B9_7F4A_7C15);
+    let (mut ok, mut err) = (0usize, 0usize);
+    let times = ["uniform", "chordal", "centripetal", "given", "bad"];
+    let aligns = ["given", "predecessor", "bad"];
+    for _ in 0..cases() / 200 {
+        let n = if r.below(6) == 0 {
+            r.below(12)
+        } else {
+            [2, 3, 4, 5][r.below(4)]
+        };
+        let pts = quats(&mut r, n);
+        let time = times[r.below(times.len())];
+        let given: Vec<f64> = if r.below(3) == 0 {
+            (0..n + r.below(2)).map(|_| r.value()).collect()
+        } else {
+            (0..n).map(|i| i as f64 + r.unit()).collect()
+        };
+        let mut ids = Vec::new();
+        let mut params = Vec::new();
+        for _ in 0..1 + r.below(4) {
+            let (id, count) = if r.below(20) == 0 {
+                ("nope", 0)
+            } else {
+                METHODS[r.below(METHODS.len())]
+            };
+            ids.push(id);
+            let mild = r.below(2) == 0;
+            for k in 0..count + usize::from(r.below(15) == 0) {
+                params.push(if mild {
+                    if id == "shape-spline" && k == 3 {
+                        1.0
+                    } else {
+                        r.unit() - 0.5
+                    }
+                } else {
+                    r.value()
+                });
+            }
+        }
+        let samples = if r.below(10) == 0 {
+            r.below(4) as u32
+        } else {
+            2 + r.below(40) as u32
+        };
+        let reference = r.below(6) as i32 - 1;
+        let align = aligns[r.below(aligns.len())];
+        match s3_arena(
+            &pts,
+            time,
+            &given,
+            align,
+            &ids.join(","),
+            &params,
+            samples,
+            reference,
+        ) {
+            Ok(v) => {
+                assert!(finite(&v), "arena {ids:?} {pts:?} → non-finite");
+                ok += 1;
+            }
+            Err(e) => {
+                assert!(is_typed_error(&e));
+                err += 1;
+            }
+        }
+    }
+    assert!(
+        ok > 20 && err > 20,
+        "the fuzzer must reach both outcomes: ok {ok}, err {err}"
+    );
+}

@@ -370,3 +370,51 @@ fn a_long_spline_is_evaluable_over_its_whole_domain() {
     }
     assert!(s3_evaluate("spline", &keys, &params, 1.0, &[3.0 * end], 0).is_err());
 }
+
+#[wasm_bindgen_test]
+fn the_arena_runs_example_3_and_throws_coded_errors() {
+    use shape_splines::js::arena::s3_arena;
+    let out = s3_arena(
+        &EX3,
+        "chordal",
+        &[],
+        "predecessor",
+        "slerp,squad,kim-kim-shin",
+        &[],
+        20,
+        0,
+    )
+    .unwrap();
+    assert_eq!(&out[..3], &[6.0, 3.0, 20.0]);
+    // the aligned keyframes are unit, the times start at 0 and increase
+    let (times, keys) = (&out[3..9], &out[9..33]);
+    assert_eq!(times[0], 0.0);
+    assert!(times.windows(2).all(|w| w[1] > w[0]));
+    assert!(keys.chunks(4).all(|q| (norm(q) - 1.0).abs() < 1e-12));
+    let e = s3_arena(
+        &EX3[..8],
+        "given",
+        &[0.0, 0.0],
+        "given",
+        "slerp",
+        &[],
+        20,
+        -1,
+    )
+    .unwrap_err();
+    assert_eq!(field(&e, "code"), JsValue::from_str("not-positive"));
+    let e = s3_arena(&EX3, "uniform", &[], "given", "hermite", &[], 20, -1).unwrap_err();
+    assert_eq!(field(&e, "code"), JsValue::from_str("unknown-family"));
+    let e = s3_arena(
+        &EX3,
+        "uniform",
+        &[],
+        "given",
+        "cumulative",
+        &[0.0, 0.0],
+        20,
+        -1,
+    )
+    .unwrap_err();
+    assert_eq!(field(&e, "code"), JsValue::from_str("wrong-length"));
+}

@@ -89,6 +89,8 @@ macro_rules! wrapper {
 #[cfg(feature = "r3")]
 pub mod api;
 #[cfg(feature = "api")]
+pub mod arena;
+#[cfg(feature = "api")]
 pub mod batch;
 pub mod error;
 #[cfg(feature = "api")]
