@@ -39,6 +39,8 @@
 //! - [`flat`] — the stateless entry points on flat scalar-first arrays (the API's functions);
 //!   [`constructions`] — the same for the constructions of chapter 3 (the library's `s3c`).
 //! - [`examples`] — the data of the thesis's examples 1–3 (3.3).
+//! - `arena` — the rotation-spline arena (issue 16): the standard methods of animation and
+//!   ours on the same keyframes, with their measurements (cargo feature `api` only).
 //!
 //! Every curve implements [`SphereCurve`], against which sampling is written once.
 

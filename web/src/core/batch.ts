@@ -18,6 +18,7 @@ import { flat, shapeSplinesOn, type CurveSpec, type ShapeSplines } from './r3api
 import { flatParams, flatQuats, s3ApiOn, type S3Api, type S3CurveSpec } from './s3core.js';
 import { r3ConstructionsOn, type R3Constructions } from './r3constructions.js';
 import { s3ConstructionsOn, type S3Constructions } from './s3constructions.js';
+import { s3ArenaOn, type ArenaInput, type ArenaResult } from './s3arena.js';
 import { f64View } from './views.js';
 import { WasmModule, type WasmSource } from './wasm.js';
 
@@ -137,6 +138,8 @@ export interface Library {
   s3Batch(): S3Batching;
   /** Every S³ construction of chapter 3 in f64: the algebra on any quaternion, Algorithm 1's levels, Theorem 1, the spline's quantities (./s3constructions.ts). */
   readonly s3c: S3Constructions;
+  /** The rotation-spline arena (issue 16): the S³ methods on the same keyframes and times, sampled and measured (./s3arena.ts). */
+  arena(input: ArenaInput): ArenaResult;
 }
 
 /**
@@ -158,5 +161,6 @@ export async function loadLibrary(source?: WasmSource): Promise<Library> {
     r3Batch: () => new R3Batching(degreeOf),
     s3Batch: () => new S3Batching(),
     s3c: s3ConstructionsOn(lib),
+    arena: s3ArenaOn(lib),
   };
 }

@@ -12,6 +12,7 @@
 import type { S3Batching } from '../core/batch.js';
 import type { S3Api } from '../core/s3core.js';
 import type { S3Constructions } from '../core/s3constructions.js';
+import type { ArenaInput, ArenaResult } from '../core/s3arena.js';
 import { S3UniformSampling } from '../core/s3uniform.js';
 import { loadAll } from './index.js';
 import type { WasmSource } from './source.js';
@@ -22,6 +23,7 @@ export { S3_KINDS, PROJECTIONS } from '../core/s3core.js';
 export { S3Batching } from '../core/batch.js';
 export type { S3BezierSpec, S3SplineSpec, S3JointCheck, S3Limits, S3Constructions } from '../core/s3constructions.js';
 export { S3UniformSampling, MAX_UNIFORM_POINTS } from '../core/s3uniform.js';
+export { ARENA_METHODS, type ArenaMethod, type ArenaMethodId, type ArenaTimes, type ArenaAlignment, type ArenaContinuity, type ArenaInput, type ArenaJoint, type ArenaMetrics, type ArenaMethodResult, type ArenaResult } from '../core/s3arena.js';
 export type { WasmSource } from './source.js';
 
 /** The S³ API of the package: `evaluate`, `derivative`, `sampleUniform` on the fast kernels, and zero-copy forms. */
@@ -32,10 +34,12 @@ export interface S3Library extends S3Api {
   batch(): S3Batching;
   /** A new zero-copy uniform sampler of an Algorithm-1 curve. */
   uniform(): S3UniformSampling;
+  /** The rotation-spline arena: methods on the same keyframes, times and alignment, sampled and measured (continuity, max |ω|, |ω̇|, energy, turning, spread, angle to a reference). */
+  arena(input: ArenaInput): ArenaResult;
 }
 
 /** Loads the library module once (see `loadShapeSplines`) and returns the S³ API. */
 export async function loadS3(source?: WasmSource): Promise<S3Library> {
   const lib = await loadAll(source);
-  return { ...lib.s3, constructions: lib.s3c, batch: () => lib.s3Batch(), uniform: () => new S3UniformSampling() };
+  return { ...lib.s3, constructions: lib.s3c, batch: () => lib.s3Batch(), uniform: () => new S3UniformSampling(), arena: lib.arena };
 }
