@@ -345,7 +345,7 @@ fn metrics_agree_with_dense_sample_integration() {
         let ts = &r.ts;
         for m in &r.methods {
             // turning = the length on S³ of the sampled polygon
-            // (each corner of a C⁰ method cuts O(h) off the polygon, h the sample step)
+            // (the chords cut O(h²) off, and each corner of a C⁰ method O(h), h the step)
             let len: f64 = m
                 .samples
                 .q
@@ -360,43 +360,52 @@ fn metrics_agree_with_dense_sample_integration() {
                 .count() as f64;
             let h = ts[1] - ts[0];
             assert!(
-                (m.metrics.turning - len).abs() < 1e-8 * len + corners * h * m.metrics.max_omega,
+                (m.metrics.turning - len).abs() < 1e-7 * len + corners * h * m.metrics.max_omega,
                 "{} turning {} vs {len}",
                 m.curve.id(),
                 m.metrics.turning
             );
-            // energy interior = trapezoid of |ω̇|² over the samples
-            let e: f64 = (1..ts.len())
-                .map(|j| {
-                    0.5 * (ts[j] - ts[j - 1])
-                        * (m.samples.omega_dot[j].powi(2) + m.samples.omega_dot[j - 1].powi(2))
-                })
-                .sum();
+            // energy interior, turning and spread by the trapezoid rule inside each piece
+            // (its one-sided values at the breaks), 2000 panels a piece
+            let c = m.curve.as_ref();
+            let br = c.breaks();
+            let (mut e, mut w1, mut w2) = (0.0, 0.0, 0.0);
+            for k in 0..br.len() - 1 {
+                let p = 2000;
+                let dt = (br[k + 1] - br[k]) / p as f64;
+                for i in 0..=p {
+                    let t = br[k] + dt * i as f64;
+                    let wt = if i == 0 || i == p { 0.5 * dt } else { dt };
+                    let w = c.piece_omega(k, t).unwrap().length();
+                    let a = c.piece_omega_dot(k, t).unwrap().length();
+                    e += wt * a * a;
+                    w1 += wt * w;
+                    w2 += wt * w * w;
+                }
+            }
             let x = &m.metrics;
+            let id = c.id();
             assert!(
-                (x.energy_interior - e).abs() < 1e-3 * (1.0 + e),
-                "{} energy {} vs {e}",
-                m.curve.id(),
+                (x.energy_interior - e).abs() < 1e-5 * (1.0 + e),
+                "{id} energy {} vs {e}",
                 x.energy_interior
             );
-            // max |ω| is at least every sample's, and at most slightly more
-            let smax = m.samples.omega.iter().copied().fold(0.0, f64::max);
-            assert!(x.max_omega >= smax && x.max_omega < smax * 1.001 + 1e-12);
-            // spread by the samples (trapezoid means)
-            let mean = |f: &dyn Fn(usize) -> f64| {
-                (1..ts.len())
-                    .map(|j| 0.5 * (ts[j] - ts[j - 1]) * (f(j) + f(j - 1)))
-                    .sum::<f64>()
-                    / (ts[ts.len() - 1] - ts[0])
-            };
-            let w = &m.samples.omega;
-            let (a, b) = (mean(&|j| w[j]), mean(&|j| w[j] * w[j]));
-            let spread = (b - a * a).max(0.0).sqrt();
             assert!(
-                (x.spread - spread).abs() < 1e-4 * (1.0 + spread),
-                "{} spread",
-                m.curve.id()
+                (x.turning - w1).abs() < 2e-6 * w1,
+                "{id} turning {} vs {w1}",
+                x.turning
             );
+            let span = br[br.len() - 1] - br[0];
+            let spread = (w2 / span - (w1 / span).powi(2)).max(0.0).sqrt();
+            assert!(
+                (x.spread - spread).abs() < 1e-5 * (1.0 + spread),
+                "{id} spread {} vs {spread}",
+                x.spread
+            );
+            // max |ω| is at least every sample's, and beyond them by at most h max|ω̇|
+            let smax = m.samples.omega.iter().copied().fold(0.0, f64::max);
+            let h = ts[1] - ts[0];
+            assert!(x.max_omega >= smax && x.max_omega <= smax + h * x.max_omega_dot + 1e-12);
         }
     }
 }
