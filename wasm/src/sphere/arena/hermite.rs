@@ -42,16 +42,19 @@ use crate::sphere::slerp::GreatArc;
 pub struct BezierChain {
     breaks: Vec<f64>,
     control: Vec<[DQuat; 4]>,
+    /// The first level's arcs b0b1, b1b2, b2b3 of each segment (fixed: built once).
+    arcs: Vec<[GreatArc; 3]>,
 }
 
 const WHAT: &str = "arena keyframes (cubic Bézier segment)";
 
 impl BezierChain {
     /// The chain with the leaving and arriving tangents `out[i]`, `inc[i]` at each keyframe
-    /// (body frame, local units of the segment they belong to).
-    pub fn new(track: &Track, out: &[DVec3], inc: &[DVec3]) -> Self {
+    /// (body frame, local units of the segment they belong to). Errors:
+    /// [`CurveError::Antipodal`] (two consecutive control points antipodal).
+    pub fn new(track: &Track, out: &[DVec3], inc: &[DVec3]) -> Result<Self, CurveError> {
         let q = track.keys();
-        let control = (0..track.intervals())
+        let control: Vec<[DQuat; 4]> = (0..track.intervals())
             .map(|i| {
                 [
                     q[i],
@@ -61,10 +64,19 @@ impl BezierChain {
                 ]
             })
             .collect();
-        Self {
+        let arcs = control
+            .iter()
+            .enumerate()
+            .map(|(k, b)| {
+                let arc = |j: usize| GreatArc::new_unit(b[j], b[j + 1], WHAT, k);
+                Ok([arc(0)?, arc(1)?, arc(2)?])
+            })
+            .collect::<Result<_, CurveError>>()?;
+        Ok(Self {
             breaks: track.times().to_vec(),
             control,
-        }
+            arcs,
+        })
     }
 
     /// The control points b0..b3 of each segment.
@@ -74,11 +86,9 @@ impl BezierChain {
 
     /// q and dq/du of segment k at u by the slerp de Casteljau recursion.
     pub fn segment(&self, k: usize, u: f64) -> Result<(DQuat, DQuat), CurveError> {
-        let b = &self.control[k];
         let mut p = [DQuat::IDENTITY; 3];
         let mut d = [DQuat::IDENTITY; 3];
-        for j in 0..3 {
-            let arc = GreatArc::new_unit(b[j], b[j + 1], WHAT, k)?;
+        for (j, arc) in self.arcs[k].iter().enumerate() {
             p[j] = arc.point(u);
             d[j] = arc.tangent(u);
         }
@@ -122,7 +132,7 @@ impl CatmullRom {
             out.push(per_time * after);
             inc.push(per_time * before);
         }
-        Ok(Self(BezierChain::new(track, &out, &inc)))
+        Ok(Self(BezierChain::new(track, &out, &inc)?))
     }
 }
 
@@ -170,7 +180,7 @@ impl KochanekBartels {
             inc.push(n_ * (2.0 * before / sum));
         }
         Ok(Self {
-            chain: BezierChain::new(track, &out, &inc),
+            chain: BezierChain::new(track, &out, &inc)?,
             tcb: [t, c, b],
         })
     }

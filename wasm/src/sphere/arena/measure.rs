@@ -19,7 +19,7 @@
 //!   ([`super::run`]).
 //!
 //! The integrals are by Gauss–Legendre, 5 nodes on each of ⌈N/(5·pieces)⌉ equal panels of
-//! every piece (N the sample count), never across a break.
+//! every piece (N the sample count; at least 2, at most [`MAX_PANELS`]), never across a break.
 
 use glam::DQuat;
 
@@ -208,6 +208,11 @@ const GL5: [(f64, f64); 5] = [
     (0.906_179_845_938_664, 0.236_926_885_056_189_1),
 ];
 
+/// Most Gauss–Legendre panels per piece: the integrands are analytic inside a piece, and 8
+/// panels of 5 nodes integrate them to rounding at any sample count (tested against dense
+/// trapezoids), so the cost of the integrals does not grow with the samples.
+pub const MAX_PANELS: usize = 8;
+
 /// The measurements of `c` with its `samples` (at N times: the quadrature's panel count).
 pub fn measure(c: &dyn ArenaCurve, samples: &Samples) -> Result<Metrics, CurveError> {
     let b = c.breaks();
@@ -228,7 +233,7 @@ pub fn measure(c: &dyn ArenaCurve, samples: &Samples) -> Result<Metrics, CurveEr
     };
     let max_omega = fold(0.0, &samples.omega, &|j| j.omega);
     let max_omega_dot = fold(0.0, &samples.omega_dot, &|j| j.omega_dot);
-    let panels = samples.q.len().div_ceil(5 * pieces).max(1);
+    let panels = samples.q.len().div_ceil(5 * pieces).clamp(2, MAX_PANELS);
     let (mut e, mut w1, mut w2) = (0.0, 0.0, 0.0);
     for k in 0..pieces {
         let h = (b[k + 1] - b[k]) / panels as f64;
