@@ -113,7 +113,8 @@ export async function mountR3Figure(host: HTMLElement, opts: R3FigureOptions): P
     },
     open(s) {
       if (destroyed) return false;
-      state = clamped(s);
+      // The file's state, seen as the projector mode says (a presentation choice, not the file's).
+      state = clamped({ ...s, display: { ...s.display, ...(state.display.projector ? { projector: true } : {}) } });
       view.setCamera(state.camera);
       renderer.layout(state);
       changed(true, true);

@@ -17,6 +17,7 @@ import type { R3Change } from './r3actions';
 import { jointBadges, legendLines } from './r3badges';
 import { PLOT_SAMPLES, type R3Plots } from './r3plots';
 import type { FigureShell } from './shell';
+import { applyProjector } from '../ui/projector';
 
 export interface R3RenderParts {
   registry: Registry;
@@ -116,6 +117,9 @@ export function r3Renderer(p: R3RenderParts): R3Renderer {
     const active = samplers[state.active]!;
     const first = samplers[0]!;
     view.setPolygon(first.polygon, () => first.polygon);
+    const projector = !!state.display.projector;
+    panel.showProjector(projector);
+    if (applyProjector(shell.root, [...view.curves, view.polygon], projector)) view.requestRender();
     view.setNet(state.display.net ? active.net : null, () => active.net);
     view.setComb(state.display.comb ? active.comb : null, () => active.comb);
     plots.schedule(state);

@@ -74,7 +74,9 @@ export async function mountS3Figure(host: HTMLElement, opts: S3FigureOptions): P
     maxFileBytes: MAX_IMPORT_BYTES,
     parse: (text) => parseS3File(text, env),
     open(s) {
-      if (destroyed || !start(s, false, true)) return false;
+      // The file's state, seen as the projector mode says (a presentation choice, not the file's).
+      const shown = { ...s, display: { ...s.display, ...(state.display.projector ? { projector: true } : {}) } };
+      if (destroyed || !start(shown, false, true)) return false;
       changed(true, true);
       return true;
     },

@@ -21,6 +21,7 @@ import type { S3Panel } from '../ui/s3panel';
 import type { S3Change } from './s3actions';
 import { S3_CLIP_RADIUS, analysisRows, legendLines, s3Warnings, setHead } from './s3analysis';
 import type { FigureShell } from './shell';
+import { applyProjector } from '../ui/projector';
 
 export const S3_MAX_CHORD = 0.03;
 const NONE: readonly number[] = [];
@@ -203,6 +204,7 @@ export function s3Renderer(p: S3RenderParts): S3Renderer {
       view.setCurve(i, i < s.sets.length && defined(i) ? sm!.line : null, i === s.active, () => sm!.line);
     }
     view.setPolygon(s.display.polygon && shape ? shape.polygon : null, () => shape!.polygon);
+    if (applyProjector(shell.root, [...view.curves, view.polygon], !!s.display.projector)) view.requestRender();
     view.setNet(s.display.net && ok ? a.net : null, () => a.net);
     const grid = s.display.grid ? (shape ? shape.grid : bareGrid(s)) : null;
     view.setGrid(grid, shape ? () => shape.grid : undefined);

@@ -64,6 +64,8 @@ export const UI_EN = {
   'panel.resetView': 'Reset view',
   'panel.undo': 'Undo (Ctrl+Z)',
   'panel.redo': 'Redo (Ctrl+Shift+Z)',
+  'panel.projector': 'Projector mode (lecture hall)',
+  'panel.projectorTitle': 'Thick curves, large labels and high contrast, for a lecture hall’s projector',
   'panel.thesisRange': 'thesis',
   'panel.sliderTitle': '{label}: non-negative basis for {min} ≤ {label} ≤ {max}; allowed {hardMin} … {hardMax}',
 

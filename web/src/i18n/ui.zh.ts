@@ -60,6 +60,8 @@ export const UI_ZH: Record<keyof typeof UI_EN, string> = {
   'panel.resetView': '重置视角',
   'panel.undo': '撤销 (Ctrl+Z)',
   'panel.redo': '重做 (Ctrl+Shift+Z)',
+  'panel.projector': '投影模式（报告厅）',
+  'panel.projectorTitle': '粗曲线、大标签、高对比度，适合报告厅的投影仪',
   'panel.thesisRange': '论文',
   'panel.sliderTitle': '{label}：当 {min} ≤ {label} ≤ {max} 时基函数非负；允许范围 {hardMin} … {hardMax}',
 

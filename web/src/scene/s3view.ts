@@ -283,7 +283,7 @@ export class S3View {
   setCurve(set: number, line: Float32Array | null, active = false, source?: () => Float32Array): void {
     const c = this.curves[set];
     if (!c) return;
-    c.material.linewidth = active ? 4 : 2.5;
+    c.setWidth(active ? 4 : 2.5);
     this.show(c, line, source);
   }
 

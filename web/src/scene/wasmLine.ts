@@ -16,8 +16,12 @@ export class WasmLine {
   private buffer: InstancedInterleavedBuffer | undefined;
   /** Where the view came from (a sampler's getter): asked again when the view was detached. */
   private source: (() => Float32Array) | undefined;
+  /** The width asked for (pixels) and the factor it is drawn with (projector mode: > 1). */
+  private base: number;
+  private factor = 1;
 
   constructor(color: string, linewidth: number, opts: { opacity?: number } = {}) {
+    this.base = linewidth;
     this.material = new LineMaterial({
       color,
       linewidth,
@@ -57,6 +61,18 @@ export class WasmLine {
     if (!this.source || !this.buffer || !this.object.visible || this.buffer.array.byteLength !== 0) return;
     const fresh = this.source();
     if (fresh.length) this.update(fresh, this.source);
+  }
+
+  /** The line's width in pixels (before the factor of {@link setWidthFactor}). */
+  setWidth(px: number): void {
+    this.base = px;
+    this.material.linewidth = px * this.factor;
+  }
+
+  /** Draws the line `factor` times as wide (projector mode); 1 is the normal width. */
+  setWidthFactor(factor: number): void {
+    this.factor = factor;
+    this.material.linewidth = this.base * factor;
   }
 
   setResolution(width: number, height: number): void {

@@ -54,6 +54,8 @@ export interface S3Display {
   net: boolean;
   /** The reference grid. */
   grid: boolean;
+  /** Projector mode (link field `projector=1`, as in R³); absent: off. */
+  projector?: boolean;
 }
 
 export interface S3State {

@@ -7,6 +7,7 @@
  *   #space=s3&v=1&kind=spline&q=w,x,y,z;w,x,y,z;…&p=λ1,λ2,λ3;…&p1=…&p2=…&p3=…&lab=A;B;C
  *    &s=1&proj=stereo-neg&rot=wx,wy,wz,xy,xz,yz&pole=w,x,y,z&samples=256&active=0&seg=0&all=1
  *    &poly=1&net=0&grid=1&play=1&t=0&speed=1&key=-1&pt=0&cam=px,py,pz;tx,ty,tz&bcam=px,py,pz;tx,ty,tz
+ *    &projector=1
  *
  * - `kind`: `bezier` (Algorithm 1, degree = points − 1), `spline` (G¹ spline through the
  *   points), `cumulative` (3.4, four points).
@@ -24,6 +25,7 @@
  *   speed in loops per 6 s); `key`: the keyframe being edited (−1: none); `pt`: the selected
  *   point (its coordinates are in the panel; the keyframe being edited, if any); `cam`: the camera of
  *   the projection view; `bcam`: the camera of the orientation view (the rigid body).
+ * - `projector=1`: projector mode (thick lines, large labels; written only when on).
  *
  * Parsing is field by field: a missing or wrong field falls back to its default (a number out
  * of range is clamped) with a notice; the valid fields are kept. Nothing read from a link is
@@ -65,7 +67,7 @@ const lists = (v: readonly (readonly number[])[]): string => v.map(list).join(';
 const setKey = (i: number): string => (i === 0 ? 'p' : `p${i}`);
 const KNOWN = new Set([
   'space', 'v', 'kind', 'q', 'p', 'p1', 'p2', 'p3', 'lab', 's', 'proj', 'rot', 'pole', 'samples', 'active', 'seg', 'all',
-  'poly', 'net', 'grid', 'play', 't', 'speed', 'key', 'pt', 'cam', 'bcam',
+  'poly', 'net', 'grid', 'play', 't', 'speed', 'key', 'pt', 'cam', 'bcam', 'projector',
 ]);
 
 /** The hash (without '#') for an S³ state. */
@@ -95,6 +97,7 @@ export function s3StateToHash(s: S3State): string {
   q.set('pt', String(s.point));
   q.set('cam', lists([s.camera.position, s.camera.target]));
   q.set('bcam', lists([s.bodyCamera.position, s.bodyCamera.target]));
+  if (s.display.projector) q.set('projector', '1');
   return q.toString().replace(/%2C/g, ',').replace(/%3B/g, ';');
 }
 
@@ -306,6 +309,7 @@ export function hashToS3State(hash: string, env: S3Env): ParsedS3State {
   s.segmentSel = ranged('seg', 'seg', 0, nLists - 1, Math.min(s.segmentSel, nLists - 1), true);
   s.allAtOnce = flag('all', s.allAtOnce);
   s.display = { polygon: flag('poly', s.display.polygon), net: flag('net', s.display.net), grid: flag('grid', s.display.grid) };
+  if (flag('projector', false)) s.display.projector = true;
   s.play = flag('play', s.play);
   s.t = ranged('t', 't', 0, 1, s.t);
   s.speed = ranged('speed', 'speed', SPEED.min, SPEED.max, s.speed);

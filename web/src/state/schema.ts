@@ -37,6 +37,9 @@ export interface DisplayState {
   net: boolean;
   /** Curvature and torsion plotted over the parameter t or the arc length s. */
   plotX: 't' | 's';
+  /** Projector mode (link field `projector=1`): thick curve and polygon, large labels, high
+   * contrast, for a lecture hall. Absent: off. */
+  projector?: boolean;
 }
 
 export interface ViewState {

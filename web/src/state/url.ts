@@ -2,10 +2,11 @@
  * The URL schema (hash part), version 2:
  *
  *   #v=2&family=beta&n=3&pts=x,y,z;x,y,z;…&closed=1&g=…&s=a,b;c,d&j=…&g1=…&s1=…&j1=…
- *    &active=0&sel=0,0&pt=2&all=1&samples=256&comb=1&cs=1&net=0&x=t&cam=px,py,pz;tx,ty,tz
+ *    &active=0&sel=0,0&pt=2&all=1&samples=256&comb=1&cs=1&net=0&x=t&cam=px,py,pz;tx,ty,tz&projector=1
  *
  * `g`, `s`, `j` are parameter set A's global values, per-segment lists (';' between segments)
  * and per-joint lists; `g1`/`s1`/`j1` … `g3`/`s3`/`j3` are sets B–D of the overlay.
+ * `projector=1`: projector mode (thick lines, large labels; written only when on).
  * Version 1 (`p` = global values, no sets, no display fields) is migrated on read, with an
  * info notice saying so.
  *
@@ -33,7 +34,7 @@ import {
 } from './schema';
 
 const SET_FIELDS = ['g', 's', 'j', 'g1', 's1', 'j1', 'g2', 's2', 'j2', 'g3', 's3', 'j3'];
-const KNOWN = new Set(['v', 'family', 'n', 'pts', 'closed', 'active', 'sel', 'pt', 'all', 'samples', 'comb', 'cs', 'net', 'x', 'cam', ...SET_FIELDS]);
+const KNOWN = new Set(['v', 'family', 'n', 'pts', 'closed', 'active', 'sel', 'pt', 'all', 'samples', 'comb', 'cs', 'net', 'x', 'cam', 'projector', ...SET_FIELDS]);
 /** Longest value read per field (a longer one is refused by its length, not parsed): the
  * polygon and the per-segment and per-joint lists are long, global values and the camera a few
  * numbers, everything else one number or word. */
@@ -70,6 +71,7 @@ export function stateToHash(s: ViewState): string {
   if (s.display.combScale !== COMB_SCALE.default) q.set('cs', num(s.display.combScale));
   if (s.display.net) q.set('net', '1');
   if (s.display.plotX !== 't') q.set('x', s.display.plotX);
+  if (s.display.projector) q.set('projector', '1');
   q.set('cam', lists([s.camera.position, s.camera.target]));
   // Keep separators readable: URLSearchParams escapes ',' and ';' which links do not need.
   return q.toString().replace(/%2C/g, ',').replace(/%3B/g, ';');
@@ -286,6 +288,7 @@ export function hashToState(hash: string, registry: Registry): ParsedState {
 
   s.display.comb = flag('comb', false);
   s.display.net = flag('net', false);
+  if (flag('projector', false)) s.display.projector = true;
   const cs = get('cs');
   if (cs !== undefined) {
     const x = parseNumber(cs);

@@ -1,10 +1,12 @@
 /**
- * The parameter panel (lil-gui), generated from the registry: family, degree, closure,
- * samples; the active parameter set's global sliders; the selected segment's and joint's
- * sliders (or all at once); parameter sets A–D for overlays; display toggles; point editing;
- * presets and share / reset actions. Every slider spans its parameter's hard range, shows the
- * non-negativity range (and the thesis's stated range where it differs) in its label, and
- * has a numeric entry field.
+ * The parameter panel (lil-gui), generated from the registry, in the thesis's order: the
+ * curve (family, degree, closure, preset); the active parameter set's shape parameters (global
+ * sliders, then the selected segment's and joint's, or all at once); the control points;
+ * parameter sets A–D for overlays; the display (comb, nets, plot axis, samples, projector mode,
+ * reset view); export / import and Share. Every slider is named by its thesis symbol, spans its
+ * parameter's hard range, shows the non-negativity range (and the thesis's stated range where
+ * it differs) beside the symbol, and has a numeric entry field. On a phone every group but the
+ * shape parameters starts folded (`panelLayout.ts`; the look is `panel.css`'s).
  */
 import GUI, { type Controller } from 'lil-gui';
 import type { ParamSpec, Registry, Scope } from '../families';
@@ -13,6 +15,7 @@ import { COMB_SCALE, MAX_SETS, SAMPLES, SET_NAMES, type ViewState } from '../sta
 import { familyName, presetLabel, t } from '../i18n';
 import { rawNumberEntry } from './rawNumber';
 import { addExportMenu } from './exportMenu';
+import { addProjectorToggle, fillWidth, foldForPhone, symbolName, unfoldAll } from './panelLayout';
 
 export interface PanelEvents {
   onFamily(id: string): void;
@@ -36,9 +39,10 @@ export interface PanelEvents {
 
 type Model = Record<string, number | string | boolean | (() => void)>;
 
-function label(spec: ParamSpec): string {
+/** The range shown beside a slider's symbol: non-negativity range, and the thesis's where it differs. */
+function rangeText(spec: ParamSpec): string {
   const stated = spec.stated ? `; ${t('panel.thesisRange')}: [${spec.stated[0]}, ${spec.stated[1]}]` : '';
-  return `${spec.label}  [${fmt(spec.min)}, ${fmt(spec.max)}]${stated}`;
+  return `  [${fmt(spec.min)}, ${fmt(spec.max)}]${stated}`;
 }
 
 const fmt = (x: number): string => String(Number(x.toPrecision(6)));
@@ -61,6 +65,8 @@ export class Panel {
   private readonly allController: Controller;
   private activeController: Controller | undefined;
   private readonly displayControllers: Controller[] = [];
+  private readonly projectorController: Controller;
+  private readonly pointButtons: Controller[];
   private configKey = '';
 
   constructor(
@@ -69,9 +75,7 @@ export class Panel {
     private readonly events: PanelEvents,
   ) {
     this.gui = new GUI({ container, title: t('panel.title'), injectStyles: false });
-    // Fill the side panel instead of lil-gui's fixed default width.
-    this.gui.domElement.style.setProperty('--width', '100%');
-    this.gui.domElement.style.width = '100%';
+    fillWidth(this.gui);
     const m = this.model;
     const familyOptions = Object.fromEntries(registry.families.map((f) => [`${familyName(f)} (${f.section})`, f.id]));
     Object.assign(m, {
@@ -89,15 +93,28 @@ export class Panel {
     this.familyController = this.gui.add(m, 'family', familyOptions).name(t('panel.family')).onChange((v: string) => events.onFamily(v));
     this.degreeController = this.gui.add(m, 'degree', 1, 10, 1).name(t('panel.degree')).onFinishChange((v: number) => events.onDegree(v));
     this.closedController = this.gui.add(m, 'closed').name(t('panel.closed')).onChange((v: boolean) => events.onClosed(v));
-    this.samplesController = this.gui
-      .add(m, 'samples', SAMPLES.min, SAMPLES.max, 1)
-      .name(t('panel.samples'))
-      .onChange((v: number) => events.onSamples(v, false))
-      .onFinishChange((v: number) => events.onSamples(v, true));
+    const presetOptions = Object.fromEntries([[t('panel.choose'), ''], ...PRESETS.map((p) => [presetLabel(p), p.id])]);
+    const preset = this.gui
+      .add(m, 'preset', presetOptions)
+      .name(t('panel.preset'))
+      .onChange((id: string) => {
+        if (id) events.onPreset(id);
+      });
     this.globalFolder = this.gui.addFolder(t('panel.shapeParams'));
     this.segmentFolder = this.gui.addFolder(t('panel.segmentParams'));
     this.jointFolder = this.gui.addFolder(t('panel.jointParams'));
     this.allController = this.gui.add(m, 'all').name(t('panel.allAtOnce')).onChange((v: boolean) => events.onAllAtOnce(v));
+    this.pointsFolder = this.gui.addFolder(t('panel.points'));
+    m.addPoint = () => events.onPointAction('add');
+    m.insertPoint = () => events.onPointAction('insert');
+    m.deletePoint = () => events.onPointAction('delete');
+    m.resetPoints = () => events.onResetPoints();
+    this.pointButtons = [
+      this.pointsFolder.add(m, 'addPoint').name(t('panel.addPoint')),
+      this.pointsFolder.add(m, 'insertPoint').name(t('panel.insertPoint')),
+      this.pointsFolder.add(m, 'deletePoint').name(t('panel.deletePoint')),
+    ];
+    this.pointsFolder.add(m, 'resetPoints').name(t('panel.resetPoints'));
     this.setsFolder = this.gui.addFolder(t('panel.sets'));
     m.addSet = () => events.onAddSet();
     m.removeSet = () => events.onRemoveSet();
@@ -117,20 +134,14 @@ export class Panel {
         .name(t('panel.plotOver'))
         .onChange((v: 't' | 's') => events.onDisplay({ plotX: v }, true)),
     );
-    this.pointsFolder = this.gui.addFolder(t('panel.points'));
-    m.addPoint = () => events.onPointAction('add');
-    m.insertPoint = () => events.onPointAction('insert');
-    m.deletePoint = () => events.onPointAction('delete');
-    this.pointsFolder.add(m, 'addPoint').name(t('panel.addPoint'));
-    this.pointsFolder.add(m, 'insertPoint').name(t('panel.insertPoint'));
-    this.pointsFolder.add(m, 'deletePoint').name(t('panel.deletePoint'));
-    const presetOptions = Object.fromEntries([[t('panel.choose'), ''], ...PRESETS.map((p) => [presetLabel(p), p.id])]);
-    const preset = this.gui
-      .add(m, 'preset', presetOptions)
-      .name(t('panel.preset'))
-      .onChange((id: string) => {
-        if (id) events.onPreset(id);
-      });
+    this.samplesController = display
+      .add(m, 'samples', SAMPLES.min, SAMPLES.max, 1)
+      .name(t('panel.samples'))
+      .onChange((v: number) => events.onSamples(v, false))
+      .onFinishChange((v: number) => events.onSamples(v, true));
+    this.projectorController = addProjectorToggle(display, m, (on) => events.onDisplay({ projector: on }, true));
+    m.resetView = () => events.onResetView();
+    display.add(m, 'resetView').name(t('panel.resetView'));
     addExportMenu(
       this.gui,
       m,
@@ -145,12 +156,8 @@ export class Panel {
       (kind) => events.onExport(kind),
     );
     m.share = () => events.onShare();
-    m.resetPoints = () => events.onResetPoints();
-    m.resetView = () => events.onResetView();
     this.shareController = this.gui.add(m, 'share').name(t('panel.share'));
     this.shareController.domElement.dataset.control = 'share';
-    this.gui.add(m, 'resetPoints').name(t('panel.resetPoints'));
-    this.gui.add(m, 'resetView').name(t('panel.resetView'));
     const tag = (c: Controller, id: string): void => {
       c.domElement.dataset.control = id;
     };
@@ -161,6 +168,13 @@ export class Panel {
     tag(this.allController, 'all');
     tag(preset, 'preset');
     ['comb', 'combScale', 'net', 'plotX'].forEach((id, i) => tag(this.displayControllers[i]!, id));
+    foldForPhone(this.gui, [this.globalFolder, this.segmentFolder, this.jointFolder]);
+  }
+
+  /** Shows whether projector mode is on (set by the link, a file or the checkbox). */
+  showProjector(on: boolean): void {
+    this.model.projector = on;
+    this.projectorController.updateDisplay();
   }
 
   private sliders_(folder: GUI, scope: Scope, specs: ParamSpec[]): Controller[] {
@@ -169,10 +183,10 @@ export class Panel {
       this.model[k] = spec.default;
       const c = folder
         .add(this.model, k, spec.hardMin, spec.hardMax, 0.01)
-        .name(label(spec))
         .onChange((v: number) => this.events.onParam(scope, i, v, false))
         .onFinishChange((v: number) => this.events.onParam(scope, i, v, true));
       // A typed value beyond the hard range reaches the core, which refuses it with its message.
+      symbolName(c, spec.label, rangeText(spec));
       rawNumberEntry(c, spec.hardMin, spec.hardMax, (v) => this.events.onParam(scope, i, v, true));
       c.domElement.dataset.control = scope === 'global' ? spec.key : `${scope}-${spec.key}`;
       c.domElement.title = t('panel.sliderTitle', { label: spec.label, min: fmt(spec.min), max: fmt(spec.max), hardMin: fmt(spec.hardMin), hardMax: fmt(spec.hardMax) });
@@ -201,7 +215,7 @@ export class Panel {
     this.degreeController.show(family.minDegree !== family.maxDegree);
     const spline = family.topology.kind === 'spline';
     this.closedController.show(family.topology.kind === 'spline' && family.topology.closable).updateDisplay();
-    this.pointsFolder.show(spline);
+    for (const c of this.pointButtons) c.show(spline);
     this.samplesController.updateDisplay();
     for (const c of this.displayControllers) c.updateDisplay();
 
@@ -276,6 +290,7 @@ export class Panel {
    */
   configure(opts: { controls: 'full' | readonly string[]; share: boolean; embed: boolean }): void {
     this.only = opts.controls === 'full' ? undefined : new Set(opts.controls);
+    if (this.only) unfoldAll(this.gui);
     this.shareController?.show(opts.share);
     this.gui.controllersRecursive().find((c) => c.domElement.dataset.control === 'export-embed')?.show(opts.embed);
     this.applyFilter();

@@ -1,12 +1,11 @@
 /**
  * The S³ panel (lil-gui): curve kind (Algorithm 1 Bézier of degree n with λ1..λn, G¹ spline
- * with per-segment λ1..λ3 and tangent scale s, cumulative curve with λ, μ), projection and 4D
- * rotation (angles in the six coordinate planes), display toggles, parameter sets A–D for
- * overlays, the points (select, type a quaternion, add / insert / delete for splines), the
- * orientation player (play / pause, scrub t, speed, keyframe to edit with the gizmo), presets,
- * exports and imports (JSON state, CSV, PNG of either view, SVG of the |ω| plot, .glb), Share
- * and Reset view. Every controller carries a `data-control` id; `configure` can reduce
- * the panel to a list of them (teaching page, embed mode).
+ * with per-segment λ1..λ3 and tangent scale s, cumulative curve with λ, μ: named by their
+ * thesis symbols), parameter sets A–D, projection, 4D rotation, display toggles (projector
+ * mode among them), the points, the orientation player, presets, exports and imports, Share
+ * and Reset view. Every controller carries a `data-control` id; `configure` can reduce the
+ * panel to a list of them (teaching page, embed mode). On a phone every group but the shape
+ * parameters starts folded (`panelLayout.ts`).
  */
 import GUI, { type Controller } from 'lil-gui';
 import { PROJECTIONS, S3_KINDS, type ProjectionId, type S3Kind, type S3ParamSpec } from '../core/s3api';
@@ -17,6 +16,7 @@ import { ANGLE, ROTATION_PLANES, S3_MAX_SETS, S3_SAMPLES, SPEED, TANGENT_SCALE, 
 import type { S3PanelEvents } from './s3panelEvents';
 import { DEFAULT_POLE, PROJECTION_KEYS, S3_EXPORTS, kindLabel } from './s3names';
 import { addExportMenu } from './exportMenu';
+import { addProjectorToggle, fillWidth, foldForPhone, symbolName, unfoldAll } from './panelLayout';
 
 export type { S3PanelEvents } from './s3panelEvents';
 export { kindLabel } from './s3names';
@@ -67,8 +67,7 @@ export class S3Panel {
     private readonly events: S3PanelEvents,
   ) {
     this.gui = new GUI({ container, title: t('s3.panel.title'), injectStyles: false });
-    this.gui.domElement.style.setProperty('--width', '100%');
-    this.gui.domElement.style.width = '100%';
+    fillWidth(this.gui);
     const m = this.model;
     Object.assign(m, {
       kind: 'spline',
@@ -151,6 +150,7 @@ export class S3Panel {
       tag(view.add(m, 'grid').name(t('s3.panel.grid')).onChange((v: boolean) => events.onDisplay({ grid: v })), 'grid'),
       tag(view.add(m, 'poly').name(t('s3.panel.poly')).onChange((v: boolean) => events.onDisplay({ polygon: v })), 'poly'),
       tag(view.add(m, 'net').name(t('s3.panel.net')).onChange((v: boolean) => events.onDisplay({ net: v })), 'net'),
+      addProjectorToggle(view, m, (on) => events.onDisplay({ projector: on })),
     );
     this.samplesC = tag(
       view
@@ -207,6 +207,7 @@ export class S3Panel {
     m.resetView = () => events.onResetView();
     this.shareC = tag(this.gui.add(m, 'share').name(t('panel.share')), 'share');
     tag(this.gui.add(m, 'resetView').name(t('panel.resetView')), 'resetView');
+    foldForPhone(this.gui, [this.paramsFolder]);
   }
 
   /** Shows `s`; rebuilds the parameter sliders and selectors when kind, point or set count changed. */
@@ -223,6 +224,7 @@ export class S3Panel {
       grid: s.display.grid,
       poly: s.display.polygon,
       net: s.display.net,
+      projector: !!s.display.projector,
       t: s.t,
       speed: s.speed,
     });
@@ -260,9 +262,9 @@ export class S3Panel {
         m[id] = 0;
         const c = this.paramsFolder
           .add(m, id, spec.hardMin, spec.hardMax, 0.01)
-          .name(`${spec.label}  [${fmt(spec.min)}, ${fmt(spec.max)}]`)
           .onChange((v: number) => this.events.onParam(k, v, false))
           .onFinishChange((v: number) => this.events.onParam(k, v, true));
+        symbolName(c, spec.label, `  [${fmt(spec.min)}, ${fmt(spec.max)}]`);
         rawNumberEntry(c, spec.hardMin, spec.hardMax, (v) => this.events.onParam(k, v, true));
         c.domElement.dataset.control = s.kind === 'spline' ? `seg-${spec.key}` : spec.key;
         c.domElement.title = t('s3.panel.sliderTitle', { label: spec.label, min: fmt(spec.min), max: fmt(spec.max), hardMin: fmt(spec.hardMin), hardMax: fmt(spec.hardMax) });
@@ -348,9 +350,7 @@ export class S3Panel {
     });
   }
 
-  get selectedPoint(): number {
-    return this.pointSel;
-  }
+  get selectedPoint(): number { return this.pointSel; }
 
   /** Updates the scrub slider (the figure calls this a few times a second while playing). */
   showT(t: number): void {
@@ -358,9 +358,7 @@ export class S3Panel {
     this.tC.updateDisplay();
   }
 
-  setPlaying(playing: boolean): void {
-    this.playC.name(t(playing ? 's3.panel.pause' : 's3.panel.play'));
-  }
+  setPlaying(playing: boolean): void { this.playC.name(t(playing ? 's3.panel.pause' : 's3.panel.play')); }
 
   /**
    * Restricts the panel: 'full', or only the controllers whose data-control id is listed
@@ -368,6 +366,7 @@ export class S3Panel {
    */
   configure(opts: { controls: 'full' | readonly string[]; share: boolean; embed?: boolean }): void {
     this.only = opts.controls === 'full' ? undefined : new Set(opts.controls);
+    if (this.only) unfoldAll(this.gui);
     this.shareC.show(opts.share);
     this.embedC.show(opts.embed ?? false);
     this.applyFilter();
