@@ -8,7 +8,6 @@ import { mountR3, type R3FigureHandle } from '../figure/mountR3';
 import type { ViewState } from '../state/schema';
 import { packHash } from '../state/link';
 import { hashToState, stateToHash } from '../state/url';
-import { figureControls, openEmbedDialog } from '../ui/embedDialog';
 import { t } from '../i18n';
 import { UrlSync, showNotices } from './urlSync';
 
@@ -32,19 +31,22 @@ export async function mountApp(root: HTMLElement): Promise<R3FigureHandle> {
     // Ctrl+Z anywhere on the page (not only with the focus in the figure).
     keys: document,
     onEmbed() {
-      const s = figure.state();
-      const f = registry.familyOrDefault(s.family);
-      const controls = [...registry.scoped(f, s.degree, 'global'), ...registry.scoped(f, s.degree, 'segment')].map((p) => p.key);
-      openEmbedDialog({
-        base: new URL('embed.html', location.href).href.split(/[?#]/)[0]!,
-        hash: () => packHash(stateToHash(figure.state())),
-        controls: figureControls(figure.root),
-        plots: [
-          { id: 'basis', label: t('embed.pane.basis') },
-          { id: 'curvature', label: t('embed.pane.curvature') },
-          { id: 'torsion', label: t('embed.pane.torsion') },
-        ],
-        defaults: { width: 640, height: 420, controls, plots: [] },
+      // The dialog's code is loaded when it is first asked for (it is not needed to start).
+      void import('../ui/embedDialog').then(({ figureControls, openEmbedDialog }) => {
+        const s = figure.state();
+        const f = registry.familyOrDefault(s.family);
+        const controls = [...registry.scoped(f, s.degree, 'global'), ...registry.scoped(f, s.degree, 'segment')].map((p) => p.key);
+        openEmbedDialog({
+          base: new URL('embed.html', location.href).href.split(/[?#]/)[0]!,
+          hash: () => packHash(stateToHash(figure.state())),
+          controls: figureControls(figure.root),
+          plots: [
+            { id: 'basis', label: t('embed.pane.basis') },
+            { id: 'curvature', label: t('embed.pane.curvature') },
+            { id: 'torsion', label: t('embed.pane.torsion') },
+          ],
+          defaults: { width: 640, height: 420, controls, plots: [] },
+        });
       });
     },
     onShare: () => url.share((m) => figure.notify(m)),
