@@ -10,11 +10,12 @@ import { t } from '../i18n';
 /** The width below which the figure stacks its view above its panel (as in style.css). */
 export const PHONE_QUERY = '(max-width: 760px)';
 
-/** Makes the panel fill its column instead of lil-gui's fixed default width. */
+/** Makes the panel fill its column instead of lil-gui's fixed default width, with the sizes of
+ * `panel.css` (lil-gui's own touch sizes, 28 px, are below a finger's 40). */
 export function fillWidth(gui: GUI): void {
   gui.domElement.style.setProperty('--width', '100%');
   gui.domElement.style.width = '100%';
-  gui.domElement.classList.add('student-panel');
+  gui.domElement.classList.remove('lil-allow-touch-styles');
 }
 
 /**
