@@ -727,7 +727,9 @@ describe('S³ app', () => {
     expect(distinctColours(await shot(page, '.body-viewport'))).toBeGreaterThan(10);
     const overflow = await page.evaluate(() => document.documentElement.scrollWidth > window.innerWidth);
     expect(overflow).toBe(false);
-    // The panel is reachable below the views.
+    // The panel is reachable below the views (on a phone the player's group starts folded: one tap opens it).
+    const player = page.locator('.lil-gui:has(> .lil-children > [data-control="play"]) > .lil-title');
+    if (!(await page.locator('[data-control="play"] button').isVisible())) await player.click();
     await page.locator('[data-control="play"] button').scrollIntoViewIfNeeded();
     expect(await page.locator('[data-control="play"] button').isVisible()).toBe(true);
     await page.screenshot({ path: join(SHOTS, 's3-phone-360.png') });

@@ -204,7 +204,7 @@ export function s3Renderer(p: S3RenderParts): S3Renderer {
       view.setCurve(i, i < s.sets.length && defined(i) ? sm!.line : null, i === s.active, () => sm!.line);
     }
     view.setPolygon(s.display.polygon && shape ? shape.polygon : null, () => shape!.polygon);
-    if (applyProjector(shell.root, [...view.curves, view.polygon], !!s.display.projector)) view.requestRender();
+    if (applyProjector(shell.root, [...view.curves, view.polygon], !!s.display.projector, [view.grid])) view.requestRender();
     view.setNet(s.display.net && ok ? a.net : null, () => a.net);
     const grid = s.display.grid ? (shape ? shape.grid : bareGrid(s)) : null;
     view.setGrid(grid, shape ? () => shape.grid : undefined);
