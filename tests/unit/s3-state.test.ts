@@ -92,7 +92,7 @@ function randomState(r: () => number): S3State {
     samples: S3_SAMPLES.min + Math.floor(r() * (S3_SAMPLES.max - S3_SAMPLES.min + 1)),
     segmentSel: Math.floor(r() * lists),
     allAtOnce: r() < 0.5,
-    display: { polygon: r() < 0.5, net: r() < 0.5, grid: r() < 0.5 },
+    display: { polygon: r() < 0.5, net: r() < 0.5, grid: r() < 0.5, ...(r() < 0.5 ? { projector: true } : {}) },
     play: r() < 0.5,
     t: q(0, 1),
     speed: q(SPEED.min, SPEED.max),
@@ -160,6 +160,16 @@ describe('S³ URL state', () => {
     expect(hashToS3State('#space=s3', env).notices).toEqual([]);
     expect(hashToS3State('space=s3', env).notices).toEqual([]);
     expect(hashToS3State('#space=s3&kind=bezier', env).notices.join(' ')).toMatch(/version/i);
+  });
+
+  it('projector mode: written only when on, read back; a bad value is refused with a notice, the rest kept', () => {
+    const on = hashToS3State('#space=s3&v=1&kind=bezier&projector=1', env).state;
+    expect(on.display.projector).toBe(true);
+    expect(new URLSearchParams(s3StateToHash(on)).get('projector')).toBe('1');
+    expect(new URLSearchParams(s3StateToHash({ ...on, display: { ...on.display, projector: false } })).has('projector')).toBe(false);
+    const bad = hashToS3State('#space=s3&v=1&kind=bezier&projector=2&samples=100', env);
+    expect(bad.notices).toEqual(['projector = "2" should be 0 or 1; using 0.']);
+    expect([bad.state.kind, bad.state.samples, bad.state.display.projector ?? false]).toEqual(['bezier', 100, false]);
   });
 
   it('short states stay readable: the default scene and a 4-keyframe spline are not compressed', () => {

@@ -72,7 +72,7 @@ function randomState(r: () => number): ViewState {
     point: Math.floor(r() * (count + 1)) - 1,
     allAtOnce: r() < 0.5,
     samples: SAMPLES.min + Math.floor(r() * (SAMPLES.max - SAMPLES.min + 1)),
-    display: { comb: r() < 0.5, combScale: q(COMB_SCALE.min, COMB_SCALE.max), net: r() < 0.5, plotX: r() < 0.5 ? 't' : 's' },
+    display: { comb: r() < 0.5, combScale: q(COMB_SCALE.min, COMB_SCALE.max), net: r() < 0.5, plotX: r() < 0.5 ? 't' : 's', ...(r() < 0.5 ? { projector: true } : {}) },
     camera: { position: [q(-20, 20), q(-20, 20), q(5, 20)], target: [q(-1, 1), q(-1, 1), q(-1, 1)] },
   };
 }
@@ -215,6 +215,16 @@ describe('URL state', () => {
     const b = hashToState('#v=2&family=lambda_mu&closed=1', registry);
     expect(b.state.closed).toBe(false);
     expect(b.notices).toEqual(['λμ-B cubic Bézier cannot be closed; the polygon was opened.']);
+  });
+
+  it('projector mode: written only when on, read back; a bad value is refused with a notice, the rest kept', () => {
+    const on = hashToState('#v=2&family=beta&projector=1', registry).state;
+    expect(on.display.projector).toBe(true);
+    expect(new URLSearchParams(stateToHash(on)).get('projector')).toBe('1');
+    expect(new URLSearchParams(stateToHash({ ...on, display: { ...on.display, projector: false } })).has('projector')).toBe(false);
+    const bad = hashToState('#v=2&family=beta&projector=yes&samples=100', registry);
+    expect(bad.notices).toEqual(['projector = "yes" should be 0 or 1; using 0.']);
+    expect([bad.state.family, bad.state.samples, bad.state.display.projector ?? false]).toEqual(['beta', 100, false]);
   });
 
   it('overlay sets, display fields and selections are read field by field', () => {
