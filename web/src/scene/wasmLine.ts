@@ -18,8 +18,12 @@ export class WasmLine {
   private source: (() => Float32Array) | undefined;
   /** A whole upload is flagged and the GPU has not taken it yet (a range must not narrow it). */
   private wholePending = false;
+  /** The width asked for (pixels) and the factor it is drawn with (projector mode: > 1). */
+  private base: number;
+  private factor = 1;
 
   constructor(color: string, linewidth: number, opts: { opacity?: number } = {}) {
+    this.base = linewidth;
     this.material = new LineMaterial({
       color,
       linewidth,
@@ -72,6 +76,18 @@ export class WasmLine {
     if (!this.source || !this.buffer || !this.object.visible || this.buffer.array.byteLength !== 0) return;
     const fresh = this.source();
     if (fresh.length) this.update(fresh, this.source);
+  }
+
+  /** The line's width in pixels (before the factor of {@link setWidthFactor}). */
+  setWidth(px: number): void {
+    this.base = px;
+    this.material.linewidth = px * this.factor;
+  }
+
+  /** Draws the line `factor` times as wide (projector mode); 1 is the normal width. */
+  setWidthFactor(factor: number): void {
+    this.factor = factor;
+    this.material.linewidth = this.base * factor;
   }
 
   setResolution(width: number, height: number): void {
