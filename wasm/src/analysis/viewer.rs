@@ -9,8 +9,10 @@
 //!
 //! Everything computed comes from the core: the curve from the registry entry's
 //! construction ([`FamilySpec::build`]), the samples with κ, τ and polyline length from
-//! [`sample_segments`], the lean path's points from each basis's kernel
-//! ([`crate::curve::BasisBezier::sample_points`]), the joints from [`piecewise_continuity`].
+//! [`super::sample_segment`] (segment by segment: `analysis::viewer_local` resamples only
+//! what an edit touches), the lean path's points from each basis's kernel
+//! ([`crate::curve::BasisBezier::sample_points`]), the joints from the residuals of
+//! [`super::continuity::joint_continuity`].
 //!
 //! Line outputs are in the segment layout three.js's `LineSegmentsGeometry` (used by `Line2`)
 //! reads: start xyz, end xyz per line segment, f32 ([`push_segment`]).
