@@ -32,6 +32,7 @@
  * executed or inserted as HTML.
  */
 import { parseInteger, parseNumber, show } from './fields';
+import { linkFields } from './linkFields';
 import { phrase, warn, type LinkNotice, type NoticeValue } from './notice';
 import { quantize, type CameraState } from './schema';
 import type { ProjectionId, S3Kind } from '../core/s3api';
@@ -119,31 +120,9 @@ function parseList(text: string, n: number): number[] | undefined {
 export function hashToS3State(hash: string, env: S3Env): ParsedS3State {
   const notices: LinkNotice[] = [];
   const s = env.defaultState();
-  const raw = hash.startsWith('#') ? hash.slice(1) : hash;
-  if (raw.trim() === '') return { state: s, notices };
-  let q: URLSearchParams;
-  try {
-    q = new URLSearchParams(raw);
-  } catch {
-    return { state: s, notices: [warn('s3.unreadable')] };
-  }
-  const get = (k: string): string | undefined => {
-    const value = q.get(k);
-    if (value === null) return undefined;
-    const limit = s3FieldLimit(k);
-    if (value.length > limit) {
-      notices.push(warn('tooLong', { field: k, length: value.length, max: limit }));
-      return undefined;
-    }
-    return value;
-  };
-  const flag = (k: string, fallback: boolean): boolean => {
-    const t = get(k);
-    if (t === undefined) return fallback;
-    if (t === '1' || t === '0') return t === '1';
-    notices.push(warn('notFlag', { field: k, text: show(t), fallback: fallback ? 1 : 0 }));
-    return fallback;
-  };
+  const fields = linkFields(hash, s3FieldLimit, notices, 's3.unreadable');
+  if (!fields) return { state: s, notices };
+  const { q, get, flag } = fields;
   const ranged = (k: string, what: NoticeValue, lo: number, hi: number, fallback: number, integer = false): number => {
     const t = get(k);
     if (t === undefined) return fallback;

@@ -15,6 +15,7 @@
  * kept. Nothing read from a URL is executed or inserted as HTML.
  */
 import { FIELD_LIMITS, parseInteger, parseNumber, show } from './fields';
+import { linkFields } from './linkFields';
 import { familyRef, info, phrase, warn, type LinkNotice, type Phrase } from './notice';
 import type { Vec3 } from '../core/api';
 import type { FamilySpec, ParamSpec, Registry } from '../families';
@@ -106,25 +107,9 @@ export function migrate(q: URLSearchParams, version: number): void {
 export function hashToState(hash: string, registry: Registry): ParsedState {
   const notices: LinkNotice[] = [];
   const def = defaultState(registry);
-  const raw = hash.startsWith('#') ? hash.slice(1) : hash;
-  if (raw.trim() === '') return { state: def, notices };
-  let q: URLSearchParams;
-  try {
-    q = new URLSearchParams(raw);
-  } catch {
-    return { state: def, notices: [warn('unreadable')] };
-  }
-
-  const get = (k: string): string | undefined => {
-    const value = q.get(k);
-    if (value === null) return undefined;
-    const limit = r3FieldLimit(k);
-    if (value.length > limit) {
-      notices.push(warn('tooLong', { field: k, length: value.length, max: limit }));
-      return undefined;
-    }
-    return value;
-  };
+  const fields = linkFields(hash, r3FieldLimit, notices, 'unreadable');
+  if (!fields) return { state: def, notices };
+  const { q, get, flag } = fields;
   // Version: links without one that use v1's `p` are v1; otherwise they are read as current.
   const v = get('v') ?? null;
   let version = STATE_VERSION;
@@ -142,14 +127,6 @@ export function hashToState(hash: string, registry: Registry): ParsedState {
     migrate(q, version);
     notices.push(info('upgraded', { from: version, to: STATE_VERSION }));
   }
-
-  const flag = (k: string, fallback: boolean): boolean => {
-    const t = get(k);
-    if (t === undefined) return fallback;
-    if (t === '1' || t === '0') return t === '1';
-    notices.push(warn('notFlag', { field: k, text: show(t), fallback: fallback ? 1 : 0 }));
-    return fallback;
-  };
 
   for (const k of new Set(q.keys())) {
     if (!KNOWN.has(k)) notices.push(warn('unknownField', { text: show(k) }));
