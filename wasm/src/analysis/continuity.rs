@@ -208,14 +208,63 @@ pub(crate) fn joint_with_scale(
     tol: &Tolerances,
     scale: f64,
 ) -> Option<JointContinuity> {
-    let (s0, s1) = (curve.segments.get(incoming)?, curve.segments.get(outgoing)?);
-    let span0 = curve.spans.get(incoming).copied().unwrap_or(f64::NAN);
-    let span1 = curve.spans.get(outgoing).copied().unwrap_or(f64::NAN);
-    let l = scale;
+    Some(classify(
+        &joint_ends(curve, incoming, outgoing)?,
+        tol,
+        scale,
+    ))
+}
 
-    let (p0, p1) = (s0.point(1.0), s1.point(0.0));
-    let (a1, b1) = (s0.d1(1.0), s1.d1(0.0));
-    let (a2, b2) = (s0.d2(1.0), s1.d2(0.0));
+/// What a joint's analysis reads of its two segments: the incoming one's point and local
+/// derivatives at t = 1, the outgoing one's at t = 0, and their knot spans.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct JointEnds {
+    incoming: usize,
+    outgoing: usize,
+    span0: f64,
+    span1: f64,
+    p0: DVec3,
+    pub(crate) p1: DVec3,
+    a1: DVec3,
+    b1: DVec3,
+    a2: DVec3,
+    b2: DVec3,
+}
+
+/// The ends of the joint from segment `incoming` to `outgoing`; `None` if either index is out
+/// of range.
+pub(crate) fn joint_ends(curve: &Piecewise, incoming: usize, outgoing: usize) -> Option<JointEnds> {
+    let (s0, s1) = (curve.segments.get(incoming)?, curve.segments.get(outgoing)?);
+    Some(JointEnds {
+        incoming,
+        outgoing,
+        span0: curve.spans.get(incoming).copied().unwrap_or(f64::NAN),
+        span1: curve.spans.get(outgoing).copied().unwrap_or(f64::NAN),
+        p0: s0.point(1.0),
+        p1: s1.point(0.0),
+        a1: s0.d1(1.0),
+        b1: s1.d1(0.0),
+        a2: s0.d2(1.0),
+        b2: s1.d2(0.0),
+    })
+}
+
+/// Residuals and classification of a joint from its ends, at polygon size `scale` (see the
+/// module doc): arithmetic only, so a changed scale re-classifies every joint cheaply.
+pub(crate) fn classify(e: &JointEnds, tol: &Tolerances, scale: f64) -> JointContinuity {
+    let JointEnds {
+        incoming,
+        outgoing,
+        span0,
+        span1,
+        p0,
+        p1,
+        a1,
+        b1,
+        a2,
+        b2,
+    } = *e;
+    let l = scale;
     let finite = [p0, p1, a1, b1, a2, b2].iter().all(|v| v.is_finite());
 
     let gap = (p1 - p0).length();
@@ -296,10 +345,10 @@ pub(crate) fn joint_with_scale(
     if !finite {
         out.c_undefined = Some(Degeneracy::NonFinite);
         out.g_undefined = Some(Degeneracy::NonFinite);
-        return Some(out);
+        return out;
     }
     if !at_most(position.relative, tol.position) {
-        return Some(out);
+        return out;
     }
 
     // Parametric level.
@@ -324,7 +373,7 @@ pub(crate) fn joint_with_scale(
             incoming: zero_in,
             outgoing: zero_out,
         });
-        return Some(out);
+        return out;
     }
     let mut g = 0u8;
     if tangent_angle.is_some_and(|a| a <= tol.angle) {
@@ -334,7 +383,7 @@ pub(crate) fn joint_with_scale(
         }
     }
     out.g_level = Some(g.max(c));
-    Some(out)
+    out
 }
 
 /// [`joint_continuity`] for every joint of the curve, in the order of

@@ -10,8 +10,10 @@
 //!   ([`ViewSampler::arc_lengths`]);
 //! - the comb's tooth cap (the polygon's diagonal): when it changes, only the segments whose
 //!   longest tooth exceeds the smaller cap are resampled;
-//! - the joints' scale (the polygon size of `continuity::polygon_size`): when it changes,
-//!   every joint is analysed again (cheap beside sampling).
+//! - the joints' scale (the polygon size of `continuity::polygon_size`): each joint's ends (the
+//!   points and derivatives its analysis reads) are kept, so when the size changes every joint
+//!   is re-classified from them by arithmetic alone, and only the edited segments' joints are
+//!   measured again.
 //!
 //! A change of the layout — family, degree, topology, samples per segment, comb scale — or of
 //! a global shape parameter resamples everything. A local update's outputs equal a fresh
@@ -19,9 +21,9 @@
 
 use glam::DVec3;
 
-use super::continuity::{joint_with_scale, polygon_size, Residual, Tolerances};
+use super::continuity::{classify, joint_ends, polygon_size, JointEnds, Residual, Tolerances};
+use super::sample_segment;
 use super::viewer::{ViewSampler, JOINT_STRIDE, MAX_GLOBAL};
-use super::{sample_segment, ParamCurve3};
 use crate::basis::MAX_FUNCTIONS;
 use crate::curve::{BasisBezier, Piecewise};
 use crate::display::{f32s, put_segment};
@@ -67,6 +69,8 @@ pub struct LocalState {
     pub(crate) changed_joints: (usize, usize),
     /// The polygon the buffers show.
     points: Vec<DVec3>,
+    /// What each joint's analysis read of its segments (re-classified when the scale changes).
+    ends: Vec<JointEnds>,
     /// The last build was local ([`ViewSampler::build_locally`]): `marks` names its segments.
     pub(crate) in_place: bool,
     marks: Vec<bool>,
@@ -89,6 +93,7 @@ impl Default for LocalState {
             resampled: 0,
             changed_joints: (0, 0),
             points: Vec::new(),
+            ends: Vec::new(),
             in_place: false,
             marks: Vec::new(),
         }
@@ -346,59 +351,63 @@ impl ViewSampler {
         let count = open + usize::from(self.curve.closed && n > 1);
         let scale = polygon_size(&self.curve);
         let (first, end) = self.local.changed;
-        let all = self.joints.len() != JOINT_STRIDE * count
-            || scale.to_bits() != self.local.joint_scale.to_bits()
-            || (first, end) == (0, n);
+        let all = self.local.ends.len() != count || (first, end) == (0, n);
+        let rescaled = scale.to_bits() != self.local.joint_scale.to_bits();
         self.local.joint_scale = scale;
         self.joints.resize(JOINT_STRIDE * count, 0.0);
+        self.local.ends.resize(count, JointEnds::default());
+        // The joints whose ends are measured again: those of the resampled segments.
         let (lo, hi) = if all {
-            (0, count)
+            (0, open)
         } else if first < end {
             (first.saturating_sub(1), end.min(open))
         } else {
             (0, 0)
         };
+        let closing = count > open && (all || (first < end && (first == 0 || end == n)));
         for k in lo..hi.max(lo) {
-            self.write_joint(k, k, k + 1, scale);
+            self.measure_joint(k, k, k + 1);
         }
-        let mut changed = (lo, hi.max(lo));
-        if count > open && (all || (first < end && (first == 0 || end == n))) {
-            self.write_joint(open, n - 1, 0, scale);
-            changed = if changed.0 < changed.1 {
-                (changed.0, count)
-            } else {
-                (open, count)
-            };
+        if closing {
+            self.measure_joint(open, n - 1, 0);
+        }
+        // A new polygon size re-classifies every joint from its kept ends (arithmetic only).
+        let changed = if all || rescaled {
+            (0, count)
+        } else if closing {
+            (if lo < hi { lo } else { open }, count)
+        } else {
+            (lo, hi.max(lo))
+        };
+        let tol = Tolerances::default();
+        for k in changed.0..changed.1 {
+            let e = &self.local.ends[k];
+            let j = classify(e, &tol, scale);
+            let p = e.p1;
+            let level = |l: Option<u8>| l.map_or(-1.0, f64::from);
+            let rel = |r: Option<Residual>| r.map_or(-1.0, |r| r.relative);
+            self.joints[JOINT_STRIDE * k..JOINT_STRIDE * (k + 1)].copy_from_slice(&[
+                p.x,
+                p.y,
+                p.z,
+                j.position.relative,
+                j.tangent_angle.unwrap_or(-1.0),
+                rel(j.d1),
+                rel(j.d2),
+                rel(j.curvature_vector),
+                level(j.c_level),
+                level(j.g_level),
+                j.incoming as f64,
+            ]);
         }
         self.local.changed_joints = changed;
     }
 
-    fn write_joint(&mut self, k: usize, incoming: usize, outgoing: usize, scale: f64) {
-        let Some(j) = joint_with_scale(
-            &self.curve,
-            incoming,
-            outgoing,
-            &Tolerances::default(),
-            scale,
-        ) else {
-            return;
-        };
-        let p = self.curve.segments[outgoing].point(0.0);
-        let level = |l: Option<u8>| l.map_or(-1.0, f64::from);
-        let rel = |r: Option<Residual>| r.map_or(-1.0, |r| r.relative);
-        self.joints[JOINT_STRIDE * k..JOINT_STRIDE * (k + 1)].copy_from_slice(&[
-            p.x,
-            p.y,
-            p.z,
-            j.position.relative,
-            j.tangent_angle.unwrap_or(-1.0),
-            rel(j.d1),
-            rel(j.d2),
-            rel(j.curvature_vector),
-            level(j.c_level),
-            level(j.g_level),
-            j.incoming as f64,
-        ]);
+    /// Measures joint `k`'s ends (segment `incoming`'s at t = 1, `outgoing`'s at t = 0).
+    fn measure_joint(&mut self, k: usize, incoming: usize, outgoing: usize) {
+        if let Some(e) = joint_ends(&self.curve, incoming, outgoing) {
+            self.local.ends[k] = e;
+        }
     }
 }
 
@@ -541,8 +550,9 @@ mod tests {
     }
 
     /// A closed B-spline-like polygon (its last segments read the first points again): a
-    /// move of point 0 or of the last point is built and resampled locally, wrapping round,
-    /// and every output equals a fresh sampler's.
+    /// move of point 0 or of the last point is built and resampled locally, wrapping round; a
+    /// move that grows the polygon re-classifies every joint; every output equals a fresh
+    /// sampler's.
     #[test]
     fn a_closed_polygon_edit_wraps_round_and_equals_a_fresh_sampling() {
         for id in ["xu_wang_cubic", "liu_tan_quartic"] {
@@ -573,7 +583,9 @@ mod tests {
             };
             let mut s = fresh(&pts);
             let segs = s.segment_count();
-            for (round, i) in [0, count - 1, 5, 0].into_iter().enumerate() {
+            // Point 2 is the highest (z = sin 3a = 1): lifting it grows the polygon, so every
+            // joint is re-classified at the new size, from its kept ends.
+            for (round, i) in [0, count - 1, 5, 0, 2].into_iter().enumerate() {
                 pts[i][2] += 0.25;
                 s.set_point(i as u32, pts[i]).unwrap();
                 s.update(20, 8, 0, 0.6).unwrap();
@@ -588,6 +600,9 @@ mod tests {
                     outputs(&mut fresh(&pts)),
                     "{id} round {round}"
                 );
+                if i == 2 {
+                    assert_eq!(s.local.changed_joints, (0, s.joint_count()), "{id}");
+                }
             }
         }
     }
