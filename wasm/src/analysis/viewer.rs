@@ -15,13 +15,13 @@
 //! [`super::continuity::joint_continuity`].
 //!
 //! Line outputs are in the segment layout three.js's `LineSegmentsGeometry` (used by `Line2`)
-//! reads: start xyz, end xyz per line segment, f32 ([`push_segment`]).
+//! reads: start xyz, end xyz per line segment, f32 ([`crate::display::push_segment`]).
 
 use glam::DVec3;
 
 pub use super::viewer_local::LocalState;
 use crate::curve::Piecewise;
-use crate::display::{f32s, push_segment};
+use crate::display::f32s;
 use crate::error::CurveError;
 use crate::registry::{self, FamilySpec, Inputs, Scope};
 
@@ -305,25 +305,6 @@ impl ViewSampler {
         self.draw_polygons();
         self.analyse_joints();
         self.plot_basis(basis_segment, plot_samples);
-    }
-
-    /// The control polygon (with its closing edge when closed) and every segment's control
-    /// net (for the Gamma- and Beta-splines: their Bézier points, 2.1–2.2).
-    fn draw_polygons(&mut self) {
-        self.polygon.clear();
-        let pts = &self.scratch[..self.point_count];
-        for w in pts.windows(2) {
-            push_segment(&mut self.polygon, w[0], w[1]);
-        }
-        if self.closed && pts.len() > 2 {
-            push_segment(&mut self.polygon, pts[pts.len() - 1], pts[0]);
-        }
-        self.net.clear();
-        for seg in &self.curve.segments {
-            for w in seg.points().windows(2) {
-                push_segment(&mut self.net, w[0], w[1]);
-            }
-        }
     }
 
     /// The basis of segment `segment` (the last if beyond) at `samples` uniform t ∈ [0, 1]:

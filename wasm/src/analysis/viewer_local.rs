@@ -26,7 +26,7 @@ use super::sample_segment;
 use super::viewer::{ViewSampler, JOINT_STRIDE, MAX_GLOBAL};
 use crate::basis::MAX_FUNCTIONS;
 use crate::curve::{BasisBezier, Piecewise};
-use crate::display::{f32s, put_segment};
+use crate::display::{f32s, push_segment, put_segment};
 use crate::error::CurveError;
 use crate::registry::{Construction, Topology};
 
@@ -69,6 +69,9 @@ pub struct LocalState {
     pub(crate) changed_joints: (usize, usize),
     /// The polygon the buffers show.
     points: Vec<DVec3>,
+    /// The last sampling rewrote every segment; else `redone` names the segments it did.
+    full: bool,
+    redone: Vec<bool>,
     /// What each joint's analysis read of its segments (re-classified when the scale changes).
     ends: Vec<JointEnds>,
     /// The last build was local ([`ViewSampler::build_locally`]): `marks` names its segments.
@@ -93,6 +96,8 @@ impl Default for LocalState {
             resampled: 0,
             changed_joints: (0, 0),
             points: Vec::new(),
+            full: true,
+            redone: Vec::new(),
             ends: Vec::new(),
             in_place: false,
             marks: Vec::new(),
@@ -140,6 +145,9 @@ impl ViewSampler {
         let cap = self.local.max_tooth.min(max_tooth);
         let cap_moved = self.local.max_tooth.to_bits() != max_tooth.to_bits();
         let (mut first, mut end) = (n, 0);
+        self.local.full = full;
+        self.local.redone.clear();
+        self.local.redone.resize(n, false);
         self.local.resampled = 0;
         for j in 0..n {
             let redo = full
@@ -154,6 +162,7 @@ impl ViewSampler {
                             != self.local.segment[j * ks..(j + 1) * ks]
                 };
             if redo {
+                self.local.redone[j] = true;
                 self.sample_one(j, per, comb_scale, max_tooth);
                 self.local.resampled += 1;
                 first = first.min(j);
@@ -168,11 +177,77 @@ impl ViewSampler {
         self.local
             .segment
             .extend_from_slice(&self.segment_in[..ks * n]);
+        self.summarise(per);
+    }
+
+    /// The control polygon (with its closing edge when closed) and every segment's control
+    /// net (for the Gamma- and Beta-splines: their Bézier points, 2.1–2.2). After a local
+    /// update only the edges of the moved points and the nets of the resampled segments are
+    /// written again.
+    pub(crate) fn draw_polygons(&mut self) {
+        let pts = &self.scratch[..self.point_count];
+        let m = pts.len();
+        let closing = self.closed && m > 2;
+        let edges = m.saturating_sub(1) + usize::from(closing);
+        let local =
+            !self.local.full && self.polygon.len() == 6 * edges && self.local.points.len() == m;
+        if local {
+            for p in (0..m).filter(|&p| pts[p] != self.local.points[p]) {
+                // Edge e runs from point e to e + 1; the closing edge m − 1 back to point 0.
+                let before = if p > 0 {
+                    Some(p - 1)
+                } else if closing {
+                    Some(m - 1)
+                } else {
+                    None
+                };
+                let after = (p + 1 < m || closing).then_some(p);
+                for e in [before, after].into_iter().flatten() {
+                    put_segment(
+                        &mut self.polygon[6 * e..6 * e + 6],
+                        pts[e],
+                        pts[(e + 1) % m],
+                    );
+                }
+            }
+        } else {
+            self.polygon.clear();
+            for w in pts.windows(2) {
+                push_segment(&mut self.polygon, w[0], w[1]);
+            }
+            if closing {
+                push_segment(&mut self.polygon, pts[m - 1], pts[0]);
+            }
+        }
+        let segments = &self.curve.segments;
+        let k = segments.first().map_or(0, |s| s.points().len());
+        let uniform = k >= 1
+            && self.net.len() == 6 * (k - 1) * segments.len()
+            && segments.iter().all(|s| s.points().len() == k);
+        if local && uniform {
+            let w = 6 * (k - 1);
+            for (j, seg) in segments
+                .iter()
+                .enumerate()
+                .filter(|(j, _)| self.local.redone[*j])
+            {
+                let out = &mut self.net[w * j..w * (j + 1)];
+                for (i, e) in seg.points().windows(2).enumerate() {
+                    put_segment(&mut out[6 * i..6 * i + 6], e[0], e[1]);
+                }
+            }
+        } else {
+            self.net.clear();
+            for seg in segments {
+                for e in seg.points().windows(2) {
+                    push_segment(&mut self.net, e[0], e[1]);
+                }
+            }
+        }
         self.local.points.clear();
         self.local
             .points
             .extend_from_slice(&self.scratch[..self.point_count]);
-        self.summarise(per);
     }
 
     /// The local build: for a B-spline-like family (`Construction::Segments`: segment i is
