@@ -78,6 +78,9 @@ async function unfold(page: Page): Promise<void> {
     const closed = page.locator('.side .lil-gui.lil-closed > .lil-title:visible');
     if ((await closed.count()) === 0) return;
     await closed.first().click();
+    // lil-gui animates a folder open (300 ms of height and opacity): axe must not measure the
+    // contrast of text still fading in, so wait until no folder is in transition.
+    await page.waitForFunction(() => document.querySelector('.lil-gui.lil-transition') === null);
     await settle(page);
   }
 }
